@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.20)
+project(graspsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: simulations are long and the tests measure physics, not a debugger's speed.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Warnings apply to our targets only (graspsim_warnings), never to system headers.
+add_library(graspsim_warnings INTERFACE)
+target_compile_options(graspsim_warnings INTERFACE -Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(GTest REQUIRED)
+
+include(CTest)
+enable_testing()
+
+# Where the bundled assets live, for the executable's defaults and for the tests.
+set(GRASPSIM_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(grasp)
+add_subdirectory(viewer)
+add_subdirectory(assets)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,267 @@
+// The ten object recipes. Dimensions are in metres and follow real objects closely enough that
+// a grasp which works here would be worth trying on the real thing; all fit the SDH's span
+// (narrowest horizontal extent 4-12 cm) and weigh 50-500 g.
+#include "assets/generator/objects.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "assets/generator/number_format.h"
+#include "assets/generator/object_shapes.h"
+
+namespace graspsim::objectgen {
+
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+constexpr int kAround = 48;  // segments around revolved and swept shapes: smooth in a 640 px image
+
+ObjectMesh shell(const std::string& stem, TriMesh mesh) { return {"shell", stem + ".obj", std::move(mesh)}; }
+
+// --- revolved objects -------------------------------------------------------------------------
+
+TriMesh sodaCan() {
+  // The underside is an inward dome (a spherical cap through the centre at 10 mm and its rim
+  // at r = 22 mm, z = 2.5 mm) inside a standing ring, as on a real can.
+  const double rim_r = 0.022, rim_z = 0.0025, top_z = 0.010, drop = top_z - rim_z;
+  const double rho = (rim_r * rim_r + drop * drop) / (2 * drop);
+  const double rim_deg = std::acos(rim_r / rho) / kDeg;
+  Profile p(0, top_z);
+  p.arc(0, top_z - rho, rho, 90, rim_deg, 8)
+      .arc(0.0245, 0.0025, 0.0025, 180, 330, 6)  // standing ring
+      .to(0.0310, 0.0065)                         // chime
+      .ease(0.0330, 0.0140, 4)
+      .to(0.0330, 0.1040)                         // body, 66 mm across
+      .ease(0.0275, 0.1160, 6)                    // necked shoulder
+      .to(0.0275, 0.1195)
+      .arc(0.0265, 0.1195, 0.0010, 0, 180, 4)     // rolled rim
+      .to(0.0255, 0.1170)
+      .to(0.0240, 0.1165)
+      .to(0, 0.1165);                             // lid, recessed below the rim
+  return lathe(p, kAround);
+}
+
+TriMesh bottle() {
+  Profile p(0, 0.003);  // base pushed in slightly so it stands on its rim
+  p.to(0.0275, 0)
+      .arc(0.0275, 0.005, 0.005, 270, 360, 5)
+      .to(0.0325, 0.085)                           // body, 65 mm across
+      .ease(0.0295, 0.095, 4)                      // grip waist
+      .ease(0.0325, 0.105, 4)
+      .to(0.0325, 0.125)
+      .ease(0.0135, 0.172, 12)                     // shoulder into the neck
+      .to(0.0135, 0.176)
+      .to(0.0175, 0.1765)                          // support ring below the cap
+      .to(0.0175, 0.1785)
+      .to(0.0135, 0.179)
+      .to(0.0135, 0.181)
+      .to(0.0155, 0.181)                           // screw cap
+      .to(0.0155, 0.198)
+      .arc(0.0145, 0.198, 0.001, 0, 90, 3)
+      .to(0, 0.199);
+  return lathe(p, kAround);
+}
+
+// A tapered drinking vessel with a cavity: the profile runs out along the base, up the outer
+// wall, over a rounded lip, down the inner wall and in along the floor.
+struct VesselSpec {
+  double r_bottom, r_top, height;  // outer wall from (r_bottom, 0) to (r_top, height)
+  double wall, floor;              // thicknesses
+  double fillet;                   // outer bottom edge radius
+};
+
+TriMesh vessel(const VesselSpec& v, double base_recess) {
+  const double taper = std::atan2(v.r_top - v.r_bottom, v.height);
+  const double outer_at = v.r_bottom;  // outer wall: r = outer_at + z tan(taper)
+  const double inner_at = v.r_bottom - v.wall / std::cos(taper);
+  // Fillet centre where a circle of radius `fillet` touches both the base and the outer wall.
+  const double fillet_r = outer_at + v.fillet * std::tan(taper) - v.fillet / std::cos(taper);
+  Profile p(0, base_recess);
+  if (base_recess > 0) p.to(fillet_r - 0.004, base_recess).to(fillet_r - 0.003, 0);  // foot ring
+  p.to(fillet_r, 0)
+      .arc(fillet_r, v.fillet, v.fillet, 270, 360 - taper / kDeg, 4)
+      .to(v.r_top, v.height);
+  const double lip = 0.5 * (v.r_top - (inner_at + v.height * std::tan(taper)));
+  p.arc(v.r_top - lip, v.height, lip, 0, 180, 8)
+      .to(inner_at + v.floor * std::tan(taper), v.floor)
+      .to(0, v.floor);
+  return lathe(p, kAround);
+}
+
+TriMesh cup() { return vessel({0.030, 0.040, 0.110, 0.003, 0.005, 0.003}, 0); }
+
+TriMesh mugBody() { return vessel({0.040, 0.040, 0.0925, 0.005, 0.008, 0.002}, 0.0015); }
+
+// D-shaped handle: an elliptical section swept along a half circle in the x-z plane, bulging
+// out along +x from the mug wall (outer radius 40 mm). Its ends run on 3 mm into the wall so
+// the two shells overlap instead of leaving a seam a physics engine could catch on.
+TriMesh mugHandle() {
+  const double wall_r = 0.040, centre_z = 0.050, bend = 0.025, embed = 0.003;
+  const double end = kPi / 2 + std::asin(embed / bend);
+  SweepSpec spec;
+  spec.path = [=](double s) {
+    const double phi = -end + 2 * end * s;
+    return Vec3(wall_r + bend * std::cos(phi), 0, centre_z + bend * std::sin(phi));
+  };
+  spec.binormal_hint = Vec3::UnitY();  // normal is then radial in the x-z plane
+  spec.section = [](double, double theta) { return Vec2(0.0045 * std::cos(theta), 0.0065 * std::sin(theta)); };
+  spec.stations = uniformStations(32);
+  spec.segments = 24;
+  return sweep(spec);
+}
+
+TriMesh sprayBottleBody() {
+  Profile p(0, 0);
+  p.to(0.031, 0)
+      .arc(0.031, 0.004, 0.004, 270, 360, 4)
+      .to(0.035, 0.125)                            // body, 70 mm across
+      .ease(0.0155, 0.158, 12)                     // shoulder
+      .to(0.0155, 0.163)
+      .to(0.0190, 0.163)                           // screw collar of the trigger head
+      .to(0.0190, 0.180)
+      .arc(0.0180, 0.180, 0.001, 0, 90, 2)
+      .to(0, 0.181);
+  return lathe(p, kAround);
+}
+
+// Trigger head: a rounded block on the collar, overhanging forward (+x) where the nozzle is.
+// Its base sits 3 mm into the collar so the shells overlap.
+TriMesh sprayBottleHead() {
+  TriMesh head = chamferedBox({0.060, 0.028, 0.036}, 0.005);
+  head.transform(makePose({0.011, 0, 0.178 + 0.018}));
+  return head;
+}
+
+// --- other primitives ---------------------------------------------------------------------------
+
+TriMesh ball() { return uvSphere(0.035, 24, kAround); }
+
+TriMesh cerealBox() { return box({0.110, 0.055, 0.190}); }
+
+TriMesh block() { return chamferedBox({0.060, 0.060, 0.060}, 0.004); }
+
+// Lying on its side, curved in the table plane: a ridged (rounded-pentagon) section swept along
+// an 80-degree arc of radius 14 cm, swelling from a 9 mm stem to 37 mm and back to the tip nub.
+TriMesh banana() {
+  const double arc_r = 0.14, arc = 80 * kDeg, stem = 0.07;  // stem: fraction of the length
+  const double thin = 0.0045, thick = 0.0185;
+  SweepSpec spec;
+  spec.path = [=](double s) {
+    const double a = -arc / 2 + arc * s;
+    return Vec3(arc_r * std::cos(a), arc_r * std::sin(a), 0);
+  };
+  spec.binormal_hint = Vec3::UnitZ();  // sections stand vertical; theta = -90 deg points down
+  spec.section = [=](double s, double theta) {
+    // Clamped: rounding can put the last station a hair past 1, where sin() turns negative.
+    const double u = std::clamp((s - stem) / (1 - stem), 0.0, 1.0);
+    const double r = thin + (thick - thin) * std::pow(std::max(0.0, std::sin(kPi * u)), 0.7);
+    // Five ridges; phase puts a flat face (not a ridge) at the bottom so it lies steadily.
+    const double ridged = r * (1 + 0.04 * std::cos(5 * (theta - 18 * kDeg)));
+    return Vec2(ridged * std::cos(theta), ridged * std::sin(theta));
+  };
+  spec.stations = {0, stem / 2};
+  // Cosine spacing: dense where the radius changes fast, near both ends of the fruit.
+  const int n = 40;
+  for (int k = 0; k <= n; ++k) spec.stations.push_back(stem + (1 - stem) * 0.5 * (1 - std::cos(kPi * k / n)));
+  spec.segments = 30;  // a multiple of 5, so every ridge gets the same samples
+  return sweep(spec);
+}
+
+// Stand-up toothpaste tube on its flip-top cap: round at the cap, flattening upward into a
+// crimped seam. Half-widths along x and y at height z; continuous so station rounding is harmless.
+Vec2 tubeHalfWidths(double z) {
+  const double r0 = 0.021, seam_a = kPi * r0 / 2, seam_b = 0.001;  // flattening keeps the perimeter
+  // Cap: chamfered bottom edge, cap body, groove at the cap joint, up to the tube's radius.
+  static const double cap[][2] = {{0, 0.0205},      {0.0015, 0.0215}, {0.020, 0.0215},
+                                  {0.0203, 0.0200}, {0.0213, 0.0200}, {0.022, r0}};
+  if (z <= 0.022) {
+    for (int k = 1; k < 6; ++k) {
+      if (z <= cap[k][0]) {
+        const double w = (z - cap[k - 1][0]) / (cap[k][0] - cap[k - 1][0]);
+        return Vec2::Constant(cap[k - 1][1] + w * (cap[k][1] - cap[k - 1][1]));
+      }
+    }
+  }
+  if (z >= 0.170) return {seam_a, seam_b};
+  const double u = (z - 0.022) / (0.170 - 0.022);
+  const double w = u * u * (3 - 2 * u);
+  return {r0 + (seam_a - r0) * w, r0 + (seam_b - r0) * w};
+}
+
+TriMesh tube() {
+  const double length = 0.180;
+  SweepSpec spec;
+  spec.path = [=](double s) { return Vec3(0, 0, length * s); };
+  spec.binormal_hint = Vec3::UnitY();  // section x along the seam, y across the flat
+  spec.section = [=](double s, double theta) {
+    const Vec2 half = tubeHalfWidths(length * s);
+    return Vec2(half.x() * std::cos(theta), half.y() * std::sin(theta));
+  };
+  for (double z : {0.0, 0.0015, 0.020, 0.0203, 0.0213}) spec.stations.push_back(z / length);
+  const int n = 30;
+  for (int k = 0; k <= n; ++k) spec.stations.push_back((0.022 + (0.170 - 0.022) * k / n) / length);
+  spec.stations.push_back(1.0);
+  spec.segments = kAround;
+  return sweep(spec);
+}
+
+// --- placement --------------------------------------------------------------------------------
+
+// The database's frame convention: base at z = 0 and the centroid on the z axis. Then snap to the
+// printed precision so what we report is what a reader of the files computes.
+void placeOnTable(ObjectRecipe& object) {
+  const ObjectSummary summary = summarize(object);
+  const Vec3 shift(-summary.centroid.x(), -summary.centroid.y(), -summary.bounds.min().z());
+  for (ObjectMesh& part : object.meshes) {
+    for (Vec3& v : part.mesh.vertices) {
+      v += shift;
+      for (int k = 0; k < 3; ++k) v[k] = snapToPrinted(v[k], kMeshDecimals);
+    }
+  }
+}
+
+}  // namespace
+
+ObjectSummary summarize(const ObjectRecipe& object) {
+  ObjectSummary summary;
+  Vec3 moment = Vec3::Zero();
+  for (const ObjectMesh& part : object.meshes) {
+    const SolidProperties props = solidProperties(part.mesh);
+    summary.volume += props.volume;
+    moment += props.volume * props.centroid;
+    summary.bounds.extend(part.mesh.bounds());
+  }
+  summary.mass = object.density * summary.volume;
+  if (summary.volume > 0) summary.centroid = moment / summary.volume;
+  return summary;
+}
+
+std::vector<ObjectRecipe> makeObjectDatabase() {
+  // Colours: one hue each, at least 25 degrees apart, all strongly saturated.
+  std::vector<ObjectRecipe> db = {
+      {"mug", "ceramic coffee mug with a D-shaped handle; hollow, glass stands in for ceramic", "glass", 2300,
+       {0.60, 0.15, 0.90}, {{"body", "mug.obj", mugBody()}, {"handle", "mug_handle.obj", mugHandle()}}},
+      {"bottle", "0.5 l PET water bottle, two-thirds full, with grip waist and screw cap", "plastic", 700,
+       {0.10, 0.85, 0.40}, {shell("bottle", bottle())}},
+      {"soda_can", "330 ml aluminium drinks can, full", "aluminum", 860, {0.90, 0.10, 0.10},
+       {shell("soda_can", sodaCan())}},
+      {"cereal_box", "small cereal box, 11 x 5.5 x 19 cm", "cardboard", 150, {0.95, 0.50, 0.05},
+       {shell("cereal_box", cerealBox())}},
+      {"ball", "7 cm rubber ball", "rubber", 550, {0.25, 0.20, 0.95}, {shell("ball", ball())}},
+      {"banana", "banana lying on its side, curved in the table plane, with five ridges", "plastic", 950,
+       {0.95, 0.85, 0.10}, {shell("banana", banana())}},
+      {"cup", "tapered plastic tumbler with 3 mm walls; hollow", "plastic", 1050, {0.10, 0.50, 0.95},
+       {shell("cup", cup())}},
+      {"spray_bottle", "trigger spray bottle, half full; the head overhangs forward (+x)", "plastic", 600,
+       {0.05, 0.80, 0.90},
+       {{"body", "spray_bottle.obj", sprayBottleBody()}, {"head", "spray_bottle_head.obj", sprayBottleHead()}}},
+      {"block", "6 cm wooden toy block with chamfered edges", "wood", 650, {0.90, 0.10, 0.65},
+       {shell("block", block())}},
+      {"tube", "toothpaste tube standing on its flip-top cap, flattening to a crimped seam", "plastic", 1200,
+       {0.50, 0.90, 0.10}, {shell("tube", tube())}},
+  };
+  for (ObjectRecipe& object : db) placeOnTable(object);
+  return db;
+}
+
+}  // namespace graspsim::objectgen

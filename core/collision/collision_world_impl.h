@@ -1,0 +1,64 @@
+// Private: CollisionWorld's state, shared by collision_world.cc (building, moving) and
+// collision_queries.cc (the queries). Included only by core/collision/*.cc.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/collision/collision_world.h"
+#include "core/collision/fcl_include.h"
+#include "core/collision/fcl_shapes.h"
+
+namespace graspsim {
+
+namespace collision_detail {
+
+// One FCL object and what it stands for. The FCL object's user data points back here.
+struct Element {
+  ElementId id;
+  int order = 0;                 // unique and stable: scene elements in (body, geometry) order, then extras by id
+  int frame = -1;                // scene geometry: the body's frame
+  Pose X_BG = Pose::Identity();  // scene geometry: pose in the body frame
+  std::string name;
+  FclGeometryPtr geometry;
+  std::unique_ptr<fcl::CollisionObjectd> object;
+};
+
+// Membership of a BodySet, indexed for O(1) tests inside broad-phase callbacks.
+struct SetMask {
+  std::vector<uint8_t> body, extra;
+  bool has(const Element& e) const {
+    if (e.id.isExtra()) return e.id.extra < static_cast<int>(extra.size()) && extra[e.id.extra];
+    return body[e.id.body] != 0;
+  }
+};
+
+}  // namespace collision_detail
+
+struct CollisionWorld::Impl {
+  SceneModelPtr model;
+  std::vector<std::unique_ptr<collision_detail::Element>> scene;          // every body geometry
+  std::vector<std::vector<collision_detail::Element*>> body_elements;     // per body
+  std::map<int, std::unique_ptr<collision_detail::Element>> extras;       // by id
+  int next_extra_id = 0;
+  std::vector<uint8_t> filtered;  // (nbody x nbody) pair filter, symmetric
+  collision_detail::FclGeometryCache cache;
+  fcl::DynamicAABBTreeCollisionManagerd manager;  // over every live element
+
+  int numBodies() const { return static_cast<int>(model->bodies.size()); }
+  bool pairFiltered(int a, int b) const { return filtered[a * numBodies() + b] != 0; }
+  void filterPair(int a, int b) {
+    filtered[a * numBodies() + b] = 1;
+    filtered[b * numBodies() + a] = 1;
+  }
+  collision_detail::SetMask mask(const BodySet& set) const;
+  // The live elements of a set, in order.
+  std::vector<const collision_detail::Element*> elements(const BodySet& set) const;
+  // Builds an FCL object for an element whose geometry is set, registers it in the broad phase.
+  void attach(collision_detail::Element& e, const Pose& X_WG);
+};
+
+}  // namespace graspsim

@@ -1,0 +1,69 @@
+#include "core/collision/fcl_shapes.h"
+
+#include <cmath>
+#include <vector>
+
+namespace graspsim::collision_detail {
+
+namespace {
+
+bool positive(double v) { return std::isfinite(v) && v > 0; }
+
+FclGeometryPtr makeBvh(const TriMesh& mesh) {
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.numTriangles());
+  for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  bvh->addSubModel(vertices, triangles);
+  bvh->endModel();
+  return bvh;
+}
+
+// FCL's polytope wants faces as [n, i0, ..., in-1, n, ...]; triangles are faces with n = 3, which
+// is valid for a convex body even where several triangles share a plane.
+FclGeometryPtr makeConvex(const TriMesh& mesh) {
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(mesh.vertices.begin(), mesh.vertices.end());
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(4 * mesh.numTriangles());
+  for (const auto& t : mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(mesh.numTriangles()), faces);
+}
+
+}  // namespace
+
+std::string findShapeProblem(const Shape& shape) {
+  if (auto* b = std::get_if<BoxShape>(&shape)) {
+    if (!(b->size.allFinite() && b->size.minCoeff() > 0)) return "box size must be > 0 in every axis";
+  } else if (auto* s = std::get_if<SphereShape>(&shape)) {
+    if (!positive(s->radius)) return "sphere radius must be > 0";
+  } else if (auto* c = std::get_if<CylinderShape>(&shape)) {
+    if (!positive(c->radius) || !positive(c->length)) return "cylinder radius and length must be > 0";
+  } else if (auto* c = std::get_if<CapsuleShape>(&shape)) {
+    if (!positive(c->radius) || !std::isfinite(c->length) || c->length < 0)
+      return "capsule radius must be > 0 and length >= 0";
+  } else if (auto* m = std::get_if<MeshShape>(&shape)) {
+    if (!m->mesh) return "mesh has no data";
+    return findMeshDefect(*m->mesh);
+  }
+  return {};
+}
+
+FclGeometryPtr FclGeometryCache::make(const Shape& shape, ExtraMode mode, bool remember) {
+  if (auto* b = std::get_if<BoxShape>(&shape)) return std::make_shared<fcl::Boxd>(b->size.x(), b->size.y(), b->size.z());
+  if (auto* s = std::get_if<SphereShape>(&shape)) return std::make_shared<fcl::Sphered>(s->radius);
+  // FCL's cylinder and capsule are centred and along z like ours; its capsule lz is, like our
+  // length, the cylindrical part only (checked against analytic distances in the tests).
+  if (auto* c = std::get_if<CylinderShape>(&shape)) return std::make_shared<fcl::Cylinderd>(c->radius, c->length);
+  if (auto* c = std::get_if<CapsuleShape>(&shape)) return std::make_shared<fcl::Capsuled>(c->radius, c->length);
+  const auto& m = std::get<MeshShape>(shape);
+  GRASPSIM_CHECK(m.mesh != nullptr, "mesh shape without data");
+  const auto key = std::make_pair(m.mesh.get(), mode);
+  if (auto it = meshes_.find(key); it != meshes_.end()) return it->second.geometry;
+  FclGeometryPtr geometry = mode == ExtraMode::Convex ? makeConvex(*m.mesh) : makeBvh(*m.mesh);
+  if (remember) meshes_[key] = {m.mesh, geometry};
+  return geometry;
+}
+
+}  // namespace graspsim::collision_detail

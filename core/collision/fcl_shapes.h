@@ -1,0 +1,37 @@
+// Private: turning our Shapes into FCL collision geometry. Included only by core/collision/*.cc.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "core/collision/collision_world.h"
+#include "core/collision/fcl_include.h"
+#include "core/scene/geometry.h"
+
+namespace graspsim::collision_detail {
+
+using FclGeometryPtr = std::shared_ptr<fcl::CollisionGeometryd>;
+
+// Why a shape cannot become collision geometry; empty when it can. Scene shapes were checked by the
+// compiler already; extra geometry comes straight from the planner and is checked here.
+std::string findShapeProblem(const Shape& shape);
+
+// Builds FCL geometry, reusing one hierarchy (or polytope) per TriMesh: a mesh placed many times,
+// e.g. the same finger link mesh on several fingers, costs one build. Only remembered meshes are
+// reused; short-lived extra geometry is not remembered, so the cache cannot grow without bound
+// while a planner adds and removes volumes.
+class FclGeometryCache {
+ public:
+  FclGeometryPtr make(const Shape& shape, ExtraMode mode, bool remember);
+
+ private:
+  struct Cached {
+    std::shared_ptr<const TriMesh> mesh;  // keeps the key's address from being reused
+    FclGeometryPtr geometry;
+  };
+  std::map<std::pair<const TriMesh*, ExtraMode>, Cached> meshes_;
+};
+
+}  // namespace graspsim::collision_detail

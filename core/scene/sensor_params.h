@@ -1,0 +1,57 @@
+// Parameters of the simulated sensors a scene can declare. Behaviour lives elsewhere (core/sensors
+// for contact and range sensors, render/ for cameras); the scene only says what is mounted where.
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace graspsim {
+
+// Pinhole camera. Sensor frame: looks along +z, x to the right of the image, y down (OpenCV).
+struct CameraParams {
+  int width = 640, height = 480;  // [px]
+  double fx = 0, fy = 0;          // focal lengths [px]
+  double cx = 0, cy = 0;          // principal point [px]
+  double near = 0.05, far = 5.0;  // clip distances [m]
+};
+
+// Range image sensor (structured light / ToF). Looks along +z like the camera.
+struct Scanner3DParams {
+  int width = 160, height = 120;  // rays
+  double fov_x = 1.0, fov_y = 0.75;  // full field of view [rad]
+  double min_range = 0.05, max_range = 4.0;  // [m]
+};
+
+// Planar scanner: rays in the sensor's x-z plane, centred on +z.
+struct LineScannerParams {
+  int rays = 181;
+  double fov = 3.14159265358979;  // full fan angle [rad]
+  double min_range = 0.02, max_range = 4.0;  // [m]
+};
+
+// Single ray along +z.
+struct Range1DParams {
+  double min_range = 0.0, max_range = 2.0;  // [m]
+};
+
+// On when the body it is mounted on touches anything (or only `target`, a body name).
+struct SwitchParams {
+  std::string target;      // empty: any body
+  double threshold = 0.0;  // [N] normal force above which the switch is on
+};
+
+// A Weiss-type tactile pad. Pad frame: origin at the pad centre on its sensing surface, z the
+// outward normal (towards what it touches), x along the rows' direction (the finger), y across.
+// Cell (i, j) centre: x = (i - (rows-1)/2) * pitch_x, y = (j - (cols-1)/2) * pitch_y.
+struct TactileParams {
+  int rows = 14, cols = 6;             // cells along x and along y
+  double pitch_x = 0.0034, pitch_y = 0.0034;  // [m]
+  double max_pressure = 250e3;         // [Pa] a cell saturates here
+  double tau = 0.1;                    // [s] first-order low-pass time constant (0: none)
+  double frame_rate = 0;               // [Hz] output rate (0: every step)
+  double spread = 0.0034;              // [m] std-dev of the elastic layer's point spread
+  double depth = 0.008;                // [m] how far below the surface contacts still count
+};
+
+}  // namespace graspsim

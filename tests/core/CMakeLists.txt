@@ -1,0 +1,18 @@
+# Core tests: one executable per sub-module, discovered by CTest.
+function(graspsim_core_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE graspsim_core graspsim_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB GRASPSIM_CORE_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${GRASPSIM_CORE_TEST_DIRS})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(sub ${dir} NAME)
+    file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cc)
+    if(srcs)
+      graspsim_core_test(test_core_${sub} ${srcs})
+    endif()
+  endif()
+endforeach()

@@ -1,0 +1,50 @@
+// graspsim: plan and test grasps of unknown objects with a simulated Schunk SDH on an LWA3.
+#include <cstdlib>
+#include <iostream>
+#include <vector>
+
+#include "core/common/error.h"
+#include "viewer/cli/commands.h"
+
+namespace graspsim::cli {
+
+std::string assetDir() {
+  if (const char* env = std::getenv("GRASPSIM_ASSETS"); env && *env) return env;
+  return GRASPSIM_ASSET_DIR;
+}
+
+}  // namespace graspsim::cli
+
+int main(int argc, char** argv) {
+  using namespace graspsim;
+  CLI::App app{"graspsim " GRASPSIM_VERSION
+               " - plans and tests robot grasps of unknown objects in simulation\n"
+               "(3-finger Schunk SDH on a Schunk LWA3 arm; see README.md and docs/)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "graspsim " GRASPSIM_VERSION);
+  std::vector<std::pair<CLI::App*, cli::Runner>> commands;
+  auto add = [&](cli::Runner (*factory)(CLI::App&)) {
+    const size_t before = app.get_subcommands([](CLI::App*) { return true; }).size();
+    cli::Runner run = factory(app);
+    auto subs = app.get_subcommands([](CLI::App*) { return true; });
+    if (subs.size() > before) commands.emplace_back(subs.back(), run);
+  };
+  add(cli::addValidateCommand);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "graspsim: " << e.what() << "\n";
+    return 1;
+  }
+}
