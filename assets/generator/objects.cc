@@ -76,8 +76,9 @@ TriMesh vessel(const VesselSpec& v, double base_recess) {
   const double inner_at = v.r_bottom - v.wall / std::cos(taper);
   // Fillet centre where a circle of radius `fillet` touches both the base and the outer wall.
   const double fillet_r = outer_at + v.fillet * std::tan(taper) - v.fillet / std::cos(taper);
+  // With a recess the vessel stands on a 3 mm foot ring and the base inside it is raised.
   Profile p(0, base_recess);
-  if (base_recess > 0) p.to(fillet_r - 0.004, base_recess).to(fillet_r - 0.003, 0);  // foot ring
+  if (base_recess > 0) p.to(fillet_r - 0.004, base_recess).to(fillet_r - 0.003, 0);
   p.to(fillet_r, 0)
       .arc(fillet_r, v.fillet, v.fillet, 270, 360 - taper / kDeg, 4)
       .to(v.r_top, v.height);
@@ -237,28 +238,30 @@ ObjectSummary summarize(const ObjectRecipe& object) {
 }
 
 std::vector<ObjectRecipe> makeObjectDatabase() {
-  // Colours: one hue each, at least 25 degrees apart, all strongly saturated.
+  // Colours: HSV saturation 0.9, value 0.92, hues 0 30 60 90 130 175 205 240 275 315 degrees
+  // (red can, orange box, yellow banana, lime tube, green bottle, cyan sprayer, azure cup, blue
+  // ball, purple mug, magenta block): every pair at least 30 degrees apart for segmentation.
   std::vector<ObjectRecipe> db = {
       {"mug", "ceramic coffee mug with a D-shaped handle; hollow, glass stands in for ceramic", "glass", 2300,
-       {0.60, 0.15, 0.90}, {{"body", "mug.obj", mugBody()}, {"handle", "mug_handle.obj", mugHandle()}}},
+       {0.57, 0.09, 0.92}, {{"body", "mug.obj", mugBody()}, {"handle", "mug_handle.obj", mugHandle()}}},
       {"bottle", "0.5 l PET water bottle, two-thirds full, with grip waist and screw cap", "plastic", 700,
-       {0.10, 0.85, 0.40}, {shell("bottle", bottle())}},
-      {"soda_can", "330 ml aluminium drinks can, full", "aluminum", 860, {0.90, 0.10, 0.10},
+       {0.09, 0.92, 0.23}, {shell("bottle", bottle())}},
+      {"soda_can", "330 ml aluminium drinks can, full", "aluminum", 860, {0.92, 0.09, 0.09},
        {shell("soda_can", sodaCan())}},
-      {"cereal_box", "small cereal box, 11 x 5.5 x 19 cm", "cardboard", 150, {0.95, 0.50, 0.05},
+      {"cereal_box", "small cereal box, 11 x 5.5 x 19 cm", "cardboard", 150, {0.92, 0.51, 0.09},
        {shell("cereal_box", cerealBox())}},
-      {"ball", "7 cm rubber ball", "rubber", 550, {0.25, 0.20, 0.95}, {shell("ball", ball())}},
+      {"ball", "7 cm rubber ball", "rubber", 550, {0.09, 0.09, 0.92}, {shell("ball", ball())}},
       {"banana", "banana lying on its side, curved in the table plane, with five ridges", "plastic", 950,
-       {0.95, 0.85, 0.10}, {shell("banana", banana())}},
-      {"cup", "tapered plastic tumbler with 3 mm walls; hollow", "plastic", 1050, {0.10, 0.50, 0.95},
+       {0.92, 0.92, 0.09}, {shell("banana", banana())}},
+      {"cup", "tapered plastic tumbler with 3 mm walls; hollow", "plastic", 1050, {0.09, 0.58, 0.92},
        {shell("cup", cup())}},
       {"spray_bottle", "trigger spray bottle, half full; the head overhangs forward (+x)", "plastic", 600,
-       {0.05, 0.80, 0.90},
+       {0.09, 0.92, 0.85},
        {{"body", "spray_bottle.obj", sprayBottleBody()}, {"head", "spray_bottle_head.obj", sprayBottleHead()}}},
-      {"block", "6 cm wooden toy block with chamfered edges", "wood", 650, {0.90, 0.10, 0.65},
+      {"block", "6 cm wooden toy block with chamfered edges", "wood", 650, {0.92, 0.09, 0.71},
        {shell("block", block())}},
       {"tube", "toothpaste tube standing on its flip-top cap, flattening to a crimped seam", "plastic", 1200,
-       {0.50, 0.90, 0.10}, {shell("tube", tube())}},
+       {0.51, 0.92, 0.09}, {shell("tube", tube())}},
   };
   for (ObjectRecipe& object : db) placeOnTable(object);
   return db;

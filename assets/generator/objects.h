@@ -14,7 +14,7 @@ namespace graspsim::objectgen {
 struct ObjectMesh {
   std::string geom;  // geom name in the scene XML ("shell", or "body"/"handle" for multi-part objects)
   std::string file;  // OBJ file name, relative to the object's XML
-  TriMesh mesh;      // [m]; object frame: z up, base at z = 0, centroid on the z axis
+  TriMesh mesh;      // [m] in the object frame: z up, base at z = 0, the object's centroid on z
 };
 
 struct ObjectRecipe {

@@ -120,8 +120,10 @@ class CollisionWorld {
   // against extra geometry with inCollision / contacts).
   std::vector<std::pair<int, int>> collidingPairs(const BodySet& set) const;
 
- private:
+  // Opaque: defined in core/collision/collision_world_impl.h, which only this module includes.
   struct Impl;
+
+ private:
   std::unique_ptr<Impl> impl_;
 };
 

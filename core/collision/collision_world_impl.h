@@ -24,6 +24,10 @@ struct Element {
   Pose X_BG = Pose::Identity();  // scene geometry: pose in the body frame
   std::string name;
   FclGeometryPtr geometry;
+  // Spheres only: the same sphere as a capsule of zero length, for distances to meshes. FCL 0.7's
+  // closed-form sphere-triangle distance returns nearest points in local frames and leaves the
+  // distance unset when they intersect; the generic GJK path has neither problem.
+  FclGeometryPtr sphere_as_capsule;
   std::unique_ptr<fcl::CollisionObjectd> object;
 };
 

@@ -50,6 +50,11 @@ std::string findShapeProblem(const Shape& shape) {
   return {};
 }
 
+FclGeometryPtr sphereAsCapsule(const Shape& shape) {
+  if (auto* s = std::get_if<SphereShape>(&shape)) return std::make_shared<fcl::Capsuled>(s->radius, 0.0);
+  return nullptr;
+}
+
 FclGeometryPtr FclGeometryCache::make(const Shape& shape, ExtraMode mode, bool remember) {
   if (auto* b = std::get_if<BoxShape>(&shape)) return std::make_shared<fcl::Boxd>(b->size.x(), b->size.y(), b->size.z());
   if (auto* s = std::get_if<SphereShape>(&shape)) return std::make_shared<fcl::Sphered>(s->radius);

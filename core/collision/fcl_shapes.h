@@ -18,6 +18,9 @@ using FclGeometryPtr = std::shared_ptr<fcl::CollisionGeometryd>;
 // compiler already; extra geometry comes straight from the planner and is checked here.
 std::string findShapeProblem(const Shape& shape);
 
+// See Element::sphere_as_capsule; null for every other shape.
+FclGeometryPtr sphereAsCapsule(const Shape& shape);
+
 // Builds FCL geometry, reusing one hierarchy (or polytope) per TriMesh: a mesh placed many times,
 // e.g. the same finger link mesh on several fingers, costs one build. Only remembered meshes are
 // reused; short-lived extra geometry is not remembered, so the cache cannot grow without bound

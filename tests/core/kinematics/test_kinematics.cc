@@ -261,7 +261,8 @@ TEST(Jacobian, ColumnsFollowTheChain) {
   EXPECT_EQ(J.col(1).norm(), 0.0);
   EXPECT_EQ(J.col(2).norm(), 0.0);
   const Vec3 a_W = s.X_WF[m->frame("lc")].linear() * Vec3::UnitX();
-  EXPECT_TRUE(J.block<3, 1>(3, 0).isApprox(-a_W, 1e-14));
+  const Vec3 w_A = J.block<3, 1>(3, 0);
+  EXPECT_TRUE(w_A.isApprox(-a_W, 1e-14));
   // The world frame is moved by nothing.
   EXPECT_EQ(frameJacobian(*m, s, dev, 0).norm(), 0.0);
 }
