@@ -26,7 +26,7 @@ struct Sweep {
 
   Sweep(const CollisionWorld::Impl& w, const BodySet& set_a, const BodySet& set_b)
       : world(w), a(w.mask(set_a)), b(w.mask(set_b)) {
-    auto ea = w.elements(set_a), eb = w.elements(set_b);
+    auto ea = w.elements(a), eb = w.elements(b);
     query_is_a = ea.size() <= eb.size();
     query = query_is_a ? std::move(ea) : std::move(eb);
   }

@@ -2,6 +2,7 @@
 // collision_queries.cc.
 #include "core/collision/collision_world.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "core/collision/collision_world_impl.h"
@@ -42,24 +43,23 @@ void CollisionWorld::Impl::attach(Element& e, const Pose& X_WG) {
 SetMask CollisionWorld::Impl::mask(const BodySet& set) const {
   SetMask m;
   m.body.assign(numBodies(), 0);
-  m.extra.assign(next_extra_id, 0);
   for (int b : set.bodies) {
     GRASPSIM_CHECK(b >= 0 && b < numBodies(), "body index out of range in BodySet");
     m.body[b] = 1;
   }
   // Ids of removed extra geometry are skipped, so a planner may keep a set across removals.
   for (int x : set.extras)
-    if (extras.count(x)) m.extra[x] = 1;
+    if (extras.count(x)) m.extra.push_back(x);
+  std::sort(m.extra.begin(), m.extra.end());  // whatever order the caller's vector had
+  m.extra.erase(std::unique(m.extra.begin(), m.extra.end()), m.extra.end());
   return m;
 }
 
-std::vector<const Element*> CollisionWorld::Impl::elements(const BodySet& set) const {
-  const SetMask m = mask(set);  // dedupes and orders whatever the caller put in the vectors
+std::vector<const Element*> CollisionWorld::Impl::elements(const SetMask& m) const {
   std::vector<const Element*> out;
   for (int b = 0; b < numBodies(); ++b)
     if (m.body[b]) out.insert(out.end(), body_elements[b].begin(), body_elements[b].end());
-  for (const auto& [id, e] : extras)
-    if (m.extra[id]) out.push_back(e.get());
+  for (int x : m.extra) out.push_back(extras.at(x).get());
   return out;
 }
 
@@ -155,6 +155,9 @@ void CollisionWorld::update(const SimState& state) {
 int CollisionWorld::addExtraGeometry(const std::string& name, const Shape& shape, const Pose& X_WG, ExtraMode mode) {
   if (const std::string problem = collision_detail::findShapeProblem(shape); !problem.empty())
     throw InputError(SourceLoc{}, "extra geometry '" + name + "': " + problem);
+  if (auto* m = std::get_if<MeshShape>(&shape); m && mode == ExtraMode::Convex)
+    if (const std::string problem = collision_detail::findConvexProblem(*m->mesh); !problem.empty())
+      throw InputError(SourceLoc{}, "extra geometry '" + name + "': " + problem);
   if (!X_WG.matrix().allFinite()) throw InputError(SourceLoc{}, "extra geometry '" + name + "': pose is not finite");
   Impl& w = *impl_;
   const int id = w.next_extra_id++;

@@ -11,14 +11,20 @@
 //    as are pairs of two Fixed bodies (they cannot move, so any overlap is authored, as in Drake's
 //    anchored-geometry filter) and pairs given to ignorePair(). The filter applies to all queries,
 //    so "hand vs everything" does not report the hand's own joints.
-//  - Meshes are surfaces (triangle soups): a shape strictly inside a closed mesh neither collides with
-//    it nor has negative distance to it. Extra geometry meant as a solid volume (the planner's
-//    bounding prism) should be added with ExtraMode::Convex.
 //  - Results are in the world frame W.
+//  - Primitives (box, sphere, cylinder, capsule) and ExtraMode::Convex volumes are solids: depths,
+//    normals and signed distances are those of the solids.
+//  - Meshes are surfaces (triangle soups): a shape strictly inside a closed mesh neither collides
+//    with it nor has negative distance to it, and each contact carries one triangle's own depth and
+//    normal (a sliver triangle crossing a capsule may report a sideways normal). Positive distances
+//    to meshes are exact; negative ones only say "penetrating, by roughly this much". Extra
+//    geometry meant as a solid volume (the planner's bounding prism) should use ExtraMode::Convex.
 //
-// Thread safety: queries are const and touch no shared mutable state, but one instance must not be
-// updated (update, extra geometry, ignorePair) while another thread queries it. Use one instance per
-// thread; copying an instance is cheap and shares the immutable FCL geometry (mesh hierarchies).
+// Thread safety: queries are const and, as far as FCL 0.7's code shows, write nothing shared; but
+// the supported (and tested) use is one instance per thread, and an instance must never be mutated
+// (update, extra geometry, ignorePair) while another thread queries it. Copying is cheap and shares the immutable FCL geometry (mesh
+// hierarchies); make the copies before the threads start, because creating FCL objects rewrites
+// the cached local bounding box of the shared geometry.
 #pragma once
 
 #include <limits>
@@ -57,16 +63,16 @@ struct DistanceResult {
   // within the query's max_distance (or the sets were empty).
   double distance = std::numeric_limits<double>::infinity();
   ElementId a, b;             // the nearest pair, a from the first set
-  Vec3 p_WA = Vec3::Zero();   // nearest point on a (when penetrating: the deepest point pair)
-  Vec3 p_WB = Vec3::Zero();   // nearest point on b
+  Vec3 p_WA = Vec3::Zero();   // nearest point on a (when penetrating: the deepest contact's point)
+  Vec3 p_WB = Vec3::Zero();   // nearest point on b (when penetrating: the same point)
   bool found() const { return distance < std::numeric_limits<double>::infinity(); }
 };
 
 // How an extra MeshShape is represented. Primitive shapes ignore it.
 enum class ExtraMode {
   Surface,  // triangle soup (BVH): for arbitrary meshes; anything fully inside does not collide
-  Convex,   // the mesh is taken as a convex polytope (its vertices and triangles must describe one,
-            // unchecked): solid, so a capsule inside it collides; GJK, so it is exact and fast
+  Convex,   // the mesh is a closed convex polytope (checked when added): solid, so a capsule inside it
+            // collides; exact depths and ~10x faster than Surface (see the benchmark test)
 };
 
 class CollisionWorld {
@@ -87,7 +93,8 @@ class CollisionWorld {
   void update(const SimState& state);
 
   // Static geometry that is not part of the scene, posed in the world. Returns an id for BodySets;
-  // ids are never reused. Throws InputError for an invalid shape (non-positive sizes, empty mesh).
+  // ids are never reused. Throws InputError for an invalid shape (non-positive sizes, empty mesh,
+  // a Convex mesh that is open or not convex).
   int addExtraGeometry(const std::string& name, const Shape& shape, const Pose& X_WG,
                        ExtraMode mode = ExtraMode::Surface);
   void setExtraPose(int id, const Pose& X_WG);

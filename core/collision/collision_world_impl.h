@@ -2,6 +2,7 @@
 // collision_queries.cc (the queries). Included only by core/collision/*.cc.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -31,11 +32,13 @@ struct Element {
   std::unique_ptr<fcl::CollisionObjectd> object;
 };
 
-// Membership of a BodySet, indexed for O(1) tests inside broad-phase callbacks.
+// Membership of a BodySet for the tests inside broad-phase callbacks: a flag per body, and the
+// (few) live extra ids sorted. Extra ids grow without reuse, so they get no dense table.
 struct SetMask {
-  std::vector<uint8_t> body, extra;
+  std::vector<uint8_t> body;
+  std::vector<int> extra;
   bool has(const Element& e) const {
-    if (e.id.isExtra()) return e.id.extra < static_cast<int>(extra.size()) && extra[e.id.extra];
+    if (e.id.isExtra()) return std::binary_search(extra.begin(), extra.end(), e.id.extra);
     return body[e.id.body] != 0;
   }
 };
@@ -59,8 +62,8 @@ struct CollisionWorld::Impl {
     filtered[b * numBodies() + a] = 1;
   }
   collision_detail::SetMask mask(const BodySet& set) const;
-  // The live elements of a set, in order.
-  std::vector<const collision_detail::Element*> elements(const BodySet& set) const;
+  // The live elements of a set, each once, in order.
+  std::vector<const collision_detail::Element*> elements(const collision_detail::SetMask& set) const;
   // Builds an FCL object for an element whose geometry is set, registers it in the broad phase.
   void attach(collision_detail::Element& e, const Pose& X_WG);
 };

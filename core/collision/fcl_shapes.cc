@@ -1,5 +1,6 @@
 #include "core/collision/fcl_shapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -50,6 +51,26 @@ std::string findShapeProblem(const Shape& shape) {
   return {};
 }
 
+std::string findConvexProblem(const TriMesh& mesh) {
+  if (!analyzeTopology(mesh).closed()) return "a convex volume must be a closed mesh";
+  // Tolerance relative to the mesh size, so coplanar triangles of a flat cap pass.
+  const double tol = 1e-9 * std::max(1.0, mesh.bounds().diagonal().norm());
+  for (const auto& t : mesh.triangles) {
+    const Vec3& p0 = mesh.vertices[t[0]];
+    const Vec3 n = (mesh.vertices[t[1]] - p0).cross(mesh.vertices[t[2]] - p0);
+    if (n.norm() < tol) continue;  // degenerate triangles bound nothing
+    const Vec3 u = n.normalized();
+    bool front = false, back = false;
+    for (const Vec3& v : mesh.vertices) {
+      const double h = u.dot(v - p0);
+      front = front || h > tol;
+      back = back || h < -tol;
+    }
+    if (front && back) return "mesh is not convex (vertices on both sides of a face's plane)";
+  }
+  return {};
+}
+
 FclGeometryPtr sphereAsCapsule(const Shape& shape) {
   if (auto* s = std::get_if<SphereShape>(&shape)) return std::make_shared<fcl::Capsuled>(s->radius, 0.0);
   return nullptr;
@@ -64,11 +85,10 @@ FclGeometryPtr FclGeometryCache::make(const Shape& shape, ExtraMode mode, bool r
   if (auto* c = std::get_if<CapsuleShape>(&shape)) return std::make_shared<fcl::Capsuled>(c->radius, c->length);
   const auto& m = std::get<MeshShape>(shape);
   GRASPSIM_CHECK(m.mesh != nullptr, "mesh shape without data");
-  const auto key = std::make_pair(m.mesh.get(), mode);
-  if (auto it = meshes_.find(key); it != meshes_.end()) return it->second.geometry;
-  FclGeometryPtr geometry = mode == ExtraMode::Convex ? makeConvex(*m.mesh) : makeBvh(*m.mesh);
-  if (remember) meshes_[key] = {m.mesh, geometry};
-  return geometry;
+  if (!remember) return mode == ExtraMode::Convex ? makeConvex(*m.mesh) : makeBvh(*m.mesh);
+  auto [it, fresh] = meshes_.try_emplace({m.mesh.get(), mode});
+  if (fresh) it->second = {m.mesh, mode == ExtraMode::Convex ? makeConvex(*m.mesh) : makeBvh(*m.mesh)};
+  return it->second.geometry;
 }
 
 }  // namespace graspsim::collision_detail

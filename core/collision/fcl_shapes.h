@@ -18,13 +18,17 @@ using FclGeometryPtr = std::shared_ptr<fcl::CollisionGeometryd>;
 // compiler already; extra geometry comes straight from the planner and is checked here.
 std::string findShapeProblem(const Shape& shape);
 
+// Why a mesh cannot be used as ExtraMode::Convex (open, or some vertex in front of some face's
+// plane); empty when it can. O(vertices x triangles): meant for the planner's small volumes.
+std::string findConvexProblem(const TriMesh& mesh);
+
 // See Element::sphere_as_capsule; null for every other shape.
 FclGeometryPtr sphereAsCapsule(const Shape& shape);
 
 // Builds FCL geometry, reusing one hierarchy (or polytope) per TriMesh: a mesh placed many times,
-// e.g. the same finger link mesh on several fingers, costs one build. Only remembered meshes are
-// reused; short-lived extra geometry is not remembered, so the cache cannot grow without bound
-// while a planner adds and removes volumes.
+// e.g. the same finger link mesh on several fingers, costs one build. Extra geometry passes
+// remember = false and gets its own: the cache then cannot grow while a planner adds and removes
+// volumes, and adding one never touches geometry that copies on other threads share.
 class FclGeometryCache {
  public:
   FclGeometryPtr make(const Shape& shape, ExtraMode mode, bool remember);

@@ -2,9 +2,11 @@
 // agreement, penetration depth and normals, filtering, extra geometry, moving bodies, body sets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "core/collision/collision_world.h"
 #include "core/kinematics/forward.h"
@@ -282,8 +284,14 @@ TEST(CollisionContacts, MeshMeshContact) {
   const auto m = boxMesh(Vec3(0.2, 0.2, 0.2));
   CollisionWorld world(sceneOf({{mesh(m), at(0, 0, 0)}, {mesh(m), at(0.18, 0.05, 0.03)}}));
   EXPECT_TRUE(world.inCollision(BodySet::ofBody(0), BodySet::ofBody(1)));
-  EXPECT_FALSE(world.contacts(BodySet::ofBody(0), BodySet::ofBody(1)).empty());
-  EXPECT_LE(world.distance(BodySet::ofBody(0), BodySet::ofBody(1)).distance, 0.0);
+  // Triangle-pair contacts: each has that pair's own depth and normal, so only some match the
+  // solids' answer (+x, 0.02 deep); the rest describe crossing side faces.
+  const auto contacts = world.contacts(BodySet::ofBody(0), BodySet::ofBody(1), 50);
+  const auto solid_like = std::count_if(contacts.begin(), contacts.end(), [](const CollisionContact& c) {
+    return c.n_W.isApprox(Vec3::UnitX(), 1e-6) && std::abs(c.depth - 0.02) < 1e-6;
+  });
+  EXPECT_GT(solid_like, 0);
+  EXPECT_LT(world.distance(BodySet::ofBody(0), BodySet::ofBody(1)).distance, 0.0);
 }
 
 TEST(CollisionContacts, BoxBoxDepth) {
@@ -410,6 +418,16 @@ TEST(CollisionExtra, ParticipatesMovesAndGoes) {
   world.clearExtra();
   EXPECT_FALSE(world.inCollision(hand, BodySet::ofExtra(w)));
   EXPECT_THROW(world.addExtraGeometry("bad", sphere(-1), at(0, 0, 0)), InputError);
+  // A dented box is closed but not convex; an open mesh bounds nothing.
+  TriMesh dented = *boxMesh(Vec3(0.2, 0.2, 0.2));
+  dented.vertices[7] = Vec3(0.02, 0.02, 0.02);
+  EXPECT_NO_THROW(world.addExtraGeometry("dented", mesh(std::make_shared<TriMesh>(dented)), at(0, 0, 0)));
+  EXPECT_THROW(world.addExtraGeometry("dented", mesh(std::make_shared<TriMesh>(dented)), at(0, 0, 0), ExtraMode::Convex),
+               InputError);
+  TriMesh open = *boxMesh(Vec3(0.2, 0.2, 0.2));
+  open.triangles.pop_back();
+  EXPECT_THROW(world.addExtraGeometry("open", mesh(std::make_shared<TriMesh>(open)), at(0, 0, 0), ExtraMode::Convex),
+               InputError);
 }
 
 TEST(CollisionExtra, ConvexVolumeIsSolidSurfaceIsNot) {
@@ -428,6 +446,46 @@ TEST(CollisionExtra, ConvexVolumeIsSolidSurfaceIsNot) {
   const int far_surface = world.addExtraGeometry("far2", mesh(prism), at(0.2, 0, 0), ExtraMode::Surface);
   EXPECT_NEAR(world.distance(hand, BodySet::ofExtra(far_solid)).distance, 0.2 - apothem - 0.01, 1e-6);
   EXPECT_NEAR(world.distance(hand, BodySet::ofExtra(far_surface)).distance, 0.2 - apothem - 0.01, 1e-6);
+}
+
+// The polytope's support search must agree with the triangle soup everywhere outside it (FCL walks
+// vertex neighbours on polytopes with many vertices; triangulated flat caps must not trap it).
+TEST(CollisionExtra, ConvexAgreesWithSurfaceOutside) {
+  const auto prism = prismMesh(51, 0.05, 0, 0.1);
+  CollisionWorld world(sceneOf({{sphere(0.004), at(0, 0, 0)}}));
+  const BodySet probe = BodySet::ofBody(0);
+  const int solid = world.addExtraGeometry("solid", mesh(prism), Pose::Identity(), ExtraMode::Convex);
+  const int surface = world.addExtraGeometry("surface", mesh(prism), Pose::Identity(), ExtraMode::Surface);
+  const auto model = world.model();
+  SimState s = makeInitialState(model);
+  int checked = 0;
+  for (int i = 0; i < 24; ++i) {
+    for (double z : {-0.03, 0.02, 0.05, 0.09, 0.13}) {
+      const double a = 0.37 + 2 * kPi * i / 24, r = (i % 3 == 0) ? 0.03 : 0.08;
+      if (r < 0.05 && z > 0 && z < 0.1) continue;  // inside
+      setFloatingPose(model, s, model.bodies[0].frame, at(r * std::cos(a), r * std::sin(a), z));
+      world.update(s);
+      const double ds = world.distance(probe, BodySet::ofExtra(solid)).distance;
+      const double dm = world.distance(probe, BodySet::ofExtra(surface)).distance;
+      EXPECT_NEAR(ds, dm, 1e-6) << "a " << a << " r " << r << " z " << z;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 96);
+}
+
+TEST(CollisionExtra, MeshAndConvexAgainstEachOther) {
+  // A mesh body against a convex volume and two volumes against each other.
+  CollisionWorld world(sceneOf({{mesh(boxMesh(Vec3(0.2, 0.2, 0.2))), at(0, 0, 0)}}));
+  const auto cube = boxMesh(Vec3(0.2, 0.2, 0.2));
+  const int c1 = world.addExtraGeometry("c1", mesh(cube), at(0.5, 0, 0), ExtraMode::Convex);
+  const int c2 = world.addExtraGeometry("c2", mesh(cube), at(0.5, 0.35, 0), ExtraMode::Convex);
+  EXPECT_NEAR(world.distance(BodySet::ofBody(0), BodySet::ofExtra(c1)).distance, 0.3, kTol);
+  EXPECT_NEAR(world.distance(BodySet::ofExtra(c1), BodySet::ofBody(0)).distance, 0.3, kTol);
+  EXPECT_NEAR(world.distance(BodySet::ofExtra(c1), BodySet::ofExtra(c2)).distance, 0.15, kTol);
+  world.setExtraPose(c1, at(0.15, 0, 0));
+  EXPECT_TRUE(world.inCollision(BodySet::ofBody(0), BodySet::ofExtra(c1)));
+  EXPECT_LT(world.distance(BodySet::ofBody(0), BodySet::ofExtra(c1)).distance, 0);
 }
 
 // --- moving and body sets -------------------------------------------------------------------------
@@ -503,10 +561,36 @@ TEST(CollisionWorldState, CopiesAreIndependent) {
   EXPECT_NEAR(moved.distance(BodySet::ofBody(0), BodySet::ofBody(1)).distance, 0.3, kTol);
 }
 
+// One copy per thread, each moved and queried on its own: answers as if alone.
+TEST(CollisionWorldState, OneCopyPerThread) {
+  const auto model = sceneOf({{mesh(prismMesh(51, 0.05, 0, 0.1)), at(0, 0, 0)}, {capsule(0.01, 0.04), at(0.5, 0, 0.05)}});
+  const CollisionWorld prototype(model);
+  std::vector<CollisionWorld> copies(4, prototype);  // copied before the threads start
+  std::vector<int> wrong(copies.size(), 0);
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < copies.size(); ++t) {
+    threads.emplace_back([&, t] {
+      SimState s = makeInitialState(*model);
+      for (int k = 0; k < 300; ++k) {
+        const double x = 0.1 + 0.001 * ((k + 37 * t) % 100);
+        s.X_W_floating[1] = at(-x, 0, 0.05);  // the prism's flat side faces -x
+        forwardKinematics(*model, s);
+        copies[t].update(s);
+        const double expected = x - 0.05 * std::cos(kPi / 51) - 0.01;
+        if (std::abs(copies[t].distance(BodySet::ofBody(1), BodySet::ofBody(0)).distance - expected) > 1e-6) ++wrong[t];
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int w : wrong) EXPECT_EQ(w, 0);
+}
+
 // --- throughput -----------------------------------------------------------------------------------
 
 // A hand-sized set (10 capsules, 0.5-1.5 cm from the volume) against a 200-triangle prism, as the
-// approach planner uses it. Prints queries per second; asserts only a floor far below expectations.
+// approach planner uses it. 4 of the 10 capsules' boxes overlap the prism's box and reach the narrow
+// phase; "1 pair" times a single such capsule alone. Prints queries per second; asserts only a
+// floor far below what it measures, so a loaded machine does not fail it.
 TEST(CollisionBenchmark, HandCapsulesVsPrism) {
   std::vector<std::pair<Shape, Pose>> items;
   for (int i = 0; i < 10; ++i) {
@@ -548,10 +632,14 @@ TEST(CollisionBenchmark, HandCapsulesVsPrism) {
       world.update(s);
       hits += world.inCollision(hand, vol);
     });
+    const BodySet one = BodySet::ofBody(1);  // at 36 deg: its box overlaps the prism's
+    const double pair_check = rate([&](int) { hits += world.inCollision(one, vol); });
+    const double pair_dist = rate([&](int) { hits += world.distance(one, vol).distance < 0; });
     EXPECT_EQ(hits, 0);
     const char* name = mode == ExtraMode::Surface ? "surface" : "convex";
-    std::printf("[ rate     ] %s prism, 10 capsules: inCollision %.0f/s, distance %.0f/s, update+inCollision %.0f/s\n",
-                name, free_check, dist, moved_check);
+    std::printf("[ rate     ] %s prism, 10 capsules: inCollision %.0f/s, distance %.0f/s, update+inCollision %.0f/s;"
+                " 1 pair: inCollision %.0f/s, distance %.0f/s\n",
+                name, free_check, dist, moved_check, pair_check, pair_dist);
     EXPECT_GT(free_check, 1000.0);
     EXPECT_GT(dist, 200.0);
   }

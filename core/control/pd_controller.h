@@ -1,0 +1,43 @@
+// PD joint position control with velocity feed-forward, effort-limited:
+//   tau = kp (q_ref - q) + kd (qd_ref - qd), clamped to the joint's effort limit.
+// Coupled (mimic) joints are driven too, towards gain * ref[master] + offset, because engines do
+// not gear them (core/physics/README.md).
+#pragma once
+
+#include <vector>
+
+#include "core/scene/model.h"
+#include "core/scene/state.h"
+
+namespace graspsim {
+
+struct PdGains {
+  double kp = 20.0;  // [N m/rad] or [N/m]
+  double kd = 0.15;  // [N m s/rad] or [N s/m]
+};
+
+class PdController {
+ public:
+  // Drives the given joints (e.g. a device's dofs and the joints coupled to them).
+  PdController(const SceneModel& model, std::vector<int> joints, PdGains gains = {});
+  // All joints of a device, including coupled ones.
+  static PdController forDevice(const SceneModel& model, int device, PdGains gains = {});
+
+  void setGains(int joint, PdGains gains);
+  // References for one driven joint; coupled joints follow their master's reference.
+  void setReference(int joint, double q_ref, double qd_ref = 0);
+  double reference(int joint) const { return q_ref_[joint]; }
+  // Holds every driven joint where the state has it now.
+  void holdCurrent(const SimState& state);
+  // Adds this controller's efforts for its joints into tau (njoint).
+  void computeEfforts(const SimState& state, VecX& tau) const;
+  const std::vector<int>& joints() const { return joints_; }
+
+ private:
+  const SceneModel& model_;
+  std::vector<int> joints_;
+  std::vector<PdGains> gains_;  // (njoint)
+  VecX q_ref_, qd_ref_;         // (njoint)
+};
+
+}  // namespace graspsim

@@ -1,0 +1,15 @@
+// Spatial velocities of every frame from joint velocities and floating twists.
+#pragma once
+
+#include <vector>
+
+#include "core/scene/model.h"
+#include "core/scene/state.h"
+
+namespace graspsim {
+
+// (nframe) velocity of each frame's origin and its angular velocity, world axes. Requires
+// state.X_WF to be current.
+std::vector<Twist> frameVelocities(const SceneModel& model, const SimState& state);
+
+}  // namespace graspsim

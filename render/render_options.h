@@ -1,0 +1,49 @@
+// How an image is shaded. Two presets cover the uses we have: "plain" for the simulated camera
+// that vision reads, and "report" for pictures people look at.
+//
+// Shading (both presets): colour = declared colour x min(1, ambient + sum over lights of
+// diffuse_i * max(0, n . l_i) * shadow_i), where n is the surface normal turned towards the
+// camera (open meshes show both sides), l_i the unit direction towards light i, and shadow_i 1
+// when lit, 0 in shadow. Lights are directional, so flat surfaces shade uniformly.
+//
+// plain: ambient 0.3 and a headlight of 0.7 pointing along the optical axis, no shadows, no
+// anti-aliasing. A surface facing the camera (n = -optical axis) therefore renders exactly its
+// declared colour (factor 1.0), which is what vision relies on to find objects by colour; walls
+// seen edge-on darken towards 0.3 x colour. Background black.
+// report: ambient 0.25, a key light 0.6 from above (tilted, casting shadows through a shadow map)
+// and a 0.25 headlight fill; 3x3 supersampling for anti-aliasing. Background light grey.
+#pragma once
+
+#include <string>
+
+#include "core/common/math.h"
+#include "core/scene/geometry.h"
+
+namespace graspsim::render {
+
+enum class RenderPreset { Plain, Report };
+
+struct RenderOptions {
+  double ambient = 0.3;   // factor applied everywhere
+  double headlight = 0.7; // diffuse light along the camera's optical axis (no shadows)
+  double key_light = 0.0; // diffuse light from key_direction, shadowed if `shadows`
+  // Towards the key light, in the scene's "up" frame: z = up (against gravity), x and y the world's
+  // horizontal axes projected onto the ground plane. Normalised when used.
+  Vec3 key_direction{-0.35, 0.45, 1.0};
+  bool shadows = false;
+  int shadow_map_size = 2048;  // [texels] per side of the key light's shadow map
+  // Each pixel averages supersampling^2 samples (odd, 1..5). Depth is taken from the centre
+  // sample, which lies exactly on the pixel centre, so depth stays exact and unblurred.
+  int supersampling = 1;
+  Rgba background{0, 0, 0, 1};
+
+  // Throws InputError naming the bad field.
+  void validate() const;
+};
+
+RenderOptions presetOptions(RenderPreset preset);
+// "plain" / "report"; InputError listing the valid names otherwise.
+RenderPreset parseRenderPreset(const std::string& name);
+const char* renderPresetName(RenderPreset preset);
+
+}  // namespace graspsim::render
