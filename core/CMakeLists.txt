@@ -16,8 +16,8 @@ file(GLOB GRASPSIM_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(graspsim_core STATIC ${GRASPSIM_CORE_SOURCES})
 target_include_directories(graspsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspsim_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE graspsim_warnings pugixml::pugixml assimp::assimp fcl nlohmann_json::nlohmann_json)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE graspsim_warnings pugixml::pugixml assimp::assimp fcl)
 
 # Physics backends. Their sources are part of graspsim_core, but only they include engine headers;
 # the engine libraries are linked privately. Bullet is Debian's double-precision build.

@@ -1,3 +1,13 @@
-# graspsim_render: off-screen rendering (OSMesa), camera images, reports. Depends on core only.
-add_library(graspsim_render INTERFACE)
-target_link_libraries(graspsim_render INTERFACE graspsim_core)
+# graspsim_render: off-screen rendering (OSMesa), camera images, image files. Depends on core only
+# (never on grasp/ or viewer/). OSMesa, GL and OpenCV stay PRIVATE: the public headers are plain
+# C++ and Eigen, so users of rendered images need neither GL nor OpenCV headers.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+
+file(GLOB GRASPSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(graspsim_render STATIC ${GRASPSIM_RENDER_SOURCES})
+target_link_libraries(graspsim_render
+  PUBLIC graspsim_core
+  PRIVATE graspsim_warnings PkgConfig::OSMESA opencv_core opencv_imgcodecs opencv_imgproc)
+# OpenCV's headers as system headers, so their warnings are not ours.
+target_include_directories(graspsim_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -15,5 +15,7 @@ using Runner = std::function<int()>;
 std::string assetDir();
 
 Runner addValidateCommand(CLI::App& app);
+Runner addRenderCommand(CLI::App& app);
+Runner addSimCommand(CLI::App& app);
 
 }  // namespace graspsim::cli

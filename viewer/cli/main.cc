@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
     if (subs.size() > before) commands.emplace_back(subs.back(), run);
   };
   add(cli::addValidateCommand);
+  add(cli::addRenderCommand);
+  add(cli::addSimCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,130 @@
+#include "core/sensors/tactile_array.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graspsim {
+
+namespace {
+// Fraction of a unit Gaussian load (std-dev sigma, centred at c) falling in [lo, hi].
+double gaussianMass(double lo, double hi, double c, double sigma) {
+  if (sigma <= 0) return (c >= lo && c < hi) ? 1.0 : 0.0;
+  const double k = 1.0 / (std::sqrt(2.0) * sigma);
+  return 0.5 * (std::erf((hi - c) * k) - std::erf((lo - c) * k));
+}
+}  // namespace
+
+TactileArray::TactileArray(const SceneModel& model, int sensor)
+    : model_(model), sensor_(sensor), body_(model.sensors[sensor].body),
+      params_(std::get<TactileParams>(model.sensors[sensor].params)) {
+  const size_t n = static_cast<size_t>(params_.rows) * params_.cols;
+  raw_force_.assign(n, 0.0);
+  filtered_.assign(n, 0.0);
+  output_.rows = params_.rows;
+  output_.cols = params_.cols;
+  output_.pressure.assign(n, 0.0f);
+}
+
+void TactileArray::reset() {
+  std::fill(raw_force_.begin(), raw_force_.end(), 0.0);
+  std::fill(filtered_.begin(), filtered_.end(), 0.0);
+  std::fill(output_.pressure.begin(), output_.pressure.end(), 0.0f);
+  output_.total_force = 0;
+  output_.active_cells = 0;
+  since_output_ = 0;
+  first_ = true;
+}
+
+void TactileArray::spread(const Vec3& p_P, double force) {
+  const int R = params_.rows, C = params_.cols;
+  const double px = params_.pitch_x, py = params_.pitch_y;
+  // Cells beyond 4 sigma get nothing worth computing.
+  const double reach = 4 * params_.spread + std::max(px, py);
+  std::vector<double> wy(C);
+  for (int j = 0; j < C; ++j) {
+    const double yc = (j - (C - 1) / 2.0) * py;
+    wy[j] = std::abs(yc - p_P.y()) > reach ? 0.0 : gaussianMass(yc - py / 2, yc + py / 2, p_P.y(), params_.spread);
+  }
+  for (int i = 0; i < R; ++i) {
+    const double xc = (i - (R - 1) / 2.0) * px;
+    if (std::abs(xc - p_P.x()) > reach) continue;
+    const double wx = gaussianMass(xc - px / 2, xc + px / 2, p_P.x(), params_.spread);
+    for (int j = 0; j < C; ++j) raw_force_[i * C + j] += force * wx * wy[j];
+  }
+}
+
+void TactileArray::update(const SimState& state, const ContactList& contacts, double dt) {
+  const Sensor& s = model_.sensors[sensor_];
+  const Pose X_WP = state.X_WF[s.frame] * s.X_FS;
+  const Pose X_PW = X_WP.inverse();
+  const Vec3 normal_W = X_WP.linear().col(2);
+  std::fill(raw_force_.begin(), raw_force_.end(), 0.0);
+  for (const Contact& c : contacts) {
+    if (c.body_a != body_ && c.body_b != body_) continue;
+    if (c.body_a == c.body_b) continue;
+    const Vec3 F_pad = c.body_b == body_ ? c.force_on_b() : Vec3(-c.force_on_b());
+    const double pressing = -F_pad.dot(normal_W);  // a load pushes against the outward normal
+    if (!(pressing > 0)) continue;
+    const Vec3 p_P = X_PW * c.p_W;
+    if (std::abs(p_P.z()) > params_.depth) continue;  // on another face of the link
+    spread(p_P, pressing);
+  }
+  // Pressure, clamped per cell, then the first-order low-pass y += a (x - y), a = dt / (tau + dt).
+  const double area = cellArea();
+  const double alpha = (params_.tau > 0 && !first_) ? dt / (params_.tau + dt) : 1.0;
+  first_ = false;
+  for (size_t k = 0; k < raw_force_.size(); ++k) {
+    const double p = std::min(raw_force_[k] / area, params_.max_pressure);
+    filtered_[k] += alpha * (p - filtered_[k]);
+  }
+  since_output_ += dt;
+  const double period = params_.frame_rate > 0 ? 1.0 / params_.frame_rate : 0.0;
+  if (since_output_ + 1e-12 >= period) {
+    since_output_ = period > 0 ? std::fmod(since_output_, period) : 0.0;
+    finishFrame(X_WP, state.time);
+  }
+}
+
+void TactileArray::finishFrame(const Pose& X_WP, double time) {
+  const int R = params_.rows, C = params_.cols;
+  const double area = cellArea();
+  double total = 0;
+  Vec3 weighted = Vec3::Zero();
+  int active = 0;
+  for (int i = 0; i < R; ++i) {
+    for (int j = 0; j < C; ++j) {
+      const double p = filtered_[i * C + j];
+      output_.pressure[i * C + j] = static_cast<float>(p);
+      total += p * area;
+      weighted += p * Vec3((i - (R - 1) / 2.0) * params_.pitch_x, (j - (C - 1) / 2.0) * params_.pitch_y, 0);
+      active += p > active_threshold;
+    }
+  }
+  output_.total_force = total;
+  output_.active_cells = active;
+  output_.centroid_P = total > 0 ? Vec3(weighted * area / total) : Vec3::Zero();
+  output_.centroid_W = X_WP * output_.centroid_P;
+  output_.normal_W = X_WP.linear().col(2);
+  output_.time = time;
+}
+
+TactileSystem::TactileSystem(const SceneModel& model) : model_(model) {
+  for (size_t s = 0; s < model.sensors.size(); ++s)
+    if (model.sensors[s].kind == SensorKind::Tactile) arrays_.emplace_back(model, static_cast<int>(s));
+}
+
+void TactileSystem::update(const SimState& state, const ContactList& contacts, double dt) {
+  for (auto& a : arrays_) a.update(state, contacts, dt);
+}
+
+void TactileSystem::reset() {
+  for (auto& a : arrays_) a.reset();
+}
+
+const TactileArray* TactileSystem::find(const std::string& name) const {
+  for (const auto& a : arrays_)
+    if (model_.sensors[a.sensor()].name == name) return &a;
+  return nullptr;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,74 @@
+// Simulated Weiss-type tactile arrays, computed from engine-independent contacts (written once for
+// every engine, like MuJoCo's touch_grid). Rigid-body engines report a few contact points per
+// touching pair; the elastic layer over the real sensor spreads each point load over neighbouring
+// cells. We model that spread as a Gaussian point-spread function integrated exactly over each
+// cell, so a point load lights a blurred spot and the cells' forces sum to the load (minus what
+// falls off the pad's edge). Then: clamp at the cells' maximum pressure, first-order low-pass,
+// optional output frame rate.
+#pragma once
+
+#include <vector>
+
+#include "core/physics/contact.h"
+#include "core/scene/model.h"
+#include "core/scene/state.h"
+
+namespace graspsim {
+
+struct TactileFrame {
+  int rows = 0, cols = 0;
+  std::vector<float> pressure;  // (rows*cols) [Pa], cell (i, j) at index i*cols + j (i along pad x)
+  double total_force = 0;       // [N] sum of pressure * cell area
+  Vec3 centroid_P = Vec3::Zero();  // pressure-weighted contact centroid in the pad frame [m]
+  Vec3 centroid_W = Vec3::Zero();  // the same in the world
+  Vec3 normal_W = Vec3::UnitZ();   // the pad's outward normal in the world
+  int active_cells = 0;         // cells above active_threshold
+  double time = 0;              // [s] when this frame was produced
+};
+
+class TactileArray {
+ public:
+  TactileArray(const SceneModel& model, int sensor);
+
+  // Advance by dt with the contacts of the last step; poses from state.X_WF.
+  void update(const SimState& state, const ContactList& contacts, double dt);
+  void reset();
+  const TactileFrame& frame() const { return output_; }  // at the configured frame rate
+  int sensor() const { return sensor_; }
+  int body() const { return body_; }
+  double cellArea() const { return params_.pitch_x * params_.pitch_y; }
+  // Cells count as active above this pressure [Pa] (SDHLibrary counts raw values above 10).
+  static constexpr double active_threshold = 100.0;
+
+  // Instantaneous per-cell forces [N] from contacts, before clamping and filtering (for tests).
+  const std::vector<double>& rawCellForces() const { return raw_force_; }
+
+ private:
+  void spread(const Vec3& p_P, double force);
+  void finishFrame(const Pose& X_WP, double time);
+
+  const SceneModel& model_;
+  int sensor_, body_;
+  TactileParams params_;
+  std::vector<double> raw_force_;  // (rows*cols) this step
+  std::vector<double> filtered_;   // (rows*cols) low-passed pressure [Pa]
+  TactileFrame output_;
+  double since_output_ = 0;
+  bool first_ = true;
+};
+
+// All tactile arrays of a scene, updated together.
+class TactileSystem {
+ public:
+  explicit TactileSystem(const SceneModel& model);
+  void update(const SimState& state, const ContactList& contacts, double dt);
+  void reset();
+  const std::vector<TactileArray>& arrays() const { return arrays_; }
+  const TactileArray* find(const std::string& sensor_name) const;
+
+ private:
+  const SceneModel& model_;
+  std::vector<TactileArray> arrays_;
+};
+
+}  // namespace graspsim

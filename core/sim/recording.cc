@@ -1,0 +1,200 @@
+#include "core/sim/recording.h"
+
+#include <cstring>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/sensors/tactile_array.h"
+#include "core/sim/simulator.h"
+
+namespace graspsim {
+
+using json = nlohmann::json;
+
+namespace {
+constexpr int kContactFields = 15;  // a b geom_a geom_b p(3) n(3) depth normal_force friction(3)
+
+template <class T>
+json::binary_t pack(const T* data, size_t n) {
+  std::vector<std::uint8_t> bytes(n * sizeof(T));
+  std::memcpy(bytes.data(), data, bytes.size());
+  return json::binary_t(std::move(bytes));
+}
+
+template <class T>
+std::vector<T> unpack(const json& j, const std::string& file, const char* field) {
+  if (!j.is_binary()) throw InputError(SourceLoc{file, 0}, std::string("recording field '") + field + "' is not binary");
+  const auto& b = j.get_binary();
+  if (b.size() % sizeof(T)) throw InputError(SourceLoc{file, 0}, std::string("recording field '") + field + "' has a bad size");
+  std::vector<T> out(b.size() / sizeof(T));
+  std::memcpy(out.data(), b.data(), b.size());
+  return out;
+}
+
+json headerJson(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
+                const json& extra) {
+  json h;
+  h["format"] = "graspsim-recording";
+  h["version"] = 1;
+  h["scene"] = model.name;
+  h["source"] = model.source;
+  h["engine"] = engine;
+  h["dt"] = dt;
+  h["bodies"] = json::array();
+  for (const auto& b : model.bodies) h["bodies"].push_back({{"name", b.name}, {"kind", bodyKindName(b.kind)}});
+  h["joints"] = json::array();
+  for (const auto& j : model.joints) h["joints"].push_back(j.name);
+  h["tactile"] = json::array();
+  if (tactile) {
+    for (const auto& a : tactile->arrays()) {
+      const Sensor& s = model.sensors[a.sensor()];
+      const auto& p = std::get<TactileParams>(s.params);
+      h["tactile"].push_back({{"name", s.name}, {"body", model.bodies[a.body()].name}, {"rows", p.rows},
+                              {"cols", p.cols}, {"pitch", {p.pitch_x, p.pitch_y}}});
+    }
+  }
+  h["meta"] = extra.is_object() ? extra : json::object();
+  return h;
+}
+}  // namespace
+
+RecordingWriter::RecordingWriter(const std::string& path, const SceneModel& model, const TactileSystem* tactile,
+                                 double dt, const std::string& engine, const json& extra)
+    : path_(path) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) throw InputError(SourceLoc{path, 0}, "cannot create recording file");
+  writeItem(json::to_cbor(headerJson(model, tactile, dt, engine, extra)));
+}
+
+RecordingWriter::~RecordingWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void RecordingWriter::writeItem(const std::vector<std::uint8_t>& bytes) {
+  const std::uint32_t n = static_cast<std::uint32_t>(bytes.size());
+  const std::uint8_t len[4] = {std::uint8_t(n), std::uint8_t(n >> 8), std::uint8_t(n >> 16), std::uint8_t(n >> 24)};
+  if (std::fwrite(len, 1, 4, file_) != 4 || std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size() ||
+      std::fflush(file_) != 0)
+    throw std::runtime_error("cannot write recording '" + path_ + "' (disk full?)");
+}
+
+void RecordingWriter::write(const Simulator& sim, const TactileSystem* tactile) {
+  RecordedFrame f;
+  f.time = sim.time();
+  for (const auto& b : sim.bodyStates()) f.X_WB.push_back(b.X_WB);
+  f.q = sim.state().q;
+  f.qd = sim.state().qd;
+  f.tau = sim.state().tau;
+  f.contacts = sim.contacts();
+  if (tactile) {
+    for (const auto& a : tactile->arrays()) {
+      f.tactile.push_back(a.frame().pressure);
+      f.tactile_force.push_back(a.frame().total_force);
+    }
+  }
+  write(f);
+}
+
+void RecordingWriter::write(const RecordedFrame& f) {
+  std::vector<double> poses;
+  poses.reserve(f.X_WB.size() * 7);
+  for (const Pose& X : f.X_WB) {
+    const Quat q(X.linear());
+    const Vec3 p = X.translation();
+    poses.insert(poses.end(), {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()});
+  }
+  std::vector<double> contacts;
+  contacts.reserve(f.contacts.size() * kContactFields);
+  for (const Contact& c : f.contacts)
+    contacts.insert(contacts.end(), {double(c.body_a), double(c.body_b), double(c.geom_a), double(c.geom_b), c.p_W.x(),
+                                     c.p_W.y(), c.p_W.z(), c.n_W.x(), c.n_W.y(), c.n_W.z(), c.depth, c.normal_force,
+                                     c.friction_W.x(), c.friction_W.y(), c.friction_W.z()});
+  std::vector<float> tactile;
+  for (const auto& pad : f.tactile) tactile.insert(tactile.end(), pad.begin(), pad.end());
+  json j;
+  j["t"] = f.time;
+  j["poses"] = pack(poses.data(), poses.size());
+  j["q"] = pack(f.q.data(), f.q.size());
+  j["qd"] = pack(f.qd.data(), f.qd.size());
+  j["tau"] = pack(f.tau.data(), f.tau.size());
+  j["contacts"] = pack(contacts.data(), contacts.size());
+  j["tactile"] = pack(tactile.data(), tactile.size());
+  j["tactile_force"] = f.tactile_force;
+  writeItem(json::to_cbor(j));
+  ++frames_;
+}
+
+Recording readRecording(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open recording");
+  std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Recording rec;
+  size_t pos = 0;
+  std::vector<int> pad_cells;
+  bool first = true;
+  while (pos < data.size()) {
+    if (data.size() - pos < 4) {
+      rec.truncated = true;
+      break;
+    }
+    const std::uint32_t n = data[pos] | (data[pos + 1] << 8) | (data[pos + 2] << 16) | (std::uint32_t(data[pos + 3]) << 24);
+    pos += 4;
+    if (data.size() - pos < n) {
+      rec.truncated = true;
+      break;
+    }
+    json j;
+    try {
+      j = json::from_cbor(data.begin() + static_cast<long>(pos), data.begin() + static_cast<long>(pos + n));
+    } catch (const json::exception& e) {
+      throw InputError(SourceLoc{path, 0}, std::string("corrupt recording item: ") + e.what());
+    }
+    pos += n;
+    if (first) {
+      if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
+      for (const auto& pad : j["tactile"]) pad_cells.push_back(pad["rows"].get<int>() * pad["cols"].get<int>());
+      rec.header = std::make_shared<json>(std::move(j));
+      first = false;
+      continue;
+    }
+    RecordedFrame f;
+    f.time = j.at("t").get<double>();
+    const auto poses = unpack<double>(j.at("poses"), path, "poses");
+    for (size_t k = 0; k + 7 <= poses.size(); k += 7) {
+      const Quat q(poses[k + 3], poses[k + 4], poses[k + 5], poses[k + 6]);
+      f.X_WB.push_back(makePose(Vec3(poses[k], poses[k + 1], poses[k + 2]), q.toRotationMatrix()));
+    }
+    auto vec = [&](const char* field) {
+      const auto v = unpack<double>(j.at(field), path, field);
+      return VecX(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size())));
+    };
+    f.q = vec("q");
+    f.qd = vec("qd");
+    f.tau = vec("tau");
+    const auto c = unpack<double>(j.at("contacts"), path, "contacts");
+    for (size_t k = 0; k + kContactFields <= c.size(); k += kContactFields) {
+      Contact ct;
+      ct.body_a = int(c[k]), ct.body_b = int(c[k + 1]), ct.geom_a = int(c[k + 2]), ct.geom_b = int(c[k + 3]);
+      ct.p_W = Vec3(c[k + 4], c[k + 5], c[k + 6]);
+      ct.n_W = Vec3(c[k + 7], c[k + 8], c[k + 9]);
+      ct.depth = c[k + 10];
+      ct.normal_force = c[k + 11];
+      ct.friction_W = Vec3(c[k + 12], c[k + 13], c[k + 14]);
+      f.contacts.push_back(ct);
+    }
+    const auto t = unpack<float>(j.at("tactile"), path, "tactile");
+    size_t off = 0;
+    for (int cells : pad_cells) {
+      if (off + cells > t.size()) break;
+      f.tactile.emplace_back(t.begin() + static_cast<long>(off), t.begin() + static_cast<long>(off + cells));
+      off += cells;
+    }
+    f.tactile_force = j.value("tactile_force", std::vector<double>{});
+    rec.frames.push_back(std::move(f));
+  }
+  if (!rec.header) throw InputError(SourceLoc{path, 0}, "recording has no header");
+  return rec;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,63 @@
+// Recordings of simulations: what the viewer and the reports read. Format (docs/recording-format.md):
+// a file of length-prefixed CBOR items (4-byte little-endian length, then the item). The first
+// item is the header (scene, bodies, joints, tactile pads, engine, dt); each further item is one
+// frame. Frames are appended and flushed as they are written, so a run that dies keeps every frame
+// before the crash; a reader ignores a truncated last item.
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/physics/contact.h"
+#include "core/scene/model.h"
+
+namespace graspsim {
+
+class Simulator;
+class TactileSystem;
+
+struct RecordedFrame {
+  double time = 0;                 // [s]
+  std::vector<Pose> X_WB;          // (nbody) body frame poses in the world
+  VecX q, qd, tau;                 // (njoint)
+  ContactList contacts;            // with forces
+  std::vector<std::vector<float>> tactile;  // per pad (header order): rows*cols pressures [Pa]
+  std::vector<double> tactile_force;        // per pad: total normal force [N]
+};
+
+class RecordingWriter {
+ public:
+  // Creates/truncates `path` and writes the header. `extra` (a JSON object) is stored in the
+  // header under "meta" (engine name, seed, trial id, ...).
+  RecordingWriter(const std::string& path, const SceneModel& model, const TactileSystem* tactile, double dt,
+                  const std::string& engine, const nlohmann::json& extra);
+  ~RecordingWriter();
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  void write(const Simulator& sim, const TactileSystem* tactile);
+  void write(const RecordedFrame& frame);
+  size_t framesWritten() const { return frames_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  void writeItem(const std::vector<std::uint8_t>& bytes);
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  size_t frames_ = 0;
+};
+
+struct Recording {
+  std::shared_ptr<nlohmann::json> header;  // the header object
+  std::vector<RecordedFrame> frames;
+  bool truncated = false;  // the last item was incomplete (a run that died while writing)
+};
+
+// Throws InputError naming the file on anything but a truncated tail.
+Recording readRecording(const std::string& path);
+
+}  // namespace graspsim

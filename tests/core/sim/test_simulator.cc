@@ -1,0 +1,181 @@
+// The simulator loop on every engine: control, the SDH, tactile sensing, determinism, blow-ups.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/control/velocity_ramp.h"
+#include "core/sim/recording.h"
+#include "tests/core/sim/sim_fixtures.h"
+
+namespace graspsim {
+namespace {
+
+using testing::ControlledRun;
+using testing::handScene;
+
+class SimulatorOn : public ::testing::TestWithParam<std::string> {};
+
+// Settling time of a proximal joint step of 0.3 rad under the default PD gains (documented in
+// docs/contact-model.md): the joint stays within 2% of the step after this time.
+constexpr double kSettleTime = 0.25;
+
+TEST_P(SimulatorOn, FingerJointStepSettlesWithinTwoPercent) {
+  ControlledRun run(loadSceneString(handScene("")), GetParam());
+  const int j = run.sim.model().joint("sdh_thumb_proximal_joint");
+  const double q0 = run.sim.state().q[j], step = 0.3;
+  run.pd.setReference(j, q0 + step);
+  double last_outside = 0;
+  ASSERT_TRUE(run.run(0.8, [&] {
+    if (std::abs(run.sim.state().q[j] - (q0 + step)) > 0.02 * step) last_outside = run.sim.time();
+  }));
+  EXPECT_LT(last_outside, kSettleTime) << "settled only after " << last_outside << " s";
+  EXPECT_NEAR(run.sim.state().q[j], q0 + step, 0.02 * step);
+}
+
+TEST_P(SimulatorOn, VelocityRampBringsAllSdhJointsToTheirTargetsTogether) {
+  ControlledRun run(loadSceneString(handScene("")), GetParam());
+  const SceneModel& m = run.sim.model();
+  const Device& sdh = m.devices[m.device("sdh")];
+  const int n = static_cast<int>(sdh.dofs.size());
+  VecX q0(n), q1(n), vmax(n), amax(n);
+  for (int k = 0; k < n; ++k) {
+    const Joint& j = m.joints[sdh.dofs[k]];
+    q0[k] = run.sim.state().q[sdh.dofs[k]];
+    q1[k] = q0[k] + (k == 0 ? 0.5 : 0.3 + 0.05 * k);
+    vmax[k] = j.limits.velocity;
+    amax[k] = j.limits.acceleration;
+  }
+  const SynchronousRamp ramp(q0, q1, vmax, amax);
+  VecX q, qd;
+  // When does each joint first come within 1% of its travel from the target?
+  std::vector<double> arrival(n, -1);
+  ASSERT_TRUE(run.run(ramp.duration() + 0.5, [&] {
+    ramp.sample(run.sim.time(), q, qd);
+    for (int k = 0; k < n; ++k) {
+      run.pd.setReference(sdh.dofs[k], q[k], qd[k]);
+      const double err = std::abs(run.sim.state().q[sdh.dofs[k]] - q1[k]);
+      if (arrival[k] < 0 && err < 0.01 * std::abs(q1[k] - q0[k])) arrival[k] = run.sim.time();
+    }
+  }));
+  // The references arrive together by construction; the joints follow them with the PD lag, so
+  // we ask for arrival within the ramp's end plus the settle time, all joints within 60 ms.
+  const double first = *std::min_element(arrival.begin(), arrival.end());
+  const double last = *std::max_element(arrival.begin(), arrival.end());
+  EXPECT_GT(first, 0) << "some joint never arrived";
+  EXPECT_LT(last - first, 0.06);
+  EXPECT_LT(last, ramp.duration() + kSettleTime);
+}
+
+TEST_P(SimulatorOn, TactilePadPressedOnBoxFaceReportsTheForce) {
+  // A rigid plate carrying a pad on its lower face rests on a fixed box; weight plus a known push.
+  auto model = loadSceneString(R"(<graspsim>
+    <body name="block" kind="fixed" material="wood"><geom type="box" size="0.1 0.1 0.04" pos="0 0 -0.02"/></body>
+    <body name="plate" kind="rigid" material="rubber" pos="0 0 0.005">
+      <inertial mass="0.2" inertia="1e-4 1e-4 1e-4"/>
+      <geom type="box" size="0.06 0.03 0.01"/>
+      <sensor name="pad" kind="tactile" pos="0 0 -0.005" rpy="3.14159265358979 0 0" rows="14" cols="6" pitch="0.0034"/>
+    </body>
+  </graspsim>)");
+  PhysicsConfig config;
+  config.engine = GetParam();
+  Simulator sim(model, config);
+  TactileSystem tactile(*model);
+  const double push = 5.0, weight = 0.2 * 9.81;
+  for (int i = 0; i < 2000; ++i) {
+    sim.addBodyWrench(model->body("plate"), Vec3(0, 0, -push));
+    ASSERT_TRUE(sim.step()) << sim.failure()->message;
+    tactile.update(sim.state(), sim.contacts(), sim.dt());
+  }
+  const TactileFrame& f = tactile.arrays()[0].frame();
+  EXPECT_NEAR(f.total_force, push + weight, 0.05 * (push + weight));
+  EXPECT_GT(f.active_cells, 4);
+}
+
+TEST_P(SimulatorOn, SdhClosesOnFixedCylinderAndStopsAtItsSurface) {
+  auto model = loadSceneString(handScene(
+      "<body name='post' kind='fixed' material='plastic'><geom type='cylinder' radius='0.03' length='0.3' pos='0 0 0.15'/></body>"));
+  ControlledRun run(model, GetParam());
+  const SceneModel& m = *model;
+  // Centric grip; drive every proximal joint towards a closed angle the cylinder prevents.
+  run.pd.setReference(m.joint("sdh_knuckle"), kPi / 3);
+  ASSERT_TRUE(run.run(0.3));
+  const char* fingers[] = {"f1", "f2", "thumb"};
+  for (const char* f : fingers) run.pd.setReference(m.joint(std::string("sdh_") + f + "_proximal_joint"), 1.2);
+  ASSERT_TRUE(run.run(1.5)) << run.sim.failure()->message;
+  const int post = m.body("post");
+  for (const char* f : fingers) {
+    const int j = m.joint(std::string("sdh_") + f + "_proximal_joint");
+    EXPECT_LT(run.sim.state().q[j], 1.0) << f << ": the cylinder must stop the finger";
+    EXPECT_LT(std::abs(run.sim.state().qd[j]), 0.05) << f << " still moving";
+    // Held at the effort limit: the PD saturates.
+    EXPECT_NEAR(std::abs(run.sim.state().tau[j]), m.joints[j].limits.effort, 1e-9) << f;
+  }
+  int touching = 0;
+  for (const Contact& c : run.sim.contacts()) {
+    if (c.body_a != post && c.body_b != post) continue;
+    ++touching;
+    const double mu = m.contact(m.bodies[c.body_a].geometries[c.geom_a].material,
+                                m.bodies[c.body_b].geometries[c.geom_b].material).friction;
+    EXPECT_LE(c.friction_W.norm(), mu * c.normal_force * 1.01 + 1e-6) << "outside the friction cone";
+    EXPECT_LT(c.depth, 0.005);
+  }
+  EXPECT_GE(touching, 3);
+}
+
+TEST_P(SimulatorOn, SameGraspRunTwiceGivesBitIdenticalRecordings) {
+  namespace fs = std::filesystem;
+  auto once = [&](const std::string& path) {
+    auto model = loadSceneString(handScene(
+        "<body name='can' kind='rigid' material='aluminum' density='800' pos='0.005 0 0.06'>"
+        "<geom type='cylinder' radius='0.033' length='0.12'/></body>"));
+    ControlledRun run(model, GetParam());
+    RecordingWriter rec(path, *model, &run.tactile, run.sim.dt(), GetParam(), nlohmann::json::object());
+    const SceneModel& m = *model;
+    run.pd.setReference(m.joint("sdh_knuckle"), kPi / 3);
+    long k = 0;
+    run.run(3.0, [&] {
+      if (run.sim.time() > 0.3)
+        for (const char* f : {"f1", "f2", "thumb"}) run.pd.setReference(m.joint(std::string("sdh_") + f + "_proximal_joint"), 1.0);
+      if (k++ % 10 == 0) rec.write(run.sim, &run.tactile);
+    });
+    return rec.framesWritten();
+  };
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_det_" + GetParam() + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  ASSERT_GT(once((dir / "a.gsrec").string()), 100u);
+  once((dir / "b.gsrec").string());
+  std::ifstream a(dir / "a.gsrec", std::ios::binary), b(dir / "b.gsrec", std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_EQ(sa.size(), sb.size());
+  EXPECT_TRUE(sa == sb) << "recordings differ";
+  const Recording rec = readRecording((dir / "a.gsrec").string());
+  EXPECT_FALSE(rec.truncated);
+  EXPECT_GT(rec.frames.size(), 100u);
+  fs::remove_all(dir);
+}
+
+TEST_P(SimulatorOn, NanVelocityIsReportedAsSimulationFailure) {
+  auto model = loadSceneString(handScene(
+      "<body name='box' kind='rigid' density='500' pos='0.2 0.2 0.05'><geom type='box' size='0.1 0.1 0.1'/></body>"));
+  ControlledRun run(model, GetParam());
+  ASSERT_TRUE(run.run(0.05));
+  BodyState s = run.sim.bodyStates()[model->body("box")];
+  s.V_WB.linear.x() = std::nan("");
+  run.sim.setBodyState(model->body("box"), s);
+  EXPECT_FALSE(run.run(0.05));
+  ASSERT_TRUE(run.sim.failure().has_value());
+  EXPECT_EQ(run.sim.failure()->kind, "non_finite");
+  EXPECT_NE(run.sim.failure()->message.find("simulation_failure"), std::string::npos);
+  EXPECT_NE(run.sim.failure()->message.find("'box'"), std::string::npos) << run.sim.failure()->message;
+  EXPECT_FALSE(run.sim.step());  // stays stopped, does not crash
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, SimulatorOn, ::testing::ValuesIn(availableEngines()),
+                         [](const auto& info) { return info.param; });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SimulatorOn);
+
+}  // namespace
+}  // namespace graspsim

@@ -1,0 +1,163 @@
+// graspsim sim SCENE --engine E --duration T --out DIR: simulate any scene and record it.
+// Device joints with rigid links are held by PD control at their start positions, or moved by a
+// synchronous ramp to --move targets; kinematic joints stay where --set puts them.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "core/control/pd_controller.h"
+#include "core/control/velocity_ramp.h"
+#include "core/io/scene_xml.h"
+#include "core/io/text_parse.h"
+#include "core/kinematics/forward.h"
+#include "core/sensors/tactile_array.h"
+#include "core/sim/recording.h"
+#include "core/sim/simulator.h"
+#include "viewer/cli/commands.h"
+
+namespace graspsim::cli {
+
+namespace {
+
+struct SimOptions {
+  std::string scene, out, engine = "bullet";
+  double duration = 1.0, dt = 0.0005, record_rate = 100, control_period = 0.001;
+  std::vector<std::string> set, move;
+};
+
+// "joint=value" pairs; errors name the option and the text.
+std::map<int, double> parseAssignments(const SceneModel& model, const std::vector<std::string>& items, const char* option) {
+  std::map<int, double> out;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    double v = 0;
+    if (eq == std::string::npos || !parseDouble(item.substr(eq + 1), v).empty())
+      throw InputError(SourceLoc{option, 0}, "expected JOINT=VALUE, got '" + item + "'");
+    const int j = model.findJoint(item.substr(0, eq));
+    if (j < 0) throw InputError(SourceLoc{option, 0}, "no joint named '" + item.substr(0, eq) + "'");
+    const JointLimits& L = model.joints[j].limits;
+    if (v < L.lower || v > L.upper)
+      throw InputError(SourceLoc{option, 0}, "'" + item + "' is outside the joint's limits [" + std::to_string(L.lower) +
+                                                 ", " + std::to_string(L.upper) + "]");
+    out[j] = v;
+  }
+  return out;
+}
+
+int runSim(const SimOptions& o) {
+  namespace fs = std::filesystem;
+  SceneModelPtr model = loadScene(o.scene);
+  const SceneModel& m = *model;
+  if (!(o.duration > 0 && o.duration <= 3600)) throw InputError(SourceLoc{"--duration", 0}, "must be in (0, 3600] s");
+  if (!(o.record_rate > 0 && o.record_rate <= 10000)) throw InputError(SourceLoc{"--record-rate", 0}, "must be in (0, 10000] Hz");
+  if (!(o.control_period >= o.dt && o.control_period <= 0.1))
+    throw InputError(SourceLoc{"--control-period", 0}, "must be between dt and 0.1 s");
+
+  SimState initial = makeInitialState(m);
+  for (auto [j, v] : parseAssignments(m, o.set, "--set")) initial.q[j] = v;
+  applyCouplings(m, initial);
+  forwardKinematics(m, initial);
+  const auto moves = parseAssignments(m, o.move, "--move");
+
+  PhysicsConfig config;
+  config.engine = o.engine;
+  config.dt = o.dt;
+  Simulator sim(model, config, initial);
+  TactileSystem tactile(m);
+
+  // PD on every joint that moves a rigid body; kinematic joints are commanded directly.
+  std::vector<int> driven;
+  for (const auto& d : m.devices)
+    for (int j : d.joints)
+      if (m.bodies[m.frames[m.joints[j].frame].body].kind == BodyKind::Rigid) driven.push_back(j);
+  PdController pd(m, driven);
+  pd.holdCurrent(sim.state());
+  // One synchronous ramp over every moved independent joint.
+  std::vector<int> moved;
+  VecX q0, q1, vmax, amax;
+  for (auto [j, v] : moves) {
+    moved.push_back(j);
+    q0.conservativeResize(q0.size() + 1), q0[q0.size() - 1] = initial.q[j];
+    q1.conservativeResize(q1.size() + 1), q1[q1.size() - 1] = v;
+    vmax.conservativeResize(vmax.size() + 1), vmax[vmax.size() - 1] = m.joints[j].limits.velocity;
+    amax.conservativeResize(amax.size() + 1), amax[amax.size() - 1] = m.joints[j].limits.acceleration;
+  }
+  const SynchronousRamp ramp = moved.empty() ? SynchronousRamp() : SynchronousRamp(q0, q1, vmax, amax);
+
+  fs::create_directories(o.out);
+  nlohmann::json meta{{"command", "sim"}, {"scene", o.scene}, {"dt", o.dt}, {"control_period", o.control_period}};
+  RecordingWriter rec((fs::path(o.out) / "recording.gsrec").string(), m, &tactile, o.dt, o.engine, meta);
+  rec.write(sim, &tactile);
+
+  const long steps = std::lround(o.duration / o.dt);
+  const long control_every = std::max(1L, std::lround(o.control_period / o.dt));
+  const long record_every = std::max(1L, std::lround(1.0 / (o.record_rate * o.dt)));
+  const auto wall0 = std::chrono::steady_clock::now();
+  VecX q, qd;
+  for (long i = 0; i < steps; ++i) {
+    if (i % control_every == 0) {
+      if (!moved.empty()) {
+        ramp.sample(sim.time(), q, qd);
+        for (size_t k = 0; k < moved.size(); ++k) {
+          const int j = moved[k];
+          if (m.bodies[m.frames[m.joints[j].frame].body].kind == BodyKind::Kinematic) sim.commandKinematicJoint(j, q[k], qd[k]);
+          else pd.setReference(j, q[k], qd[k]);
+        }
+      }
+      sim.jointEfforts().setZero();
+      pd.computeEfforts(sim.state(), sim.jointEfforts());
+    }
+    const bool ok = sim.step();
+    tactile.update(sim.state(), sim.contacts(), o.dt);
+    if (!ok || (i + 1) % record_every == 0 || i + 1 == steps) rec.write(sim, &tactile);
+    if (!ok) break;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  nlohmann::json summary{{"scene", o.scene},
+                         {"engine", o.engine},
+                         {"dt", o.dt},
+                         {"steps", sim.stepCount()},
+                         {"simulated_time", sim.time()},
+                         {"wall_time", wall},
+                         {"frames", rec.framesWritten()},
+                         {"status", sim.failure() ? "simulation_failure" : "ok"}};
+  if (sim.failure()) summary["failure"] = {{"kind", sim.failure()->kind}, {"body", m.bodies[sim.failure()->body].name},
+                                           {"step", sim.failure()->step}, {"message", sim.failure()->message}};
+  std::ofstream((fs::path(o.out) / "summary.json").string()) << summary.dump(2) << "\n";
+  std::cout << "simulated " << sim.time() << " s of '" << m.name << "' on " << o.engine << " in " << wall << " s ("
+            << sim.stepCount() << " steps); recording: " << rec.path() << "\n";
+  if (sim.failure()) {
+    std::cerr << sim.failure()->message << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner addSimCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sim", "Simulate a scene on a physics engine and record it (DIR/recording.gsrec, "
+                                        "DIR/summary.json). Device joints are held by PD control.");
+  auto o = std::make_shared<SimOptions>();
+  cmd->add_option("SCENE", o->scene, "Scene XML file")->required();
+  cmd->add_option("--out", o->out, "Output directory (created)")->required();
+  cmd->add_option("--engine", o->engine, "Physics engine: " + [] {
+    std::string s;
+    for (const auto& e : availableEngines()) s += (s.empty() ? "" : ", ") + e;
+    return s;
+  }())->capture_default_str();
+  cmd->add_option("--duration", o->duration, "Simulated time [s]")->capture_default_str();
+  cmd->add_option("--dt", o->dt, "Physics step [s]")->capture_default_str();
+  cmd->add_option("--control-period", o->control_period, "PD control period [s]")->capture_default_str();
+  cmd->add_option("--record-rate", o->record_rate, "Recorded frames per simulated second")->capture_default_str();
+  cmd->add_option("--set", o->set, "Initial joint position JOINT=VALUE (repeatable)");
+  cmd->add_option("--move", o->move, "Ramp joint to JOINT=VALUE during the run (repeatable; all arrive together)");
+  return [o]() { return runSim(*o); };
+}
+
+}  // namespace graspsim::cli
