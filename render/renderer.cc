@@ -170,7 +170,7 @@ void Renderer::Impl::drawCamera(const RenderScene& scene, const CameraView& view
     setFloat(p, "u_shadow_texel", 1.0 / options.shadow_map_size);
     setFloat(p, "u_normal_offset", 1.5 * light->texel);
   } else {
-    setMatrix(p, "u_light_from_world", Eigen::Matrix4f::Identity());
+    setMatrix(p, "u_light_from_world", Eigen::Matrix4f(Eigen::Matrix4f::Identity()));
     setFloat(p, "u_shadow_texel", 0);
     setFloat(p, "u_normal_offset", 0);
   }

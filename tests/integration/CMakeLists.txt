@@ -1,0 +1,37 @@
+# End-to-end checks of the graspsim executable, as a user runs it.
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+
+# Every shipped scene validates.
+file(GLOB GRASPSIM_SCENES ${GRASPSIM_ASSET_DIR}/scenes/*.xml)
+foreach(scene ${GRASPSIM_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME cli.validate.${name}
+           COMMAND ${EXPECT} 0 "OK" -- $<TARGET_FILE:graspsim> validate ${scene})
+endforeach()
+
+# Each class of malformed scene: exit 2 and a message naming file, line and the problem.
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes)
+function(bad_scene name line regex)
+  add_test(NAME cli.validate_rejects.${name}
+           COMMAND ${EXPECT} 2 "${name}.xml:${line}: .*${regex}" -- $<TARGET_FILE:graspsim> validate ${BAD}/${name}.xml)
+endfunction()
+bad_scene(malformed_xml 3 "malformed XML")
+bad_scene(unknown_element 2 "unknown element <robot>")
+bad_scene(unknown_attribute 2 "unknown attribute 'colour'")
+bad_scene(bad_number 2 "expected a number, got '1,5'")
+bad_scene(nan_number 2 "must be finite")
+bad_scene(wrong_vector_length 2 "expected 3 numbers")
+bad_scene(nonpositive_mass 3 "mass must be > 0")
+bad_scene(inertia_not_pd 3 "not positive definite")
+bad_scene(zero_size_geometry 3 "radius and length must be > 0")
+bad_scene(negative_friction 2 "friction must be >= 0")
+bad_scene(duplicate_name 3 "duplicate frame/body name 'a'")
+bad_scene(dangling_reference 2 "unknown parent 'b'")
+add_test(NAME cli.validate_rejects.include_cycle
+         COMMAND ${EXPECT} 2 "include_cycle_b.xml:2: include cycle" -- $<TARGET_FILE:graspsim> validate ${BAD}/include_cycle_a.xml)
+bad_scene(doctype_entity 2 "DOCTYPE")
+bad_scene(broken_mesh 3 "broken_mesh.stl.*not finite")
+
+add_test(NAME cli.validate_missing_file COMMAND ${EXPECT} 2 "cannot open scene file" -- $<TARGET_FILE:graspsim> validate /nonexistent/scene.xml)
+add_test(NAME cli.usage_error COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> validate)
+add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim> --help)

@@ -1,0 +1,4 @@
+<graspsim>
+  <body name="a" kind="fixed"/>
+  <body name="a" kind="fixed"/>
+</graspsim>

@@ -1,0 +1,3 @@
+<graspsim>
+  <include file="include_cycle_a.xml"/>
+</graspsim>

@@ -1,0 +1,3 @@
+<graspsim>
+<body name="a" kind="fixed">
+</graspsim>

@@ -1,0 +1,3 @@
+<graspsim>
+  <contact a="rubber" b="plastic" friction="-0.3"/>
+</graspsim>

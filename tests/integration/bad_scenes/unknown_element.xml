@@ -1,0 +1,3 @@
+<graspsim>
+  <robot name="x"/>
+</graspsim>
