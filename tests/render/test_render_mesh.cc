@@ -114,7 +114,7 @@ TEST(RenderScene, OneDrawablePerGeometryAtItsWorldPoseAndSharedMeshes) {
   EXPECT_TRUE(scene.drawables[2].X_WG.translation().isApprox(Vec3(0.1, 0.05, 0.3), 1e-12));
   EXPECT_TRUE(scene.up_W.isApprox(Vec3::UnitZ()));
   EXPECT_NEAR(scene.bounds_W.min().z(), -0.05, 1e-6);
-  EXPECT_NEAR(scene.bounds_W.max().z(), 0.3 + 0.02, 1e-6);
+  EXPECT_NEAR(scene.bounds_W.max().z(), 0.3 + 0.05 + 0.02, 1e-6);  // the capsule stands along z
 }
 
 }  // namespace
