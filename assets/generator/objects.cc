@@ -237,6 +237,23 @@ ObjectSummary summarize(const ObjectRecipe& object) {
   return summary;
 }
 
+// The SDH reaches about 0.22 m below its palm, and the planner keeps the palm above the tallest
+// object (zmax) while the fingertips touch below the lowest (zmin): zmax - zmin must stay under
+// ~0.14 m. Taller recipes are squashed to this height (widths, which the grasp depends on, stay).
+constexpr double kMaxObjectHeight = 0.15;
+
+static void fitHeight(ObjectRecipe& object, double max_height) {
+  Eigen::AlignedBox3d box;
+  for (const ObjectMesh& part : object.meshes) box.extend(part.mesh.bounds());
+  const double height = box.max().z() - box.min().z();
+  if (height <= max_height) return;
+  const double k = max_height / height;
+  for (ObjectMesh& part : object.meshes) {
+    part.mesh.transform(makePose(Vec3(0, 0, -box.min().z())));
+    part.mesh.scale(Vec3(1, 1, k));
+  }
+}
+
 std::vector<ObjectRecipe> makeObjectDatabase() {
   // Colours: HSV saturation 0.9, value 0.92, hues 0 30 60 90 130 175 205 240 275 315 degrees
   // (red can, orange box, yellow banana, lime tube, green bottle, cyan sprayer, azure cup, blue
@@ -244,26 +261,29 @@ std::vector<ObjectRecipe> makeObjectDatabase() {
   std::vector<ObjectRecipe> db = {
       {"mug", "ceramic coffee mug with a D-shaped handle; hollow, glass stands in for ceramic", "glass", 2300,
        {0.57, 0.09, 0.92}, {{"body", "mug.obj", mugBody()}, {"handle", "mug_handle.obj", mugHandle()}}},
-      {"bottle", "0.5 l PET water bottle, two-thirds full, with grip waist and screw cap", "plastic", 700,
+      {"bottle", "small PET water bottle, two-thirds full, with grip waist and screw cap (15 cm)", "plastic", 700,
        {0.09, 0.92, 0.23}, {shell("bottle", bottle())}},
       {"soda_can", "330 ml aluminium drinks can, full", "aluminum", 860, {0.92, 0.09, 0.09},
        {shell("soda_can", sodaCan())}},
-      {"cereal_box", "small cereal box, 11 x 5.5 x 19 cm", "cardboard", 150, {0.92, 0.51, 0.09},
+      {"cereal_box", "single-serve cereal box, 11 x 5.5 x 15 cm", "cardboard", 150, {0.92, 0.51, 0.09},
        {shell("cereal_box", cerealBox())}},
       {"ball", "7 cm rubber ball", "rubber", 550, {0.09, 0.09, 0.92}, {shell("ball", ball())}},
       {"banana", "banana lying on its side, curved in the table plane, with five ridges", "plastic", 950,
        {0.92, 0.92, 0.09}, {shell("banana", banana())}},
       {"cup", "tapered plastic tumbler with 3 mm walls; hollow", "plastic", 1050, {0.09, 0.58, 0.92},
        {shell("cup", cup())}},
-      {"spray_bottle", "trigger spray bottle, half full; the head overhangs forward (+x)", "plastic", 600,
+      {"spray_bottle", "small trigger spray bottle, half full; the head overhangs forward (+x) (15 cm)", "plastic", 600,
        {0.09, 0.92, 0.85},
        {{"body", "spray_bottle.obj", sprayBottleBody()}, {"head", "spray_bottle_head.obj", sprayBottleHead()}}},
       {"block", "6 cm wooden toy block with chamfered edges", "wood", 650, {0.92, 0.09, 0.71},
        {shell("block", block())}},
-      {"tube", "toothpaste tube standing on its flip-top cap, flattening to a crimped seam", "plastic", 1200,
+      {"tube", "travel toothpaste tube standing on its flip-top cap, flattening to a crimped seam (15 cm)", "plastic", 1200,
        {0.51, 0.92, 0.09}, {shell("tube", tube())}},
   };
-  for (ObjectRecipe& object : db) placeOnTable(object);
+  for (ObjectRecipe& object : db) {
+    fitHeight(object, kMaxObjectHeight);
+    placeOnTable(object);
+  }
   return db;
 }
 

@@ -1,0 +1,308 @@
+#include "grasp/planning/approach_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "core/collision/collision_world.h"
+#include "core/kinematics/forward.h"
+#include "core/kinematics/ik.h"
+
+namespace graspsim {
+
+const char* candidateStatusName(CandidateStatus s) {
+  switch (s) {
+    case CandidateStatus::Accepted: return "accepted";
+    case CandidateStatus::MissedBoundary: return "missed_boundary";
+    case CandidateStatus::Collision: return "collision";
+    case CandidateStatus::Unreachable: return "unreachable";
+  }
+  return "?";
+}
+
+void PlannerConfig::validate() const {
+  auto bad = [](const std::string& field, const std::string& what) {
+    throw InputError(SourceLoc{"planner config", 0}, "'" + field + "' " + what);
+  };
+  auto finite = [&](double v, const char* f) {
+    if (!std::isfinite(v)) bad(f, "must be finite");
+  };
+  for (auto [v, f] : {std::pair{zmax, "zmax"}, {zmin, "zmin"}, {h_touch, "h_touch"}, {xy_radius, "xy_radius"},
+                      {phi_max, "phi_max"}, {descent_clearance, "descent_clearance"}, {descent_step, "descent_step"},
+                      {touch_backoff, "touch_backoff"}, {a1, "a1"}, {a2, "a2"}})
+    finite(v, f);
+  if (!(zmin > 0 && zmin <= zmax)) bad("zmin", "must satisfy 0 < zmin <= zmax");
+  if (!(h_touch > 0 && h_touch < zmin)) bad("h_touch", "must satisfy 0 < h_touch < zmin");
+  if (global_samples < 1 || global_samples > 10'000'000) bad("global_samples", "must be in 1..1e7");
+  if (max_verified < 1) bad("max_verified", "must be >= 1");
+  if (keep < 1) bad("keep", "must be >= 1");
+  if (refine_iterations < 0) bad("refine_iterations", "must be >= 0");
+  if (!(descent_step > 0)) bad("descent_step", "must be > 0");
+  if (closing_steps < 1) bad("closing_steps", "must be >= 1");
+  if (!(phi_max >= 0 && phi_max <= kPi / 2)) bad("phi_max", "must be in [0, pi/2]");
+  if (threads < 1 || threads > 64) bad("threads", "must be in 1..64");
+  if (arm_home.size() != 7) bad("arm_home", "needs one value per arm joint");
+}
+
+ApproachPlanner::ApproachPlanner(SceneModelPtr robot, PlannerConfig config, HandNames names)
+    : model_(robot), config_(config), hand_(robot, std::move(names), config.closing) {
+  config_.validate();
+  const Device& arm = model_->devices[model_->device(config_.arm_device)];
+  if (arm.dofs.size() != config_.arm_home.size())
+    throw InputError(SourceLoc{"planner config", 0}, "'arm_home' has " + std::to_string(config_.arm_home.size()) +
+                                                         " values for " + std::to_string(arm.dofs.size()) + " arm joints");
+}
+
+Approach ApproachPlanner::evaluate(double x, double y, double theta, double phi, const Contour2D& section) const {
+  Approach a;
+  a.x = x, a.y = y, a.theta = theta, a.phi = phi;
+  a.objective = evaluateApproach(section, hand_.fingerPaths(x, y, theta, phi), config_.weights);
+  if (!a.objective.valid) {
+    a.status = CandidateStatus::MissedBoundary;
+    a.detail = a.objective.invalid_reason;
+    return a;
+  }
+  a.z = hand_.palmHeightForTouch(config_.h_touch);
+  a.score = config_.a1 * (config_.h_touch - config_.zmax) + config_.a2 * a.objective.terms.f2d;
+  a.status = CandidateStatus::Accepted;  // pending verification
+  return a;
+}
+
+namespace {
+// One worker's collision world: the robot plus the bounding volume as convex solid pieces.
+struct CheckWorld {
+  CollisionWorld world;
+  BodySet hand, arm, obstacles;
+  CheckWorld(SceneModelPtr model, const std::string& hand_device, const std::string& arm_device,
+             const BoundingVolume& volume)
+      : world(model) {
+    hand = BodySet::ofDevice(*model, hand_device);
+    arm = BodySet::ofDevice(*model, arm_device);
+    for (size_t b = 0; b < model->bodies.size(); ++b)
+      if (model->bodies[b].kind == BodyKind::Fixed) obstacles.addBody(static_cast<int>(b));
+    int k = 0;
+    for (const TriMesh& piece : volume.convexPieces())
+      obstacles.addExtra(world.addExtraGeometry("bounding_volume_" + std::to_string(k++),
+                                                MeshShape{std::make_shared<const TriMesh>(piece), "bounding volume"},
+                                                Pose::Identity(), ExtraMode::Convex));
+  }
+};
+}  // namespace
+
+void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
+  CheckWorld check(model_, model_->devices[hand_.device()].name, config_.arm_device, volume);
+  const SceneModel& m = *model_;
+  SimState s = makeInitialState(m);
+  const int nf = hand_.numFingers();
+  const double z_grasp = a.z;
+  // Closing parameters at touch, from each finger's 2D travel.
+  a.closing.assign(nf, 0.0);
+  const Pose X_grasp = HandModel::handDownPose(a.x, a.y, z_grasp, a.theta);
+  for (int i = 0; i < nf; ++i) {
+    a.closing[i] = hand_.closingForTravel(s, X_grasp, a.phi, i, a.objective.touches[i].travel);
+    if (!std::isfinite(a.closing[i])) {
+      a.status = CandidateStatus::MissedBoundary;
+      a.detail = "finger " + std::to_string(i + 1) + " cannot close far enough to touch";
+      return;
+    }
+  }
+  // Descent in the pre-shape from above zmax to grasp height.
+  const std::vector<double> open(nf, 0.0);
+  hand_.setHandJoints(s, a.phi, open);
+  const double tip_below_palm = z_grasp - config_.h_touch;  // roughly the hand's reach below the palm
+  const double z_top = config_.zmax + config_.descent_clearance + tip_below_palm;
+  for (double z = z_top;; z -= config_.descent_step) {
+    z = std::max(z, z_grasp);
+    hand_.placeHand(s, HandModel::handDownPose(a.x, a.y, z, a.theta));
+    check.world.update(s);
+    if (check.world.inCollision(check.hand, check.obstacles)) {
+      a.status = CandidateStatus::Collision;
+      a.detail = "hand collides during the descent at palm height " + std::to_string(z) + " m";
+      return;
+    }
+    if (z <= z_grasp) break;
+  }
+  // Closing until just before touch.
+  for (int k = 1; k <= config_.closing_steps; ++k) {
+    std::vector<double> c(nf);
+    for (int i = 0; i < nf; ++i) {
+      const double travel = a.objective.touches[i].travel * k / config_.closing_steps;
+      const double target = std::max(0.0, travel - config_.touch_backoff);
+      c[i] = hand_.closingForTravel(s, X_grasp, a.phi, i, target);
+      if (!std::isfinite(c[i])) c[i] = a.closing[i];
+    }
+    hand_.setHandJoints(s, a.phi, c);
+    hand_.placeHand(s, X_grasp);
+    check.world.update(s);
+    if (check.world.inCollision(check.hand, check.obstacles)) {
+      a.status = CandidateStatus::Collision;
+      a.detail = "a finger collides while closing (step " + std::to_string(k) + " of " +
+                 std::to_string(config_.closing_steps) + ")";
+      return;
+    }
+  }
+  // The arm must reach the grasp pose and the start of the descent, within limits.
+  const int arm = m.device(config_.arm_device);
+  const int flange = m.frame(config_.arm_flange);
+  const Pose X_flange_palm = s.X_WF[flange].inverse() * s.X_WF[hand_.palmFrame()];
+  VecX home = Eigen::Map<const VecX>(config_.arm_home.data(), static_cast<Eigen::Index>(config_.arm_home.size()));
+  IkOptions ik;
+  ik.seed = config_.seed;
+  ik.restarts = 8;
+  SimState arm_state = makeInitialState(m);
+  setDeviceDofs(m, arm_state, arm, home);
+  const IkResult top = solveIk(m, arm_state, arm, flange, HandModel::handDownPose(a.x, a.y, z_top, a.theta) * X_flange_palm.inverse(), home, ik);
+  if (!top.success) {
+    a.status = CandidateStatus::Unreachable;
+    a.detail = "arm cannot reach the descent start: " + top.failure;
+    return;
+  }
+  const IkResult bottom = solveIk(m, arm_state, arm, flange, X_grasp * X_flange_palm.inverse(), top.q, ik);
+  if (!bottom.success) {
+    a.status = CandidateStatus::Unreachable;
+    a.detail = "arm cannot reach the grasp pose: " + bottom.failure;
+    return;
+  }
+  // The arm itself, at the grasp pose, must stay clear of the table and the volume.
+  setDeviceDofs(m, arm_state, arm, bottom.q);
+  hand_.setHandJoints(arm_state, a.phi, open);
+  forwardKinematics(m, arm_state);
+  check.world.update(arm_state);
+  if (check.world.inCollision(check.arm, check.obstacles)) {
+    a.status = CandidateStatus::Collision;
+    a.detail = "the arm collides with the table or the object's volume at the grasp pose";
+    return;
+  }
+  a.arm_q.assign(bottom.q.data(), bottom.q.data() + bottom.q.size());
+  a.status = CandidateStatus::Accepted;
+  a.detail.clear();
+}
+
+std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a) const {
+  // Home, then the descent start, then every 2 cm down to the grasp height, each by IK from the
+  // previous solution so the path is continuous and the hand stays vertical.
+  const SceneModel& m = *model_;
+  const int arm = m.device(config_.arm_device);
+  const int flange = m.frame(config_.arm_flange);
+  SimState s = makeInitialState(m);
+  VecX q = Eigen::Map<const VecX>(config_.arm_home.data(), static_cast<Eigen::Index>(config_.arm_home.size()));
+  setDeviceDofs(m, s, arm, q);
+  const Pose X_flange_palm = s.X_WF[flange].inverse() * s.X_WF[hand_.palmFrame()];
+  std::vector<std::vector<double>> path{config_.arm_home};
+  const double z_top = config_.zmax + config_.descent_clearance + (a.z - config_.h_touch);
+  IkOptions ik;
+  ik.seed = config_.seed;
+  ik.restarts = 8;
+  const int steps = std::max(1, static_cast<int>(std::ceil((z_top - a.z) / 0.02)));
+  for (int k = 0; k <= steps; ++k) {
+    const double z = z_top + (a.z - z_top) * k / steps;
+    const IkResult r = solveIk(m, s, arm, flange, HandModel::handDownPose(a.x, a.y, z, a.theta) * X_flange_palm.inverse(), q, ik);
+    if (!r.success) break;  // verify() already checked both ends
+    q = r.q;
+    path.emplace_back(q.data(), q.data() + q.size());
+  }
+  return path;
+}
+
+PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera_W) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  result.volume.kind = config_.volume;
+  result.volume.contour = contour_in;
+  result.volume.contour.makeCounterClockwise();
+  result.volume.zmax = config_.zmax;
+  result.volume.camera_W = camera_W;
+  const Contour2D section = result.volume.crossSection(config_.h_touch);
+  const Vec2 c = section.centroid();
+
+  // Global stage: sample, evaluate f2D, sort (index breaks ties, so the order is deterministic).
+  std::mt19937_64 rng(config_.seed);
+  auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<Approach> candidates;
+  candidates.reserve(config_.global_samples);
+  for (int k = 0; k < config_.global_samples; ++k) {
+    const double r = config_.xy_radius * std::sqrt(uniform()), a = 2 * kPi * uniform();
+    const double theta = 2 * kPi * uniform();
+    // A third of the samples on the two named grips, the rest anywhere in [0, phi_max].
+    const double u = uniform();
+    const double phi = u < 1.0 / 6 ? 0.0 : u < 1.0 / 3 ? std::min(kPi / 3, config_.phi_max) : config_.phi_max * uniform();
+    candidates.push_back(evaluate(c.x() + r * std::cos(a), c.y() + r * std::sin(a), theta, phi, section));
+  }
+  result.evaluated = static_cast<int>(candidates.size());
+  std::vector<int> order;
+  for (int k = 0; k < static_cast<int>(candidates.size()); ++k) {
+    if (candidates[k].status == CandidateStatus::MissedBoundary) ++result.missed_boundary;
+    else order.push_back(k);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return candidates[i].score < candidates[j].score; });
+
+  // Verify in score order, in batches spread over the workers; batches are consumed in order so
+  // the outcome does not depend on the number of threads.
+  auto verifyBatch = [&](std::vector<Approach*>& batch) {
+    const int workers = std::min<int>(config_.threads, static_cast<int>(batch.size()));
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w)
+      pool.emplace_back([&, w] {
+        for (size_t i = w; i < batch.size(); i += workers) verify(*batch[i], result.volume);
+      });
+    for (auto& t : pool) t.join();
+  };
+  std::vector<Approach> accepted, rejected;
+  const int batch_size = std::max(2, 2 * config_.threads);
+  for (size_t next = 0; next < order.size() && result.verified < config_.max_verified &&
+                        static_cast<int>(accepted.size()) < config_.keep;) {
+    std::vector<Approach*> batch;
+    while (next < order.size() && static_cast<int>(batch.size()) < batch_size && result.verified + static_cast<int>(batch.size()) < config_.max_verified)
+      batch.push_back(&candidates[order[next++]]);
+    verifyBatch(batch);
+    for (Approach* a : batch) {
+      ++result.verified;
+      if (a->status == CandidateStatus::Accepted) accepted.push_back(*a);
+      else {
+        (a->status == CandidateStatus::Collision ? result.rejected_collision : result.rejected_unreachable)++;
+        if (rejected.size() < 5) rejected.push_back(*a);
+      }
+    }
+  }
+
+  // Local refinement of the best accepted approach: coordinate steps that shrink when no
+  // neighbour improves; every improvement is verified.
+  if (!accepted.empty() && config_.refine_iterations > 0) {
+    Approach best = accepted.front();
+    double step[4] = {0.004, 0.004, 0.08, 0.06};
+    for (int it = 0; it < config_.refine_iterations; ++it) {
+      bool improved = false;
+      for (int d = 0; d < 4 && !improved; ++d) {
+        for (double sign : {1.0, -1.0}) {
+          double p[4] = {best.x, best.y, best.theta, best.phi};
+          p[d] += sign * step[d];
+          p[3] = std::clamp(p[3], 0.0, config_.phi_max);
+          Approach trial = evaluate(p[0], p[1], p[2], p[3], section);
+          if (trial.status == CandidateStatus::MissedBoundary || trial.score >= best.score) continue;
+          verify(trial, result.volume);
+          ++result.verified;
+          if (trial.status != CandidateStatus::Accepted) {
+            (trial.status == CandidateStatus::Collision ? result.rejected_collision : result.rejected_unreachable)++;
+            continue;
+          }
+          best = trial;
+          improved = true;
+          break;
+        }
+      }
+      if (!improved)
+        for (double& s : step) s *= 0.5;
+    }
+    accepted.push_back(best);
+  }
+  std::stable_sort(accepted.begin(), accepted.end(), [](const Approach& a, const Approach& b) { return a.score < b.score; });
+  result.ranked = accepted;
+  result.best_rejected = rejected;
+  if (result.found()) result.arm_path = armPath(result.chosen());
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace graspsim
