@@ -1,4 +1,10 @@
-# graspsim_grasp: vision, approach planning, grasp control, quality, trials and campaigns.
-# Depends on render and core.
-add_library(graspsim_grasp INTERFACE)
-target_link_libraries(graspsim_grasp INTERFACE graspsim_render)
+# graspsim_grasp: vision, approach planning, grasp control, grasp quality, support poses, trials and
+# campaigns. Depends on render and core only (never on viewer/). Qhull stays PRIVATE: only
+# grasp/quality/convex_hull.cc includes it, the public headers are plain C++ and Eigen.
+find_package(Qhull REQUIRED CONFIG)
+
+file(GLOB_RECURSE GRASPSIM_GRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(graspsim_grasp STATIC ${GRASPSIM_GRASP_SOURCES})
+target_link_libraries(graspsim_grasp
+  PUBLIC graspsim_render graspsim_core
+  PRIVATE graspsim_warnings Qhull::qhull_r)

@@ -15,6 +15,15 @@ namespace graspsim::render {
 
 namespace {
 
+template <typename Pixel>
+void checkShape(const Image<Pixel>& image, const std::string& what) {
+  if (image.empty() || image.width < 1 || image.height < 1)
+    throw std::runtime_error("cannot write " + what + ": the image is empty");
+  if (image.data.size() != static_cast<size_t>(image.width) * image.height)
+    throw std::runtime_error("cannot write " + what + ": pixel count does not match " + std::to_string(image.width) +
+                             "x" + std::to_string(image.height));
+}
+
 // OpenCV stores colour as BGR; our images are RGB.
 cv::Mat toBgr(const ImageRGB8& image) {
   cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<Rgb8*>(image.data.data()));
@@ -24,7 +33,6 @@ cv::Mat toBgr(const ImageRGB8& image) {
 }
 
 void write(const std::string& path, const cv::Mat& mat) {
-  if (mat.empty()) throw std::runtime_error("cannot write '" + path + "': the image is empty");
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     throw std::runtime_error("cannot write '" + path + "': folder '" + parent.string() + "' does not exist");
@@ -54,9 +62,13 @@ std::uint16_t depthToMillimetres(float depth_m) {
 
 float millimetresToDepth(std::uint16_t mm) { return mm == 0 ? kNoDepth : static_cast<float>(mm * 1e-3); }
 
-void writePng(const std::string& path, const ImageRGB8& image) { write(path, toBgr(image)); }
+void writePng(const std::string& path, const ImageRGB8& image) {
+  checkShape(image, "'" + path + "'");
+  write(path, toBgr(image));
+}
 
 void writeDepthPng(const std::string& path, const ImageDepth& depth) {
+  checkShape(depth, "'" + path + "'");
   cv::Mat mm(depth.height, depth.width, CV_16UC1);
   for (int v = 0; v < depth.height; ++v)
     for (int u = 0; u < depth.width; ++u) mm.at<std::uint16_t>(v, u) = depthToMillimetres(depth.at(u, v));
@@ -64,7 +76,7 @@ void writeDepthPng(const std::string& path, const ImageDepth& depth) {
 }
 
 std::vector<std::uint8_t> encodePng(const ImageRGB8& image) {
-  if (image.empty()) throw std::runtime_error("cannot encode an empty image as PNG");
+  checkShape(image, "a PNG in memory");
   std::vector<std::uint8_t> bytes;
   if (!cv::imencode(".png", toBgr(image), bytes)) throw std::runtime_error("PNG encoding failed");
   return bytes;

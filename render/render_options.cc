@@ -20,9 +20,9 @@ void RenderOptions::validate() const {
 RenderOptions presetOptions(RenderPreset preset) {
   RenderOptions o;
   if (preset == RenderPreset::Report) {
-    o.ambient = 0.25;
-    o.headlight = 0.25;
-    o.key_light = 0.6;
+    o.ambient = 0.3;
+    o.headlight = 0.3;
+    o.key_light = 0.55;
     o.shadows = true;
     o.supersampling = 3;
     o.background = Rgba{0.86f, 0.88f, 0.9f, 1.0f};

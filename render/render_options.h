@@ -10,8 +10,8 @@
 // anti-aliasing. A surface facing the camera (n = -optical axis) therefore renders exactly its
 // declared colour (factor 1.0), which is what vision relies on to find objects by colour; walls
 // seen edge-on darken towards 0.3 x colour. Background black.
-// report: ambient 0.25, a key light 0.6 from above (tilted, casting shadows through a shadow map)
-// and a 0.25 headlight fill; 3x3 supersampling for anti-aliasing. Background light grey.
+// report: ambient 0.3, a key light 0.55 from above-left-behind the viewer (casting shadows through a
+// shadow map) and a 0.3 headlight fill; 3x3 supersampling for anti-aliasing. Background light grey.
 #pragma once
 
 #include <string>
@@ -27,9 +27,11 @@ struct RenderOptions {
   double ambient = 0.3;   // factor applied everywhere
   double headlight = 0.7; // diffuse light along the camera's optical axis (no shadows)
   double key_light = 0.0; // diffuse light from key_direction, shadowed if `shadows`
-  // Towards the key light, in the scene's "up" frame: z = up (against gravity), x and y the world's
-  // horizontal axes projected onto the ground plane. Normalised when used.
-  Vec3 key_direction{-0.35, 0.45, 1.0};
+  // Towards the key light, in a frame tied to the camera and the ground: x the camera's right and
+  // y its viewing direction, both laid flat on the ground plane (for a camera looking straight
+  // down, y is the image's up), z up (against gravity). Normalised when used. The default puts the
+  // light above, to the left and behind the viewer, as a photographer would.
+  Vec3 key_direction{-0.4, -0.5, 1.0};
   bool shadows = false;
   int shadow_map_size = 2048;  // [texels] per side of the key light's shadow map
   // Each pixel averages supersampling^2 samples (odd, 1..5). Depth is taken from the centre

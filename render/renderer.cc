@@ -30,11 +30,13 @@ void setFloat(GLuint program, const char* name, double v) {
   glUniform1f(glGetUniformLocation(program, name), static_cast<float>(v));
 }
 
-// Rotation from the scene's "up" frame (z against gravity, x towards world x) to the world.
-Mat3 upFrame(const Vec3& up_W) {
+// Rotation to the world from the frame key_direction is given in: z up (against gravity), x the
+// camera's right and y its viewing direction, both laid flat on the ground plane. Tied to the
+// camera so the key light always comes from the viewer's side: front faces lit, shadows behind.
+Mat3 keyLightFrame(const Vec3& up_W, const Mat3& R_WC) {
   const Vec3 z = up_W.normalized();
-  Vec3 x = Vec3::UnitX() - Vec3::UnitX().dot(z) * z;
-  if (x.norm() < 1e-6) x = Vec3::UnitY() - Vec3::UnitY().dot(z) * z;
+  Vec3 x = R_WC.col(0) - R_WC.col(0).dot(z) * z;
+  if (x.norm() < 1e-6) x = -R_WC.col(1) - R_WC.col(1).dot(z) * z;  // camera rolled on its side
   x.normalize();
   Mat3 R;
   R << x, z.cross(x), z;
@@ -211,7 +213,7 @@ RenderedImages Renderer::render(const RenderScene& scene, const CameraView& view
   impl_->context->makeCurrent();
   impl_->meshes.purgeExpired();
 
-  const Vec3 key_dir_W = (upFrame(scene.up_W) * options.key_direction).normalized();
+  const Vec3 key_dir_W = (keyLightFrame(scene.up_W, view.X_WC.linear()) * options.key_direction).normalized();
   LightProjection light;
   const bool shadows = options.shadows && options.key_light > 0 && !scene.drawables.empty();
   if (shadows) {

@@ -3,6 +3,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
+#include <string>
 
 namespace graspsim {
 
@@ -48,12 +49,7 @@ void ensureOdeForThisThread() {
 void quickStepWithSeed(dWorldID world, dReal dt, unsigned long& seed) {
   std::lock_guard<std::mutex> lock(stepMutex());
   dRandSetSeed(seed);
-  try {
-    dWorldQuickStep(world, dt);
-  } catch (...) {
-    seed = dRandGetSeed();
-    throw;
-  }
+  dWorldQuickStep(world, dt);
   seed = dRandGetSeed();
 }
 

@@ -1,0 +1,196 @@
+#include "core/physics/bullet/bullet_world.h"
+
+#include <cmath>
+
+#include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+
+namespace graspsim::bullet_detail {
+
+// [SECTION] geometry tags ----------------------------------------------------------------------
+
+namespace {
+
+// The geometry a (possibly nested) wrapper belongs to: the nearest shape up the wrapper chain
+// that carries a geometry index (compound children do; triangles and the compound do not).
+int geometryOf(const btCollisionObjectWrapper* wrapper) {
+  for (; wrapper != nullptr; wrapper = wrapper->m_parent)
+    if (wrapper->m_shape != nullptr && wrapper->m_shape->getUserIndex() >= 0) return wrapper->m_shape->getUserIndex();
+  return -1;
+}
+
+// Bullet's manifold result, but each point it adds carries our geometry indices in its
+// m_index0/1 (m_partId0/1 = kGeometryTag). Bullet swaps them with the bodies when the manifold's
+// order differs from the wrappers', so they always match the manifold's body 0 and 1.
+class TaggingResult : public btManifoldResult {
+ public:
+  TaggingResult(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b) : btManifoldResult(a, b) {
+    m_partId0 = m_partId1 = m_index0 = m_index1 = -1;
+  }
+  void addContactPoint(const btVector3& normal_on_b, const btVector3& point_on_b, btScalar depth) override {
+    const int part0 = m_partId0, part1 = m_partId1, index0 = m_index0, index1 = m_index1;
+    m_partId0 = m_partId1 = kGeometryTag;
+    m_index0 = geometryOf(m_body0Wrap);
+    m_index1 = geometryOf(m_body1Wrap);
+    btManifoldResult::addContactPoint(normal_on_b, point_on_b, depth);
+    m_partId0 = part0;
+    m_partId1 = part1;
+    m_index0 = index0;
+    m_index1 = index1;
+  }
+};
+
+}  // namespace
+
+void taggingNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
+  auto* object0 = static_cast<btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  auto* object1 = static_cast<btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  if (!dispatcher.needsCollision(object0, object1)) return;
+  btCollisionObjectWrapper wrap0(nullptr, object0->getCollisionShape(), object0, object0->getWorldTransform(), -1, -1);
+  btCollisionObjectWrapper wrap1(nullptr, object1->getCollisionShape(), object1, object1->getWorldTransform(), -1, -1);
+  if (pair.m_algorithm == nullptr)
+    pair.m_algorithm = dispatcher.findAlgorithm(&wrap0, &wrap1, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  if (pair.m_algorithm == nullptr) return;
+  TaggingResult result(&wrap0, &wrap1);
+  // Only discrete collision detection: continuous (time of impact) queries are never enabled.
+  if (info.m_dispatchFunc == btDispatcherInfo::DISPATCH_DISCRETE)
+    pair.m_algorithm->processCollision(&wrap0, &wrap1, info, &result);
+}
+
+int pointGeometry(const btManifoldPoint& point, int side) {
+  if (side == 0) return point.m_partId0 == kGeometryTag ? point.m_index0 : -1;
+  return point.m_partId1 == kGeometryTag ? point.m_index1 : -1;
+}
+
+// [SECTION] contact parameters -----------------------------------------------------------------
+
+ContactSpring contactSpring(const ContactModelConfig& config, double inv_mass_a, double inv_mass_b) {
+  ContactSpring s;
+  s.stiffness = config.stiffness;
+  const double inv_mass = inv_mass_a + inv_mass_b;
+  // Damping for the given damping ratio of the contact's translational reduced mass.
+  if (inv_mass > 0) s.damping = 2 * config.damping_ratio * std::sqrt(config.stiffness / inv_mass);
+  return s;
+}
+
+ContactParameters::ContactParameters(const SceneModel& model, const ContactModelConfig& config)
+    : model_(model), config_(config) {
+  inv_mass_.assign(model.bodies.size(), 0.0);
+  for (size_t b = 0; b < model.bodies.size(); ++b)
+    if (model.bodies[b].kind == BodyKind::Rigid && model.bodies[b].mass.mass > 0) inv_mass_[b] = 1 / model.bodies[b].mass.mass;
+  const size_t n = model.materials.size();
+  pair_table_.resize(n * n);
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = 0; b < n; ++b) pair_table_[a * n + b] = model.contact(static_cast<int>(a), static_cast<int>(b));
+}
+
+int ContactParameters::material(int body, int geom) const {
+  const Body& b = model_.bodies[body];
+  return geom >= 0 && geom < static_cast<int>(b.geometries.size()) ? b.geometries[geom].material : b.material;
+}
+
+const ContactProperties& ContactParameters::pair(int body_a, int geom_a, int body_b, int geom_b) const {
+  const size_t n = model_.materials.size();
+  return pair_table_[material(body_a, geom_a) * n + material(body_b, geom_b)];
+}
+
+void ContactParameters::apply(btCollisionDispatcher& dispatcher) const {
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    // Keep the deepest points when a pair has more than allowed (Bullet keeps at most 4).
+    while (manifold->getNumContacts() > config_.max_contacts_per_pair) {
+      int shallowest = 0;
+      for (int i = 1; i < manifold->getNumContacts(); ++i)
+        if (manifold->getContactPoint(i).getDistance() > manifold->getContactPoint(shallowest).getDistance()) shallowest = i;
+      manifold->removeContactPoint(shallowest);
+    }
+    const int body0 = manifold->getBody0()->getUserIndex(), body1 = manifold->getBody1()->getUserIndex();
+    const ContactSpring spring = contactSpring(config_, inv_mass_[body0], inv_mass_[body1]);
+    for (int i = 0; i < manifold->getNumContacts(); ++i) {
+      btManifoldPoint& cp = manifold->getContactPoint(i);
+      const ContactProperties& props = pair(body0, pointGeometry(cp, 0), body1, pointGeometry(cp, 1));
+      cp.m_combinedFriction = props.friction;
+      cp.m_combinedRestitution = props.restitution;
+      cp.m_combinedRollingFriction = 0;
+      cp.m_combinedSpinningFriction = 0;
+      // m_combinedContactStiffness1/Damping1 share storage with m_contactCFM/ERP: clear those flags.
+      cp.m_contactPointFlags &= ~(BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP);
+      cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+      cp.m_combinedContactStiffness1 = spring.stiffness;
+      cp.m_combinedContactDamping1 = spring.damping;
+    }
+  }
+}
+
+// [SECTION] pair filter ------------------------------------------------------------------------
+
+PairFilter::PairFilter(const SceneModel& model) : n_(static_cast<int>(model.bodies.size())) {
+  allowed_.assign(static_cast<size_t>(n_) * n_, 0);
+  for (int a = 0; a < n_; ++a)
+    for (int b = 0; b < n_; ++b) {
+      const Body &ba = model.bodies[a], &bb = model.bodies[b];
+      const bool dynamic = ba.kind == BodyKind::Rigid || bb.kind == BodyKind::Rigid;  // others exchange no force
+      const bool adjacent = model.parentBody(a) == b || model.parentBody(b) == a;     // as CollisionWorld filters
+      allowed_[a * n_ + b] = a != b && dynamic && !adjacent && !ba.geometries.empty() && !bb.geometries.empty();
+    }
+}
+
+bool PairFilter::needBroadphaseCollision(btBroadphaseProxy* proxy0, btBroadphaseProxy* proxy1) const {
+  const int a = static_cast<const btCollisionObject*>(proxy0->m_clientObject)->getUserIndex();
+  const int b = static_cast<const btCollisionObject*>(proxy1->m_clientObject)->getUserIndex();
+  return a >= 0 && b >= 0 && collides(a, b);
+}
+
+// [SECTION] solver -----------------------------------------------------------------------------
+
+btScalar ConeFrictionSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                                  btPersistentManifold** manifoldPtr, int numManifolds,
+                                                  btTypedConstraint** constraints, int numConstraints,
+                                                  const btContactSolverInfo& infoGlobal, btIDebugDraw* debugDrawer) {
+  const btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, numBodies, manifoldPtr, numManifolds, constraints, numConstraints, infoGlobal, debugDrawer);
+  if (infoGlobal.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) projectFrictionOntoCones();
+  return residual;
+}
+
+void ConeFrictionSolver::applyRowImpulse(btSolverConstraint& row, btScalar delta) {
+  btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+  btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+  a.internalApplyImpulse(row.m_contactNormal1 * a.internalGetInvMass(), row.m_angularComponentA, delta);
+  b.internalApplyImpulse(row.m_contactNormal2 * b.internalGetInvMass(), row.m_angularComponentB, delta);
+  row.m_appliedImpulse = row.m_appliedImpulse + delta;
+}
+
+// Each contact's friction rows are its m_frictionIndex and the next one (SOLVER_USE_2_FRICTION_DIRECTIONS,
+// as solveGroupCacheFriendlyFinish reads them back). Scale the pair down onto |f| <= mu * normal.
+void ConeFrictionSolver::projectFrictionOntoCones() {
+  const int num_friction = m_tmpSolverContactFrictionConstraintPool.size();
+  for (int c = 0; c < m_tmpSolverContactConstraintPool.size(); ++c) {
+    const btSolverConstraint& contact = m_tmpSolverContactConstraintPool[c];
+    const int first = contact.m_frictionIndex;
+    if (first < 0 || first + 1 >= num_friction) continue;
+    btSolverConstraint& f1 = m_tmpSolverContactFrictionConstraintPool[first];
+    btSolverConstraint& f2 = m_tmpSolverContactFrictionConstraintPool[first + 1];
+    if (f1.m_frictionIndex != c || f2.m_frictionIndex != c) continue;
+    const btScalar limit = f1.m_friction * btMax(btScalar(contact.m_appliedImpulse), btScalar(0));
+    const btScalar t1 = f1.m_appliedImpulse, t2 = f2.m_appliedImpulse;
+    const btScalar norm = std::sqrt(t1 * t1 + t2 * t2);
+    if (norm <= limit) continue;
+    const btScalar scale = limit / norm;
+    applyRowImpulse(f1, t1 * (scale - 1));
+    applyRowImpulse(f2, t2 * (scale - 1));
+  }
+}
+
+// [SECTION] world ------------------------------------------------------------------------------
+
+void DynamicsWorld::solveConstraints(btContactSolverInfo& solver_info) {
+  if (contact_parameters_ != nullptr) contact_parameters_->apply(*dispatcher_);
+  btDiscreteDynamicsWorld::solveConstraints(solver_info);
+}
+
+}  // namespace graspsim::bullet_detail

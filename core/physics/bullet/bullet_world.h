@@ -1,0 +1,100 @@
+// Private to core/physics/bullet: the pieces of Bullet we extend, each without global state.
+//
+//  - taggingNearCallback: Bullet's default near callback, except that every new contact point is
+//    tagged with the geometry indices of its two sides (found from the collision-object wrappers,
+//    so it works through compounds, triangle meshes and GImpact alike).
+//  - ContactParameters: run on every manifold after collision detection and before the solver:
+//    writes the material pair's friction and restitution and the contact's stiffness and damping
+//    into each point, and trims manifolds to max_contacts_per_pair. This replaces Bullet's
+//    per-object friction product and the global gContactAddedCallback.
+//  - PairFilter: which body pairs may collide (broadphase filter, per world).
+//  - ConeFrictionSolver: the sequential-impulse solver with each contact's two friction impulses
+//    projected onto the circular Coulomb cone after every iteration (Bullet alone clamps each
+//    direction separately: a pyramid allowing sqrt(2) mu).
+//  - DynamicsWorld: runs ContactParameters before the solver, and leaves kinematic bodies' velocities
+//    to the caller (Bullet would derive them from the pose change, which we apply after the step).
+#pragma once
+
+#include <vector>
+
+#include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
+
+#include "core/physics/physics_config.h"
+#include "core/scene/model.h"
+
+namespace graspsim::bullet_detail {
+
+// btManifoldPoint::m_partId0/1 value marking m_index0/1 as our geometry index.
+constexpr int kGeometryTag = -1000;
+
+void taggingNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info);
+
+// Geometry index of side 0 (the manifold's body 0) or 1 of a point; -1 if untagged.
+int pointGeometry(const btManifoldPoint& point, int side);
+
+// Spring-damper mapping of a contact (docs in README.md next to this file).
+struct ContactSpring {
+  double stiffness = 0;  // [N/m]
+  double damping = 0;    // [N s/m]
+};
+ContactSpring contactSpring(const ContactModelConfig& config, double inv_mass_a, double inv_mass_b);
+
+class ContactParameters {
+ public:
+  // body_of_object: body index stored as each collision object's user index.
+  ContactParameters(const SceneModel& model, const ContactModelConfig& config);
+  void apply(btCollisionDispatcher& dispatcher) const;
+  const ContactProperties& pair(int body_a, int geom_a, int body_b, int geom_b) const;
+
+ private:
+  int material(int body, int geom) const;
+  const SceneModel& model_;
+  ContactModelConfig config_;
+  std::vector<double> inv_mass_;                // (nbody) 1/m for rigid bodies, 0 otherwise
+  std::vector<ContactProperties> pair_table_;   // (nmaterial x nmaterial)
+};
+
+class PairFilter : public btOverlapFilterCallback {
+ public:
+  explicit PairFilter(const SceneModel& model);
+  bool needBroadphaseCollision(btBroadphaseProxy* proxy0, btBroadphaseProxy* proxy1) const override;
+  bool collides(int body_a, int body_b) const { return allowed_[body_a * n_ + body_b] != 0; }
+
+ private:
+  int n_;
+  std::vector<char> allowed_;  // (nbody x nbody)
+};
+
+class ConeFrictionSolver : public btSequentialImpulseConstraintSolver {
+ protected:
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                btPersistentManifold** manifoldPtr, int numManifolds, btTypedConstraint** constraints,
+                                int numConstraints, const btContactSolverInfo& infoGlobal,
+                                btIDebugDraw* debugDrawer) override;
+
+ private:
+  void projectFrictionOntoCones();
+  void applyRowImpulse(btSolverConstraint& row, btScalar delta);
+};
+
+class DynamicsWorld : public btDiscreteDynamicsWorld {
+ public:
+  DynamicsWorld(btCollisionDispatcher* dispatcher, btBroadphaseInterface* broadphase, btConstraintSolver* solver,
+                btCollisionConfiguration* configuration, const ContactParameters* contact_parameters)
+      : btDiscreteDynamicsWorld(dispatcher, broadphase, solver, configuration),
+        dispatcher_(dispatcher),
+        contact_parameters_(contact_parameters) {}
+
+ protected:
+  void saveKinematicState(btScalar) override {}
+  void solveConstraints(btContactSolverInfo& solver_info) override;
+
+ private:
+  btCollisionDispatcher* dispatcher_;
+  const ContactParameters* contact_parameters_;
+};
+
+}  // namespace graspsim::bullet_detail

@@ -1,0 +1,44 @@
+// Convex hulls of point sets in 2…8 dimensions, for the wrench spaces (6D, 3D) and the support
+// poses (3D). The only door to Qhull: its messages never reach stdout/stderr, its errors never
+// escape as crashes, and lower-dimensional inputs are detected before Qhull sees them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/common/math.h"
+
+namespace graspsim::grasp {
+
+// A hull facet: the hull lies where normal·x + offset <= 0 (normal unit, outward), so a point
+// strictly inside has negative value on every facet and -offset is the origin's distance to the
+// facet plane when the origin is inside.
+struct HullFacet {
+  VecX normal;
+  double offset = 0;
+  std::vector<int> vertices;  // input point indices (a simplex: the hull is triangulated)
+};
+
+struct ConvexHull {
+  enum class Status {
+    Ok,          // full-dimensional hull, facets and volume valid
+    Degenerate,  // the points span fewer than `dim` dimensions (or too few points): no facets
+    Failed,      // Qhull refused a numerically near-flat input: treat as degenerate
+  };
+  Status status = Status::Degenerate;
+  int dim = 0;              // ambient dimension
+  int affine_dim = -1;      // dimension of the points' affine hull (-1: no points)
+  std::vector<HullFacet> facets;
+  double volume = 0;        // dim-dimensional volume (0 unless Ok)
+  std::string message;      // why not Ok (first line of Qhull's message when Failed)
+  bool ok() const { return status == Status::Ok; }
+};
+
+// Dimension of the affine hull of the columns of `points` (dim × n): singular values of the
+// centred points above rel_tol × the largest count. -1 for no points, 0 for coincident ones.
+int affineDimension(const MatX& points, double rel_tol = 1e-9);
+
+// Convex hull of the columns of `points` (dim × n, 2 <= dim <= 8), triangulated (Qhull "Qt").
+ConvexHull convexHull(const MatX& points);
+
+}  // namespace graspsim::grasp
