@@ -116,3 +116,16 @@ void HandModel::placeHand(SimState& state, const Pose& X_W_palm) const {
   handForwardKinematics(*model_, state, palm_frame_, X_W_palm);
 }
 }  // namespace graspsim
+
+namespace graspsim {
+std::vector<int> HandModel::fingerPads(int finger) const {
+  const SceneModel& m = *model_;
+  const int prox_body = m.frames[m.joints[fingers_[finger].proximal].frame].body;
+  const int dist_body = m.frames[m.joints[fingers_[finger].distal].frame].body;
+  std::vector<int> pads;
+  for (size_t s = 0; s < m.sensors.size(); ++s)
+    if (m.sensors[s].kind == SensorKind::Tactile && (m.sensors[s].body == prox_body || m.sensors[s].body == dist_body))
+      pads.push_back(static_cast<int>(s));
+  return pads;
+}
+}  // namespace graspsim

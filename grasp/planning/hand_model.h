@@ -56,6 +56,12 @@ class HandModel {
   const ClosingConfig& closing() const { return closing_; }
   int device() const { return device_; }
   int palmFrame() const { return palm_frame_; }
+  int knuckleJoint() const { return knuckle_; }
+  int proximalJoint(int finger) const { return fingers_[finger].proximal; }
+  int distalJoint(int finger) const { return fingers_[finger].distal; }
+  int distalFrame(int finger) const { return fingers_[finger].distal_frame; }
+  // Tactile sensors on the finger's links (proximal and distal pads).
+  std::vector<int> fingerPads(int finger) const;
 
   // Pose of the palm frame for the hand-down approach.
   static Pose handDownPose(double x, double y, double z, double theta);

@@ -57,7 +57,8 @@ bool isConvexMesh(const TriMesh& mesh, double relative_tolerance) {
 
 MeshKind chooseMeshKind(BodyKind kind, bool convex) {
   if (convex) return MeshKind::ConvexHull;
-  return kind == BodyKind::Rigid ? MeshKind::GImpact : MeshKind::TriangleBvh;
+  (void)kind;
+  return MeshKind::TriangleBvh;
 }
 
 // Mesh data in the layout btTriangleIndexVertexArray points into; never moves once made.

@@ -66,31 +66,30 @@ std::vector<Pose> zeroConfiguration(const SceneModel& model) {
   return X;
 }
 
-// OdeWorld's constructor already calls ODE, so the thread must be set up before the members.
-SceneModelPtr readyOde(SceneModelPtr model) {
-  ensureOdeForThisThread();
-  return model;
-}
-
 // Category bits: rigid geoms collide with everything, the others only with rigid geoms.
 constexpr unsigned long kRigidBit = 1, kStaticBit = 2;
 
 }  // namespace
 
-OdeWorld::OdeWorld() {
+void OdeWorld::create() {
   world = dWorldCreate();
   space = dSimpleSpaceCreate(nullptr);
   contact_group = dJointGroupCreate(0);
 }
 
-OdeWorld::~OdeWorld() {
-  dJointGroupDestroy(contact_group);
-  dSpaceDestroy(space);  // destroys its geoms (cleanup mode is on by default)
-  dWorldDestroy(world);  // and its bodies and joints
+void OdeWorld::destroy() {
+  if (contact_group) dJointGroupDestroy(contact_group);
+  if (space) dSpaceDestroy(space);  // destroys its geoms (cleanup mode is on by default)
+  if (world) dWorldDestroy(world);  // and its bodies and joints
+  leak();
 }
 
 OdeEngine::OdeEngine(SceneModelPtr model, const PhysicsConfig& config)
-    : PhysicsEngine("ode", readyOde(std::move(model)), config), contacts_(this->model(), config), seed_(config.seed) {
+    : PhysicsEngine("ode", std::move(model), config), contacts_(this->model(), config), seed_(config.seed) {
+  ensureOdeForThisThread();
+  const OdeErrorScope errors;
+  const auto lock = lockOdeCollision();  // trimesh data and geoms are built here
+  ode_.create();
   configureWorld();
   const std::vector<Pose> X_WB_zero = zeroConfiguration(this->model());
   createBodies(X_WB_zero);
@@ -103,7 +102,14 @@ OdeEngine::OdeEngine(SceneModelPtr model, const PhysicsConfig& config)
   }
 }
 
-OdeEngine::~OdeEngine() { ensureOdeForThisThread(); }
+OdeEngine::~OdeEngine() {
+  ensureOdeForThisThread();
+  const auto lock = lockOdeCollision();
+  if (failed_) ode_.leak();
+  ode_.destroy();
+  if (failed_) meshes_.release_all_for_leak();
+  meshes_.clear();
+}
 
 void OdeEngine::configureWorld() {
   const Vec3& g = model().gravity;

@@ -15,15 +15,20 @@
 
 namespace graspsim {
 
-// World, collision space and contact joint group of one engine, destroyed together.
+// World, collision space and contact joint group of one engine, created and destroyed together.
 struct OdeWorld {
   dWorldID world = nullptr;
   dSpaceID space = nullptr;  // simple space: pairs in geom-list order, independent of addresses
   dJointGroupID contact_group = nullptr;
-  OdeWorld();
-  ~OdeWorld();
+  OdeWorld() = default;
+  ~OdeWorld() { destroy(); }
   OdeWorld(const OdeWorld&) = delete;
   OdeWorld& operator=(const OdeWorld&) = delete;
+  void create();
+  void destroy();
+  // Forgets the handles without destroying them: after an ODE error the space may be left
+  // locked mid-collision, and destroying it would make ODE abort.
+  void leak() { world = nullptr, space = nullptr, contact_group = nullptr; }
 };
 
 struct OdeBody {

@@ -2,12 +2,13 @@
 
 #include <cstdarg>
 #include <cstdio>
-#include <mutex>
 #include <string>
 
 namespace graspsim {
 
 namespace {
+
+thread_local int error_scopes = 0;  // OdeErrorScopes alive on this thread
 
 std::string formatOdeMessage(int errnum, const char* msg, va_list ap) {
   char text[512];
@@ -15,17 +16,31 @@ std::string formatOdeMessage(int errnum, const char* msg, va_list ap) {
   return "ODE error " + std::to_string(errnum) + ": " + text;
 }
 
-// ODE calls these instead of abort(); they must not return.
-void throwOdeError(int errnum, const char* msg, va_list ap) { throw OdeFailure(formatOdeMessage(errnum, msg, ap)); }
+// ODE calls abort() when this returns, so inside a scope it throws instead.
+void onOdeError(int errnum, const char* msg, va_list ap) {
+  const std::string text = formatOdeMessage(errnum, msg, ap);
+  if (error_scopes > 0) throw OdeFailure(text);
+  std::fprintf(stderr, "ode: %s\n", text.c_str());
+}
 
 // Warnings stay visible, attributed to ODE.
-void printOdeMessage(int errnum, const char* msg, va_list ap) {
+void onOdeMessage(int errnum, const char* msg, va_list ap) {
   std::fprintf(stderr, "ode: %s\n", formatOdeMessage(errnum, msg, ap).c_str());
 }
 
-std::mutex& stepMutex() {
+std::mutex& collisionMutex() {
   static std::mutex m;
   return m;
+}
+
+std::mutex& solveMutex() {
+  static std::mutex m;
+  return m;
+}
+
+bool collisionIsThreadLocal() {
+  static const bool mt = dCheckConfiguration("ODE_EXT_mt_collisions") != 0;
+  return mt;
 }
 
 }  // namespace
@@ -34,20 +49,30 @@ void ensureOdeForThisThread() {
   static std::once_flag once;
   std::call_once(once, [] {
     dInitODE2(0);
-    dSetErrorHandler(&throwOdeError);
-    dSetDebugHandler(&throwOdeError);
-    dSetMessageHandler(&printOdeMessage);
+    dSetErrorHandler(&onOdeError);
+    dSetDebugHandler(&onOdeError);
+    dSetMessageHandler(&onOdeMessage);
   });
-  // ODE frees this data itself when the thread exits (dInitODE2 without manual cleanup).
   thread_local bool allocated = false;
   if (!allocated) {
+    // Without thread-local data this fills shared globals, so it is serialised like collisions.
+    // ODE frees per-thread data itself when a thread exits (dInitODE2 without manual cleanup).
+    const std::lock_guard<std::mutex> lock(collisionMutex());
     if (!dAllocateODEDataForThread(dAllocateMaskAll)) throw OdeFailure("ODE could not allocate its per-thread data");
     allocated = true;
   }
 }
 
+OdeErrorScope::OdeErrorScope() { ++error_scopes; }
+OdeErrorScope::~OdeErrorScope() { --error_scopes; }
+
+std::unique_lock<std::mutex> lockOdeCollision() {
+  if (collisionIsThreadLocal()) return {};
+  return std::unique_lock<std::mutex>(collisionMutex());
+}
+
 void quickStepWithSeed(dWorldID world, dReal dt, unsigned long& seed) {
-  std::lock_guard<std::mutex> lock(stepMutex());
+  const std::lock_guard<std::mutex> lock(solveMutex());
   dRandSetSeed(seed);
   dWorldQuickStep(world, dt);
   seed = dRandGetSeed();

@@ -1,28 +1,47 @@
 // Process-wide ODE housekeeping that every engine instance shares: library initialisation, the
-// per-thread data ODE's collision code needs, and the one piece of global state that touches the
-// solve (ODE's random number generator, used by dWorldQuickStep to shuffle constraint rows).
+// per-thread data ODE needs, error handling, and the locks around ODE's process-global state.
+//
+// Debian's ODE 0.16 is built without thread-local collision data (dGetConfiguration() lacks
+// ODE_EXT_mt_collisions): its trimesh colliders are shared by all threads, and two threads
+// colliding meshes at once crash. Its random generator (dRand, used by dWorldQuickStep to shuffle
+// constraint rows) is process-global too. Two locks therefore serialise collision and solving
+// separately, so two engines in two threads still overlap one's collision with the other's solve.
 #pragma once
 
 #include <ode/ode.h>
 
+#include <mutex>
 #include <stdexcept>
 
 namespace graspsim {
 
-// ODE reported an internal error (dError/dDebug). We turn ODE's abort() into this exception so a
-// blown-up simulation ends one trial, not the process.
+// ODE reported an error (dError/dDebug) while an OdeErrorScope was active on the thread.
 class OdeFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// Initialises ODE once per process and allocates ODE's per-thread data for the calling thread.
-// Cheap after the first call on a thread; call it before any ODE use on a thread.
+// Initialises ODE once per process and allocates ODE's data for the calling thread. Cheap after
+// the first call on a thread; call it before any ODE use on a thread.
 void ensureOdeForThisThread();
 
-// dWorldQuickStep with the process-global ODE random generator set to `seed` and `seed` advanced
-// to the generator's state afterwards, under a process-wide lock. Each engine thus sees its own
-// random sequence, whatever other engines in other threads do.
+// While one is alive on a thread, ODE errors on that thread throw OdeFailure instead of aborting
+// the process. Outside (e.g. in destructors, where throwing cannot work) ODE still aborts.
+class OdeErrorScope {
+ public:
+  OdeErrorScope();
+  ~OdeErrorScope();
+  OdeErrorScope(const OdeErrorScope&) = delete;
+  OdeErrorScope& operator=(const OdeErrorScope&) = delete;
+};
+
+// Lock to hold while creating, colliding or destroying geoms; does not lock when ODE has
+// thread-local collision data.
+std::unique_lock<std::mutex> lockOdeCollision();
+
+// dWorldQuickStep with ODE's global random generator set to `seed` and `seed` advanced to the
+// generator's state afterwards, under a process-wide lock: each engine sees its own random
+// sequence whatever other engines in other threads do.
 void quickStepWithSeed(dWorldID world, dReal dt, unsigned long& seed);
 
 }  // namespace graspsim
