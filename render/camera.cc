@@ -20,8 +20,11 @@ CameraIntrinsics CameraIntrinsics::scaledTo(int new_width, int new_height) const
   return K;
 }
 
-void CameraIntrinsics::validate(const std::string& what) const {
-  auto fail = [&](const std::string& message) { throw InputError(SourceLoc{}, what + ": " + message); };
+void CameraIntrinsics::validate(const std::string& what, const SourceLoc& where) const {
+  auto fail = [&](const std::string& message) {
+    if (where.file.empty()) throw InputError(SourceLoc{what, 0}, message);
+    throw InputError(where, what + ": " + message);
+  };
   if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
     std::ostringstream out;
     out << "image size " << width << "x" << height << " is not in 1.." << kMaxImageSide << " per side";
@@ -57,7 +60,7 @@ CameraView cameraViewFromSensor(const SceneModel& model, const SimState& state, 
     if (height == 0) height = static_cast<int>(std::lround(static_cast<double>(width) * K.height / K.width));
     K = K.scaledTo(width, height);
   }
-  K.validate("camera '" + s.name + "'");
+  K.validate("camera '" + s.name + "'", s.loc);
   view.X_WC = state.X_WF[s.frame] * s.X_FS;
   return view;
 }

@@ -29,9 +29,9 @@ struct CameraIntrinsics {
   // The same camera at another resolution: the image plane is stretched so every ray keeps its
   // place in the picture (pixel edges -0.5 and width-0.5 stay the image borders).
   CameraIntrinsics scaledTo(int new_width, int new_height) const;
-  // Throws InputError naming `what` (e.g. "camera 'overhead'") for a size outside 1..kMaxImageSide,
-  // non-positive focal lengths or bad clip distances.
-  void validate(const std::string& what) const;
+  // Throws InputError naming `what` (e.g. "camera 'overhead'"), at `where` when given (the sensor's
+  // declaration), for a size outside 1..kMaxImageSide, non-positive focal lengths or bad clip distances.
+  void validate(const std::string& what, const SourceLoc& where = {}) const;
 };
 
 // A camera placed in the world: intrinsics plus the pose X_WC of its optical frame.

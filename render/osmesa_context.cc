@@ -38,8 +38,8 @@ std::string glString(GLenum name) {
 std::unique_ptr<OffscreenContext> OffscreenContext::create(int width, int height) {
   if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
     std::ostringstream out;
-    out << "off-screen context size " << width << "x" << height << " is not in 1.." << kMaxImageSide << " per side";
-    throw InputError(SourceLoc{}, out.str());
+    out << "size " << width << "x" << height << " is not in 1.." << kMaxImageSide << " per side";
+    throw InputError(SourceLoc{"off-screen context", 0}, out.str());
   }
   std::unique_ptr<OffscreenContext> ctx(new OffscreenContext);
   ctx->handle_ = std::make_unique<Handle>();
@@ -57,9 +57,8 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(int width, int height
   OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
   if ((max_w > 0 && width > max_w) || (max_h > 0 && height > max_h)) {
     std::ostringstream out;
-    out << "off-screen context size " << width << "x" << height << " exceeds OSMesa's maximum " << max_w << "x"
-        << max_h;
-    throw InputError(SourceLoc{}, out.str());
+    out << "size " << width << "x" << height << " exceeds OSMesa's maximum " << max_w << "x" << max_h;
+    throw InputError(SourceLoc{"off-screen context", 0}, out.str());
   }
   ctx->width_ = width;
   ctx->height_ = height;

@@ -7,7 +7,7 @@
 namespace graspsim::render {
 
 void RenderOptions::validate() const {
-  auto fail = [](const std::string& message) { throw InputError(SourceLoc{}, "render options: " + message); };
+  auto fail = [](const std::string& message) { throw InputError(SourceLoc{"render options", 0}, message); };
   for (double f : {ambient, headlight, key_light})
     if (!(f >= 0 && f <= 10)) fail("light factors must be in [0, 10]");
   if (!key_direction.allFinite() || key_direction.norm() == 0) fail("key_direction must be a finite non-zero vector");
@@ -33,7 +33,7 @@ RenderOptions presetOptions(RenderPreset preset) {
 RenderPreset parseRenderPreset(const std::string& name) {
   if (name == "plain") return RenderPreset::Plain;
   if (name == "report") return RenderPreset::Report;
-  throw InputError(SourceLoc{}, "unknown render preset '" + name + "' (use 'plain' or 'report')");
+  throw InputError(SourceLoc{"render preset", 0}, "unknown preset '" + name + "' (use 'plain' or 'report')");
 }
 
 const char* renderPresetName(RenderPreset preset) { return preset == RenderPreset::Report ? "report" : "plain"; }

@@ -202,9 +202,8 @@ RenderedImages Renderer::render(const RenderScene& scene, const CameraView& view
   const long long pixels = static_cast<long long>(K.width) * K.height;
   if (pixels > kMaxImagePixels) {
     std::ostringstream out;
-    out << "camera '" << view.name << "': image " << K.width << "x" << K.height << " has more than "
-        << kMaxImagePixels << " pixels";
-    throw InputError(SourceLoc{}, out.str());
+    out << "image " << K.width << "x" << K.height << " has more than " << kMaxImagePixels << " pixels";
+    throw InputError(SourceLoc{"camera '" + view.name + "'", 0}, out.str());
   }
   int k = options.supersampling;
   while (k > 1 && (K.width * k > kMaxImageSide || K.height * k > kMaxImageSide || pixels * k * k > kMaxImagePixels))

@@ -239,8 +239,9 @@ ObjectSummary summarize(const ObjectRecipe& object) {
 
 // The SDH reaches about 0.22 m below its palm, and the planner keeps the palm above the tallest
 // object (zmax) while the fingertips touch below the lowest (zmin): zmax - zmin must stay under
-// ~0.14 m. Taller recipes are squashed to this height (widths, which the grasp depends on, stay).
-constexpr double kMaxObjectHeight = 0.15;
+// ~0.10 m, and the proximal links (14 mm capsules around axes 0.09 m below the palm) must clear
+// zmax too. Taller recipes are squashed to this height (widths, which the grasp depends on, stay).
+constexpr double kMaxObjectHeight = 0.10;
 
 static void fitHeight(ObjectRecipe& object, double max_height) {
   Eigen::AlignedBox3d box;
@@ -261,23 +262,23 @@ std::vector<ObjectRecipe> makeObjectDatabase() {
   std::vector<ObjectRecipe> db = {
       {"mug", "ceramic coffee mug with a D-shaped handle; hollow, glass stands in for ceramic", "glass", 2300,
        {0.57, 0.09, 0.92}, {{"body", "mug.obj", mugBody()}, {"handle", "mug_handle.obj", mugHandle()}}},
-      {"bottle", "small PET water bottle, two-thirds full, with grip waist and screw cap (15 cm)", "plastic", 700,
+      {"bottle", "small PET water bottle, two-thirds full, with grip waist and screw cap (10 cm)", "plastic", 700,
        {0.09, 0.92, 0.23}, {shell("bottle", bottle())}},
-      {"soda_can", "330 ml aluminium drinks can, full", "aluminum", 860, {0.92, 0.09, 0.09},
+      {"soda_can", "small (250 ml) aluminium drinks can, full", "aluminum", 860, {0.92, 0.09, 0.09},
        {shell("soda_can", sodaCan())}},
-      {"cereal_box", "single-serve cereal box, 11 x 5.5 x 15 cm", "cardboard", 150, {0.92, 0.51, 0.09},
+      {"cereal_box", "single-serve cereal box, 11 x 5.5 x 10 cm", "cardboard", 150, {0.92, 0.51, 0.09},
        {shell("cereal_box", cerealBox())}},
       {"ball", "7 cm rubber ball", "rubber", 550, {0.09, 0.09, 0.92}, {shell("ball", ball())}},
       {"banana", "banana lying on its side, curved in the table plane, with five ridges", "plastic", 950,
        {0.92, 0.92, 0.09}, {shell("banana", banana())}},
       {"cup", "tapered plastic tumbler with 3 mm walls; hollow", "plastic", 1050, {0.09, 0.58, 0.92},
        {shell("cup", cup())}},
-      {"spray_bottle", "small trigger spray bottle, half full; the head overhangs forward (+x) (15 cm)", "plastic", 600,
+      {"spray_bottle", "small trigger spray bottle, half full; the head overhangs forward (+x) (10 cm)", "plastic", 600,
        {0.09, 0.92, 0.85},
        {{"body", "spray_bottle.obj", sprayBottleBody()}, {"head", "spray_bottle_head.obj", sprayBottleHead()}}},
       {"block", "6 cm wooden toy block with chamfered edges", "wood", 650, {0.92, 0.09, 0.71},
        {shell("block", block())}},
-      {"tube", "travel toothpaste tube standing on its flip-top cap, flattening to a crimped seam (15 cm)", "plastic", 1200,
+      {"tube", "travel toothpaste tube standing on its flip-top cap, flattening to a crimped seam (10 cm)", "plastic", 1200,
        {0.51, 0.92, 0.09}, {shell("tube", tube())}},
   };
   for (ObjectRecipe& object : db) {

@@ -11,8 +11,15 @@
 
 namespace graspsim {
 
+// Default weights favour orthogonality over the unit-direction net force. With unit d_i no grip
+// whose three fingers all push along a box's face normals has E_F < 1 (three axis-aligned unit
+// vectors never cancel), and E_orth grows only with the 4th power of a finger's angular error
+// while E_F falls with its square near phi = 0: the optimum sits at delta = sqrt(2 w_F / w_orth).
+// Near phi = pi/2 E_F even falls linearly (delta = (0.4 w_F / w_orth)^(1/3)), so w_F / w_orth =
+// 1e-4 keeps boxes within ~2 degrees of orthogonal; on round objects the centric grip has
+// E_orth = E_F = 0 and still wins. docs/approach-objective.md has the derivation.
 struct ObjectiveWeights {
-  double orth = 1.0, force = 1.0, torque = 1.0, simultaneous = 1.0;
+  double orth = 10.0, force = 0.001, torque = 1.0, simultaneous = 1.0;
 };
 
 struct FingerTouch {

@@ -74,7 +74,8 @@ namespace {
 // One worker's collision world: the robot plus the bounding volume as convex solid pieces.
 struct CheckWorld {
   CollisionWorld world;
-  BodySet hand, arm, obstacles;
+  BodySet hand, arm, obstacles, table;
+  BodySet hand_but_tips, tips;  // the distal links touch the volume at the end of the closing
   CheckWorld(SceneModelPtr model, const std::string& hand_device, const std::string& arm_device,
              const BoundingVolume& volume)
       : world(model) {
@@ -82,6 +83,7 @@ struct CheckWorld {
     arm = BodySet::ofDevice(*model, arm_device);
     for (size_t b = 0; b < model->bodies.size(); ++b)
       if (model->bodies[b].kind == BodyKind::Fixed) obstacles.addBody(static_cast<int>(b));
+    table = obstacles;
     int k = 0;
     for (const TriMesh& piece : volume.convexPieces())
       obstacles.addExtra(world.addExtraGeometry("bounding_volume_" + std::to_string(k++),
@@ -94,6 +96,12 @@ struct CheckWorld {
 void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
   CheckWorld check(model_, model_->devices[hand_.device()].name, config_.arm_device, volume);
   const SceneModel& m = *model_;
+  check.hand_but_tips = check.hand;
+  for (int i = 0; i < hand_.numFingers(); ++i) {
+    const int tip = m.frames[hand_.distalFrame(i)].body;
+    check.tips.addBody(tip);
+    check.hand_but_tips.removeBody(tip);
+  }
   SimState s = makeInitialState(m);
   const int nf = hand_.numFingers();
   const double z_grasp = a.z;
@@ -124,7 +132,8 @@ void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
     }
     if (z <= z_grasp) break;
   }
-  // Closing until just before touch.
+  // Closing until just before touch: nothing but the distal links (whose pads make the touch) may
+  // meet the volume, and nothing at all the table.
   for (int k = 1; k <= config_.closing_steps; ++k) {
     std::vector<double> c(nf);
     for (int i = 0; i < nf; ++i) {
@@ -136,9 +145,9 @@ void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
     hand_.setHandJoints(s, a.phi, c);
     hand_.placeHand(s, X_grasp);
     check.world.update(s);
-    if (check.world.inCollision(check.hand, check.obstacles)) {
+    if (check.world.inCollision(check.hand_but_tips, check.obstacles) || check.world.inCollision(check.tips, check.table)) {
       a.status = CandidateStatus::Collision;
-      a.detail = "a finger collides while closing (step " + std::to_string(k) + " of " +
+      a.detail = "the hand collides while closing (step " + std::to_string(k) + " of " +
                  std::to_string(config_.closing_steps) + ")";
       return;
     }
@@ -146,12 +155,12 @@ void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
   // The arm must reach the grasp pose and the start of the descent, within limits.
   const int arm = m.device(config_.arm_device);
   const int flange = m.frame(config_.arm_flange);
-  const Pose X_flange_palm = s.X_WF[flange].inverse() * s.X_WF[hand_.palmFrame()];
+  SimState arm_state = makeInitialState(m);
+  const Pose X_flange_palm = arm_state.X_WF[flange].inverse() * arm_state.X_WF[hand_.palmFrame()];
   VecX home = Eigen::Map<const VecX>(config_.arm_home.data(), static_cast<Eigen::Index>(config_.arm_home.size()));
   IkOptions ik;
   ik.seed = config_.seed;
   ik.restarts = 8;
-  SimState arm_state = makeInitialState(m);
   setDeviceDofs(m, arm_state, arm, home);
   const IkResult top = solveIk(m, arm_state, arm, flange, HandModel::handDownPose(a.x, a.y, z_top, a.theta) * X_flange_palm.inverse(), home, ik);
   if (!top.success) {

@@ -15,9 +15,9 @@ namespace graspsim {
 
 struct PlannerConfig {
   BoundingVolumeKind volume = BoundingVolumeKind::Prism;
-  double zmax = 0.15;     // [m] upper height limit: the tallest database object in any support mode
+  double zmax = 0.10;     // [m] upper height limit: the tallest database object in any support mode
   double zmin = 0.036;    // [m] lower height limit: the lowest (the banana lying, 36.8 mm)
-  double h_touch = 0.027;  // [m] fingertip touch height, < zmin
+  double h_touch = 0.032;  // [m] fingertip touch height, < zmin
   ObjectiveWeights weights;
   ClosingConfig closing;
   // Global stage: random samples of (x, y) within `xy_radius` of the contour centroid, all yaw,

@@ -35,7 +35,8 @@ struct HandNames {
 // distal link hangs vertically), proximal by +s and distal by +s * distal_ratio (method.md Step 2:
 // distal joints at half the proximal speed).
 struct ClosingConfig {
-  double b_open = -0.45;        // [rad] proximal pre-shape (negative opens outwards)
+  double b_open = -0.7;         // [rad] proximal pre-shape (negative opens outwards): wide, so the
+                                // proximal links stay clear of tall objects while the tips close
   double distal_ratio = 0.5;
   double s_max = 1.9;           // [rad] how far the proximal joint may close from b_open
   double touch_along_pad = 0.052;  // [m] along the distal link from its joint: the planned touch point

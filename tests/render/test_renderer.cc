@@ -311,22 +311,22 @@ TEST(Renderer, ContextReportsAtLeastGl33) {
 }
 
 TEST(Renderer, DefaultSceneShowsTheObjectInItsColour) {
+  // Whatever object the default scene holds: the free rigid body that belongs to no device.
   const SceneModelPtr model = loadScene(std::string(GRASPSIM_ASSET_DIR) + "/scenes/default.xml");
+  int object = -1;
+  for (size_t b = 0; b < model->bodies.size(); ++b)
+    if (model->bodies[b].kind == BodyKind::Rigid && model->bodies[b].device < 0) object = static_cast<int>(b);
+  ASSERT_GE(object, 0) << "default.xml should hold an object";
   const SimState state = makeInitialState(*model);
   const CameraView view = cameraViewFromSensor(*model, state, "overhead");
   const RenderedImages img = sharedRenderer().render(makeRenderScene(*model, state), view);
-  const int body = model->body("soda_can");
-  const Rgba c = model->bodies[body].geometries[0].color;
-  const Vec3 top = state.X_WF[model->bodies[body].frame].translation();
-  const PixelPoint px = project(view, top);
-  long object_pixels = 0;
-  for (const Rgb8& p : img.rgb.data) object_pixels += p.r > 150 && p.g < 60 && p.b < 60;
-  EXPECT_GT(object_pixels, 500);
-  // Straight above the can's axis we see its top, facing the camera: the declared colour.
-  const Rgb8 p = img.rgb.at(static_cast<int>(std::lround(px.u)), static_cast<int>(std::lround(px.v)));
-  EXPECT_NEAR(p.r, test::toByte(c.r), 1);
-  EXPECT_NEAR(p.g, test::toByte(c.g), 1);
-  EXPECT_NEAR(p.b, test::toByte(c.b), 1);
+  // Its upward-facing surface shows the declared colour (within rounding), on a fair patch of pixels.
+  const Rgba c = model->bodies[object].geometries[0].color;
+  long exact = 0;
+  for (const Rgb8& p : img.rgb.data)
+    exact += std::abs(p.r - test::toByte(c.r)) <= 1 && std::abs(p.g - test::toByte(c.g)) <= 1 &&
+             std::abs(p.b - test::toByte(c.b)) <= 1;
+  EXPECT_GT(exact, 100) << "object '" << model->bodies[object].name << "' not seen in its colour";
 }
 
 }  // namespace

@@ -17,5 +17,6 @@ std::string assetDir();
 Runner addValidateCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addSimCommand(CLI::App& app);
+Runner addQualityCommand(CLI::App& app);
 
 }  // namespace graspsim::cli

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   add(cli::addValidateCommand);
   add(cli::addRenderCommand);
   add(cli::addSimCommand);
+  add(cli::addQualityCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

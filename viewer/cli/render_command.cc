@@ -1,6 +1,7 @@
 // graspsim render SCENE --camera NAME --out IMG.png [--depth D.png] [--width W --height H] [--preset P]:
 // an off-screen image of a scene at its initial state, as the named camera sees it.
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -31,8 +32,17 @@ std::string chooseCamera(const SceneModel& model, const std::string& requested) 
                                                              : "the scene has several cameras; name one");
 }
 
+// Checked before rendering so a typo costs no render time, and reported as bad input (exit 2).
+void checkOutputFolder(const std::string& path, const char* option) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw InputError(SourceLoc{option, 0}, "folder '" + parent.string() + "' of '" + path + "' does not exist");
+}
+
 int runRender(const RenderArgs& a) {
   const render::RenderPreset preset = render::parseRenderPreset(a.preset);
+  checkOutputFolder(a.out, "--out");
+  if (!a.depth.empty()) checkOutputFolder(a.depth, "--depth");
   SceneModelPtr model = loadScene(a.scene);
   const SimState state = makeInitialState(*model);
   const render::CameraView view =
@@ -70,6 +80,7 @@ Runner addRenderCommand(CLI::App& app) {
       ->check(CLI::Range(1, render::kMaxImageSide));
   cmd->add_option("--preset", a->preset, "plain (camera: no shadows/AA, facing surfaces show their exact colour) "
                                          "or report (shadows, anti-aliasing)")
+      ->check(CLI::IsMember({"plain", "report"}))
       ->capture_default_str();
   return [a]() { return runRender(*a); };
 }

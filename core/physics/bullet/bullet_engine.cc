@@ -4,6 +4,7 @@
 // btFixedConstraint. How the contact model maps onto Bullet: README.md next to this file.
 //
 // [SECTION] body frames   [SECTION] world building   [SECTION] the engine   [SECTION] factory
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -67,6 +68,35 @@ Mat3 frameWithAxis(const Vec3& axis, int column) {
   return R;
 }
 
+// What Bullet cannot simulate is bad input, named, rather than a crash deep inside Bullet.
+void checkRepresentable(const SceneModel& model) {
+  auto bad = [&](const Body& body, const std::string& what) {
+    throw InputError(body.loc, "body '" + body.name + "': " + what + " (the Bullet engine cannot simulate it)");
+  };
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  for (const Body& body : model.bodies) {
+    if (body.kind == BodyKind::Rigid) {
+      if (!positive(body.mass.mass)) bad(body, "a rigid body needs a finite mass > 0");
+      if (!body.mass.inertia.allFinite() || !body.mass.com.allFinite()) bad(body, "non-finite inertia or centre of mass");
+      if (bodyFrame(body).principal_inertia.minCoeff() <= 0) bad(body, "its inertia is not positive definite");
+    }
+    for (const Geometry& g : body.geometries) {
+      const auto geometry = [&](const std::string& what) { bad(body, "geometry '" + g.name + "': " + what); };
+      if (!g.X_BG.matrix().allFinite()) geometry("non-finite pose");
+      if (const auto* box = std::get_if<BoxShape>(&g.shape); box && !(box->size.allFinite() && box->size.minCoeff() > 0))
+        geometry("box sizes must be finite and > 0");
+      if (const auto* sphere = std::get_if<SphereShape>(&g.shape); sphere && !positive(sphere->radius))
+        geometry("sphere radius must be > 0");
+      if (const auto* cyl = std::get_if<CylinderShape>(&g.shape); cyl && !(positive(cyl->radius) && positive(cyl->length)))
+        geometry("cylinder radius and length must be > 0");
+      if (const auto* cap = std::get_if<CapsuleShape>(&g.shape); cap && !(positive(cap->radius) && std::isfinite(cap->length) && cap->length >= 0))
+        geometry("capsule radius must be > 0 and length >= 0");
+      if (const auto* mesh = std::get_if<MeshShape>(&g.shape); mesh && (!mesh->mesh || !findMeshDefect(*mesh->mesh).empty()))
+        geometry("unusable mesh" + (mesh->mesh ? ": " + findMeshDefect(*mesh->mesh) : std::string()));
+    }
+  }
+}
+
 // [SECTION] world building ---------------------------------------------------------------------
 
 // Everything Bullet holds for one run from a set of body states. Rebuilt by setBodyStates so a
@@ -121,7 +151,7 @@ class BulletEngine final : public PhysicsEngine {
   Articulation articulation_;
   std::vector<BodyFrame> frames_;            // (nbody)
   ShapeStore shapes_;
-  std::vector<BodyShape*> body_shapes_;      // (nbody)
+  std::vector<BodyShapes> body_shapes_;      // (nbody)
   ContactParameters contact_parameters_;
   PairFilter pair_filter_;
   btDefaultCollisionConfiguration collision_configuration_;
@@ -143,13 +173,23 @@ BulletEngine::BulletEngine(SceneModelPtr model_ptr, const PhysicsConfig& config)
       contact_parameters_(model(), config.contact),
       pair_filter_(model()),
       collision_configuration_(collisionConstructionInfo()) {
+  checkRepresentable(model());
   // Several contact points per convex pair and step (a box on a face gets its corners at once).
   collision_configuration_.setConvexConvexMultipointIterations(3, 3);
   const SceneModel& m = model();
+  const int n = static_cast<int>(m.bodies.size());
+  std::vector<bool> concave(n);
+  for (int b = 0; b < n; ++b) concave[b] = shapes_.hasConcaveMesh(m.bodies[b]);
   const double margin = config.contact.margin;
-  for (const Body& body : m.bodies) {
-    frames_.push_back(bodyFrame(body));
-    body_shapes_.push_back(shapes_.makeBodyShape(body, frames_.back().X_BC, margin, margin));
+  for (int b = 0; b < n; ++b) {
+    // Bullet cannot test two triangle BVHs against each other; GImpact can test itself against both.
+    ConcaveMesh kind = ConcaveMesh::TriangleBvh;
+    if (m.bodies[b].kind == BodyKind::Rigid && concave[b])
+      for (int other = 0; other < n; ++other)
+        if (concave[other] && m.bodies[other].kind != BodyKind::Fixed && pair_filter_.collides(b, other))
+          kind = ConcaveMesh::GImpact;
+    frames_.push_back(bodyFrame(m.bodies[b]));
+    body_shapes_.push_back(shapes_.makeBodyShapes(m.bodies[b], frames_.back().X_BC, margin, margin, kind));
   }
   kinematic_velocity_.assign(m.bodies.size(), Twist{});
   SimState state = makeInitialState(m);
@@ -183,11 +223,12 @@ void BulletEngine::build(const std::vector<BodyState>& states) {
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     const Body& body = m.bodies[b];
     const bool rigid = body.kind == BodyKind::Rigid;
-    btRigidBody::btRigidBodyConstructionInfo info(rigid ? body.mass.mass : 0.0, nullptr, body_shapes_[b],
+    btRigidBody::btRigidBodyConstructionInfo info(rigid ? body.mass.mass : 0.0, nullptr, body_shapes_[b].shape,
                                                   toBt(frames_[b].principal_inertia));
     info.m_startWorldTransform = toBt(states[b].X_WB * frames_[b].X_BC);
     auto rb = std::make_unique<btRigidBody>(info);
     rb->setUserIndex(static_cast<int>(b));
+    rb->setUserPointer(body_shapes_[b].against_fixed);  // see shapeAgainst
     if (body.kind == BodyKind::Kinematic)
       rb->setCollisionFlags((rb->getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT) |
                             btCollisionObject::CF_KINEMATIC_OBJECT);
@@ -332,7 +373,7 @@ void BulletEngine::DoGetContacts(ContactList& contacts) const {
       // Bullet's normal points from B to A; ours from a to b. The solver's impulses act on A
       // along +normalOnB (normal) and +lateralFrictionDir (friction); on B the opposite.
       c.n_W = -toEigen(cp.m_normalWorldOnB);
-      c.depth = -cp.getDistance();
+      c.depth = std::max(0.0, -cp.getDistance());  // 0 for points within the contact distance
       c.normal_force = std::max(0.0, cp.getAppliedImpulse() / dt);
       c.friction_W = -(cp.m_appliedImpulseLateral1 * toEigen(cp.m_lateralFrictionDir1) +
                        cp.m_appliedImpulseLateral2 * toEigen(cp.m_lateralFrictionDir2)) /

@@ -1,5 +1,6 @@
 #include "core/physics/bullet/bullet_world.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
@@ -46,12 +47,19 @@ class TaggingResult : public btManifoldResult {
 
 }  // namespace
 
+const btCollisionShape* shapeAgainst(const btCollisionObject* self, const btCollisionObject* other) {
+  if (other->isStaticObject() && self->getUserPointer() != nullptr)
+    return static_cast<const btCollisionShape*>(self->getUserPointer());
+  return self->getCollisionShape();
+}
+
 void taggingNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
   auto* object0 = static_cast<btCollisionObject*>(pair.m_pProxy0->m_clientObject);
   auto* object1 = static_cast<btCollisionObject*>(pair.m_pProxy1->m_clientObject);
   if (!dispatcher.needsCollision(object0, object1)) return;
-  btCollisionObjectWrapper wrap0(nullptr, object0->getCollisionShape(), object0, object0->getWorldTransform(), -1, -1);
-  btCollisionObjectWrapper wrap1(nullptr, object1->getCollisionShape(), object1, object1->getWorldTransform(), -1, -1);
+  // Always the same shapes for a pair, so the pair's cached algorithm stays valid.
+  btCollisionObjectWrapper wrap0(nullptr, shapeAgainst(object0, object1), object0, object0->getWorldTransform(), -1, -1);
+  btCollisionObjectWrapper wrap1(nullptr, shapeAgainst(object1, object0), object1, object1->getWorldTransform(), -1, -1);
   if (pair.m_algorithm == nullptr)
     pair.m_algorithm = dispatcher.findAlgorithm(&wrap0, &wrap1, nullptr, BT_CONTACT_POINT_ALGORITHMS);
   if (pair.m_algorithm == nullptr) return;
@@ -68,20 +76,20 @@ int pointGeometry(const btManifoldPoint& point, int side) {
 
 // [SECTION] contact parameters -----------------------------------------------------------------
 
-ContactSpring contactSpring(const ContactModelConfig& config, double inv_mass_a, double inv_mass_b) {
+ContactSpring contactSpring(const ContactModelConfig& config, double mass_a, double mass_b) {
   ContactSpring s;
   s.stiffness = config.stiffness;
-  const double inv_mass = inv_mass_a + inv_mass_b;
-  // Damping for the given damping ratio of the contact's translational reduced mass.
-  if (inv_mass > 0) s.damping = 2 * config.damping_ratio * std::sqrt(config.stiffness / inv_mass);
+  // The contract's effective mass: the lighter rigid body's (0 stands for fixed or kinematic).
+  const double m_eff = mass_a > 0 && mass_b > 0 ? std::min(mass_a, mass_b) : std::max(mass_a, mass_b);
+  if (m_eff > 0) s.damping = 2 * config.damping_ratio * std::sqrt(config.stiffness * m_eff);
   return s;
 }
 
 ContactParameters::ContactParameters(const SceneModel& model, const ContactModelConfig& config)
     : model_(model), config_(config) {
-  inv_mass_.assign(model.bodies.size(), 0.0);
+  mass_.assign(model.bodies.size(), 0.0);
   for (size_t b = 0; b < model.bodies.size(); ++b)
-    if (model.bodies[b].kind == BodyKind::Rigid && model.bodies[b].mass.mass > 0) inv_mass_[b] = 1 / model.bodies[b].mass.mass;
+    if (model.bodies[b].kind == BodyKind::Rigid) mass_[b] = model.bodies[b].mass.mass;
   const size_t n = model.materials.size();
   pair_table_.resize(n * n);
   for (size_t a = 0; a < n; ++a)
@@ -109,7 +117,7 @@ void ContactParameters::apply(btCollisionDispatcher& dispatcher) const {
       manifold->removeContactPoint(shallowest);
     }
     const int body0 = manifold->getBody0()->getUserIndex(), body1 = manifold->getBody1()->getUserIndex();
-    const ContactSpring spring = contactSpring(config_, inv_mass_[body0], inv_mass_[body1]);
+    const ContactSpring spring = contactSpring(config_, mass_[body0], mass_[body1]);
     for (int i = 0; i < manifold->getNumContacts(); ++i) {
       btManifoldPoint& cp = manifold->getContactPoint(i);
       const ContactProperties& props = pair(body0, pointGeometry(cp, 0), body1, pointGeometry(cp, 1));

@@ -2,7 +2,8 @@
 //
 //  - taggingNearCallback: Bullet's default near callback, except that every new contact point is
 //    tagged with the geometry indices of its two sides (found from the collision-object wrappers,
-//    so it works through compounds, triangle meshes and GImpact alike).
+//    so it works through compounds, triangle meshes and GImpact alike), and that a body may
+//    collide with fixed bodies through a different shape (shapeAgainst).
 //  - ContactParameters: run on every manifold after collision detection and before the solver:
 //    writes the material pair's friction and restitution and the contact's stiffness and damping
 //    into each point, and trims manifolds to max_contacts_per_pair. This replaces Bullet's
@@ -32,6 +33,10 @@ constexpr int kGeometryTag = -1000;
 
 void taggingNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info);
 
+// The shape `self` collides with against `other`: the collision object's user pointer (a
+// btCollisionShape, see BodyShapes::against_fixed) when `other` is static, else its own shape.
+const btCollisionShape* shapeAgainst(const btCollisionObject* self, const btCollisionObject* other);
+
 // Geometry index of side 0 (the manifold's body 0) or 1 of a point; -1 if untagged.
 int pointGeometry(const btManifoldPoint& point, int side);
 
@@ -40,11 +45,12 @@ struct ContactSpring {
   double stiffness = 0;  // [N/m]
   double damping = 0;    // [N s/m]
 };
-ContactSpring contactSpring(const ContactModelConfig& config, double inv_mass_a, double inv_mass_b);
+// mass_a, mass_b: the two bodies' masses, 0 for fixed and kinematic bodies.
+ContactSpring contactSpring(const ContactModelConfig& config, double mass_a, double mass_b);
 
 class ContactParameters {
  public:
-  // body_of_object: body index stored as each collision object's user index.
+  // Collision objects carry their body index as user index.
   ContactParameters(const SceneModel& model, const ContactModelConfig& config);
   void apply(btCollisionDispatcher& dispatcher) const;
   const ContactProperties& pair(int body_a, int geom_a, int body_b, int geom_b) const;
@@ -53,7 +59,7 @@ class ContactParameters {
   int material(int body, int geom) const;
   const SceneModel& model_;
   ContactModelConfig config_;
-  std::vector<double> inv_mass_;                // (nbody) 1/m for rigid bodies, 0 otherwise
+  std::vector<double> mass_;                    // (nbody) [kg] rigid bodies, 0 otherwise
   std::vector<ContactProperties> pair_table_;   // (nmaterial x nmaterial)
 };
 

@@ -15,6 +15,26 @@ int tagOf(dGeomID g) { return static_cast<int>(reinterpret_cast<std::intptr_t>(d
 // Velocity of the point p_W moving with the body over the coming step.
 Vec3 pointVelocity(const ContactBody& body, const Vec3& p_W) { return body.v_WC + body.w_W.cross(p_W - body.p_WC); }
 
+// ODE's mesh colliders stop at the requested count and keep the first points found, which can
+// all lie on one side of a support polygon (objects rock). So each pair asks for this many and
+// keeps a well-spread subset of max_contacts_per_pair (selectSpreadContacts).
+constexpr int kCandidateContacts = 64;
+
+// Points of a pair closer than this in the contact plane, with normals within ~8 degrees, are one
+// point (the deepest is kept): mesh colliders report a corner once per triangle touching it,
+// some copies at zero depth where a side face crosses the other surface, and redundant rows
+// only make the solve jitter.
+constexpr double kMergeDistance = 1e-3;  // [m]
+constexpr double kSameNormal = 0.99;
+
+// Points closer than this along a direction count as equally far out [m].
+constexpr double kSamePoint = 1e-6;
+// Points shallower than this fraction of the deepest do not span the support polygon.
+constexpr double kShallowFraction = 0.25;
+
+// CFM of a contact resolving a bouncing impact: rigid, like the joints.
+constexpr double kImpactCfm = 1e-10;
+
 // Below this tangential speed the slip direction is noise; ODE's default friction axes are used.
 constexpr double kSlipDirectionSpeed = 1e-9;  // [m/s]
 
@@ -31,7 +51,9 @@ OdeContacts::OdeContacts(const SceneModel& model, const PhysicsConfig& config)
   pair_.resize(static_cast<size_t>(nmaterial_) * nmaterial_);
   for (int i = 0; i < nmaterial_; ++i)
     for (int j = 0; j < nmaterial_; ++j) pair_[i * nmaterial_ + j] = model.contact(i, j);
-  buffer_.resize(contact_.max_contacts_per_pair);
+  buffer_.resize(std::max(kCandidateContacts, contact_.max_contacts_per_pair));
+  candidates_.reserve(buffer_.size());
+  selected_.reserve(buffer_.size());
 }
 
 void OdeContacts::generate(dWorldID world, dSpaceID space, dJointGroupID group, const std::vector<ContactBody>& bodies,
@@ -66,7 +88,8 @@ void OdeContacts::collidePair(dGeomID o1, dGeomID o2) {
     std::swap(b1, b2);
   }
   const int n = dCollide(o1, o2, static_cast<int>(buffer_.size()), buffer_.data(), sizeof(dContactGeom));
-  for (int i = 0; i < n; ++i) {
+  selectSpreadContacts(n);
+  for (int i : selected_) {
     Record r{};
     r.contact.geom = buffer_[i];
     // dCollide reports g1 = o1; ODE's normal points from o2 into o1, i.e. from a to b.
@@ -75,31 +98,98 @@ void OdeContacts::collidePair(dGeomID o1, dGeomID o2) {
     r.body_a = b2;
     r.geom_a = (*tags_)[tagOf(r.contact.geom.g2)].geom;
     const ContactProperties& p = pair_[(*tags_)[tagOf(o1)].material * nmaterial_ + (*tags_)[tagOf(o2)].material];
-    r.contact.surface.mu = p.friction;
-    if (p.restitution > 0) {
-      r.contact.surface.mode |= dContactBounce;
-      r.contact.surface.bounce = p.restitution;
-      r.contact.surface.bounce_vel = contact_.restitution_threshold;
-    }
-    setSurface(r, bodies[b2], bodies[b1]);
+    setSurface(r, p, bodies[b2], bodies[b1]);
     records_.push_back(r);
   }
 }
 
-void OdeContacts::setSurface(Record& r, const ContactBody& a, const ContactBody& b) const {
+void OdeContacts::mergeCoincidentContacts(int n) {
+  candidates_.clear();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 p = toVec3(buffer_[i].pos), normal = toVec3(buffer_[i].normal);
+    bool merged = false;
+    for (int& j : candidates_) {
+      const Vec3 d = p - toVec3(buffer_[j].pos);
+      if ((d - d.dot(normal) * normal).norm() < kMergeDistance && normal.dot(toVec3(buffer_[j].normal)) > kSameNormal) {
+        if (buffer_[i].depth > buffer_[j].depth) j = i;
+        merged = true;
+        break;
+      }
+    }
+    if (!merged) candidates_.push_back(i);
+  }
+}
+
+void OdeContacts::selectSpreadContacts(int n) {
+  mergeCoincidentContacts(n);
+  selected_.clear();
+  const int m = static_cast<int>(candidates_.size());
+  if (m <= contact_.max_contacts_per_pair) {
+    selected_ = candidates_;
+    return;
+  }
+  const int keep = contact_.max_contacts_per_pair;
+  auto chosen = [&](int i) { return std::find(selected_.begin(), selected_.end(), i) != selected_.end(); };
+  // The extreme points along fixed directions of the contact plane (from the first normal),
+  // deepest point first: a choice that stays the same while the candidate points do.
+  dVector3 n_ode = {buffer_[0].normal[0], buffer_[0].normal[1], buffer_[0].normal[2], 0}, t1_ode, t2_ode;
+  dPlaneSpace(n_ode, t1_ode, t2_ode);
+  const Vec3 t1 = toVec3(t1_ode), t2 = toVec3(t2_ode);
+  int deepest = candidates_[0];
+  for (int i : candidates_)
+    if (buffer_[i].depth > buffer_[deepest].depth) deepest = i;
+  selected_.push_back(deepest);
+  // Only points at least kShallowFraction as deep as the deepest compete: a support polygon
+  // spanned by barely touching points carries little. Ties within kSamePoint go to depth.
+  const double min_depth = kShallowFraction * buffer_[deepest].depth;
+  static const double kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+  for (const auto& d : kDirections) {
+    if (static_cast<int>(selected_.size()) >= keep) break;
+    const Vec3 dir = d[0] * t1 + d[1] * t2;
+    double far = -dInfinity;
+    for (int i : candidates_)
+      if (buffer_[i].depth >= min_depth) far = std::max(far, toVec3(buffer_[i].pos).dot(dir));
+    int best = -1;
+    for (int i : candidates_)
+      if (buffer_[i].depth >= min_depth && toVec3(buffer_[i].pos).dot(dir) >= far - kSamePoint &&
+          (best < 0 || buffer_[i].depth > buffer_[best].depth))
+        best = i;
+    if (!chosen(best)) selected_.push_back(best);
+  }
+  // A budget beyond the nine extremes takes the deepest of the rest.
+  while (static_cast<int>(selected_.size()) < keep) {
+    int next = -1;
+    for (int i : candidates_)
+      if (!chosen(i) && (next < 0 || buffer_[i].depth > buffer_[next].depth)) next = i;
+    selected_.push_back(next);
+  }
+}
+
+void OdeContacts::setSurface(Record& r, const ContactProperties& p, const ContactBody& a, const ContactBody& b) const {
   dSurfaceParameters& s = r.contact.surface;
+  const Vec3 p_W = toVec3(r.contact.geom.pos);
+  const Vec3 n_W = toVec3(r.contact.geom.normal);
+  const Vec3 v_rel = pointVelocity(b, p_W) - pointVelocity(a, p_W);  // of b relative to a
   // Friction pyramid scaled by the normal force (Approx1), both axes with mu.
-  s.mode |= dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+  s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+  s.mu = p.friction;
   const double m_eff = a.rigid ? std::min(a.mass, b.mass) : b.mass;
   const SoftContact soft = softContact(contact_, m_eff, dt_);
   s.soft_erp = soft.erp;
   s.soft_cfm = soft.cfm;
+  // An impact above the threshold bounces as a rigid contact: ODE's bounce sets the separating
+  // speed to restitution x approach speed, which a soft (CFM) row would only partly reach, and
+  // a damped spring alone loses the energy the restitution says to keep.
+  const double approach = -v_rel.dot(n_W);
+  if (p.restitution > 0 && approach > contact_.restitution_threshold) {
+    s.mode |= dContactBounce;
+    s.bounce = p.restitution;
+    s.bounce_vel = contact_.restitution_threshold;
+    s.soft_cfm = kImpactCfm;
+  }
   // A pyramid resists up to sqrt(2) mu N along its diagonals; aligning its first axis with the
   // direction the contact is about to slip makes it resist exactly mu N where it matters (onset
   // of sliding and sliding), as a friction cone would.
-  const Vec3 p_W = toVec3(r.contact.geom.pos);
-  const Vec3 n_W = toVec3(r.contact.geom.normal);
-  const Vec3 v_rel = pointVelocity(b, p_W) - pointVelocity(a, p_W);
   const Vec3 v_t = v_rel - v_rel.dot(n_W) * n_W;
   const double speed = v_t.norm();
   if (speed > kSlipDirectionSpeed) {

@@ -15,7 +15,6 @@ namespace graspsim {
 
 // What contact generation needs to know about one body, refreshed before each step.
 struct ContactBody {
-  dBodyID id = nullptr;  // null for fixed bodies (they collide as the static world)
   bool rigid = false;
   double mass = 0;       // [kg], rigid bodies only
   int parent = -1;       // model.parentBody(): contacts with it are never made
@@ -59,13 +58,17 @@ class OdeContacts {
   };
   static void nearCallback(void* self, dGeomID o1, dGeomID o2);
   void collidePair(dGeomID o1, dGeomID o2);
-  void setSurface(Record& r, const ContactBody& a, const ContactBody& b) const;
+  void mergeCoincidentContacts(int n);
+  void selectSpreadContacts(int n);
+  void setSurface(Record& r, const ContactProperties& p, const ContactBody& a, const ContactBody& b) const;
 
   ContactModelConfig contact_;
   double dt_;
   int nmaterial_;
   std::vector<ContactProperties> pair_;  // (nmaterial x nmaterial) model.contact() table
-  std::vector<dContactGeom> buffer_;     // (max_contacts_per_pair) dCollide output
+  std::vector<dContactGeom> buffer_;     // (kCandidateContacts) dCollide output of one pair
+  std::vector<int> candidates_;          // indices into buffer_ after merging coincident points
+  std::vector<int> selected_;            // indices into buffer_ kept for the pair
   std::vector<Record> records_;          // this step's contacts, in creation order
   std::vector<dJointFeedback> feedback_;  // (records) forces ODE writes during the step
   // Valid only during generate():

@@ -89,13 +89,23 @@ OdeEngine::OdeEngine(SceneModelPtr model, const PhysicsConfig& config)
   ensureOdeForThisThread();
   const OdeErrorScope errors;
   const auto lock = lockOdeCollision();  // trimesh data and geoms are built here
+  try {
+    build();
+  } catch (...) {
+    ode_.destroy();  // now, under the lock, rather than in the member destructors
+    meshes_.clear();
+    throw;
+  }
+}
+
+void OdeEngine::build() {
   ode_.create();
   configureWorld();
-  const std::vector<Pose> X_WB_zero = zeroConfiguration(this->model());
+  const std::vector<Pose> X_WB_zero = zeroConfiguration(model());
   createBodies(X_WB_zero);
   std::vector<dBodyID> ids;
   for (const OdeBody& b : bodies_) ids.push_back(b.id);
-  joints_ = createOdeJoints(ode_.world, this->model(), describeArticulation(this->model()), ids, X_WB_zero);
+  joints_ = createOdeJoints(ode_.world, model(), describeArticulation(model()), ids, X_WB_zero);
   for (size_t j = 0; j < joints_.size(); ++j) {
     bodies_[joints_[j].child_body].joints.push_back(static_cast<int>(j));
     if (joints_[j].parent_body >= 0) bodies_[joints_[j].parent_body].joints.push_back(static_cast<int>(j));
@@ -104,10 +114,9 @@ OdeEngine::OdeEngine(SceneModelPtr model, const PhysicsConfig& config)
 
 OdeEngine::~OdeEngine() {
   ensureOdeForThisThread();
-  const auto lock = lockOdeCollision();
-  if (failed_) ode_.leak();
+  const auto lock = lockOdeCollision(!meshes_.empty());
+  if (failed_) ode_.leak();  // leaked geoms still point at the mesh data but are never used
   ode_.destroy();
-  if (failed_) meshes_.release_all_for_leak();
   meshes_.clear();
 }
 
@@ -152,7 +161,6 @@ void OdeEngine::createBodies(const std::vector<Pose>& X_WB_zero) {
     if (ob.id) setOdeState(static_cast<int>(i), BodyState{X_WB_zero[i], Twist{}});
     createGeoms(static_cast<int>(i), X_WB_zero[i]);
     ContactBody& cb = contact_bodies_[i];
-    cb.id = ob.id;
     cb.rigid = body.kind == BodyKind::Rigid;
     cb.mass = ob.mass;
     cb.parent = m.parentBody(static_cast<int>(i));
@@ -207,6 +215,7 @@ void OdeEngine::setOdeState(int b, const BodyState& s) {
 void OdeEngine::DoSetBodyStates(const std::vector<BodyState>& states) {
   ensureOdeForThisThread();
   if (failed_) return;
+  const OdeErrorScope errors;
   for (size_t b = 0; b < bodies_.size(); ++b) {
     if (!bodies_[b].id) continue;  // fixed bodies do not move
     const bool ok = sane(states[b]);
@@ -312,10 +321,14 @@ void OdeEngine::DoStep(const StepInput& input) {
   ensureOdeForThisThread();
   if (failed_) return;
   try {
+    const OdeErrorScope errors;
     applyInputs(input);
     predictMotion(input);
-    dJointGroupEmpty(ode_.contact_group);
-    contacts_.generate(ode_.world, ode_.space, ode_.contact_group, contact_bodies_, tags_);
+    {
+      const auto lock = lockOdeCollision(!meshes_.empty());
+      dJointGroupEmpty(ode_.contact_group);
+      contacts_.generate(ode_.world, ode_.space, ode_.contact_group, contact_bodies_, tags_);
+    }
     quickStepWithSeed(ode_.world, config().dt, seed_);
     placeKinematicBodies(input);
     checkRigidStates();

@@ -57,6 +57,7 @@ class OdeEngine final : public PhysicsEngine {
   void DoGetContacts(ContactList& contacts) const override;
   EngineCapabilities DoCapabilities() const override;
 
+  void build();
   void configureWorld();
   void createBodies(const std::vector<Pose>& X_WB_zero);
   void createGeoms(int b, const Pose& X_WB_zero);

@@ -66,8 +66,8 @@ void ensureOdeForThisThread() {
 OdeErrorScope::OdeErrorScope() { ++error_scopes; }
 OdeErrorScope::~OdeErrorScope() { --error_scopes; }
 
-std::unique_lock<std::mutex> lockOdeCollision() {
-  if (collisionIsThreadLocal()) return {};
+std::unique_lock<std::mutex> lockOdeCollision(bool meshes) {
+  if (!meshes || collisionIsThreadLocal()) return {};
   return std::unique_lock<std::mutex>(collisionMutex());
 }
 

@@ -35,9 +35,10 @@ class OdeErrorScope {
   OdeErrorScope& operator=(const OdeErrorScope&) = delete;
 };
 
-// Lock to hold while creating, colliding or destroying geoms; does not lock when ODE has
-// thread-local collision data.
-std::unique_lock<std::mutex> lockOdeCollision();
+// Lock to hold while creating, colliding or destroying trimesh geoms. It does not lock when ODE has
+// thread-local collision data, or when `meshes` is false: ODE's primitive colliders use no shared
+// state.
+std::unique_lock<std::mutex> lockOdeCollision(bool meshes = true);
 
 // dWorldQuickStep with ODE's global random generator set to `seed` and `seed` advanced to the
 // generator's state afterwards, under a process-wide lock: each engine sees its own random

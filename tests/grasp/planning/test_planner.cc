@@ -92,7 +92,7 @@ TEST(ApproachPlanner, RejectsDescentIntoTheVolumeAndUnreachableApproaches) {
   // A small block right under finger 1's proximal link (between its base and its open fingertip):
   // its touch point is outside the block, but the link comes down onto the block's volume.
   const std::vector<FingerPath> paths = planner.hand().fingerPaths(0, 0, 0, kPi / 3);
-  const Vec2 under_link = -0.05 * paths[0].direction;  // the fingertip opens at ~0.06 m
+  const Vec2 under_link = -0.068 * paths[0].direction;  // the link crosses zmax ~0.07 m out; the tip opens at ~0.08 m
   BoundingVolume v;
   v.contour = rectangle(under_link.x(), under_link.y(), 0.012, 0.012);
   v.zmax = config.zmax;
