@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include <Eigen/LU>
 
@@ -48,6 +49,16 @@ QualityOptions options(double rho, int edges = 8) {
 Vec3 randomUnit(std::mt19937& rng) {
   std::normal_distribution<double> g;
   return Vec3(g(rng), g(rng), g(rng)).normalized();
+}
+
+// A random force-closure grasp of 3 to 5 contacts on a sphere about the origin.
+Contacts randomClosureGraspFor(std::mt19937& rng) {
+  for (;;) {
+    Contacts c;
+    const int k = 3 + static_cast<int>(rng() % 3);
+    for (int i = 0; i < k; ++i) c.push_back(onSphere(Vec3::Zero(), 0.05, randomUnit(rng), 0.6));
+    if (evaluateGrasp(c, Vec3::Zero(), options(0.05)).force_closure) return c;
+  }
 }
 
 // [SECTION] independent ε computations --------------------------------------------------------
@@ -334,6 +345,52 @@ TEST(GraspQuality, BoxHeldOnFourSidesAndBottomIsForceClosure) {
   Contacts frictionless = c;
   for (auto& k : frictionless) k.mu = 0;
   EXPECT_FALSE(evaluateGrasp(frictionless, Vec3::Zero(), options(h.norm())).force_closure);
+}
+
+TEST(GraspQuality, RandomGraspsAgreeWithBruteForceFacets) {
+  // Small random sets (4 contacts × 4 edges: 8008 six-subsets) with and without closure.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int closures = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Contacts c;
+    for (int i = 0; i < 4; ++i) c.push_back(onSphere(Vec3::Zero(), 0.05, randomUnit(rng), 0.2 + unit(rng)));
+    const QualityOptions o = options(0.05, 4);
+    const GraspQuality q = evaluateGrasp(c, Vec3::Zero(), o);
+    const double brute = bruteForceEpsilon(primitiveWrenches(c, Vec3::Zero(), o));
+    EXPECT_EQ(q.force_closure, brute > 1e-9) << "trial " << trial;
+    if (q.force_closure) {
+      ++closures;
+      EXPECT_NEAR(q.epsilon, brute, 1e-9 * brute);
+    } else {
+      // Outside: the distance to the hull is at least the largest facet-plane violation.
+      EXPECT_LE(q.epsilon, std::min(brute, 0.0) + 1e-12);
+    }
+  }
+  EXPECT_GT(closures, 5);
+  EXPECT_LT(closures, 40);
+}
+
+TEST(GraspQuality, ConcurrentEvaluationsAgree) {
+  // Campaigns evaluate trials on several threads; Qhull's reentrant API keeps them apart.
+  std::mt19937 rng(31);
+  std::vector<Contacts> sets;
+  for (int i = 0; i < 8; ++i) sets.push_back(randomClosureGraspFor(rng));
+  std::vector<GraspQuality> serial;
+  for (const auto& c : sets) serial.push_back(evaluateGrasp(c, Vec3::Zero(), options(0.05)));
+  std::vector<std::vector<GraspQuality>> parallel(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int rep = 0; rep < 5; ++rep)
+        for (const auto& c : sets) parallel[t].push_back(evaluateGrasp(c, Vec3::Zero(), options(0.05)));
+    });
+  for (auto& th : threads) th.join();
+  for (const auto& results : parallel)
+    for (size_t i = 0; i < results.size(); ++i) {
+      EXPECT_EQ(results[i].epsilon, serial[i % sets.size()].epsilon);
+      EXPECT_EQ(results[i].volume, serial[i % sets.size()].volume);
+    }
 }
 
 // [SECTION] invariances -----------------------------------------------------------------------

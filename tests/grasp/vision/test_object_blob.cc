@@ -21,7 +21,8 @@ struct Footprint {
   Vec2 centroid = Vec2::Zero();
 };
 
-// Union of the object's triangles projected from camera centre C onto z = 0, on a 0.25 mm grid.
+// Union of the object's triangles projected from camera centre C onto z = 0, on a 0.25 mm grid,
+// with holes filled.
 Footprint trueFootprint(const SceneModel& m, const SimState& s, int body, const Vec3& C) {
   std::vector<std::array<Vec2, 3>> tris;
   Eigen::AlignedBox2d box;
@@ -55,6 +56,24 @@ Footprint trueFootprint(const SceneModel& m, const SimState& s, int body, const 
       }
     }
   }
+  // The blob's outline is its outer boundary, so holes (a mug's handle loop seen from above) are
+  // part of the footprint: everything not reachable from the grid's border counts.
+  std::vector<char> outside(hit.size(), 0);
+  std::vector<int> stack;
+  for (int ix = 0; ix < nx; ++ix) stack.push_back(ix), stack.push_back((ny - 1) * nx + ix);
+  for (int iy = 0; iy < ny; ++iy) stack.push_back(iy * nx), stack.push_back(iy * nx + nx - 1);
+  while (!stack.empty()) {
+    const int k = stack.back();
+    stack.pop_back();
+    if (outside[k] || hit[k]) continue;
+    outside[k] = 1;
+    const int ix = k % nx, iy = k / nx;
+    if (ix > 0) stack.push_back(k - 1);
+    if (ix + 1 < nx) stack.push_back(k + 1);
+    if (iy > 0) stack.push_back(k - nx);
+    if (iy + 1 < ny) stack.push_back(k + nx);
+  }
+  for (size_t k = 0; k < hit.size(); ++k) hit[k] = !outside[k];
   Footprint f;
   for (int iy = 0; iy < ny; ++iy)
     for (int ix = 0; ix < nx; ++ix)

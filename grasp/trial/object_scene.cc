@@ -1,0 +1,80 @@
+#include "grasp/trial/object_scene.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/mesh_import.h"
+#include "core/io/scene_xml.h"
+#include "core/scene/compile.h"
+
+namespace graspsim {
+
+namespace fs = std::filesystem;
+
+std::string ObjectSource::label() const {
+  if (!mesh.empty()) return name.empty() ? fs::path(mesh).stem().string() : name;
+  return name;
+}
+
+std::vector<std::string> databaseObjects(const std::string& asset_dir) {
+  const std::string path = asset_dir + "/objects/objects.json";
+  std::ifstream in(path);
+  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open the object database index");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(SourceLoc{path, 0}, std::string("malformed JSON: ") + e.what());
+  }
+  std::vector<std::string> names;
+  for (const auto& o : j.at("objects")) names.push_back(o.at("name").get<std::string>());
+  return names;
+}
+
+ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
+  SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml");
+  std::string body_name;
+  if (source.mesh.empty()) {
+    const auto names = databaseObjects(asset_dir);
+    if (std::find(names.begin(), names.end(), source.name) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw InputError(SourceLoc{"--object", 0}, "no database object '" + source.name + "' (objects: " + list + ")");
+    }
+    const SceneSpec object = loadSceneSpecFile(asset_dir + "/objects/" + source.name + ".xml");
+    for (const auto& b : object.bodies) spec.bodies.push_back(b);
+    body_name = source.name;
+  } else {
+    if (!(std::isfinite(source.scale) && source.scale > 0 && source.scale < 1000))
+      throw InputError(SourceLoc{"--scale", 0}, "must be a number in (0, 1000)");
+    if (!(std::isfinite(source.density) && source.density > 0)) throw InputError(SourceLoc{"--density", 0}, "must be > 0");
+    TriMesh mesh = importMesh(source.mesh, SourceLoc{"--mesh", 0});
+    mesh.scale(Vec3::Constant(source.scale));
+    // Stand it on the table centre: lowest point at z = 0, bounding box centred on the z axis.
+    const Eigen::AlignedBox3d box = mesh.bounds();
+    mesh.transform(makePose(Vec3(-box.center().x(), -box.center().y(), -box.min().z())));
+    BodySpec b;
+    b.name = body_name = "object";
+    b.kind = BodyKind::Rigid;
+    b.material = source.material;
+    b.density = source.density;
+    b.loc = SourceLoc{source.mesh, 0};
+    GeometrySpec g;
+    g.name = "shell";
+    g.shape = MeshShape{std::make_shared<const TriMesh>(std::move(mesh)), source.mesh};
+    g.color = Rgba{0.95f, 0.35f, 0.05f, 1.0f};  // bright for the camera
+    g.loc = b.loc;
+    b.geometries.push_back(std::move(g));
+    spec.bodies.push_back(std::move(b));
+  }
+  spec.name = "trial_" + source.label();
+  ObjectScene scene;
+  scene.model = compileScene(spec);
+  scene.object_body = scene.model->body(body_name);
+  return scene;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,32 @@
+// The scene of one trial: the bundled robot cell plus one object, either from the database
+// (assets/objects/NAME.xml) or any mesh file the user gives (--mesh FILE --scale S).
+#pragma once
+
+#include <string>
+
+#include "core/scene/model.h"
+
+namespace graspsim {
+
+struct ObjectSource {
+  std::string name;   // database object name; or, with `mesh`, the body name to use
+  std::string mesh;   // a mesh file (any format the loader accepts); empty: database object
+  double scale = 1.0;
+  double density = 400;            // [kg/m^3] for --mesh objects (the database gives its own)
+  std::string material = "plastic";
+  std::string label() const;       // what to call it in messages and file names
+};
+
+struct ObjectScene {
+  SceneModelPtr model;
+  int object_body = -1;
+};
+
+// Robot cell (assets/scenes/robot_cell.xml) + the object as a floating rigid body at the origin.
+// Throws InputError naming the object or file.
+ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source);
+
+// The names of the database objects (assets/objects/objects.json order).
+std::vector<std::string> databaseObjects(const std::string& asset_dir);
+
+}  // namespace graspsim
