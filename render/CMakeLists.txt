@@ -4,10 +4,14 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
 
-file(GLOB GRASPSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+# Dear ImGui composes the reports (render/report/); private like GL, its headers stay out of ours.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+file(GLOB GRASPSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc)
 add_library(graspsim_render STATIC ${GRASPSIM_RENDER_SOURCES})
 target_link_libraries(graspsim_render
   PUBLIC graspsim_core
-  PRIVATE graspsim_warnings PkgConfig::OSMESA opencv_core opencv_imgcodecs opencv_imgproc)
+  PRIVATE graspsim_warnings PkgConfig::OSMESA PkgConfig::IMGUI opencv_core opencv_imgcodecs opencv_imgproc)
 # OpenCV's headers as system headers, so their warnings are not ours.
 target_include_directories(graspsim_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

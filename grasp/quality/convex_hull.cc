@@ -1,6 +1,7 @@
 // Qhull (reentrant C API, libqhull_r) lives here and nowhere else in graspsim.
 #include "grasp/quality/convex_hull.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -50,10 +51,10 @@ void collectFacets(qhT* qh, int dim, ConvexHull& hull) {
 
 }  // namespace
 
-ConvexHull convexHull(const MatX& points) {
+ConvexHull convexHull(const MatX& points, double rank_tolerance) {
   ConvexHull hull;
   hull.dim = static_cast<int>(points.rows());
-  hull.affine_dim = affineDimension(points);
+  hull.affine_dim = affineDimension(points, rank_tolerance);
   if (hull.dim < 2 || hull.dim > 8) {
     hull.status = ConvexHull::Status::Failed;
     hull.message = "convexHull: dimension must be 2..8";

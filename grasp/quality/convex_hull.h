@@ -39,6 +39,8 @@ struct ConvexHull {
 int affineDimension(const MatX& points, double rel_tol = 1e-9);
 
 // Convex hull of the columns of `points` (dim × n, 2 <= dim <= 8), triangulated (Qhull "Qt").
-ConvexHull convexHull(const MatX& points);
+// Sets whose affineDimension(points, rank_tolerance) is below dim are Degenerate without asking
+// Qhull; rank_tolerance = 0 leaves even exactly flat sets to Qhull, which then reports Failed.
+ConvexHull convexHull(const MatX& points, double rank_tolerance = 1e-9);
 
 }  // namespace graspsim::grasp

@@ -1,5 +1,6 @@
 #include "grasp/quality/torque_scale.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace graspsim::grasp {

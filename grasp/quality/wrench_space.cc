@@ -1,5 +1,6 @@
 #include "grasp/quality/wrench_space.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>

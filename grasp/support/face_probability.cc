@@ -82,8 +82,12 @@ double solidAngle(const std::vector<Vec3>& polygon, const Vec3& eye) {
   return std::abs(total);
 }
 
-std::vector<FaceAnalysis> analyseFaces(const std::vector<HullFace>& faces, const std::vector<Vec3>& hull_points,
+std::vector<FaceAnalysis> analyseFaces(const std::vector<HullFace>& faces, const std::vector<Vec3>& points,
                                        const Vec3& com, double min_margin) {
+  // Tipping needs only the hull's vertices: inner points never touch the table first.
+  std::vector<Vec3> hull_points;
+  for (const HullFace& f : faces)
+    for (int v : f.vertices) hull_points.push_back(points[v]);
   double size = 0;
   for (const Vec3& p : hull_points) size = std::max(size, (p - com).norm());
   const double tol = 1e-9 * size;
@@ -98,7 +102,10 @@ std::vector<FaceAnalysis> analyseFaces(const std::vector<HullFace>& faces, const
     a.margin = e.margin;
     edge[f] = e.edge;
     a.stable = a.margin > std::max(min_margin, tol);
-    a.solid_angle = solidAngle(faces[f].polygon, com);
+    // From the hull's own triangles, not the merged polygon: they tile the sphere around the COM
+    // exactly, while merged polygons of nearly coplanar triangles may overlap a little.
+    for (const auto& t : faces[f].triangles)
+      a.solid_angle += solidAngle({points[t[0]], points[t[1]], points[t[2]]}, com);
   }
   for (int f = 0; f < n; ++f)
     if (!out[f].stable) out[f].tips_to = tippingTarget(faces, f, edge[f], hull_points, tol);

@@ -15,16 +15,17 @@ namespace graspsim::grasp {
 struct FaceAnalysis {
   double height = 0;       // [m] distance from the COM to the face plane (COM height resting on it)
   double margin = 0;       // [m] signed distance from the COM's projection to the polygon's edges, > 0 inside
-  double solid_angle = 0;  // [sr] subtended at the COM; the faces' sum is 4π
+  double solid_angle = 0;  // [sr] subtended at the COM by the face's hull triangles; the faces' sum is 4π
   bool stable = false;     // margin > the stability threshold
   int tips_to = -1;        // unstable faces: the face it tips onto
   int rests_on = -1;       // the stable face it ends on (itself when stable; −1 if the chain broke)
   double probability = 0;  // stable faces: share of all orientations ending here (sum 1); else 0
 };
 
-// `hull_points` are the points the faces were built from (for finding where a tipping face lands).
-// Faces with margin <= min_margin count as unstable. Requires the COM strictly inside the hull.
-std::vector<FaceAnalysis> analyseFaces(const std::vector<HullFace>& faces, const std::vector<Vec3>& hull_points,
+// `points` are the points the faces were built from (their indices are the faces' vertices and
+// triangles). Faces with margin <= min_margin count as unstable. Requires the COM strictly inside
+// the hull.
+std::vector<FaceAnalysis> analyseFaces(const std::vector<HullFace>& faces, const std::vector<Vec3>& points,
                                        const Vec3& com, double min_margin);
 
 // Solid angle [sr] of a convex polygon seen from `eye` (Van Oosterom & Strackee's triangle formula

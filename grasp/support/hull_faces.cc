@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -22,6 +23,7 @@ struct Group {
   Vec3 normal, weighted_normal = Vec3::Zero();
   double offset;
   std::set<int> vertices;
+  std::vector<std::array<int, 3>> triangles;
 };
 
 // Counter-clockwise convex hull of 2D points (Andrew's monotone chain); points on an edge, up to
@@ -58,6 +60,7 @@ HullFace makeFace(const Group& g, const std::vector<Vec3>& points, double eps_ar
   face.offset = -std::numeric_limits<double>::infinity();
   for (int i : g.vertices) face.offset = std::max(face.offset, face.normal.dot(points[i]));
   face.vertices.assign(g.vertices.begin(), g.vertices.end());
+  face.triangles = g.triangles;
   const Vec3 u = face.normal.unitOrthogonal(), w = face.normal.cross(u);  // (u, w, normal) right-handed
   std::vector<Eigen::Vector2d> flat;
   for (int i : face.vertices) flat.emplace_back(u.dot(points[i]), w.dot(points[i]));
@@ -65,8 +68,9 @@ HullFace makeFace(const Group& g, const std::vector<Vec3>& points, double eps_ar
     const Vec3& q = points[face.vertices[i]];
     face.polygon.push_back(q - (face.normal.dot(q) - face.offset) * face.normal);
   }
-  for (size_t i = 1; i + 1 < face.polygon.size(); ++i)
-    face.area += 0.5 * (face.polygon[i] - face.polygon[0]).cross(face.polygon[i + 1] - face.polygon[0]).dot(face.normal);
+  const auto& poly = face.polygon;
+  for (size_t i = 1; i + 1 < poly.size(); ++i)
+    face.area += 0.5 * (poly[i] - poly[0]).cross(poly[i + 1] - poly[0]).dot(face.normal);
   return face;
 }
 
@@ -101,11 +105,12 @@ std::vector<HullFace> hullFaces(const std::vector<Vec3>& points, const HullFaceT
       }
     }
     if (!home) {
-      groups.push_back({f.normal, Vec3::Zero(), f.offset, {}});
+      groups.push_back({f.normal, Vec3::Zero(), f.offset, {}, {}});
       home = &groups.back();
     }
     home->weighted_normal += f.area * f.normal;
     home->vertices.insert(f.v.begin(), f.v.end());
+    home->triangles.push_back(f.v);
   }
 
   double size = 0;

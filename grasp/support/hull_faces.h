@@ -3,6 +3,7 @@
 // face, because mesh files round their coordinates and a face split by round-off is still one face.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/common/math.h"
@@ -14,6 +15,7 @@ struct HullFace {
   double offset = 0;            // the face plane is normal·x = offset; the hull has normal·x <= offset
   std::vector<Vec3> polygon;    // convex corners on the plane, counter-clockwise seen from outside
   std::vector<int> vertices;    // indices of the input points on this face (corners and others)
+  std::vector<std::array<int, 3>> triangles;  // the hull triangles merged into it (input indices)
   double area = 0;              // [m^2] of `polygon`
 };
 

@@ -78,15 +78,13 @@ std::vector<SupportPose> computeSupportPoses(const std::vector<Vec3>& points_B, 
     if (f.offset - f.normal.dot(com_B) <= 1e-9 * size)
       throw std::invalid_argument("centre of mass is not strictly inside the convex hull");
 
-  std::vector<Vec3> hull_points;
-  for (const HullFace& f : faces)
-    for (int v : f.vertices) hull_points.push_back(points_B[v]);
-  const std::vector<FaceAnalysis> an = analyseFaces(faces, hull_points, com_B, options.min_margin);
+  const std::vector<FaceAnalysis> an = analyseFaces(faces, points_B, com_B, options.min_margin);
 
   const int n = static_cast<int>(faces.size());
   Families families(n);
   if (options.merge_families) joinAdjacentStableFaces(faces, an, options.family_angle, families);
-  // Per family: the most probable member stands for it (lower COM among equals).
+  // Per family: the member with the lowest COM stands for it, since on a gently curved surface the
+  // object rolls towards its lowest resting place (more probable among equal heights).
   std::map<int, std::vector<int>> members;
   for (int f = 0; f < n; ++f)
     if (an[f].stable) members[families.root(f)].push_back(f);
@@ -96,8 +94,8 @@ std::vector<SupportPose> computeSupportPoses(const std::vector<Vec3>& points_B, 
     double total = 0;
     for (int f : list) {
       total += an[f].probability;
-      if (an[f].probability > an[best].probability + 1e-12 ||
-          (an[f].probability >= an[best].probability - 1e-12 && an[f].height < an[best].height - 1e-12))
+      if (an[f].height < an[best].height - 1e-9 ||
+          (an[f].height <= an[best].height + 1e-9 && an[f].probability > an[best].probability + 1e-12))
         best = f;
     }
     SupportPose pose = restingPose(faces[best], an[best], points_B, com_B);

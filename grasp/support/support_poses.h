@@ -18,7 +18,7 @@ struct SupportOptions {
                                     //     (and always deeper than 1e-9 of the object's size)
   // Adjacent stable faces whose normals differ by less than family_angle are one resting mode,
   // e.g. the facets of a tessellated can lying on its side, or of a ball. The mode's pose is its
-  // most probable face; its probability the sum. false: every stable face is its own pose.
+  // face with the lowest COM; its probability the sum. false: every stable face is its own pose.
   bool merge_families = true;
   double family_angle = 0.25;  // [rad]
 };

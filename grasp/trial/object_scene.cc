@@ -35,6 +35,7 @@ std::vector<std::string> databaseObjects(const std::string& asset_dir) {
 }
 
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
+  Vec3 mesh_shift_out = Vec3::Zero();
   SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml");
   std::string body_name;
   if (source.mesh.empty()) {
@@ -55,13 +56,15 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
     mesh.scale(Vec3::Constant(source.scale));
     // Stand it on the table centre: lowest point at z = 0, bounding box centred on the z axis.
     const Eigen::AlignedBox3d box = mesh.bounds();
-    mesh.transform(makePose(Vec3(-box.center().x(), -box.center().y(), -box.min().z())));
+    const Vec3 shift(-box.center().x(), -box.center().y(), -box.min().z());
+    mesh.transform(makePose(shift));
     BodySpec b;
     b.name = body_name = "object";
     b.kind = BodyKind::Rigid;
     b.material = source.material;
     b.density = source.density;
     b.loc = SourceLoc{source.mesh, 0};
+    mesh_shift_out = shift;
     GeometrySpec g;
     g.name = "shell";
     g.shape = MeshShape{std::make_shared<const TriMesh>(std::move(mesh)), source.mesh};
@@ -72,9 +75,34 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
   }
   spec.name = "trial_" + source.label();
   ObjectScene scene;
+  scene.source = source;
+  scene.mesh_shift = mesh_shift_out;
   scene.model = compileScene(spec);
   scene.object_body = scene.model->body(body_name);
   return scene;
+}
+
+}  // namespace graspsim
+
+namespace graspsim {
+
+void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path) {
+  const std::string cell = fs::absolute(asset_dir + "/scenes/robot_cell.xml").string();
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << "<?xml version=\"1.0\"?>\n<!-- Written by graspsim: the scene of this trial. -->\n<graspsim name=\""
+      << scene.model->name << "\">\n  <include file=\"" << cell << "\"/>\n";
+  const ObjectSource& s = scene.source;
+  if (s.mesh.empty()) {
+    out << "  <include file=\"" << fs::absolute(asset_dir + "/objects/" + s.name + ".xml").string() << "\"/>\n";
+  } else {
+    const Vec3& t = scene.mesh_shift;
+    out.precision(17);
+    out << "  <body name=\"object\" kind=\"rigid\" material=\"" << s.material << "\" density=\"" << s.density
+        << "\">\n    <geom name=\"shell\" type=\"mesh\" file=\"" << fs::absolute(s.mesh).string() << "\" scale=\""
+        << s.scale << "\" pos=\"" << t.x() << " " << t.y() << " " << t.z() << "\" color=\"0.95 0.35 0.05\"/>\n  </body>\n";
+  }
+  out << "</graspsim>\n";
 }
 
 }  // namespace graspsim

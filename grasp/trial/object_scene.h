@@ -20,7 +20,13 @@ struct ObjectSource {
 struct ObjectScene {
   SceneModelPtr model;
   int object_body = -1;
+  ObjectSource source;
+  Vec3 mesh_shift = Vec3::Zero();  // --mesh objects: translation applied to stand them on the table centre
 };
+
+// A scene XML equivalent to the object scene (includes the robot cell and the object), so tools
+// that only read scene files (the report) can rebuild it.
+void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path);
 
 // Robot cell (assets/scenes/robot_cell.xml) + the object as a floating rigid body at the origin.
 // Throws InputError naming the object or file.

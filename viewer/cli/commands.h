@@ -7,6 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+namespace graspsim {
+struct ObjectSource;
+}
+
 namespace graspsim::cli {
 
 using Runner = std::function<int()>;
@@ -14,9 +18,17 @@ using Runner = std::function<int()>;
 // Where the bundled assets are (GRASPSIM_ASSETS overrides the build-time path).
 std::string assetDir();
 
+// --object NAME | --mesh FILE [--scale --density --material], shared by plan, trial and run.
+void addObjectOptions(CLI::App* cmd, ObjectSource& object);
+
 Runner addValidateCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addSimCommand(CLI::App& app);
 Runner addQualityCommand(CLI::App& app);
+Runner addPlanCommand(CLI::App& app);
+Runner addTrialCommand(CLI::App& app);
+Runner addRunCommand(CLI::App& app);
+// "bullet, ode": the engines compiled in, for --help texts.
+std::string engineList();
 
 }  // namespace graspsim::cli

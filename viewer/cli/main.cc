@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   add(cli::addRenderCommand);
   add(cli::addSimCommand);
   add(cli::addQualityCommand);
+  add(cli::addPlanCommand);
+  add(cli::addTrialCommand);
+  add(cli::addRunCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,8 +10,10 @@
 #include <vector>
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
 #include <BulletDynamics/ConstraintSolver/btHingeConstraint.h>
 #include <BulletDynamics/ConstraintSolver/btSliderConstraint.h>
@@ -155,6 +157,11 @@ class BulletEngine final : public PhysicsEngine {
   ContactParameters contact_parameters_;
   PairFilter pair_filter_;
   btDefaultCollisionConfiguration collision_configuration_;
+  // Convex-vs-triangle pairs (meshes) without Bullet's tilt-and-retry extra points: a mesh gives
+  // a point per triangle anyway, and tilting a triangle reports its tilted normal (and a made-up
+  // depth) as the contact's, which throws boxes sideways into the mesh.
+  btGjkEpaPenetrationDepthSolver epa_;
+  btConvexConvexAlgorithm::CreateFunc triangle_pairs_{&epa_};
   std::vector<Twist> kinematic_velocity_;    // (nbody) velocity over the last step, kinematic bodies
   std::unique_ptr<BulletWorld> world_;
 };
@@ -170,7 +177,7 @@ btDefaultCollisionConstructionInfo collisionConstructionInfo() {
 BulletEngine::BulletEngine(SceneModelPtr model_ptr, const PhysicsConfig& config)
     : PhysicsEngine("bullet", std::move(model_ptr), config),
       articulation_(describeArticulation(model())),
-      contact_parameters_(model(), config.contact),
+      contact_parameters_(model(), config.contact, config.dt),
       pair_filter_(model()),
       collision_configuration_(collisionConstructionInfo()) {
   checkRepresentable(model());
@@ -199,10 +206,15 @@ BulletEngine::BulletEngine(SceneModelPtr model_ptr, const PhysicsConfig& config)
 void BulletEngine::build(const std::vector<BodyState>& states) {
   const SceneModel& m = model();
   world_.reset();
+  shapes_.resetCaches();
   auto w = std::make_unique<BulletWorld>();
   w->dispatcher = std::make_unique<btCollisionDispatcher>(&collision_configuration_);
   w->dispatcher->setNearCallback(&taggingNearCallback);
   btGImpactCollisionAlgorithm::registerAlgorithm(w->dispatcher.get());
+  for (const int convex : {BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, CAPSULE_SHAPE_PROXYTYPE, CUSTOM_CONVEX_SHAPE_TYPE}) {
+    w->dispatcher->registerCollisionCreateFunc(convex, TRIANGLE_SHAPE_PROXYTYPE, &triangle_pairs_);
+    w->dispatcher->registerCollisionCreateFunc(TRIANGLE_SHAPE_PROXYTYPE, convex, &triangle_pairs_);
+  }
   w->broadphase = std::make_unique<btDbvtBroadphase>();
   w->broadphase->getOverlappingPairCache()->setOverlapFilterCallback(&pair_filter_);
   w->solver = std::make_unique<ConeFrictionSolver>();

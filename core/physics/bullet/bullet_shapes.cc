@@ -60,6 +60,8 @@ class SmallTilt : public Shape {
   btScalar getAngularMotionDisc() const override { return Shape::getAngularMotionDisc() + kMotionDiscPad; }
 };
 
+}  // namespace
+
 // A convex mesh as a polytope with margin 0, so its surface is exactly the mesh's (Bullet's own
 // btConvexHullShape adds its margin around the points, and rounds every edge by it, which makes
 // boxes rock on their rounded corners). The support mapping climbs the vertex graph from the
@@ -82,7 +84,10 @@ class ConvexPolytopeShape : public btConvexInternalAabbCachingShape {
     }
     setMargin(0);
     recalcLocalAabb();
+    initial_start_ = start_;
   }
+  // Back to the state right after construction, so a rebuilt world replays a fresh one.
+  void resetCache() const { start_ = initial_start_; }
 
   btVector3 localGetSupportingVertexWithoutMargin(const btVector3& dir) const override {
     int best = start_;
@@ -153,11 +158,10 @@ class ConvexPolytopeShape : public btConvexInternalAabbCachingShape {
   std::vector<btVector3> vertices_;
   std::vector<int> first_, adjacent_;  // neighbours of vertex v: adjacent_[first_[v] .. first_[v+1])
   mutable int start_ = 0;
+  int initial_start_ = 0;
   mutable std::vector<int> tie_stack_;
   mutable std::vector<char> tie_seen_;
 };
-
-}  // namespace
 
 bool isConvexMesh(const TriMesh& mesh, double relative_tolerance) {
   if (mesh.numTriangles() < 4 || !analyzeTopology(mesh).closed()) return false;
@@ -192,6 +196,10 @@ T* ShapeStore::keep(std::unique_ptr<T> shape) {
   return raw;
 }
 
+void ShapeStore::resetCaches() const {
+  for (const ConvexPolytopeShape* p : polytopes_) p->resetCache();
+}
+
 bool ShapeStore::isConvex(const TriMesh& mesh) {
   auto it = convex_.find(&mesh);
   if (it == convex_.end()) it = convex_.emplace(&mesh, isConvexMesh(mesh)).first;
@@ -223,7 +231,9 @@ btCollisionShape* ShapeStore::hull(const TriMesh& mesh) {
   const double shrink = hull.compute(mesh.vertices[0].data(), static_cast<int>(sizeof(Vec3)),
                                      static_cast<int>(mesh.numVertices()), 0, 0);
   GRASPSIM_CHECK(shrink >= 0 && hull.vertices.size() >= 4, "convex hull of a mesh with volume");
-  return keep(std::make_unique<ConvexPolytopeShape>(hull));
+  auto shape = std::make_unique<ConvexPolytopeShape>(hull);
+  polytopes_.push_back(shape.get());
+  return keep(std::move(shape));
 }
 
 btCollisionShape* ShapeStore::surface(const TriMesh& mesh, ConcaveMesh kind) {

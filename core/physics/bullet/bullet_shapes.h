@@ -34,6 +34,8 @@ class btStridingMeshInterface;
 
 namespace graspsim::bullet_detail {
 
+class ConvexPolytopeShape;
+
 // Thickness GImpact gives to mesh triangles [m] (the mesh surface is offset outward by this).
 constexpr double kMeshMargin = 1.0e-4;
 // Smallest rounding margin of boxes and cylinders [m] (kept inside the shape by Bullet).
@@ -71,6 +73,9 @@ class ShapeStore {
   ShapeStore& operator=(const ShapeStore&) = delete;
 
   bool isConvex(const TriMesh& mesh);  // isConvexMesh, cached per mesh
+  // Forgets what the shapes remember between queries (support-mapping starts), so a rebuilt
+  // world behaves exactly like a new engine's.
+  void resetCaches() const;
   bool hasConcaveMesh(const Body& body);
 
   // The compounds for `body`, geometries placed at X_CG = X_BC^-1 * X_BG. `margin` rounds the
@@ -90,6 +95,7 @@ class ShapeStore {
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<MeshArrays>> meshes_;
   std::map<const TriMesh*, bool> convex_;
+  std::vector<const ConvexPolytopeShape*> polytopes_;
 };
 
 }  // namespace graspsim::bullet_detail

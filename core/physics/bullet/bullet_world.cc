@@ -9,6 +9,7 @@
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 
 namespace graspsim::bullet_detail {
 
@@ -85,8 +86,8 @@ ContactSpring contactSpring(const ContactModelConfig& config, double mass_a, dou
   return s;
 }
 
-ContactParameters::ContactParameters(const SceneModel& model, const ContactModelConfig& config)
-    : model_(model), config_(config) {
+ContactParameters::ContactParameters(const SceneModel& model, const ContactModelConfig& config, double dt)
+    : model_(model), config_(config), dt_(dt) {
   mass_.assign(model.bodies.size(), 0.0);
   for (size_t b = 0; b < model.bodies.size(); ++b)
     if (model.bodies[b].kind == BodyKind::Rigid) mass_[b] = model.bodies[b].mass.mass;
@@ -105,6 +106,18 @@ const ContactProperties& ContactParameters::pair(int body_a, int geom_a, int bod
   const size_t n = model_.materials.size();
   return pair_table_[material(body_a, geom_a) * n + material(body_b, geom_b)];
 }
+
+namespace {
+// Speed [m/s] at which the two sides of a contact approach each other (> 0: closing).
+double approachSpeed(const btPersistentManifold& manifold, const btManifoldPoint& cp) {
+  auto velocity = [](const btCollisionObject* object, const btVector3& p) {
+    const btRigidBody* rb = btRigidBody::upcast(object);
+    return rb ? rb->getVelocityInLocalPoint(p - rb->getCenterOfMassPosition()) : btVector3(0, 0, 0);
+  };
+  const btVector3 v = velocity(manifold.getBody0(), cp.getPositionWorldOnA()) - velocity(manifold.getBody1(), cp.getPositionWorldOnB());
+  return -v.dot(cp.m_normalWorldOnB);  // the normal points from body 1 to body 0
+}
+}  // namespace
 
 void ContactParameters::apply(btCollisionDispatcher& dispatcher) const {
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
@@ -125,11 +138,21 @@ void ContactParameters::apply(btCollisionDispatcher& dispatcher) const {
       cp.m_combinedRestitution = props.restitution;
       cp.m_combinedRollingFriction = 0;
       cp.m_combinedSpinningFriction = 0;
-      // m_combinedContactStiffness1/Damping1 share storage with m_contactCFM/ERP: clear those flags.
-      cp.m_contactPointFlags &= ~(BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP);
-      cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
-      cp.m_combinedContactStiffness1 = spring.stiffness;
-      cp.m_combinedContactDamping1 = spring.damping;
+      // m_combinedContactStiffness1/Damping1 share storage with m_contactCFM/ERP (flags select).
+      cp.m_contactPointFlags &= ~(BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP |
+                                  BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING);
+      if (props.restitution > 0 && approachSpeed(*manifold, cp) > config_.restitution_threshold) {
+        // An impact that bounces: rigid for this step (cfm 0), or the spring's softness would
+        // swallow most of the rebound the restitution asks for; and no position correction
+        // (erp 0), which would add to it. The spring takes over once the bodies separate.
+        cp.m_contactPointFlags |= BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP;
+        cp.m_contactCFM = 0;
+        cp.m_contactERP = 0;
+      } else {
+        cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+        cp.m_combinedContactStiffness1 = spring.stiffness;
+        cp.m_combinedContactDamping1 = spring.damping;
+      }
     }
   }
 }
@@ -173,8 +196,23 @@ void ConeFrictionSolver::applyRowImpulse(btSolverConstraint& row, btScalar delta
   row.m_appliedImpulse = row.m_appliedImpulse + delta;
 }
 
+// Relative velocity along a row now: the velocity the row saw at setup (its rhs, for rows without
+// cfm or bias, is -v * jacDiagABInv) plus what the impulses applied since have changed.
+btScalar ConeFrictionSolver::rowVelocity(const btSolverConstraint& row) {
+  btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];  // Bullet's accessors are non-const
+  btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+  const btScalar initial = -row.m_rhs / row.m_jacDiagABInv;
+  return initial + row.m_contactNormal1.dot(a.internalGetDeltaLinearVelocity()) +
+         row.m_relpos1CrossNormal.dot(a.internalGetDeltaAngularVelocity()) +
+         row.m_contactNormal2.dot(b.internalGetDeltaLinearVelocity()) +
+         row.m_relpos2CrossNormal.dot(b.internalGetDeltaAngularVelocity());
+}
+
 // Each contact's friction rows are its m_frictionIndex and the next one (SOLVER_USE_2_FRICTION_DIRECTIONS,
-// as solveGroupCacheFriendlyFinish reads them back). Scale the pair down onto |f| <= mu * normal.
+// as solveGroupCacheFriendlyFinish reads them back). Where the pair leaves the cone |f| <= mu * normal,
+// it is put back on the cone's edge: against the remaining slip if the contact still slips (Coulomb's
+// maximal dissipation: a sliding box feels mu N against its motion, not part of it spent on
+// internal forces the per-axis rows make up), else radially.
 void ConeFrictionSolver::projectFrictionOntoCones() {
   const int num_friction = m_tmpSolverContactFrictionConstraintPool.size();
   for (int c = 0; c < m_tmpSolverContactConstraintPool.size(); ++c) {
@@ -186,11 +224,18 @@ void ConeFrictionSolver::projectFrictionOntoCones() {
     if (f1.m_frictionIndex != c || f2.m_frictionIndex != c) continue;
     const btScalar limit = f1.m_friction * btMax(btScalar(contact.m_appliedImpulse), btScalar(0));
     const btScalar t1 = f1.m_appliedImpulse, t2 = f2.m_appliedImpulse;
-    const btScalar norm = std::sqrt(t1 * t1 + t2 * t2);
-    if (norm <= limit) continue;
-    const btScalar scale = limit / norm;
-    applyRowImpulse(f1, t1 * (scale - 1));
-    applyRowImpulse(f2, t2 * (scale - 1));
+    const btScalar norm2 = t1 * t1 + t2 * t2;
+    if (norm2 <= limit * limit) continue;
+    const btScalar norm = std::sqrt(norm2);
+    btScalar n1 = t1 / norm, n2 = t2 / norm;
+    const btScalar v1 = rowVelocity(f1), v2 = rowVelocity(f2);
+    const btScalar slip = std::sqrt(v1 * v1 + v2 * v2);
+    if (slip > kSlipSpeed) {
+      n1 = -v1 / slip;
+      n2 = -v2 / slip;
+    }
+    applyRowImpulse(f1, limit * n1 - t1);
+    applyRowImpulse(f2, limit * n2 - t2);
   }
 }
 

@@ -10,8 +10,9 @@
 //    per-object friction product and the global gContactAddedCallback.
 //  - PairFilter: which body pairs may collide (broadphase filter, per world).
 //  - ConeFrictionSolver: the sequential-impulse solver with each contact's two friction impulses
-//    projected onto the circular Coulomb cone after every iteration (Bullet alone clamps each
-//    direction separately: a pyramid allowing sqrt(2) mu).
+//    put back onto the circular Coulomb cone after every iteration, against the slip when the
+//    contact slides (Bullet alone clamps each direction separately: a pyramid allowing sqrt(2) mu,
+//    and sliding friction partly spent sideways).
 //  - DynamicsWorld: runs ContactParameters before the solver, and leaves kinematic bodies' velocities
 //    to the caller (Bullet would derive them from the pose change, which we apply after the step).
 #pragma once
@@ -51,7 +52,7 @@ ContactSpring contactSpring(const ContactModelConfig& config, double mass_a, dou
 class ContactParameters {
  public:
   // Collision objects carry their body index as user index.
-  ContactParameters(const SceneModel& model, const ContactModelConfig& config);
+  ContactParameters(const SceneModel& model, const ContactModelConfig& config, double dt);
   void apply(btCollisionDispatcher& dispatcher) const;
   const ContactProperties& pair(int body_a, int geom_a, int body_b, int geom_b) const;
 
@@ -59,6 +60,7 @@ class ContactParameters {
   int material(int body, int geom) const;
   const SceneModel& model_;
   ContactModelConfig config_;
+  double dt_;
   std::vector<double> mass_;                    // (nbody) [kg] rigid bodies, 0 otherwise
   std::vector<ContactProperties> pair_table_;   // (nmaterial x nmaterial)
 };
@@ -75,6 +77,10 @@ class PairFilter : public btOverlapFilterCallback {
 };
 
 class ConeFrictionSolver : public btSequentialImpulseConstraintSolver {
+ public:
+  // Tangential speed [m/s] above which a contact on its cone's edge counts as sliding.
+  static constexpr double kSlipSpeed = 1e-3;
+
  protected:
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                 btPersistentManifold** manifoldPtr, int numManifolds, btTypedConstraint** constraints,
@@ -83,6 +89,7 @@ class ConeFrictionSolver : public btSequentialImpulseConstraintSolver {
 
  private:
   void projectFrictionOntoCones();
+  btScalar rowVelocity(const btSolverConstraint& row);
   void applyRowImpulse(btSolverConstraint& row, btScalar delta);
 };
 

@@ -368,7 +368,9 @@ TEST_F(BulletBackend, SlidingFrictionStaysInsideTheCircularConeAndOpposesTheSlip
       if (c.normal_force <= 0) continue;
       max_ratio = std::max(max_ratio, c.friction_W.norm() / c.normal_force);
       const Vec3 on_box = c.body_b == bt.body("box") ? c.friction_W : Vec3(-c.friction_W);
-      if (i > 10) EXPECT_LT(on_box.normalized().dot(dir), -0.999);
+      if (i > 10) {
+        EXPECT_LT(on_box.normalized().dot(dir), -0.999);
+      }
     }
   }
   EXPECT_LE(max_ratio, mu * (1 + 1e-9));
@@ -471,6 +473,7 @@ TEST_F(BulletBackend, NoContactsBetweenJointNeighboursOrBetweenNonRigidBodies) {
 std::string writeChannelObj(const fs::path& dir, double u) {
   const double xz[8][2] = {{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};  // counter-clockwise
   std::ofstream out(dir / "channel.obj");
+  out.precision(17);
   for (int side = 0; side < 2; ++side)
     for (const auto& p : xz) out << "v " << (p[0] - 1.5) * u << " " << (side - 0.5) * 3 * u << " " << p[1] * u << "\n";
   const int cap[6][3] = {{0, 1, 4}, {0, 4, 5}, {1, 2, 3}, {1, 3, 4}, {0, 5, 6}, {0, 6, 7}};
@@ -502,7 +505,8 @@ TEST_F(BulletMeshes, ChannelMeshIsAClosedConsistentSolid) {
   const TriMesh& mesh = *std::get<MeshShape>(model->bodies[0].geometries[0].shape).mesh;
   EXPECT_TRUE(analyzeTopology(mesh).closed());
   EXPECT_TRUE(analyzeTopology(mesh).consistentlyOriented());
-  EXPECT_NEAR(solidProperties(mesh).volume, (6 - 1) * 3 * std::pow(0.02, 3), 1e-12);
+  const double volume = (6 - 1) * 3 * std::pow(0.02, 3);
+  EXPECT_NEAR(solidProperties(mesh).volume, volume, 1e-6 * volume);  // assimp reads OBJ in float
 }
 
 TEST_F(BulletBackend, MeshObjectsRestOnTheTableOnTheirTrueSurface) {
@@ -600,13 +604,15 @@ std::vector<BodyState> runPile(double seconds) {
 }
 
 TEST_F(BulletBackend, TeleportingStartsOverExactlyLikeAFreshEngine) {
-  Bullet a(scene(std::string(kTable) + kPile));
+  const std::string xml = scene(std::string(kTable) + kPile + R"(<include file="cup.xml" pos="0.15 0 0"/>
+    <include file="block.xml" pos="-0.15 0 0.002" rpy="0 0.05 0.3"/>)");
+  Bullet a(xml);
   const std::vector<BodyState> start = a.bodies();
   a.run(0.4);  // contacts, warm starts, broadphase pairs
   a.bodies() = start;
   a.engine().setBodyStates(start);
   a.run(0.6);
-  Bullet b(scene(std::string(kTable) + kPile));
+  Bullet b(xml);
   b.run(0.6);
   EXPECT_TRUE(identical(a.bodies(), b.bodies()));
 }

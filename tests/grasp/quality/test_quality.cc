@@ -11,6 +11,7 @@
 #include <thread>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include "grasp/quality/aggregate.h"
 #include "grasp/quality/convex_hull.h"
@@ -196,6 +197,12 @@ TEST(ConvexHullQhull, FlatAndTinyInputsAreDegenerateAndSilent) {
   thin.row(2) *= 1e-8;
   const ConvexHull ht = convexHull(thin);
   EXPECT_TRUE(ht.ok() || ht.status == ConvexHull::Status::Failed);
+  // An exactly flat set handed to Qhull anyway: its error comes back as a status and a message.
+  const MatX turn = Eigen::HouseholderQR<MatX>(MatX::Random(6, 6)).householderQ();  // tilts the flat set,
+  const ConvexHull hf = convexHull(turn * flat, 0.0);  // so round-off gives it a tiny 6th extent
+  EXPECT_EQ(hf.status, ConvexHull::Status::Failed);
+  EXPECT_NE(hf.message.find("qhull"), std::string::npos) << hf.message;
+  EXPECT_TRUE(hf.facets.empty());
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
@@ -268,8 +275,8 @@ TEST(GraspQuality, ThreeContactsOnSphereEquatorAreForceClosureWithIndependentEps
   const double brute = bruteForceEpsilon(W);
   std::mt19937 rng(42);
   const double sampled = supportFunctionEpsilon(W, rng);
-  std::cout << std::setprecision(12) << "sphere equator, mu 0.5, m 8: epsilon " << q.epsilon << ", brute force " << brute
-            << ", support-function minimum " << sampled << "\n";
+  std::cout << std::setprecision(12) << "sphere equator, mu 0.5, m 8: epsilon " << q.epsilon
+            << ", brute force " << brute << ", support-function minimum " << sampled << "\n";
   RecordProperty("epsilon", std::to_string(q.epsilon));
   RecordProperty("epsilon_brute_force", std::to_string(brute));
   RecordProperty("epsilon_support_function", std::to_string(sampled));

@@ -289,6 +289,15 @@ TEST(SupportPosesDatabase, EveryObjectHasAtLeastThreeStablePoses) {
     const auto faces = computeSupportPoses(*model, body, separate);
     const auto modes = computeSupportPoses(*model, body);
     EXPECT_GE(faces.size(), 3u);
+    // The faces' own triangles tile the sphere around the COM, and every share reaches a stable face.
+    const auto hull = hullFaces(points);
+    const auto an = analyseFaces(hull, points, com, 0);
+    double omega = 0;
+    for (const auto& a : an) {
+      omega += a.solid_angle;
+      EXPECT_GE(a.rests_on, 0);
+    }
+    EXPECT_NEAR(omega, 4 * kPi, 1e-9);
     // Mesh faces are planar only to the files' rounding, so corners may sit micrometres above z = 0.
     expectValidPoses(faces, points, com, 2e-5);
     expectValidPoses(modes, points, com, 2e-5);
@@ -297,7 +306,8 @@ TEST(SupportPosesDatabase, EveryObjectHasAtLeastThreeStablePoses) {
          << modes.size() << " modes; top:";
     for (size_t i = 0; i < std::min<size_t>(3, modes.size()); ++i)
       line << " p=" << modes[i].probability << " (n_B " << modes[i].face_normal_B.transpose() << ", "
-           << modes[i].faces << " faces, h " << modes[i].height_of_com << " m)";
+           << modes[i].faces << " faces, h " << modes[i].height_of_com << " m, margin "
+           << 1000 * modes[i].stability_margin << " mm)";
     std::cout << line.str() << "\n";
   }
 }

@@ -1,0 +1,181 @@
+#include "grasp/campaign/campaign.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/physics/physics_engine.h"
+#include "grasp/campaign/result_store.h"
+#include "grasp/planning/plan_json.h"
+
+namespace graspsim {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+[[noreturn]] void bad(const std::string& where, const std::string& what) { throw InputError(SourceLoc{where, 0}, what); }
+
+template <class T>
+std::vector<T> listOf(const json& j, const std::string& where, const char* key) {
+  if (!j.is_array()) bad(where, std::string(key) + ": expected a list");
+  std::vector<T> out;
+  for (size_t i = 0; i < j.size(); ++i) {
+    try {
+      out.push_back(j[i].get<T>());
+    } catch (const json::exception&) {
+      bad(where, std::string(key) + "[" + std::to_string(i) + "]: wrong type");
+    }
+  }
+  return out;
+}
+
+void applyTrialOverrides(const json& j, TrialConfig& c, const std::string& where) {
+  const std::map<std::string, double*> fields = {{"lift_height", &c.lift_height},   {"lift_speed", &c.lift_speed},
+                                                 {"hold_time", &c.hold_time},       {"slip_threshold", &c.slip_threshold},
+                                                 {"approach_speed", &c.approach_speed}, {"control_period", &c.control_period},
+                                                 {"record_rate", &c.record_rate},   {"wall_timeout", &c.wall_timeout},
+                                                 {"dt", &c.physics.dt},             {"contact_stiffness", &c.physics.contact.stiffness}};
+  for (const auto& [key, value] : j.items()) {
+    auto it = fields.find(key);
+    if (it == fields.end()) bad(where, "trial: unknown field '" + key + "'");
+    if (!value.is_number()) bad(where, "trial." + key + ": expected a number");
+    *it->second = value.get<double>();
+  }
+}
+}  // namespace
+
+CampaignConfig loadCampaign(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) bad(path, "cannot open campaign file");
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    bad(path, std::string("malformed JSON: ") + e.what());
+  }
+  if (!j.is_object()) bad(path, "a campaign is a JSON object");
+  CampaignConfig c;
+  const std::set<std::string> known = {"name", "objects", "supports", "cases", "seeds", "engine", "trial", "planner", "reports"};
+  for (const auto& [key, value] : j.items())
+    if (!known.count(key)) bad(path, "unknown field '" + key + "'");
+  if (j.contains("name")) c.name = j["name"].get<std::string>();
+  if (j.contains("objects")) c.objects = listOf<std::string>(j["objects"], path, "objects");
+  if (j.contains("supports")) c.supports = listOf<int>(j["supports"], path, "supports");
+  if (j.contains("cases")) c.cases = listOf<int>(j["cases"], path, "cases");
+  if (j.contains("seeds")) c.seeds = listOf<uint64_t>(j["seeds"], path, "seeds");
+  if (j.contains("engine")) c.engine = j["engine"].get<std::string>();
+  if (j.contains("trial")) c.trial = j["trial"];
+  if (j.contains("planner")) c.planner = j["planner"];
+  if (j.contains("reports")) c.write_reports = j["reports"].get<bool>();
+  for (int s : c.supports)
+    if (s < 0 || s > 20) bad(path, "supports: each must be in 0..20");
+  for (int k : c.cases)
+    if (k != 1 && k != 2) bad(path, "cases: each must be 1 or 2");
+  return c;
+}
+
+json campaignToJson(const CampaignConfig& c) {
+  return {{"name", c.name},   {"objects", c.objects}, {"supports", c.supports}, {"cases", c.cases},
+          {"seeds", c.seeds}, {"engine", c.engine},   {"trial", c.trial},       {"planner", c.planner},
+          {"reports", c.write_reports}};
+}
+
+std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string& asset_dir) {
+  const auto engines = availableEngines();
+  if (std::find(engines.begin(), engines.end(), c.engine) == engines.end())
+    bad("engine", "unknown physics engine '" + c.engine + "'");
+  const std::vector<std::string> objects = c.objects.empty() ? databaseObjects(asset_dir) : c.objects;
+  const auto known = databaseObjects(asset_dir);
+  std::vector<PlannedTrial> out;
+  for (const auto& object : objects) {
+    if (std::find(known.begin(), known.end(), object) == known.end()) bad("objects", "no database object '" + object + "'");
+    for (int support : c.supports)
+      for (int case_id : c.cases)
+        for (uint64_t seed : c.seeds) {
+          PlannedTrial t;
+          t.config.object.name = object;
+          t.config.support = support;
+          t.config.case_id = case_id;
+          t.config.engine = c.engine;
+          t.config.seed = seed;
+          t.config.planner.threads = 1;  // the campaign's workers use the cores
+          applyTrialOverrides(c.trial, t.config, "campaign trial");
+          if (!c.planner.empty()) plannerConfigFromJson(c.planner, t.config.planner, "campaign planner");
+          t.config.write_report = c.write_reports;
+          t.id = t.config.defaultId();
+          t.config.id = t.id;
+          t.config.validate();
+          out.push_back(t);
+        }
+  }
+  return out;
+}
+
+CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
+                            const CampaignOptions& options) {
+  if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
+  const std::vector<PlannedTrial> trials = planTrials(config, asset_dir);
+  ResultStore store(out_dir);
+  const json manifest = campaignManifest(config, trials);
+  store.begin(manifest, options.resume);
+  std::set<std::string> done = store.finishedIds();
+
+  std::vector<const PlannedTrial*> todo;
+  for (const auto& t : trials)
+    if (!done.count(t.id)) todo.push_back(&t);
+  CampaignSummary summary;
+  summary.planned = static_cast<int>(trials.size());
+  summary.finished = static_cast<int>(trials.size() - todo.size());
+  summary.successes = store.successes();
+  if (options.progress)
+    std::cerr << "campaign '" << config.name << "': " << trials.size() << " trials, " << summary.finished
+              << " already done, " << todo.size() << " to run on " << options.jobs << " worker(s)\n";
+
+  std::atomic<size_t> next{0};
+  std::mutex mutex;  // results, progress
+  const auto t0 = std::chrono::steady_clock::now();
+  int ran = 0;
+  auto worker = [&] {
+    for (size_t i = next++; i < todo.size(); i = next++) {
+      const PlannedTrial& t = *todo[i];
+      const std::string dir = (fs::path(out_dir) / "trials" / t.id).string();
+      std::error_code ec;
+      fs::remove_all(dir, ec);  // a trial that was in flight when a previous run died starts over
+      json line;
+      try {
+        const TrialResult r = runTrial(t.config, asset_dir, dir);
+        line = r.toJson(t.config);
+      } catch (const std::exception& e) {
+        line = {{"trial", t.id}, {"object", t.config.object.label()}, {"support", t.config.support},
+                {"case", t.config.case_id}, {"engine", t.config.engine}, {"seed", t.config.seed},
+                {"outcome", dynamic_cast<const InputError*>(&e) ? "invalid" : "crashed"}, {"detail", e.what()}};
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      store.append(line, dir);
+      ++ran;
+      ++summary.finished;
+      if (line.value("outcome", "") == "success") ++summary.successes;
+      if (options.progress) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double eta = elapsed / ran * (todo.size() - ran);
+        std::fprintf(stderr, "[%d/%d] %-40s %-18s successes %d, ETA %dm%02ds\n", summary.finished, summary.planned,
+                     t.id.c_str(), line.value("outcome", "?").c_str(), summary.successes, int(eta) / 60, int(eta) % 60);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < std::min<int>(options.jobs, static_cast<int>(todo.size())); ++w) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  writeCampaignSummary(out_dir);
+  return summary;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,56 @@
+// The experiment campaign (the main job): objects x support modes x control cases (x seeds), each
+// a full trial, run on several workers; results appended and flushed per trial so nothing finished
+// is lost, resumable, and summarised the way the seed reports its results.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "grasp/trial/trial.h"
+
+namespace graspsim {
+
+struct CampaignConfig {
+  std::string name = "default";
+  std::vector<std::string> objects;  // empty: the whole database
+  std::vector<int> supports = {0, 1, 2};
+  std::vector<int> cases = {1, 2};
+  std::vector<uint64_t> seeds = {1};
+  std::string engine = "bullet";
+  nlohmann::json trial = nlohmann::json::object();    // TrialConfig overrides (documented keys)
+  nlohmann::json planner = nlohmann::json::object();  // PlannerConfig overrides
+  bool write_reports = true;
+};
+
+// Reads a campaign file (JSON, docs/campaign-format.md); unknown keys are errors naming them.
+CampaignConfig loadCampaign(const std::string& path);
+nlohmann::json campaignToJson(const CampaignConfig& c);
+
+struct PlannedTrial {
+  std::string id;
+  TrialConfig config;
+};
+std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string& asset_dir);
+
+struct CampaignOptions {
+  int jobs = 2;
+  bool resume = false;
+  bool progress = true;  // one line per finished trial on stderr
+};
+
+struct CampaignSummary {
+  int planned = 0, finished = 0, successes = 0;
+};
+
+// Runs (or resumes) the campaign into out_dir. Throws InputError for bad configs, or when out_dir
+// holds another campaign's results and --resume was not given.
+CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
+                            const CampaignOptions& options);
+
+// summary.json / summary.md / summary.png / index.html from results.jsonl (idempotent).
+void writeCampaignSummary(const std::string& out_dir);
+
+}  // namespace graspsim

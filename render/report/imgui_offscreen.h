@@ -1,0 +1,69 @@
+// Dear ImGui drawn off-screen into a CPU image: an OSMesa GL context of the picture's size, an
+// ImGui context with fonts, and our GL 3.3 draw-data renderer. Internal to render/report.
+//
+// ImGui keeps its current context in one process-wide pointer, so only one OffscreenGui exists at
+// a time: the constructor waits on a process-wide mutex, held until destruction. Do slow work
+// (3D renders, file reading) before creating one, so parallel trials queue only for the drawing.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <imgui.h>
+
+#include "render/image.h"
+
+namespace graspsim::render {
+class OffscreenContext;
+}
+
+namespace graspsim::render::report {
+
+class ImGuiGlRenderer;
+
+struct GuiFonts {
+  ImFont* regular = nullptr;  // body text
+  ImFont* small = nullptr;    // axis ticks, captions
+  ImFont* bold = nullptr;     // panel headings, table headers
+  ImFont* title = nullptr;    // the page title
+  // True when a TrueType font with Greek and symbols was found; otherwise ImGui's built-in
+  // ASCII font stands in and labels should fall back to ASCII spellings (see label()).
+  bool unicode = false;
+  // `fancy` when the font has its glyphs, else `ascii` (e.g. label("ε", "eps")).
+  const char* label(const char* fancy, const char* ascii) const { return unicode ? fancy : ascii; }
+};
+
+class OffscreenGui {
+ public:
+  // Throws std::runtime_error when no GL 3.3 context can be made, InputError for a bad size.
+  OffscreenGui(int width, int height);
+  ~OffscreenGui();
+  OffscreenGui(const OffscreenGui&) = delete;
+  OffscreenGui& operator=(const OffscreenGui&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const GuiFonts& fonts() const { return fonts_; }
+  // A texture for ImGui::Image / ImDrawList::AddImage, valid for this object's lifetime.
+  ImTextureID texture(const ImageRGB8& image);
+
+  // Runs `build` (ImGui calls between NewFrame and Render) for two frames, so windows and tables
+  // that size themselves from their content settle, then draws the second frame over `background`
+  // and returns the picture (row 0 at the top).
+  ImageRGB8 draw(const std::function<void()>& build, Rgb8 background = {236, 238, 241});
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+  std::unique_ptr<OffscreenContext> context_;
+  ImGuiContext* imgui_ = nullptr;
+  std::unique_ptr<ImGuiGlRenderer> renderer_;
+  GuiFonts fonts_;
+  int width_ = 0, height_ = 0;
+};
+
+// The report's look: light background, square corners, thin borders, quiet title bars.
+void applyReportStyle(ImGuiStyle& style);
+
+}  // namespace graspsim::render::report

@@ -1,0 +1,41 @@
+// One 3D snapshot panel: the rendered picture, the contact forces on the object as arrows drawn
+// over it (never hidden by a finger), and a caption with the time and the arrow scale.
+#include <cmath>
+
+#include "render/report/gui_widgets.h"
+#include "render/report/trial_panels.h"
+
+namespace graspsim::render::report {
+
+void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::string& title, const Snapshot* shot,
+                       ImTextureID image, double newtons_per_metre, const std::string& note) {
+  beginPanel(fonts, title, "snapshot " + title, rect);
+  if (!shot || !image) {
+    drawNotAvailable(fonts, note);
+    endPanel();
+    return;
+  }
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 at = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
+  const ImVec2 p0(std::round(at.x + 0.5f * (avail.x - shot->image.width)), at.y);
+  const ImVec2 p1 = p0 + ImVec2(float(shot->image.width), float(shot->image.height));
+  draw->AddImage(image, p0, p1);
+  draw->PushClipRect(p0, p1, true);
+  for (const auto& a : shot->forces) {
+    // Pixel centres are at +0.5 in picture units (render/camera.h).
+    const ImVec2 tail = p0 + ImVec2(float(a.tail_px.x() + 0.5), float(a.tail_px.y() + 0.5));
+    const ImVec2 head = p0 + ImVec2(float(a.head_px.x() + 0.5), float(a.head_px.y() + 0.5));
+    drawArrow(draw, tail, head, IM_COL32(220, 30, 30, 235), 2.0f, 8.0f);
+    draw->AddCircleFilled(head, 2.5f, IM_COL32(255, 230, 0, 255));
+  }
+  draw->PopClipRect();
+  std::string caption = format("t = %.3f s", shot->time);
+  if (!shot->forces.empty() && newtons_per_metre > 0)
+    caption += format("   red: contact forces on the object, 1 cm = %.2g N", newtons_per_metre * 0.01);
+  else
+    caption += "   no hand-object contact";
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x, p1.y + 3), IM_COL32(115, 119, 126, 255), caption.c_str());
+  endPanel();
+}
+
+}  // namespace graspsim::render::report

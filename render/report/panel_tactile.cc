@@ -1,0 +1,168 @@
+// The tactile pads as heatmaps at the report's instants. Each finger is drawn as on the hand:
+// distal pad above proximal pad, fingertip up; one colour scale for every pad and instant, so
+// colours compare across the panel.
+#include <algorithm>
+#include <cmath>
+
+#include "render/report/axis_ticks.h"
+#include "render/report/colormap.h"
+#include "render/report/gui_widgets.h"
+#include "render/report/trial_panels.h"
+
+namespace graspsim::render::report {
+
+using json = nlohmann::json;
+
+namespace {
+
+constexpr ImU32 kInk = IM_COL32(40, 42, 46, 255);
+constexpr ImU32 kMuted = IM_COL32(115, 119, 126, 255);
+constexpr float kPadGap = 4, kFingerGap = 12, kInstantGap = 30, kBarWidth = 92;
+constexpr double kMinScaleKPa = 1.0;  // an almost untouched hand should not look saturated
+
+struct Pad {
+  int index = 0;  // in the recording header
+  std::string name;
+  int rows = 0, cols = 0;
+};
+
+struct FingerStack {
+  std::string label;
+  int finger = -1;          // 0..2 for the SDH's fingers
+  std::vector<Pad> pads;    // top (distal) first
+  int rowsTotal() const {
+    int n = 0;
+    for (const auto& p : pads) n += p.rows;
+    return n;
+  }
+  int colsMax() const {
+    int n = 0;
+    for (const auto& p : pads) n = std::max(n, p.cols);
+    return n;
+  }
+};
+
+// Pads grouped per finger (f1, f2, thumb), any other pad on its own, distal above proximal.
+std::vector<FingerStack> stacks(const json& header) {
+  std::vector<FingerStack> out(3);
+  for (int f = 0; f < 3; ++f) out[f].finger = f, out[f].label = kFingerNames[f];
+  std::vector<FingerStack> others;
+  const json pads = header.value("tactile", json::array());
+  for (size_t k = 0; k < pads.size(); ++k) {
+    Pad p;
+    p.index = static_cast<int>(k);
+    p.name = pads[k].value("name", std::string());
+    p.rows = pads[k].value("rows", 0);
+    p.cols = pads[k].value("cols", 0);
+    if (p.rows <= 0 || p.cols <= 0) continue;
+    const int f = fingerOf(p.name);
+    if (f < 0) {
+      others.push_back(FingerStack{p.name, -1, {p}});
+      continue;
+    }
+    auto& list = out[f].pads;
+    // Distal first: it is nearer the fingertip, drawn on top.
+    if (p.name.find("distal") != std::string::npos) list.insert(list.begin(), p);
+    else list.push_back(p);
+  }
+  out.erase(std::remove_if(out.begin(), out.end(), [](const FingerStack& s) { return s.pads.empty(); }), out.end());
+  out.insert(out.end(), others.begin(), others.end());
+  return out;
+}
+
+}  // namespace
+
+void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data,
+                      const std::vector<ReportInstant>& instants, TrialReportLayout& layout) {
+  beginPanel(fonts, "Tactile pads (fingertips up)", "tactile", rect);
+  layout.tactile_instants.clear();
+  layout.tactile_cells.clear();
+  if (!data.recording) {
+    drawNotAvailable(fonts, data.recording_note);
+    endPanel();
+    return;
+  }
+  const Recording& rec = *data.recording;
+  const std::vector<FingerStack> fingers = stacks(*rec.header);
+  std::vector<const ReportInstant*> shown;
+  for (const auto& i : instants)
+    if (i.frame >= 0) shown.push_back(&i);
+  if (fingers.empty() || shown.empty()) {
+    drawNotAvailable(fonts, fingers.empty() ? "the recording has no tactile pads" : "no instant to show");
+    endPanel();
+    return;
+  }
+  const size_t npads = rec.header->value("tactile", json::array()).size();
+
+  // One scale: the largest cell pressure shown, rounded up to a tick.
+  double max_pa = 0;
+  for (const auto* i : shown)
+    for (const auto& pad : rec.frames[i->frame].tactile)
+      for (float v : pad) max_pa = std::max(max_pa, double(v));
+  const double scale_kpa = std::max(kMinScaleKPa, niceCeil(max_pa / 1000, 5));
+
+  // Cell size: the largest whole number of pixels that fits every instant side by side.
+  const ImVec2 at = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
+  const float fs = fonts.small->FontSize, label_h = fonts.regular->FontSize + 6, foot_h = 2 * fs + 8;
+  int cols_total = 0, rows_max = 0, pads_max = 1;
+  for (const auto& s : fingers) {
+    cols_total += s.colsMax();
+    rows_max = std::max(rows_max, s.rowsTotal());
+    pads_max = std::max(pads_max, int(s.pads.size()));
+  }
+  const float n = float(shown.size()), g = float(fingers.size());
+  const float width_for_cells = avail.x - kBarWidth - (n - 1) * kInstantGap - n * (g - 1) * kFingerGap;
+  const float height_for_cells = avail.y - label_h - foot_h - (pads_max - 1) * kPadGap;
+  const float c = std::clamp(std::floor(std::min(width_for_cells / (n * cols_total), height_for_cells / rows_max)), 2.0f, 14.0f);
+  float group_w = 0;
+  for (const auto& s : fingers) group_w += s.colsMax() * c;
+  group_w += (g - 1) * kFingerGap;
+  const float used_w = n * group_w + (n - 1) * kInstantGap;
+  const float x_start = at.x + std::max(0.0f, 0.5f * (avail.x - kBarWidth - used_w));
+
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (size_t k = 0; k < shown.size(); ++k) {
+    const ReportInstant& inst = *shown[k];
+    const RecordedFrame& frame = rec.frames[inst.frame];
+    layout.tactile_instants.push_back(inst.label);
+    layout.tactile_cells.emplace_back(npads);
+    const float gx = x_start + k * (group_w + kInstantGap);
+    drawTextCentred(draw, fonts.regular, ImVec2(gx + 0.5f * group_w, at.y), kInk,
+                    format("%s  %.2f s", inst.label.c_str(), frame.time));
+    float fx = gx;
+    for (const auto& s : fingers) {
+      const float sw = s.colsMax() * c;
+      float y = at.y + label_h;
+      double force = 0;
+      for (const Pad& pad : s.pads) {
+        const float px = std::round(fx + 0.5f * (sw - pad.cols * c));
+        const bool has = pad.index < int(frame.tactile.size()) && int(frame.tactile[pad.index].size()) == pad.rows * pad.cols;
+        for (int i = 0; i < pad.rows; ++i)
+          for (int j = 0; j < pad.cols; ++j) {
+            // Row i runs along the pad's x, from the finger's base (0) to its tip: tip up.
+            const double kpa = has ? frame.tactile[pad.index][i * pad.cols + j] / 1000.0 : 0.0;
+            const ImVec2 p0(px + j * c, y + (pad.rows - 1 - i) * c);
+            draw->AddRectFilled(p0, p0 + ImVec2(c, c), has ? colourU32(magnitudeColour(kpa / scale_kpa)) : IM_COL32(210, 210, 210, 255));
+          }
+        draw->AddRect(ImVec2(px - 1, y - 1), ImVec2(px + pad.cols * c + 1, y + pad.rows * c + 1), kInk);
+        layout.tactile_cells.back()[pad.index] = PixelRect{int(px), int(y), int(pad.cols * c), int(pad.rows * c)};
+        if (pad.index < int(frame.tactile_force.size())) force += frame.tactile_force[pad.index];
+        y += pad.rows * c + kPadGap;
+      }
+      const float foot = at.y + label_h + rows_max * c + (pads_max - 1) * kPadGap + 4;
+      drawTextCentred(draw, fonts.small, ImVec2(fx + 0.5f * sw, foot), s.finger >= 0 ? colourU32(fingerColour(s.finger)) : kInk,
+                      s.label);
+      drawTextCentred(draw, fonts.small, ImVec2(fx + 0.5f * sw, foot + fs + 2), kInk, format("%.2f N", force));
+      fx += sw + kFingerGap;
+    }
+  }
+  const float bar_x = at.x + avail.x - kBarWidth + 14;
+  layout.colour_bar = drawColourBar(draw, fonts, ImVec2(bar_x, at.y), ImVec2(16, std::min(avail.y - fs - 6, 240.0f)),
+                                    scale_kpa, "pressure [kPa]");
+  std::string note = "one scale for all pads; N = pad forces per finger";
+  if (max_pa <= 0) note = "no pad touched at these instants";
+  draw->AddText(fonts.small, fs, ImVec2(at.x, at.y + avail.y - fs), kMuted, note.c_str());
+  endPanel();
+}
+
+}  // namespace graspsim::render::report

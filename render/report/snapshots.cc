@@ -1,0 +1,94 @@
+#include "render/report/snapshots.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graspsim::render::report {
+
+namespace {
+
+constexpr double kFovY = 35.0 * kPi / 180.0;
+constexpr double kAzimuth = -55.0 * kPi / 180.0;  // from +x towards -y: in front of the SDH's open side
+constexpr double kElevation = 20.0 * kPi / 180.0;
+constexpr double kMinFocusRadius = 0.06;  // [m] keeps a tiny object from filling the picture
+constexpr double kLongestArrow = 0.45;    // of the focus radius
+
+bool involvesTarget(const RecordedScene& scene, const Contact& c) {
+  const int object = scene.objectBody();
+  const bool hand_a = scene.isHandBody(c.body_a), hand_b = scene.isHandBody(c.body_b);
+  if (object >= 0) return (hand_a && c.body_b == object) || (hand_b && c.body_a == object);
+  return hand_a != hand_b;
+}
+
+// Force on the object (or on the non-hand body) at a contact.
+Vec3 forceOnTarget(const RecordedScene& scene, const Contact& c) {
+  const bool target_is_b = scene.objectBody() >= 0 ? c.body_b == scene.objectBody() : !scene.isHandBody(c.body_b);
+  return target_is_b ? c.force_on_b() : Vec3(-c.force_on_b());
+}
+
+}  // namespace
+
+CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int height) {
+  CameraView view;
+  view.name = "report snapshot";
+  CameraIntrinsics& K = view.intrinsics;
+  K.width = width;
+  K.height = height;
+  K.fy = K.fx = 0.5 * height / std::tan(0.5 * kFovY);
+  K.cx = 0.5 * (width - 1);
+  K.cy = 0.5 * (height - 1);
+  const Vec3 target = focus_W.isEmpty() ? Vec3(Vec3::Zero()) : Vec3(focus_W.center());
+  const double radius = std::max(kMinFocusRadius, focus_W.isEmpty() ? 0.0 : 0.5 * focus_W.diagonal().norm());
+  const double half_fov = 0.5 * std::min(kFovY, 2 * std::atan(0.5 * width / K.fx));
+  const double distance = 1.05 * radius / std::sin(half_fov);
+  K.near = std::max(0.005, 0.2 * (distance - radius));
+  K.far = distance + 20 * radius + 5;
+  const Vec3 back(std::cos(kElevation) * std::cos(kAzimuth), std::cos(kElevation) * std::sin(kAzimuth),
+                  std::sin(kElevation));
+  // OpenCV axes: z along the view, x to the right, y down.
+  const Vec3 z = -back, x = z.cross(Vec3::UnitZ()).normalized(), y = z.cross(x);
+  Mat3 R;
+  R << x, y, z;
+  view.X_WC = makePose(target + distance * back, R);
+  return view;
+}
+
+SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, const Recording& recording,
+                            const std::vector<ReportInstant>& instants, int width, int height) {
+  SnapshotSet out;
+  Eigen::AlignedBox3d focus;
+  double max_force = 0;
+  for (const ReportInstant& i : instants) {
+    if (i.frame < 0) continue;
+    const RecordedFrame& f = recording.frames[i.frame];
+    focus.extend(scene.focusBounds(f));
+    for (const Contact& c : f.contacts)
+      if (involvesTarget(scene, c)) max_force = std::max(max_force, forceOnTarget(scene, c).norm());
+  }
+  if (focus.isEmpty() && !instants.empty() && instants.front().frame >= 0)
+    focus = scene.at(recording.frames[instants.front().frame]).bounds_W;
+  const CameraView view = snapshotView(focus, width, height);
+  const double radius = std::max(kMinFocusRadius, focus.isEmpty() ? 0.0 : 0.5 * focus.diagonal().norm());
+  out.newtons_per_metre = max_force > 0 ? max_force / (kLongestArrow * radius) : 0;
+
+  for (const ReportInstant& i : instants) {
+    if (i.frame < 0) continue;
+    const RecordedFrame& f = recording.frames[i.frame];
+    Snapshot s;
+    s.key = i.key;
+    s.label = i.label;
+    s.time = f.time;
+    s.image = renderer.render(scene.at(f), view, RenderPreset::Report).rgb;
+    for (const Contact& c : f.contacts) {
+      if (!involvesTarget(scene, c) || out.newtons_per_metre <= 0) continue;
+      const Vec3 force = forceOnTarget(scene, c);
+      const PixelPoint head = project(view, c.p_W), tail = project(view, c.p_W - force / out.newtons_per_metre);
+      if (head.depth <= 0 || tail.depth <= 0) continue;
+      s.forces.push_back({Eigen::Vector2d(tail.u, tail.v), Eigen::Vector2d(head.u, head.v), force.norm()});
+    }
+    out.shots.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace graspsim::render::report

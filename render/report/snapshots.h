@@ -1,0 +1,42 @@
+// The report's 3D snapshots: the hand and object rendered at chosen instants from one viewpoint
+// (so the pictures compare), with the contact forces on the object projected into each picture.
+// Plain C++ over the Renderer; the report draws the force arrows on top in 2D, so fingers never
+// hide them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/sim/recording.h"
+#include "render/image.h"
+#include "render/renderer.h"
+#include "render/report/recorded_scene.h"
+#include "render/report/trial_data.h"
+
+namespace graspsim::render::report {
+
+struct Snapshot {
+  std::string key;    // the instant's key ("first_touch", ...)
+  std::string label;
+  double time = 0;  // [s] of the frame shown
+  ImageRGB8 image;
+  struct Arrow {
+    Eigen::Vector2d tail_px, head_px;  // head at the contact point, tail outside along -force
+    double force = 0;                  // [N]
+  };
+  std::vector<Arrow> forces;  // hand-on-object contact forces (hand-on-anything without an object)
+};
+
+struct SnapshotSet {
+  std::vector<Snapshot> shots;  // one per instant with a frame
+  double newtons_per_metre = 0; // arrow scale used in every shot (world length = force / this)
+};
+
+// One viewpoint framing the hand and object over all instants: from the front-left, 20 degrees
+// above the horizontal, vertical field of view 35 degrees.
+CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int height);
+
+SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, const Recording& recording,
+                            const std::vector<ReportInstant>& instants, int width, int height);
+
+}  // namespace graspsim::render::report

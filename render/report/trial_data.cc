@@ -1,0 +1,172 @@
+#include "render/report/trial_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/common/error.h"
+#include "render/png_io.h"
+
+namespace graspsim::render::report {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+// Below this total pad force [N] a hand counts as not touching: the tactile model's Gaussian
+// spread and low-pass leave tiny tails, and a real SDH pad reads noise of this order.
+constexpr double kTouchForce = 0.05;
+// The grasp instant: the total pad force first reaches this fraction of its maximum.
+constexpr double kGraspForceFraction = 0.9;
+
+// Sets `note` and returns false when the part cannot be used; throws instead when strict.
+template <class Load>
+bool loadPart(const fs::path& path, bool strict, std::string& note, Load load) {
+  const std::string name = path.filename().string();
+  if (!fs::exists(path)) {
+    note = "no " + name;
+    return false;
+  }
+  try {
+    load(path.string());
+    return true;
+  } catch (const std::exception& e) {
+    if (strict) {
+      if (dynamic_cast<const InputError*>(&e)) throw;
+      throw InputError(SourceLoc{path.string(), 0}, e.what());
+    }
+    note = name + ": " + e.what();
+    return false;
+  }
+}
+
+json readJsonObject(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open");
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw InputError(SourceLoc{path, 0}, std::string("malformed JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw InputError(SourceLoc{path, 0}, "expected a JSON object");
+  return j;
+}
+
+}  // namespace
+
+TrialData loadTrialData(const std::string& dir, bool strict) {
+  if (!fs::is_directory(dir)) throw InputError(SourceLoc{dir, 0}, "trial directory does not exist");
+  const fs::path d(dir);
+  const char* files[] = {"result.json", "plan.json", "camera.png", "recording.gsrec"};
+  if (std::none_of(std::begin(files), std::end(files), [&](const char* f) { return fs::exists(d / f); }))
+    throw InputError(SourceLoc{dir, 0}, "not a trial directory: none of result.json, plan.json, camera.png, "
+                                        "recording.gsrec is there");
+  TrialData data;
+  data.dir = dir;
+  loadPart(d / "result.json", strict, data.result_note, [&](const std::string& p) { data.result = readJsonObject(p); });
+  loadPart(d / "plan.json", strict, data.plan_note, [&](const std::string& p) { data.plan = readJsonObject(p); });
+  loadPart(d / "camera.png", strict, data.camera_note, [&](const std::string& p) { data.camera = readPng(p); });
+  loadPart(d / "recording.gsrec", strict, data.recording_note,
+           [&](const std::string& p) { data.recording = readRecording(p); });
+  if (data.recording && data.recording->frames.empty()) {
+    data.recording.reset();
+    data.recording_note = "recording.gsrec holds no frames";
+  }
+  return data;
+}
+
+int nearestFrame(const Recording& recording, double t) {
+  const auto& f = recording.frames;
+  if (f.empty()) return -1;
+  const auto it = std::lower_bound(f.begin(), f.end(), t, [](const RecordedFrame& a, double x) { return a.time < x; });
+  if (it == f.end()) return static_cast<int>(f.size()) - 1;
+  const int k = static_cast<int>(it - f.begin());
+  if (k > 0 && std::abs(f[k - 1].time - t) <= std::abs(it->time - t)) return k - 1;
+  return k;
+}
+
+double totalTactileForce(const RecordedFrame& frame) {
+  double sum = 0;
+  for (double f : frame.tactile_force) sum += f;
+  return sum;
+}
+
+std::vector<ReportInstant> reportInstants(const TrialData& data) {
+  const json instants = data.result.is_object() && data.result.contains("instants") ? data.result["instants"] : json();
+  const Recording* rec = data.recording ? &*data.recording : nullptr;
+
+  // Estimates from the recording, used where result.json gives no time.
+  std::optional<double> touch, grasp, end;
+  if (rec) {
+    double max_force = 0;
+    for (const auto& f : rec->frames) max_force = std::max(max_force, totalTactileForce(f));
+    for (const auto& f : rec->frames) {
+      const double force = totalTactileForce(f);
+      if (!touch && force > kTouchForce) touch = f.time;
+      if (touch && !grasp && force >= kGraspForceFraction * max_force) grasp = f.time;
+    }
+    end = rec->frames.back().time;
+  }
+  struct Want {
+    const char* key;
+    const char* label;
+    const char* estimated_label;
+    std::optional<double> estimate;
+  };
+  const Want wants[] = {{"first_touch", "first touch", "first touch", touch},
+                        {"grasp", "grasp", "grasp (force 90%)", grasp},
+                        {"after_lift", "after lift", "end of recording", end}};
+  std::vector<ReportInstant> out;
+  for (const Want& w : wants) {
+    ReportInstant i;
+    i.key = w.key;
+    if (auto t = jsonNumber(instants, w.key)) {
+      i.time = *t;
+      i.label = w.label;
+    } else if (w.estimate) {
+      i.time = *w.estimate;
+      i.label = w.estimated_label;
+      i.estimated = true;
+    } else {
+      continue;
+    }
+    i.frame = rec ? nearestFrame(*rec, i.time) : -1;
+    out.push_back(i);
+  }
+  return out;
+}
+
+std::optional<double> jsonNumber(const json& object, const char* key) {
+  if (!object.is_object()) return std::nullopt;
+  const auto it = object.find(key);
+  if (it == object.end() || !it->is_number()) return std::nullopt;
+  const double v = it->get<double>();
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<bool> jsonBool(const json& object, const char* key) {
+  if (!object.is_object()) return std::nullopt;
+  const auto it = object.find(key);
+  if (it == object.end() || !it->is_boolean()) return std::nullopt;
+  return it->get<bool>();
+}
+
+std::optional<std::string> jsonString(const json& object, const char* key) {
+  if (!object.is_object()) return std::nullopt;
+  const auto it = object.find(key);
+  if (it == object.end()) return std::nullopt;
+  if (it->is_string()) return it->get<std::string>();
+  if (it->is_number_integer()) return std::to_string(it->get<long long>());
+  return std::nullopt;
+}
+
+std::optional<std::pair<double, double>> jsonPoint(const json& value) {
+  if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) return std::nullopt;
+  return std::make_pair(value[0].get<double>(), value[1].get<double>());
+}
+
+}  // namespace graspsim::render::report

@@ -1,0 +1,58 @@
+// A trial directory read for a report, tolerantly: each part (result.json, plan.json, camera.png,
+// recording.gsrec) is either loaded or absent with a one-line reason, which the report shows in
+// place of the panels that need it. Plain C++ (no GL, no ImGui); the layout of a trial directory
+// is described in render/report/README.md.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/sim/recording.h"
+#include "render/image.h"
+
+namespace graspsim::render::report {
+
+struct TrialData {
+  std::string dir;
+  nlohmann::json result;  // result.json, or null
+  nlohmann::json plan;    // plan.json, or null
+  ImageRGB8 camera;       // camera.png, or empty
+  std::optional<Recording> recording;
+  // Why a part is missing ("" when it loaded), e.g. "no plan.json" or "plan.json: malformed JSON ...".
+  std::string result_note, plan_note, camera_note, recording_note;
+};
+
+// Reads what is there. A missing directory, or one holding none of the four files, is an
+// InputError naming it. A file that exists but cannot be read is an InputError naming the file
+// when `strict` (the command line), otherwise a note (reports written by running campaigns).
+TrialData loadTrialData(const std::string& dir, bool strict);
+
+// A moment the report shows in detail (3D snapshot, tactile heatmaps).
+struct ReportInstant {
+  std::string key;    // "first_touch", "grasp", "after_lift"
+  std::string label;  // "first touch", ...
+  double time = 0;    // [s] as recorded in result.json, or estimated
+  int frame = -1;     // the recording frame nearest `time`; -1 without a recording
+  bool estimated = false;  // not in result.json: derived from the tactile forces (see .cc)
+};
+
+// First touch, grasp and after lift, in that order; only those known or estimable.
+std::vector<ReportInstant> reportInstants(const TrialData& data);
+
+// The frame whose time is nearest `t` (-1 for an empty recording).
+int nearestFrame(const Recording& recording, double t);
+
+// Sum of every pad's total normal force [N] in a frame.
+double totalTactileForce(const RecordedFrame& frame);
+
+// Small JSON helpers shared by the panels: a number/bool/string at a key, or nothing.
+std::optional<double> jsonNumber(const nlohmann::json& object, const char* key);
+std::optional<bool> jsonBool(const nlohmann::json& object, const char* key);
+std::optional<std::string> jsonString(const nlohmann::json& object, const char* key);
+// [x, y] as a pair, or nothing when not two numbers.
+std::optional<std::pair<double, double>> jsonPoint(const nlohmann::json& value);
+
+}  // namespace graspsim::render::report

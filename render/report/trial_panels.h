@@ -1,0 +1,46 @@
+// The panels of the trial report, one function each, drawn inside the current ImGui frame at a
+// fixed rectangle. Each shows "not available" (and why) when its data is missing. Internal to
+// render/report: trial_report.cc composes them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "render/report/imgui_offscreen.h"
+#include "render/report/report_layout.h"
+#include "render/report/snapshots.h"
+#include "render/report/trial_data.h"
+
+namespace graspsim::render::report {
+
+// Title (trial, object, support, case), outcome badge, engine and seed.
+void drawHeaderPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data);
+// The camera image the planner used with the blob's outline (plan.json blob.outline_px).
+void drawCameraPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data, ImTextureID camera);
+// Top view: bounding volume contour, chosen approach (fingers, touch points, normals), best rejected.
+void drawTopViewPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data);
+// Outcome and quality metrics, planner numbers, recording facts, and the instants used.
+void drawMetricsPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data,
+                      const std::vector<ReportInstant>& instants);
+// One 3D snapshot with the contact-force arrows; `shot` null shows `note` as not available.
+void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::string& title, const Snapshot* shot,
+                       ImTextureID image, double newtons_per_metre, const std::string& note);
+// The pads as heatmaps at each instant, one shared colour scale; records the heatmaps' rectangles.
+void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data,
+                      const std::vector<ReportInstant>& instants, TrialReportLayout& layout);
+// Hand joint angles and finger forces over time, the instants marked.
+void drawCurvesPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data,
+                     const std::vector<ReportInstant>& instants);
+
+// Short display forms shared by panels.
+std::string outcomeLabel(const std::string& outcome);  // "object_slipped" -> "object slipped"
+Rgb8 outcomeColour(const std::string& outcome);        // green for success, amber / red otherwise
+// The SDH's fingers in planner order (f1, f2, thumb), one colour each across all panels.
+Rgb8 fingerColour(int finger);
+// 0, 1, 2 for a name containing "f1", "f2", "thumb" (joints, pads, bodies); -1 otherwise.
+int fingerOf(const std::string& name);
+extern const char* const kFingerNames[3];
+
+}  // namespace graspsim::render::report

@@ -1,0 +1,129 @@
+// graspsim plan (--object NAME | --mesh FILE [--scale S]) [--support K] --out plan.json [--report plan.png]
+// Step 1 of the method alone: camera image -> blob -> bounding volume -> f2D search with every
+// candidate collision-checked and IK-checked.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/kinematics/forward.h"
+#include "grasp/planning/plan_json.h"
+#include "grasp/report/plan_report.h"
+#include "grasp/trial/object_scene.h"
+#include "grasp/trial/perception.h"
+#include "grasp/trial/support_modes.h"
+#include "render/png_io.h"
+#include "viewer/cli/commands.h"
+
+namespace graspsim::cli {
+
+namespace {
+
+struct PlanOptions {
+  ObjectSource object;
+  int support = 0;
+  std::string out, report, config_file, volume = "prism";
+  uint64_t seed = 1;
+  int threads = 2;
+};
+
+int runPlan(const PlanOptions& o) {
+  const ObjectScene scene = buildObjectScene(assetDir(), o.object);
+  const SceneModel& m = *scene.model;
+  if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
+  const auto modes = supportModes(scene, o.support + 1);
+  if (o.support >= static_cast<int>(modes.size()))
+    throw InputError(SourceLoc{"--support", 0}, "object '" + o.object.label() + "' has only " + std::to_string(modes.size()) +
+                                                    " stable support modes (0.." + std::to_string(modes.size() - 1) + ")");
+  SimState state = makeInitialState(m);
+  setFloatingPose(m, state, m.bodies[scene.object_body].frame, modes[o.support].X_WB);
+
+  PlannerConfig config;
+  config.seed = o.seed;
+  config.threads = o.threads;
+  config.volume = o.volume == "view_cone" ? BoundingVolumeKind::ViewCone : BoundingVolumeKind::Prism;
+  if (!o.config_file.empty()) {
+    std::ifstream in(o.config_file);
+    if (!in) throw InputError(SourceLoc{o.config_file, 0}, "cannot open planner config");
+    nlohmann::json j;
+    try {
+      in >> j;
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(SourceLoc{o.config_file, 0}, std::string("malformed JSON: ") + e.what());
+    }
+    plannerConfigFromJson(j, config, o.config_file);
+  }
+
+  render::Renderer renderer;
+  const render::RenderModel render_model(m);
+  const Perception seen = perceive(renderer, render_model, m, state, scene.object_body);
+  if (!seen.blob.found) {
+    std::cerr << "graspsim plan: no object found in the camera image: " << seen.blob.problem << "\n";
+    return 1;
+  }
+  const ApproachPlanner planner(scene.model, config);
+  const PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation());
+
+  nlohmann::json j = planToJson(plan, config);
+  j["object"] = o.object.label();
+  j["support"] = {{"index", o.support}, {"probability", modes[o.support].probability}, {"height", modes[o.support].height}};
+  nlohmann::json outline = nlohmann::json::array();
+  for (const auto& p : seen.blob.outline_px) outline.push_back({p.x(), p.y()});
+  j["blob"] = {{"area_px", seen.blob.area_px},
+               {"centroid_px", {seen.blob.centroid_px.x(), seen.blob.centroid_px.y()}},
+               {"outline_px", outline},
+               {"contour_area_m2", seen.blob.contour.area()},
+               {"contour_centroid_m", {seen.blob.contour.centroid().x(), seen.blob.contour.centroid().y()}}};
+  std::ofstream(o.out) << j.dump(2) << "\n";
+  if (!o.report.empty())
+    render::writePng(o.report, drawPlanReport(seen, plan, "graspsim plan: " + o.object.label() + ", support mode " +
+                                                                   std::to_string(o.support)));
+  std::cout << "planned '" << o.object.label() << "' (support " << o.support << ") in " << plan.seconds << " s: "
+            << plan.verified << " candidates verified (" << (plan.seconds > 0 ? plan.verified / plan.seconds : 0)
+            << " per second), " << plan.ranked.size() << " accepted, " << plan.rejected_collision << " collide, "
+            << plan.rejected_unreachable << " unreachable, " << plan.missed_boundary << " of " << plan.evaluated
+            << " samples miss the boundary\n";
+  if (!plan.found()) {
+    std::cout << "no approach found (no_approach)\n";
+    return 1;
+  }
+  const Approach& a = plan.chosen();
+  std::cout << "chosen: x " << a.x << " y " << a.y << " theta " << a.theta << " phi " << a.phi << " f2D "
+            << a.objective.terms.f2d << "\nwrote " << o.out << (o.report.empty() ? "" : " and " + o.report) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void addObjectOptions(CLI::App* cmd, ObjectSource& object) {
+  auto* name = cmd->add_option("--object", object.name, "Database object (assets/objects/objects.json)");
+  auto* mesh = cmd->add_option("--mesh", object.mesh, "Any closed mesh file (.stl .obj .ply .off .dae) instead");
+  name->excludes(mesh);
+  cmd->add_option("--scale", object.scale, "Scale of --mesh (e.g. 0.001 for millimetres)")->capture_default_str();
+  cmd->add_option("--density", object.density, "Density of --mesh [kg/m^3]")->capture_default_str();
+  cmd->add_option("--material", object.material, "Material of --mesh (see docs/scene-format.md)")->capture_default_str();
+}
+
+Runner addPlanCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("plan", "Plan an approach from the overhead camera image of one object (step 1 of the "
+                                         "method); write the ranked approaches as JSON and optionally a report PNG.");
+  auto o = std::make_shared<PlanOptions>();
+  addObjectOptions(cmd, o->object);
+  cmd->add_option("--support", o->support, "Support mode (0 = most probable resting pose)")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output JSON file")->required();
+  cmd->add_option("--report", o->report, "Report PNG (camera image, contour, bounding volume, candidates)");
+  cmd->add_option("--config", o->config_file, "Planner parameters as JSON (docs/approach-objective.md)");
+  cmd->add_option("--volume", o->volume, "Bounding volume: prism or view_cone")
+      ->check(CLI::IsMember({"prism", "view_cone"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Random seed of the search")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Worker threads for candidate verification")->capture_default_str();
+  return [o]() {
+    if (o->object.name.empty() && o->object.mesh.empty())
+      throw InputError(SourceLoc{"graspsim plan", 0}, "give --object NAME or --mesh FILE");
+    return runPlan(*o);
+  };
+}
+
+}  // namespace graspsim::cli

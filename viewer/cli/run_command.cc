@@ -1,0 +1,46 @@
+// graspsim run [CAMPAIGN] --out DIR [--engine E] [--jobs N] [--resume]: the experiment campaign.
+#include <iostream>
+#include <thread>
+
+#include "grasp/campaign/campaign.h"
+#include "viewer/cli/commands.h"
+
+namespace graspsim::cli {
+
+namespace {
+struct RunOptions {
+  std::string campaign, out, engine;
+  int jobs = 0;
+  bool resume = false, quiet = false;
+};
+}  // namespace
+
+Runner addRunCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Run an experiment campaign: every object x support mode x control case "
+                                        "(default: the bundled database, the seed's two cases). Writes manifest.json, "
+                                        "results.jsonl (appended per trial), summary.json/.md/.png, reports/, "
+                                        "recordings/ and index.html into DIR.");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("CAMPAIGN", o->campaign, "Campaign file (JSON, docs/campaign-format.md); default "
+                                           "assets/campaigns/default.json");
+  cmd->add_option("--out", o->out, "Campaign directory")->required();
+  cmd->add_option("--engine", o->engine, "Override the campaign's engine: " + engineList());
+  cmd->add_option("--jobs", o->jobs, "Worker threads (default: all cores)");
+  cmd->add_flag("--resume", o->resume, "Continue a campaign in DIR: skip finished trials, re-run unfinished ones");
+  cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  return [o]() {
+    CampaignConfig c = loadCampaign(o->campaign.empty() ? assetDir() + "/campaigns/default.json" : o->campaign);
+    if (!o->engine.empty()) c.engine = o->engine;
+    CampaignOptions opt;
+    opt.jobs = o->jobs > 0 ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
+    opt.resume = o->resume;
+    opt.progress = !o->quiet;
+    const CampaignSummary s = runCampaign(c, assetDir(), o->out, opt);
+    std::cout << "campaign '" << c.name << "' on " << c.engine << ": " << s.successes << " successes in " << s.finished
+              << " of " << s.planned << " trials\nresults: " << o->out << "/summary.md, " << o->out
+              << "/results.jsonl\ngallery: " << o->out << "/index.html (open it in a browser)\n";
+    return s.finished == s.planned ? 0 : 1;
+  };
+}
+
+}  // namespace graspsim::cli

@@ -1,0 +1,67 @@
+// graspsim trial (--object NAME | --mesh FILE [--scale S]) [--support K] [--case N] [--engine E] --out DIR
+#include <iostream>
+#include <optional>
+
+#include "core/physics/physics_engine.h"
+#include "grasp/trial/object_scene.h"
+#include "grasp/trial/trial.h"
+#include "viewer/cli/commands.h"
+
+namespace graspsim::cli {
+
+namespace {
+struct TrialOptions {
+  TrialConfig config;
+  std::string out;
+  std::optional<double> b1, b2, b3;
+  bool no_report = false;
+};
+}  // namespace
+
+std::string engineList() {
+  std::string s;
+  for (const auto& e : availableEngines()) s += (s.empty() ? "" : ", ") + e;
+  return s;
+}
+
+Runner addTrialCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("trial", "One full grasp trial: image, plan, approach, tactile-controlled closing, lift "
+                                          "and hold; writes DIR/result.json, plan.json, camera.png, recording.gsrec, "
+                                          "report.png. Exit 0 on success, 1 for any other outcome.");
+  auto o = std::make_shared<TrialOptions>();
+  addObjectOptions(cmd, o->config.object);
+  cmd->add_option("--support", o->config.support, "Support mode (0 = most probable resting pose)")->capture_default_str();
+  cmd->add_option("--case", o->config.case_id, "Control case: 1 (b1 = b2 = 0) or 2 (b1 = 0, b2 = 1)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  cmd->add_option("--b1", o->b1, "Weight of the vertical net force F^2 (overrides --case)");
+  cmd->add_option("--b2", o->b2, "Weight of the net torque T^2 (overrides --case)");
+  cmd->add_option("--b3", o->b3, "Weight of the tilt reward sum z_i alpha_i (overrides --case)");
+  cmd->add_option("--engine", o->config.engine, "Physics engine: " + engineList())->capture_default_str();
+  cmd->add_option("--seed", o->config.seed, "Seed (planner search, engine)")->capture_default_str();
+  cmd->add_option("--threads", o->config.planner.threads, "Planner verification threads")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output directory (created)")->required();
+  cmd->add_flag("--no-report", o->no_report, "Skip the report PNG");
+  return [o]() {
+    TrialConfig c = o->config;
+    if (c.object.name.empty() && c.object.mesh.empty())
+      throw InputError(SourceLoc{"graspsim trial", 0}, "give --object NAME or --mesh FILE");
+    if (o->b1 || o->b2 || o->b3) {
+      c.case_id = 0;
+      c.control = controlCase(1);
+      c.control.b1 = o->b1.value_or(0);
+      c.control.b2 = o->b2.value_or(0);
+      c.control.b3 = o->b3.value_or(0);
+    }
+    c.write_report = !o->no_report;
+    const TrialResult r = runTrial(c, assetDir(), o->out);
+    std::cout << r.id << ": " << r.outcome << (r.detail.empty() ? "" : " (" + r.detail + ")") << "; f2D " << r.f2d;
+    if (r.after_hold.valid)
+      std::cout << ", force closure " << (r.after_hold.q.force_closure ? "yes" : "no") << ", eps " << r.after_hold.q.epsilon
+                << ", f " << r.after_hold.q.f << ", t " << r.after_hold.q.t;
+    std::cout << "\nwrote " << o->out << "/result.json (" << r.wall_seconds << " s)\n";
+    return r.outcome == "success" ? 0 : 1;
+  };
+}
+
+}  // namespace graspsim::cli
