@@ -24,6 +24,7 @@ class PdController {
   static PdController forDevice(const SceneModel& model, int device, PdGains gains = {});
 
   void setGains(int joint, PdGains gains);
+  const PdGains& gains(int joint) const { return gains_[joint]; }
   // References for one driven joint; coupled joints follow their master's reference.
   void setReference(int joint, double q_ref, double qd_ref = 0);
   double reference(int joint) const { return q_ref_[joint]; }

@@ -23,7 +23,7 @@ void TactileControlParams::validate() const {
   for (auto [v, f] : {std::pair{b1, "b1"}, {b2, "b2"}, {b3, "b3"}})
     if (!std::isfinite(v) || v < 0) bad(f, "must be a finite number >= 0");
   for (auto [v, f] : {std::pair{closing_speed, "closing_speed"}, {touch_force, "touch_force"}, {squeeze_lead, "squeeze_lead"},
-                      {step_size, "step_size"}, {max_alpha_rate, "max_alpha_rate"}, {stopped_speed, "stopped_speed"},
+                      {step_size, "step_size"}, {grip_effort, "grip_effort"}, {max_alpha_rate, "max_alpha_rate"}, {stopped_speed, "stopped_speed"},
                       {stopped_time, "stopped_time"}, {timeout, "timeout"}})
     if (!std::isfinite(v) || v <= 0) bad(f, "must be a finite number > 0");
   if (!std::isfinite(distal_ratio) || distal_ratio < 0 || distal_ratio > 2) bad("distal_ratio", "must be in [0, 2]");
@@ -97,6 +97,26 @@ void TactileGraspController::readTactile(const SimState& state) {
   }
 }
 
+std::vector<double> TactileGraspController::balancedShares() const {
+  const int n = hand_.numFingers();
+  std::vector<Vec2> h(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3& nrm = estimate_.normal[i];
+    h[i] = Vec2(nrm.x(), nrm.y());
+    if (h[i].norm() > 1e-9) h[i].normalize();
+  }
+  // Projected gradient on |sum lambda_i h_i|^2 over the box [0, 1], then scaled so max = 1.
+  std::vector<double> lambda(n, 1.0);
+  for (int it = 0; it < 200; ++it) {
+    Vec2 sum = Vec2::Zero();
+    for (int i = 0; i < n; ++i) sum += lambda[i] * h[i];
+    for (int i = 0; i < n; ++i) lambda[i] = std::clamp(lambda[i] - 0.2 * sum.dot(h[i]), 0.05, 1.0);
+    const double top = *std::max_element(lambda.begin(), lambda.end());
+    for (double& l : lambda) l /= top;
+  }
+  return lambda;
+}
+
 void TactileGraspController::update(const SimState& state, double dt, PdController& pd) {
   if (finished()) return;
   elapsed_ += dt;
@@ -141,11 +161,18 @@ void TactileGraspController::update(const SimState& state, double dt, PdControll
     estimate_.F = F;
     estimate_.T = T.norm();
     estimate_.J = J;
+    const std::vector<double> share = balancedShares();
     for (int i = 0; i < n; ++i) {
-      q_prox_ref_[i] = state.q[proximal_[i]] + p_.squeeze_lead;
+      // Squeeze with the balanced share of the effort: the reference leads the joint by exactly
+      // the angle at which the PD gives that torque when the object blocks the finger.
+      const double kp = std::max(1e-9, pd.gains(proximal_[i]).kp);
+      const double lead_i = share[i] * p_.grip_effort * m.joints[proximal_[i]].limits.effort / kp;
+      q_prox_ref_[i] = state.q[proximal_[i]] + lead_i;
       if (!use_tactile) {
-        // Case 1: keep the approach motion going, distal at its share of the speed.
-        q_dist_ref_[i] = lead(q_dist_ref_[i] + p_.distal_ratio * p_.closing_speed * dt, distal_[i], p_.squeeze_lead);
+        // Case 1: keep the approach motion going: the distal joint squeezes too, with the same
+        // balanced share of its effort.
+        const double kd = std::max(1e-9, pd.gains(distal_[i]).kp);
+        q_dist_ref_[i] = state.q[distal_[i]] + share[i] * p_.grip_effort * m.joints[distal_[i]].limits.effort / kd;
         continue;
       }
       // d n_i / d alpha_i = a_i x n_i (rotation about the distal flexion axis).

@@ -21,7 +21,8 @@ struct TactileControlParams {
   double closing_speed = 0.5;         // [rad/s] proximal; distal at distal_ratio of it
   double distal_ratio = 0.5;
   double touch_force = 0.2;           // [N] a finger has touched when its pads report this much
-  double squeeze_lead = 0.15;         // [rad] how far the reference leads a blocked joint (sets the grip)
+  double squeeze_lead = 0.15;         // [rad] how far the reference leads a joint while closing (anti-windup)
+  double grip_effort = 0.8;           // fraction of the proximal effort limit the strongest finger squeezes with
   double step_size = 0.02;            // [rad per (N^2 or N^2 m^2)] of the projected gradient step
   double max_alpha_rate = 0.5;        // [rad/s] tilt changes are rate-limited
   double stopped_speed = 0.02;        // [rad/s] joints slower than this count as stopped
@@ -56,6 +57,9 @@ class TactileGraspController {
 
  private:
   void readTactile(const SimState& state);
+  // Squeeze shares lambda_i in [0, 1] (max 1) that cancel the horizontal net force of the fingers'
+  // pad normals as the tactile arrays see them: a parallel grip's thumb pushes twice as hard.
+  std::vector<double> balancedShares() const;
   double fingerTilt(const SimState& state, int finger) const;
 
   const HandModel& hand_;

@@ -36,7 +36,8 @@ struct PlannerConfig {
   // Arm.
   std::string arm_device = "lwa3";
   std::string arm_flange = "lwa3_flange";
-  std::vector<double> arm_home = {0.0, -0.6, 0.0, 1.6, 0.0, 0.6, 0.0};  // [rad]
+  // [rad] folded back behind the pedestal, out of the overhead camera's view
+  std::vector<double> arm_home = {0.0, -0.6, 0.0, -1.6, 0.0, -0.8, 0.0};
   // Combined objective a1 (z - zmax) + a2 f2D (paper eq. 1) over touch heights; off: a1 = 0.
   double a1 = 0.0, a2 = 1.0;
   uint64_t seed = 1;

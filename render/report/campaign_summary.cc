@@ -20,7 +20,7 @@ using json = nlohmann::json;
 namespace {
 
 constexpr int kCellW = 124, kCellH = 64, kLabelW = 170, kMargin = 16, kHeaderH = 118, kColumnHeadH = 46,
-              kLegendH = 64;
+              kLegendH = 84;
 constexpr ImU32 kInk = IM_COL32(26, 28, 33, 255);
 constexpr ImU32 kMuted = IM_COL32(115, 119, 126, 255);
 
@@ -140,7 +140,8 @@ CampaignSummary buildCampaignSummary(const std::vector<json>& results, const std
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const std::string heading = title.empty() ? "Campaign summary" : title;
     draw->AddText(fonts.title, fonts.title->FontSize, ImVec2(kMargin, 12), kInk, heading.c_str());
-    std::string line = format("%d trials, %d successes", all.trials, all.successes);
+    std::string line = format("%d trial%s, %d success%s", all.trials, all.trials == 1 ? "" : "s", all.successes,
+                              all.successes == 1 ? "" : "es");
     if (all.trials) line += format(" (%.0f%%)", 100 * all.rate());
     std::string engine_list;
     for (const auto& e : engines) engine_list += (engine_list.empty() ? "" : ", ") + e;
@@ -196,11 +197,13 @@ CampaignSummary buildCampaignSummary(const std::vector<json>& results, const std
       draw->AddRectFilled(ImVec2(kMargin + 90 + k, ly), ImVec2(kMargin + 91 + k, ly + 14), colourU32(rateColour(k / 199.0)));
     draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 90, ly + 16), kInk, "0%");
     draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 268, ly + 16), kInk, "100%");
-    draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 320, ly),  kMuted,
-                  fonts.label("cells: successes/trials, mean ε (Ferrari–Canny), mean f (force-space) and t "
-                              "(torque-space depth) over the trials that report them",
-                              "cells: successes/trials, mean eps (Ferrari-Canny), mean f (force-space) and t "
-                              "(torque-space depth) over the trials that report them"));
+    const char* explain = fonts.label(
+        "Cells: successes / trials and the success rate; mean ε (Ferrari–Canny, L1), f (force-space depth) and t "
+        "(torque-space depth) over the trials that report them. Framed cells are totals.",
+        "Cells: successes / trials and the success rate; mean eps (Ferrari-Canny, L1), f (force-space depth) and t "
+        "(torque-space depth) over the trials that report them. Framed cells are totals.");
+    draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly + 36), kMuted, explain, nullptr,
+                  float(width - 2 * kMargin));
     endPanel();
   });
   return out;

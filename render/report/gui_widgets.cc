@@ -26,14 +26,25 @@ std::string format(const char* fmt, ...) {
 void beginPanel(const GuiFonts& fonts, const std::string& title, const std::string& id, const PixelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(float(rect.x), float(rect.y)), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(float(rect.w), float(rect.h)), ImGuiCond_Always);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav |
-                                 (title.empty() ? ImGuiWindowFlags_NoTitleBar : 0);
-  ImGui::PushFont(fonts.bold);  // the title bar takes the font current at Begin
-  ImGui::Begin((title + "##" + id).c_str(), nullptr, flags);
-  ImGui::PopFont();
+  // Our own title bar: ImGui's takes the font current at Begin, and pushing a font across Begin
+  // would unbalance the new window's texture stack.
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
+                                 ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                 ImGuiWindowFlags_NoNav;
+  ImGui::Begin(("##" + id).c_str(), nullptr, flags);
+  if (title.empty()) return;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p0(float(rect.x), float(rect.y));
+  const float h = fonts.bold->FontSize + 8;
+  draw->PushClipRect(p0, p0 + ImVec2(float(rect.w), h), false);
+  draw->AddRectFilled(p0 + ImVec2(1, 1), p0 + ImVec2(float(rect.w) - 1, h), ImGui::GetColorU32(ImGuiCol_TitleBg));
+  draw->AddLine(p0 + ImVec2(1, h), p0 + ImVec2(float(rect.w) - 1, h), ImGui::GetColorU32(ImGuiCol_Border));
+  draw->AddText(fonts.bold, fonts.bold->FontSize, p0 + ImVec2(8, 4), ImGui::GetColorU32(ImGuiCol_Text), title.c_str());
+  draw->PopClipRect();
+  const ImVec2 pad = ImGui::GetStyle().WindowPadding;
+  ImGui::SetCursorScreenPos(p0 + ImVec2(pad.x, h + pad.y));
 }
 
 void endPanel() { ImGui::End(); }

@@ -16,9 +16,9 @@ std::mutex& guiMutex() {
   return m;
 }
 
-// Latin-1, Greek (ε, μ, Δ), dashes, bullets, minus, ≤ ≥, arrows, check and cross marks.
-const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2012, 0x2026, 0x2190, 0x2193,
-                                0x2212, 0x2212, 0x2264, 0x2265, 0x2713, 0x2717, 0};
+// Latin-1, Greek (ε, μ, Δ), dashes, bullets, minus, ≤ ≥, arrows, circles and squares, check marks.
+const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2012, 0x2026, 0x2190, 0x2193, 0x2212, 0x2212,
+                                0x2264, 0x2265, 0x25A0, 0x25CF, 0x2713, 0x2717, 0};
 
 // DejaVu (Debian's fonts-dejavu-core) is on nearly every Linux system; without it the built-in
 // ProggyClean font (ASCII, 13 px) still gives readable, if plainer, reports.

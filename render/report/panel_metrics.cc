@@ -139,13 +139,16 @@ void drawMetricsPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
     sectionRow(fonts, "Trial");
     valueRow("outcome", outcome.empty() ? "" : outcomeLabel(outcome), colourU32(outcomeColour(outcome)));
-    valueRow("object", objectName(data));
-    valueRow("support mode / case", field(data, "support").empty() && field(data, "case").empty()
-                                        ? ""
-                                        : field(data, "support") + " / " + field(data, "case"));
-    valueRow("engine / seed", engineName(data).empty() && field(data, "seed").empty()
-                                  ? ""
-                                  : engineName(data) + " / " + field(data, "seed"));
+    // Object, support, case, engine and seed are in the header band above.
+    if (auto detail = jsonString(data.result, "detail"); detail && !detail->empty()) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted("detail");
+      ImGui::TableSetColumnIndex(1);
+      ImGui::PushStyleColor(ImGuiCol_Text, kMuted);
+      ImGui::TextWrapped("%s", detail->c_str());
+      ImGui::PopStyleColor();
+    }
 
     sectionRow(fonts, "Grasp quality");
     std::optional<double> f2d = jsonNumber(m, "f2d");
@@ -159,7 +162,9 @@ void drawMetricsPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     valueRow("t (torque-space depth)", number(jsonNumber(m, "t")));
     valueRow("wrench hull volume (6D)", number(jsonNumber(m, "volume")));
     const auto slip = jsonNumber(m, "slip");
-    valueRow("slip during lift", slip ? format("%.1f mm", *slip * 1000) : "");
+    valueRow("slip in the hand (lift and hold)", slip ? format("%.1f mm", *slip * 1000) : "");
+    const auto lift = jsonNumber(m, "lift");
+    valueRow("object lifted by", lift ? format("%.1f mm", *lift * 1000) : "");
 
     sectionRow(fonts, "Approach and recording");
     if (chosen.is_object()) {
@@ -179,10 +184,9 @@ void drawMetricsPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     } else {
       valueRow("recording", "");
     }
-    std::string when;
+    if (instants.empty()) valueRow("instants", "");
     for (const auto& i : instants)
-      when += (when.empty() ? "" : ", ") + i.label + format(" %.2f s", i.time);
-    valueRow("instants shown", when);
+      valueRow(("instant: " + i.label).c_str(), format("%.3f s%s", i.time, i.estimated ? " (from the recording)" : ""));
     ImGui::EndTable();
   }
   endPanel();

@@ -208,8 +208,12 @@ void drawTopViewPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
   draw->AddLine(s0, s1, kInk, 2.0f);
   draw->AddLine(s0 - ImVec2(0, 4), s0 + ImVec2(0, 4), kInk, 1.5f);
   draw->AddLine(s1 - ImVec2(0, 4), s1 + ImVec2(0, 4), kInk, 1.5f);
-  drawTextCentred(draw, fonts.small, (s0 + s1) * 0.5f - ImVec2(0, fonts.small->FontSize + 4), kInk,
-                  bar >= 0.01 ? format("%g cm", bar * 100) : format("%g mm", bar * 1000));
+  const std::string bar_label = bar >= 0.01 ? format("%g cm", bar * 100) : format("%g mm", bar * 1000);
+  const ImVec2 label_at = (s0 + s1) * 0.5f - ImVec2(0, fonts.small->FontSize + 4);
+  const float lw = fonts.small->CalcTextSizeA(fonts.small->FontSize, FLT_MAX, 0, bar_label.c_str()).x;
+  draw->AddRectFilled(label_at - ImVec2(0.5f * lw + 3, 0), label_at + ImVec2(0.5f * lw + 3, fonts.small->FontSize),
+                      IM_COL32(250, 250, 252, 220));
+  drawTextCentred(draw, fonts.small, label_at, kInk, bar_label);
   const ImVec2 o = area1 - ImVec2(50, 14);
   drawArrow(draw, o, o + ImVec2(30, 0), kInk, 1.5f, 7);
   drawArrow(draw, o, o - ImVec2(0, 30), kInk, 1.5f, 7);
@@ -218,12 +222,12 @@ void drawTopViewPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
   draw->PopClipRect();
   draw->AddRect(area0, area1, IM_COL32(200, 203, 208, 255));
 
-  // Legend under the drawing.
+  // Legend under the drawing: what the marks are, the finger colours, the rejected candidates.
   float ly = area1.y + 4;
   const float fs = fonts.small->FontSize;
-  std::string first = "blue: contour of the bounding volume";
+  std::string first = "blue: bounding volume contour";
   if (auto z = jsonNumber(volume, "zmax")) first += format(" (zmax %.1f cm)", *z * 100);
-  first += fonts.label("   ○ open point  → closing path  ● touch  red → normal", "   o open point, path, * touch, red: normal");
+  first += fonts.label(";  ○ open point → touch ●, red: surface normal", ";  o open point -> touch *, red: surface normal");
   draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMuted, first.c_str());
   ly += fs + 2;
   float lx = at.x;
@@ -232,8 +236,9 @@ void drawTopViewPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     draw->AddText(fonts.small, fs, ImVec2(lx + 14, ly), kInk, kFingerNames[f]);
     lx += 60;
   }
-  std::string chosen_text = "chosen";
-  if (auto f = jsonNumber(chosen, "f2d")) chosen_text += format(": f2D %.3g", *f);
+  std::string chosen_text = chosen.is_object() ? "chosen approach" : "no chosen approach";
+  if (auto f = jsonNumber(chosen, "f2d")) chosen_text += format(", f2D %.3g", *f);
+  chosen_text += ";  + hand centre";
   draw->AddText(fonts.small, fs, ImVec2(lx + 10, ly), kInk, chosen_text.c_str());
   ly += fs + 2;
   std::string rej = rejected_lines.empty() ? "best rejected: none recorded" : "grey, best rejected: ";

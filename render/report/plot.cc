@@ -27,6 +27,8 @@ struct Range {
 Range niceRange(Range r) {
   if (!r.valid()) return {0, 1};
   if (r.hi - r.lo < 1e-12) r.lo -= 0.5, r.hi += 0.5;
+  // Headroom: curves should not run along the frame, and the instant labels sit at the top.
+  r.hi += 0.12 * (r.hi - r.lo);
   const double step = niceStep(r.lo, r.hi, 5);
   return {std::floor(r.lo / step + 1e-9) * step, std::ceil(r.hi / step - 1e-9) * step};
 }
@@ -91,12 +93,19 @@ void drawPlot(const GuiFonts& fonts, ImVec2 pos, ImVec2 size, const PlotSpec& sp
   }
   draw->AddText(small, fs, ImVec2(p1.x + 8, p1.y + 4), kInk, spec.title_x.c_str());
 
-  // Instants: thin vertical lines labelled at the top of the plot area.
+  // Instants: dashed vertical lines, labels at the top of the plot area; a label that would run
+  // into the previous one moves a line down, and one near the right end sits left of its line.
+  float last_end = -1e9f;
+  int level = 0;
   for (const auto& m : spec.markers) {
     if (m.x < xr.lo || m.x > xr.hi) continue;
     const float x = X(m.x);
     for (float y = p0.y; y < p1.y; y += 6) draw->AddLine(ImVec2(x, y), ImVec2(x, std::min(y + 3, p1.y)), kMarker);
-    draw->AddText(small, fs, ImVec2(x + 3, p0.y + 1), kMarker, m.label.c_str());
+    const float w = small->CalcTextSizeA(fs, FLT_MAX, 0, m.label.c_str()).x;
+    const float lx = x + 3 + w > p1.x ? x - 3 - w : x + 3;
+    level = lx < last_end + 4 ? level + 1 : 0;
+    draw->AddText(small, fs, ImVec2(lx, p0.y + 1 + level * (fs + 1)), kMarker, m.label.c_str());
+    last_end = std::max(last_end, lx + w);
   }
 
   draw->PushClipRect(p0, p1, true);

@@ -108,16 +108,18 @@ RenderScene RecordedScene::at(const RecordedFrame& frame) const {
 
 bool RecordedScene::isHandBody(int b) const { return b >= 0 && b < static_cast<int>(hand_.size()) && hand_[b]; }
 
-Eigen::AlignedBox3d RecordedScene::focusBounds(const RecordedFrame& frame) const {
-  Eigen::AlignedBox3d box;
+RecordedScene::Focus RecordedScene::focusBounds(const RecordedFrame& frame) const {
+  Focus focus;
   const RenderScene scene = at(frame);
   for (const Drawable& d : scene.drawables) {
     // Drawables carry model body indices; map back to the recorded ones.
-    for (size_t k = 0; k < model_body_.size(); ++k)
-      if (model_body_[k] == d.body && (hand_[k] || static_cast<int>(k) == object_recorded_))
-        box.extend(boundsInWorld(*d.mesh, d.X_WG));
+    for (size_t k = 0; k < model_body_.size(); ++k) {
+      if (model_body_[k] != d.body) continue;
+      if (hand_[k]) focus.hand.extend(boundsInWorld(*d.mesh, d.X_WG));
+      if (static_cast<int>(k) == object_recorded_) focus.object.extend(boundsInWorld(*d.mesh, d.X_WG));
+    }
   }
-  return box;
+  return focus;
 }
 
 }  // namespace graspsim::render::report

@@ -27,8 +27,12 @@ class RecordedScene {
   const SceneModel& model() const { return *model_; }
   // Recorded bodies at their recorded poses; bodies the recording lacks stay at the initial state.
   RenderScene at(const RecordedFrame& frame) const;
-  // World bounds of the hand (bodies named "sdh*") and the object at a frame; empty if neither.
-  Eigen::AlignedBox3d focusBounds(const RecordedFrame& frame) const;
+  // World bounds of the hand (bodies named "sdh*") and of the object at a frame (empty boxes
+  // when the scene has no such bodies).
+  struct Focus {
+    Eigen::AlignedBox3d hand, object;
+  };
+  Focus focusBounds(const RecordedFrame& frame) const;
   // Recording body index of the grasped object (meta.object.name, else "object"), or -1.
   int objectBody() const { return object_recorded_; }
   // Whether recording body `b` belongs to the hand.

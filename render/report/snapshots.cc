@@ -11,7 +11,13 @@ constexpr double kFovY = 35.0 * kPi / 180.0;
 constexpr double kAzimuth = -55.0 * kPi / 180.0;  // from +x towards -y: in front of the SDH's open side
 constexpr double kElevation = 20.0 * kPi / 180.0;
 constexpr double kMinFocusRadius = 0.06;  // [m] keeps a tiny object from filling the picture
+constexpr double kMaxFocusRadius = 0.5;   // [m] a whole robot cell would show the hand as a speck
 constexpr double kLongestArrow = 0.45;    // of the focus radius
+constexpr double kObjectNearHand = 0.3;   // [m] between box centres: the object is framed with the hand
+
+double focusRadius(const Eigen::AlignedBox3d& focus_W) {
+  return std::clamp(focus_W.isEmpty() ? 0.0 : 0.5 * focus_W.diagonal().norm(), kMinFocusRadius, kMaxFocusRadius);
+}
 
 bool involvesTarget(const RecordedScene& scene, const Contact& c) {
   const int object = scene.objectBody();
@@ -38,7 +44,7 @@ CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int heigh
   K.cx = 0.5 * (width - 1);
   K.cy = 0.5 * (height - 1);
   const Vec3 target = focus_W.isEmpty() ? Vec3(Vec3::Zero()) : Vec3(focus_W.center());
-  const double radius = std::max(kMinFocusRadius, focus_W.isEmpty() ? 0.0 : 0.5 * focus_W.diagonal().norm());
+  const double radius = focusRadius(focus_W);
   const double half_fov = 0.5 * std::min(kFovY, 2 * std::atan(0.5 * width / K.fx));
   const double distance = 1.05 * radius / std::sin(half_fov);
   K.near = std::max(0.005, 0.2 * (distance - radius));
@@ -56,19 +62,25 @@ CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int heigh
 SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, const Recording& recording,
                             const std::vector<ReportInstant>& instants, int width, int height) {
   SnapshotSet out;
+  // Frame the hand over all instants, and the object where it is near the hand: an object
+  // thrown away by a blow-up would otherwise shrink everything to a dot.
   Eigen::AlignedBox3d focus;
   double max_force = 0;
   for (const ReportInstant& i : instants) {
     if (i.frame < 0) continue;
     const RecordedFrame& f = recording.frames[i.frame];
-    focus.extend(scene.focusBounds(f));
+    const RecordedScene::Focus parts = scene.focusBounds(f);
+    focus.extend(parts.hand);
+    if (!parts.object.isEmpty() &&
+        (parts.hand.isEmpty() || (parts.object.center() - parts.hand.center()).norm() < kObjectNearHand))
+      focus.extend(parts.object);
     for (const Contact& c : f.contacts)
       if (involvesTarget(scene, c)) max_force = std::max(max_force, forceOnTarget(scene, c).norm());
   }
   if (focus.isEmpty() && !instants.empty() && instants.front().frame >= 0)
     focus = scene.at(recording.frames[instants.front().frame]).bounds_W;
   const CameraView view = snapshotView(focus, width, height);
-  const double radius = std::max(kMinFocusRadius, focus.isEmpty() ? 0.0 : 0.5 * focus.diagonal().norm());
+  const double radius = focusRadius(focus);
   out.newtons_per_metre = max_force > 0 ? max_force / (kLongestArrow * radius) : 0;
 
   for (const ReportInstant& i : instants) {

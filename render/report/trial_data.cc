@@ -78,14 +78,13 @@ TrialData loadTrialData(const std::string& dir, bool strict) {
   return data;
 }
 
-int nearestFrame(const Recording& recording, double t) {
+int frameAtOrAfter(const Recording& recording, double t) {
   const auto& f = recording.frames;
   if (f.empty()) return -1;
-  const auto it = std::lower_bound(f.begin(), f.end(), t, [](const RecordedFrame& a, double x) { return a.time < x; });
-  if (it == f.end()) return static_cast<int>(f.size()) - 1;
-  const int k = static_cast<int>(it - f.begin());
-  if (k > 0 && std::abs(f[k - 1].time - t) <= std::abs(it->time - t)) return k - 1;
-  return k;
+  // Frame times are written with the step's rounding; 1 us of slack keeps "at" an exact match.
+  const auto it = std::lower_bound(f.begin(), f.end(), t - 1e-6,
+                                   [](const RecordedFrame& a, double x) { return a.time < x; });
+  return it == f.end() ? static_cast<int>(f.size()) - 1 : static_cast<int>(it - f.begin());
 }
 
 double totalTactileForce(const RecordedFrame& frame) {
@@ -123,7 +122,8 @@ std::vector<ReportInstant> reportInstants(const TrialData& data) {
   for (const Want& w : wants) {
     ReportInstant i;
     i.key = w.key;
-    if (auto t = jsonNumber(instants, w.key)) {
+    // Trials write -1 for an instant never reached (e.g. no lift); the recording may still tell.
+    if (auto t = jsonNumber(instants, w.key); t && *t >= 0) {
       i.time = *t;
       i.label = w.label;
     } else if (w.estimate) {
@@ -133,7 +133,7 @@ std::vector<ReportInstant> reportInstants(const TrialData& data) {
     } else {
       continue;
     }
-    i.frame = rec ? nearestFrame(*rec, i.time) : -1;
+    i.frame = rec ? frameAtOrAfter(*rec, i.time) : -1;
     out.push_back(i);
   }
   return out;

@@ -34,16 +34,17 @@ TrialData loadTrialData(const std::string& dir, bool strict);
 struct ReportInstant {
   std::string key;    // "first_touch", "grasp", "after_lift"
   std::string label;  // "first touch", ...
-  double time = 0;    // [s] as recorded in result.json, or estimated
-  int frame = -1;     // the recording frame nearest `time`; -1 without a recording
+  double time = 0;    // [s] as recorded in result.json (negative there = never reached), or estimated
+  int frame = -1;     // frameAtOrAfter(time); -1 without a recording
   bool estimated = false;  // not in result.json: derived from the tactile forces (see .cc)
 };
 
 // First touch, grasp and after lift, in that order; only those known or estimable.
 std::vector<ReportInstant> reportInstants(const TrialData& data);
 
-// The frame whose time is nearest `t` (-1 for an empty recording).
-int nearestFrame(const Recording& recording, double t);
+// The first frame at or after `t` (the event has happened in it), else the last one; -1 for an
+// empty recording.
+int frameAtOrAfter(const Recording& recording, double t);
 
 // Sum of every pad's total normal force [N] in a frame.
 double totalTactileForce(const RecordedFrame& frame);

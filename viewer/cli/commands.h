@@ -28,6 +28,7 @@ Runner addQualityCommand(CLI::App& app);
 Runner addPlanCommand(CLI::App& app);
 Runner addTrialCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
+Runner addReportCommand(CLI::App& app);
 // "bullet, ode": the engines compiled in, for --help texts.
 std::string engineList();
 
