@@ -10,8 +10,43 @@ PdController::PdController(const SceneModel& model, std::vector<int> joints, PdG
   for (int j : joints_) GRASPSIM_CHECK(j >= 0 && j < static_cast<int>(model.joints.size()), "joint index");
 }
 
-PdController PdController::forDevice(const SceneModel& model, int device, PdGains gains) {
-  return PdController(model, model.devices[device].joints, gains);
+double jointInertia(const SceneModel& model, int joint) {
+  SimState s = makeInitialState(model);
+  const Joint& j = model.joints[joint];
+  const Pose& X_WJ = s.X_WF[j.frame];
+  const Vec3 axis = X_WJ.linear() * j.axis;
+  double inertia = 0;
+  for (const Body& b : model.bodies) {
+    int f = b.frame;
+    while (f > 0 && f != j.frame) f = model.frames[f].parent;
+    if (f != j.frame) continue;  // not moved by this joint
+    const Pose& X_WB = s.X_WF[b.frame];
+    const Vec3 com = X_WB * b.mass.com;
+    if (j.type == JointType::Prismatic) {
+      inertia += b.mass.mass;
+      continue;
+    }
+    const Mat3 I_W = X_WB.linear() * b.mass.inertia * X_WB.linear().transpose();
+    const Vec3 r = com - X_WJ.translation();
+    const Vec3 r_perp = r - r.dot(axis) * axis;
+    inertia += axis.dot(I_W * axis) + b.mass.mass * r_perp.squaredNorm();
+  }
+  return inertia;
+}
+
+PdGains stableGains(const SceneModel& model, int joint, double control_period, PdGains desired) {
+  const double I = jointInertia(model, joint);
+  if (!(I > 0) || !(control_period > 0)) return desired;
+  PdGains g;
+  g.kd = std::min(desired.kd, 0.5 * I / control_period);
+  g.kp = std::min(desired.kp, 0.1 * I / (control_period * control_period));
+  return g;
+}
+
+PdController PdController::forDevice(const SceneModel& model, int device, PdGains desired, double control_period) {
+  PdController pd(model, model.devices[device].joints, desired);
+  for (int j : model.devices[device].joints) pd.setGains(j, stableGains(model, j, control_period, desired));
+  return pd;
 }
 
 void PdController::setGains(int joint, PdGains gains) { gains_[joint] = gains; }

@@ -16,12 +16,21 @@ struct PdGains {
   double kd = 0.15;  // [N m s/rad] or [N s/m]
 };
 
+// Gains that an explicit PD running every `control_period` can apply to `joint` without going
+// unstable: kd <= 0.5 I / T and kp <= 0.1 I / T^2, with I the inertia of everything the joint moves
+// about its axis (at the model's zero configuration). Light links (the SDH's distal phalanx,
+// I ~ 1e-4 kg m^2) need far lower damping than the 0.15 that suits the proximal joint.
+PdGains stableGains(const SceneModel& model, int joint, double control_period, PdGains desired = {});
+// Inertia about the joint axis of all bodies moved by the joint [kg m^2] (or mass [kg], prismatic).
+double jointInertia(const SceneModel& model, int joint);
+
 class PdController {
  public:
   // Drives the given joints (e.g. a device's dofs and the joints coupled to them).
   PdController(const SceneModel& model, std::vector<int> joints, PdGains gains = {});
   // All joints of a device, including coupled ones.
-  static PdController forDevice(const SceneModel& model, int device, PdGains gains = {});
+  // With gains = stableGains(desired) per joint for the given control period.
+  static PdController forDevice(const SceneModel& model, int device, PdGains desired = {}, double control_period = 0.001);
 
   void setGains(int joint, PdGains gains);
   const PdGains& gains(int joint) const { return gains_[joint]; }

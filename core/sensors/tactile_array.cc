@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <algorithm>
+#include <map>
 
 namespace graspsim {
 
@@ -53,12 +55,59 @@ void TactileArray::spread(const Vec3& p_P, double force) {
   }
 }
 
+bool TactileArray::spreadPatch(const std::vector<std::pair<Eigen::Vector2d, double>>& points, double total) {
+  // Convex hull of the points (monotone chain), in the pad plane.
+  std::vector<Eigen::Vector2d> p;
+  for (const auto& pt : points) p.push_back(pt.first);
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k > 0 ? k - 1 : 0);
+  double area = 0;
+  for (size_t i = 0; i < h.size(); ++i) area += 0.5 * (h[i].x() * h[(i + 1) % h.size()].y() - h[(i + 1) % h.size()].x() * h[i].y());
+  if (h.size() < 3 || area < 0.25 * params_.pitch_x * params_.pitch_y) return false;  // a line, really
+  auto inside = [&](const Eigen::Vector2d& q) {
+    for (size_t i = 0; i < h.size(); ++i)
+      if (cross(h[i], h[(i + 1) % h.size()], q) < 0) return false;
+    return true;
+  };
+  // Each cell gets the load on the part of it the patch covers (4 x 4 sub-samples per cell).
+  const int R = params_.rows, C = params_.cols, n = 4;
+  const double px = params_.pitch_x, py = params_.pitch_y;
+  const double pressure = total / area;
+  for (int i = 0; i < R; ++i) {
+    for (int j = 0; j < C; ++j) {
+      const Eigen::Vector2d centre((i - (R - 1) / 2.0) * px, (j - (C - 1) / 2.0) * py);
+      int hits = 0;
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) hits += inside(centre + Eigen::Vector2d(((a + 0.5) / n - 0.5) * px, ((b + 0.5) / n - 0.5) * py));
+      raw_force_[i * C + j] += pressure * px * py * hits / double(n * n);
+    }
+  }
+  return true;
+}
+
 void TactileArray::update(const SimState& state, const ContactList& contacts, double dt) {
   const Sensor& s = model_.sensors[sensor_];
   const Pose X_WP = state.X_WF[s.frame] * s.X_FS;
   const Pose X_PW = X_WP.inverse();
   const Vec3 normal_W = X_WP.linear().col(2);
   std::fill(raw_force_.begin(), raw_force_.end(), 0.0);
+  // Group the pad's pressing contacts by what they touch: a group of three or more points is the
+  // engine's sampling of one contact patch, whose load we spread uniformly over the patch (the
+  // points' convex hull); fewer points are point or line contacts, blurred by the elastic layer.
+  std::map<std::pair<int, int>, std::vector<std::pair<Eigen::Vector2d, double>>> groups;
   for (const Contact& c : contacts) {
     if (c.body_a != body_ && c.body_b != body_) continue;
     if (c.body_a == c.body_b) continue;
@@ -67,7 +116,14 @@ void TactileArray::update(const SimState& state, const ContactList& contacts, do
     if (!(pressing > 0)) continue;
     const Vec3 p_P = X_PW * c.p_W;
     if (std::abs(p_P.z()) > params_.depth) continue;  // on another face of the link
-    spread(p_P, pressing);
+    const bool pad_is_b = c.body_b == body_;
+    groups[{pad_is_b ? c.body_a : c.body_b, pad_is_b ? c.geom_a : c.geom_b}].push_back({p_P.head<2>(), pressing});
+  }
+  for (const auto& [key, points] : groups) {
+    double total = 0;
+    for (const auto& pt : points) total += pt.second;
+    if (points.size() >= 3 && spreadPatch(points, total)) continue;
+    for (const auto& pt : points) spread(Vec3(pt.first.x(), pt.first.y(), 0), pt.second);
   }
   // Pressure, clamped per cell, then the first-order low-pass y += a (x - y), a = dt / (tau + dt).
   const double area = cellArea();

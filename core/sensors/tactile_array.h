@@ -3,8 +3,10 @@
 // touching pair; the elastic layer over the real sensor spreads each point load over neighbouring
 // cells. We model that spread as a Gaussian point-spread function integrated exactly over each
 // cell, so a point load lights a blurred spot and the cells' forces sum to the load (minus what
-// falls off the pad's edge). Then: clamp at the cells' maximum pressure, first-order low-pass,
-// optional output frame rate.
+// falls off the pad's edge). Three or more contact points against the same geometry are the
+// engine's samples of one flat contact patch: their load is spread uniformly over the points'
+// convex hull instead. Then: clamp at the cells' maximum pressure, first-order low-pass, optional
+// output frame rate.
 #pragma once
 
 #include <vector>
@@ -45,6 +47,8 @@ class TactileArray {
 
  private:
   void spread(const Vec3& p_P, double force);
+  // Spreads `total` uniformly over the convex hull of the points; false if the hull is degenerate.
+  bool spreadPatch(const std::vector<std::pair<Eigen::Vector2d, double>>& points, double total);
   void finishFrame(const Pose& X_WP, double time);
 
   const SceneModel& model_;

@@ -16,6 +16,7 @@
 #include "core/sim/simulator.h"
 #include "grasp/planning/plan_json.h"
 #include "grasp/quality/torque_scale.h"
+#include "grasp/support/body_points.h"
 #include "grasp/report/plan_report.h"
 #include "grasp/trial/perception.h"
 #include "grasp/trial/support_modes.h"
@@ -200,7 +201,7 @@ TrialResult runTrial(const TrialConfig& cfg_in, const std::string& asset_dir, co
 
   Simulator sim(scene.model, cfg.physics, state);
   TactileSystem tactile(m);
-  PdController pd = PdController::forDevice(m, hand.device());
+  PdController pd = PdController::forDevice(m, hand.device(), PdGains{}, cfg.control_period);
   pd.holdCurrent(sim.state());
   json meta{{"trial", r.id}, {"scene_file", fs::absolute(fs::path(out_dir) / "scene.xml").string()},
             {"object", {{"name", cfg.object.label()}, {"mesh", cfg.object.mesh}, {"scale", cfg.object.scale}}},
@@ -263,8 +264,7 @@ TrialResult runTrial(const TrialConfig& cfg_in, const std::string& asset_dir, co
            [&] { return controller.finished(); }))
     return failed();
   r.grasp_done = sim.time();
-  const double rho = grasp::torqueScale(*std::get<MeshShape>(m.bodies[object].geometries[0].shape).mesh,
-                                        m.bodies[object].mass.com);
+  const double rho = grasp::torqueScale(grasp::bodyHullPoints(m, object), m.bodies[object].mass.com);
   auto com_W = [&] { return sim.bodyStates()[object].X_WB * m.bodies[object].mass.com; };
   r.before_lift = contactQuality(m, sim.contacts(), object, hand_set, com_W(), rho);
   if (!handTouches(sim.contacts(), object, hand_set)) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/common/math.h"
+#include "render/report/colormap.h"
 #include "render/report/gui_widgets.h"
 #include "render/report/plot.h"
 #include "render/report/trial_panels.h"
@@ -38,10 +39,9 @@ ImU32 jointColour(const std::string& label, int k) {
     static const Rgb8 others[] = {{148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127}};
     return colourU32(others[k % 4]);
   }
-  // Distal joints in a lighter tone of their finger's colour.
+  // Distal joints in a lighter tone of their finger's colour (still readable on white).
   const Rgb8 c = fingerColour(f);
-  if (label.find("distal") == std::string::npos) return colourU32(c);
-  return colourU32(Rgb8{std::uint8_t((c.r + 2 * 255) / 3), std::uint8_t((c.g + 2 * 255) / 3), std::uint8_t((c.b + 2 * 255) / 3)});
+  return colourU32(label.find("distal") == std::string::npos ? c : mix(c, Rgb8{255, 255, 255}, 0.45));
 }
 
 }  // namespace

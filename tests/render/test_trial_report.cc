@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -280,6 +281,19 @@ TEST(CampaignSummary, CellsAreColouredBySuccess) {
   EXPECT_GT(a.g, a.r);
   EXPECT_GT(b.r, b.g);
   EXPECT_FALSE(uniform(summary.image, ok->rect));  // the numbers are drawn on it
+}
+
+TEST(CampaignSummary, ParallelSummariesAreSerialisedAndIdentical) {
+  // ImGui has one global context: reports from campaign worker threads must queue, not collide.
+  const std::vector<json> results = {{{"object", "can"}, {"support", 0}, {"case", 1}, {"outcome", "success"}},
+                                     {{"object", "ball"}, {"support", 0}, {"case", 1}, {"outcome", "timeout"}}};
+  ImageRGB8 a, b;
+  std::thread t1([&] { a = composeCampaignSummary(results); });
+  std::thread t2([&] { b = composeCampaignSummary(results); });
+  t1.join();
+  t2.join();
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a.data == b.data) << "the same results must give the same pixels";
 }
 
 TEST(CampaignSummary, ReadsResultsJsonlAndSkipsATruncatedLastLine) {

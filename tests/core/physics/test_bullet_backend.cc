@@ -10,7 +10,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "core/io/scene_xml.h"
 #include "core/kinematics/forward.h"
@@ -589,6 +591,103 @@ TEST_F(BulletBackend, ParallelGripperLiftsABoxWithoutSlipping) {
   const Vec3 p1 = bt.state("box").X_WB.translation() - bt.state("base").X_WB.translation();
   EXPECT_GT(bt.state("box").X_WB.translation().z(), 0.025 + 0.045);
   EXPECT_LT((p1 - p0).norm(), 0.002);  // slip in the fingers
+}
+
+// Two paddles squeezing a 0.1 kg plastic box from the sides, then lifted at 5 cm/s with the base:
+// with mu N (0.7 x about 5 N per side) far above m g, friction must carry the box up with them.
+// Returns the box's rise and its displacement relative to the base over the lift; checks on the
+// way that the paddles do not push the held box into the table (or pull it off) while at rest:
+// their net vertical force on it stays small next to mu N.
+struct SqueezeLift {
+  double rise = 0;
+  double slip = 0;
+  double hold_vertical_force = 0;  // [N] paddles on the box, mean over the last 0.1 s of the hold
+  double hold_table_force = 0;     // [N] table on the box, same
+};
+
+template <class Squeeze>
+SqueezeLift squeezeAndLift(Bullet& bt, const std::vector<std::string>& movers, Squeeze squeeze) {
+  const int box = bt.body("box"), table = bt.body("table");
+  auto forces = [&](double& paddles_z, double& table_z) {
+    paddles_z = table_z = 0;
+    for (const Contact& c : bt.contacts()) {
+      if (c.body_a != box && c.body_b != box) continue;
+      const double on_box = c.body_b == box ? c.force_on_b().z() : -c.force_on_b().z();
+      (c.body_a == table || c.body_b == table ? table_z : paddles_z) += on_box;
+    }
+  };
+  SqueezeLift r;
+  const int hold = 600, average = 200;  // steps of 0.5 ms
+  for (int i = 0; i < hold; ++i) {
+    squeeze();
+    bt.step();
+    if (i >= hold - average) {
+      double p = 0, t = 0;
+      forces(p, t);
+      r.hold_vertical_force += p / average;
+      r.hold_table_force += t / average;
+    }
+  }
+  const Vec3 z0 = bt.state("box").X_WB.translation();
+  const Vec3 p0 = z0 - bt.state("base").X_WB.translation();
+  Twist up;
+  up.linear = Vec3(0, 0, 0.05);
+  for (const std::string& m : movers) bt.moveKinematic(m, up);
+  for (int i = 0; i < 2000; ++i) {
+    squeeze();
+    bt.step();
+  }
+  const Vec3 p1 = bt.state("box").X_WB.translation() - bt.state("base").X_WB.translation();
+  r.rise = bt.state("box").X_WB.translation().z() - z0.z();
+  r.slip = (p1 - p0).norm();
+  return r;
+}
+
+const char* kSqueezedBox = R"(<body name="box" kind="rigid" material="plastic" density="800" pos="0 0 0.025"><geom type="box" size="0.05 0.05 0.05"/></body>)";
+
+TEST_F(BulletBackend, KinematicPaddlesPressingABoxLiftIt) {
+  // Both paddles overlap the box by 0.1 mm: the contact springs squeeze it (k depth per point).
+  Bullet bt(scene(std::string(kTable) + kSqueezedBox + R"(
+    <body name="base" kind="kinematic" pos="0 0 0.09"><geom type="box" size="0.02 0.02 0.02" pos="0 0 0.04"/></body>
+    <body name="left" kind="kinematic" material="rubber" pos="-0.0299 0 0.045"><geom type="box" size="0.01 0.03 0.07"/></body>
+    <body name="right" kind="kinematic" material="rubber" pos="0.0299 0 0.045"><geom type="box" size="0.01 0.03 0.07"/></body>)"));
+  const SqueezeLift r = squeezeAndLift(bt, {"base", "left", "right"}, [] {});
+  const double weight = bt.mass("box") * 9.81;
+  EXPECT_GT(r.rise, 0.045);
+  EXPECT_LT(r.slip, 0.002);
+  EXPECT_LT(std::abs(r.hold_vertical_force), 0.2 * weight);
+  EXPECT_NEAR(r.hold_table_force, weight, 0.2 * weight);
+}
+
+TEST_F(BulletBackend, HingedPaddlesSqueezedByJointTorquesLiftABox) {
+  // Rigid rubber paddles hinged to a kinematic base (their pivots 10 cm above the grip, off their
+  // centres of mass, as fingers are), closed by joint torques applied as body torques like the
+  // simulator does. Each step's torque impulse must be seen by the friction rows as by the joint
+  // and normal rows: else the friction answers a slip that is not there and, saturated, holds the
+  // box down into the table (and lets it go on the lift).
+  Bullet bt(scene(std::string(kTable) + kSqueezedBox + R"(
+    <body name="base" kind="kinematic" pos="0 0 0.16"><geom type="box" size="0.12 0.04 0.02"/>
+      <body name="left" kind="rigid" material="rubber" pos="-0.03 0 -0.02" mass="0.05">
+        <joint name="left_hinge" type="revolute" axis="0 -1 0" lower="-1" upper="1"/>
+        <geom type="box" size="0.01 0.03 0.12" pos="0 0 -0.06"/>
+      </body>
+      <body name="right" kind="rigid" material="rubber" pos="0.03 0 -0.02" mass="0.05">
+        <joint name="right_hinge" type="revolute" axis="0 1 0" lower="-1" upper="1"/>
+        <geom type="box" size="0.01 0.03 0.12" pos="0 0 -0.06"/>
+      </body>
+    </body>)"));
+  auto squeeze = [&] {
+    for (const char* j : {"left_hinge", "right_hinge"}) {
+      const double tau = std::clamp(20 * (0.2 - bt.jointPosition(j)) - 0.02 * bt.jointVelocity(j), -0.5, 0.5);
+      bt.input().torque_W[bt.attachment(j).child_body] = tau * bt.jointAxis(j);
+    }
+  };
+  const SqueezeLift r = squeezeAndLift(bt, {"base"}, squeeze);
+  const double weight = bt.mass("box") * 9.81;
+  EXPECT_GT(r.rise, 0.045);
+  EXPECT_LT(r.slip, 0.002);
+  EXPECT_LT(std::abs(r.hold_vertical_force), 0.2 * weight);
+  EXPECT_NEAR(r.hold_table_force, weight, 0.2 * weight);
 }
 
 // [SECTION] determinism and bad input ----------------------------------------------------------

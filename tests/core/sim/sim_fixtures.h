@@ -34,7 +34,7 @@ struct ControlledRun {
           c.dt = dt;
           return c;
         }()),
-        pd(PdController::forDevice(*model, model->device("sdh"))),
+        pd(PdController::forDevice(*model, model->device("sdh"), PdGains{}, control_period)),
         tactile(*model),
         control_every(std::max(1L, std::lround(control_period / dt))) {
     pd.holdCurrent(sim.state());
