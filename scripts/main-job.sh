@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# The main job on the bundled defaults. Today: validate every shipped scene (the scene model,
-# the SDH/LWA3, the table, camera and object database). Later issues extend it to the campaign.
+# The main job on the bundled defaults: validate every shipped scene, then run the seed's
+# experiment (10 objects x 3 support modes x 2 control cases) on both cores, into out/campaign.
+# Pass --resume to continue an interrupted run; GRASPSIM_ENGINE=bullet|ode picks the engine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/bin/graspsim
-status=0
 for scene in assets/scenes/*.xml; do
-  "$bin" validate "$scene" || status=1
+  "$bin" validate "$scene" > /dev/null || { echo "main-job: $scene does not validate" >&2; exit 2; }
 done
-exit $status
+echo "main-job: all $(ls assets/scenes/*.xml | wc -l) shipped scenes validate"
+engine=${GRASPSIM_ENGINE:-}
+resume=()
+[ "${1:-}" = "--resume" ] && resume=(--resume)
+[ -f out/campaign/results.jsonl ] && [ ${#resume[@]} -eq 0 ] && rm -rf out/campaign
+"$bin" run assets/campaigns/default.json --out out/campaign ${engine:+--engine "$engine"} "${resume[@]}"
+echo "main-job: open out/campaign/index.html for the gallery; out/campaign/summary.md has the numbers"

@@ -73,6 +73,21 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
     b.geometries.push_back(std::move(g));
     spec.bodies.push_back(std::move(b));
   }
+  if (!std::isnan(source.friction)) {
+    if (!(std::isfinite(source.friction) && source.friction >= 0))
+      throw InputError(SourceLoc{"--friction", 0}, "must be a finite number >= 0");
+    // A material of the object's own, so the hand's materials keep their friction with each other.
+    BodySpec& b = spec.bodies.back();
+    MaterialSpec own{body_name + "_material", std::nullopt, b.loc};
+    for (const auto& m : spec.materials)
+      if (m.name == (b.material.empty() ? "default" : b.material)) own.density = m.density;
+    spec.materials.push_back(own);
+    b.material = own.name;
+    for (auto& g : b.geometries) g.material.clear();
+    std::vector<std::string> names{"default"};
+    for (const auto& m : spec.materials) names.push_back(m.name);
+    for (const auto& other : names) spec.contact_pairs.push_back({own.name, other, source.friction, 0.0, b.loc});
+  }
   spec.name = "trial_" + source.label();
   ObjectScene scene;
   scene.source = source;

@@ -2,6 +2,7 @@
 // (assets/objects/NAME.xml) or any mesh file the user gives (--mesh FILE --scale S).
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "core/scene/model.h"
@@ -14,6 +15,9 @@ struct ObjectSource {
   double scale = 1.0;
   double density = 400;            // [kg/m^3] for --mesh objects (the database gives its own)
   std::string material = "plastic";
+  // Override the Coulomb friction between the object and everything else (e.g. 0 to check that a
+  // grasp then fails). The object gets a material of its own for that. NaN: the material table.
+  double friction = std::numeric_limits<double>::quiet_NaN();
   std::string label() const;       // what to call it in messages and file names
 };
 

@@ -103,6 +103,7 @@ void addObjectOptions(CLI::App* cmd, ObjectSource& object) {
   cmd->add_option("--scale", object.scale, "Scale of --mesh (e.g. 0.001 for millimetres)")->capture_default_str();
   cmd->add_option("--density", object.density, "Density of --mesh [kg/m^3]")->capture_default_str();
   cmd->add_option("--material", object.material, "Material of --mesh (see docs/scene-format.md)")->capture_default_str();
+  cmd->add_option("--friction", object.friction, "Override the object's friction with everything (e.g. 0)");
 }
 
 Runner addPlanCommand(CLI::App& app) {

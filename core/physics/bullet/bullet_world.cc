@@ -178,6 +178,34 @@ bool PairFilter::needBroadphaseCollision(btBroadphaseProxy* proxy0, btBroadphase
 
 // [SECTION] solver -----------------------------------------------------------------------------
 
+// Bullet (setupFrictionConstraintInternal) measures a friction row's relative velocity from each
+// body's velocity plus its external force impulse, but without its external torque impulse
+// (m_externalTorqueImpulse: the applied torque's I^-1 tau dt and the implicit gyroscopic
+// correction), which the normal rows and the joint rows include and which the body gets at the end
+// of the solve all the same. For a link driven by a joint torque (all our joint efforts are body
+// torques) the joint rows turn that impulse into a rotation about the joint axis, part of it
+// through the link's linear velocity; the friction rows see only that part, i.e. the link
+// rotating the other way about its centre of mass (for a finger: by tau dt (1/I_joint - 1/I_com),
+// larger than the true change and of the opposite sign). They then null, and past mu N oppose,
+// a slip that is not there: a squeezing finger drags the object along its fake slip (a closing
+// hand pushed the block into the table) and a lifting one lets it go. Adding the missing term to
+// each row's target (rhs = -J v / (J M^-1 J^T)) makes the friction rows see the velocity the others
+// see; the cone projection's slip (rowVelocity) reads the same target, so it is consistent too.
+void ConeFrictionSolver::convertContacts(btPersistentManifold** manifoldPtr, int numManifolds,
+                                         const btContactSolverInfo& infoGlobal) {
+  const int first = m_tmpSolverContactFrictionConstraintPool.size();
+  btSequentialImpulseConstraintSolver::convertContacts(manifoldPtr, numManifolds, infoGlobal);
+  for (int i = first; i < m_tmpSolverContactFrictionConstraintPool.size(); ++i) {
+    btSolverConstraint& row = m_tmpSolverContactFrictionConstraintPool[i];
+    const btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+    const btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+    btScalar missing = 0;  // the row's velocity from the torque impulses
+    if (a.m_originalBody != nullptr) missing += row.m_relpos1CrossNormal.dot(a.m_externalTorqueImpulse);
+    if (b.m_originalBody != nullptr) missing += row.m_relpos2CrossNormal.dot(b.m_externalTorqueImpulse);
+    row.m_rhs -= missing * row.m_jacDiagABInv;
+  }
+}
+
 btScalar ConeFrictionSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                                   btPersistentManifold** manifoldPtr, int numManifolds,
                                                   btTypedConstraint** constraints, int numConstraints,

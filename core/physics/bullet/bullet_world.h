@@ -12,7 +12,8 @@
 //  - ConeFrictionSolver: the sequential-impulse solver with each contact's two friction impulses
 //    put back onto the circular Coulomb cone after every iteration, against the slip when the
 //    contact slides (Bullet alone clamps each direction separately: a pyramid allowing sqrt(2) mu,
-//    and sliding friction partly spent sideways).
+//    and sliding friction partly spent sideways); and with friction rows that see the step's
+//    torque impulses (Bullet's leave them out, see convertContacts).
 //  - DynamicsWorld: runs ContactParameters before the solver, and leaves kinematic bodies' velocities
 //    to the caller (Bullet would derive them from the pose change, which we apply after the step).
 #pragma once
@@ -82,6 +83,10 @@ class ConeFrictionSolver : public btSequentialImpulseConstraintSolver {
   static constexpr double kSlipSpeed = 1e-3;
 
  protected:
+  // Bullet's contact rows, then each new friction row's target corrected for the bodies' external
+  // torque impulses (applied torques x dt, gyroscopic term), which Bullet's friction rows alone
+  // leave out of the relative velocity they null (its normal and joint rows include them).
+  void convertContacts(btPersistentManifold** manifoldPtr, int numManifolds, const btContactSolverInfo& infoGlobal) override;
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                 btPersistentManifold** manifoldPtr, int numManifolds, btTypedConstraint** constraints,
                                 int numConstraints, const btContactSolverInfo& infoGlobal,

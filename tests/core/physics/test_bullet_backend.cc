@@ -593,11 +593,11 @@ TEST_F(BulletBackend, ParallelGripperLiftsABoxWithoutSlipping) {
   EXPECT_LT((p1 - p0).norm(), 0.002);  // slip in the fingers
 }
 
-// Two paddles squeezing a 0.1 kg plastic box from the sides, then lifted at 5 cm/s with the base:
-// with mu N (0.7 x about 5 N per side) far above m g, friction must carry the box up with them.
-// Returns the box's rise and its displacement relative to the base over the lift; checks on the
-// way that the paddles do not push the held box into the table (or pull it off) while at rest:
-// their net vertical force on it stays small next to mu N.
+// Two paddles squeeze a 0.1 kg plastic box standing on the table for 0.3 s, then rise at 5 cm/s
+// for 1 s with the base: with mu N (rubber on plastic, 0.7 x several N per side) far above m g,
+// friction must carry the box up with them. While they hold it at rest, how its weight is shared
+// between them and the table is statically indeterminate, but they must not press it down into
+// the table (nor the table carry more than the weight).
 struct SqueezeLift {
   double rise = 0;
   double slip = 0;
@@ -643,6 +643,15 @@ SqueezeLift squeezeAndLift(Bullet& bt, const std::vector<std::string>& movers, S
   return r;
 }
 
+void expectLiftedWithoutSlip(const SqueezeLift& r, double weight) {
+  EXPECT_GT(r.rise, 0.045);   // of the base's 0.05 m
+  EXPECT_LT(r.slip, 0.002);   // relative to the base
+  EXPECT_GT(r.hold_vertical_force, -0.1 * weight);  // not pressed into the table
+  EXPECT_LT(r.hold_vertical_force, 1.1 * weight);   // nor lifted off it
+  EXPECT_LT(r.hold_table_force, 1.1 * weight);
+  EXPECT_GT(r.hold_table_force, -1e-9);
+}
+
 const char* kSqueezedBox = R"(<body name="box" kind="rigid" material="plastic" density="800" pos="0 0 0.025"><geom type="box" size="0.05 0.05 0.05"/></body>)";
 
 TEST_F(BulletBackend, KinematicPaddlesPressingABoxLiftIt) {
@@ -652,11 +661,7 @@ TEST_F(BulletBackend, KinematicPaddlesPressingABoxLiftIt) {
     <body name="left" kind="kinematic" material="rubber" pos="-0.0299 0 0.045"><geom type="box" size="0.01 0.03 0.07"/></body>
     <body name="right" kind="kinematic" material="rubber" pos="0.0299 0 0.045"><geom type="box" size="0.01 0.03 0.07"/></body>)"));
   const SqueezeLift r = squeezeAndLift(bt, {"base", "left", "right"}, [] {});
-  const double weight = bt.mass("box") * 9.81;
-  EXPECT_GT(r.rise, 0.045);
-  EXPECT_LT(r.slip, 0.002);
-  EXPECT_LT(std::abs(r.hold_vertical_force), 0.2 * weight);
-  EXPECT_NEAR(r.hold_table_force, weight, 0.2 * weight);
+  expectLiftedWithoutSlip(r, bt.mass("box") * 9.81);
 }
 
 TEST_F(BulletBackend, HingedPaddlesSqueezedByJointTorquesLiftABox) {
@@ -683,11 +688,7 @@ TEST_F(BulletBackend, HingedPaddlesSqueezedByJointTorquesLiftABox) {
     }
   };
   const SqueezeLift r = squeezeAndLift(bt, {"base"}, squeeze);
-  const double weight = bt.mass("box") * 9.81;
-  EXPECT_GT(r.rise, 0.045);
-  EXPECT_LT(r.slip, 0.002);
-  EXPECT_LT(std::abs(r.hold_vertical_force), 0.2 * weight);
-  EXPECT_NEAR(r.hold_table_force, weight, 0.2 * weight);
+  expectLiftedWithoutSlip(r, bt.mass("box") * 9.81);
 }
 
 // [SECTION] determinism and bad input ----------------------------------------------------------
