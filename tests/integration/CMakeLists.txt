@@ -35,3 +35,18 @@ bad_scene(broken_mesh 3 "broken_mesh.stl.*not finite")
 add_test(NAME cli.validate_missing_file COMMAND ${EXPECT} 2 "cannot open scene file" -- $<TARGET_FILE:graspsim> validate /nonexistent/scene.xml)
 add_test(NAME cli.usage_error COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> validate)
 add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim> --help)
+
+# Trials and campaigns end to end (a few seconds each).
+foreach(engine ode)
+  add_test(NAME cli.campaign_resume_and_jobs.${engine}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ${engine})
+  foreach(case 1 2)
+    add_test(NAME cli.trial_block_succeeds.${engine}.case${case}
+             COMMAND ${EXPECT} 0 "success" -- $<TARGET_FILE:graspsim> trial --object block --case ${case} --engine ${engine}
+                     --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_${engine}_c${case})
+  endforeach()
+endforeach()
+add_test(NAME cli.plan_any_mesh
+         COMMAND ${EXPECT} 0 "chosen" -- $<TARGET_FILE:graspsim> plan --mesh ${CMAKE_CURRENT_SOURCE_DIR}/meshes/wedge_mm.stl
+                 --scale 0.001 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wedge.json)
+add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
