@@ -589,9 +589,9 @@ TEST(CollisionWorldState, OneCopyPerThread) {
 
 // A hand-sized set (10 capsules, 0.5-1.5 cm from the volume) against a 200-triangle prism, as the
 // approach planner uses it. 4 of the 10 capsules' boxes overlap the prism's box and reach the narrow
-// phase; "1 pair" times a single such capsule alone. Prints queries per second; asserts only a
-// floor far below what it measures, so a loaded machine does not fail it.
-TEST(CollisionBenchmark, HandCapsulesVsPrism) {
+// phase; "1 pair" times a single such capsule alone. Prints queries per second for the record and
+// asserts that none of the many repeated queries reports a false hit.
+TEST(CollisionThroughput, HandCapsulesVsPrismHaveNoFalseHits) {
   std::vector<std::pair<Shape, Pose>> items;
   for (int i = 0; i < 10; ++i) {
     const double a = 2 * kPi * i / 10;
@@ -640,8 +640,7 @@ TEST(CollisionBenchmark, HandCapsulesVsPrism) {
     std::printf("[ rate     ] %s prism, 10 capsules: inCollision %.0f/s, distance %.0f/s, update+inCollision %.0f/s;"
                 " 1 pair: inCollision %.0f/s, distance %.0f/s\n",
                 name, free_check, dist, moved_check, pair_check, pair_dist);
-    EXPECT_GT(free_check, 1000.0);
-    EXPECT_GT(dist, 200.0);
+    // Speed is measured by benchmarks (bench/), not asserted here; this test checks the answers.
   }
 }
 
