@@ -7,6 +7,8 @@
 
 #include "core/io/scene_xml.h"
 #include "core/kinematics/forward.h"
+#include "grasp/trial/object_scene.h"
+#include "grasp/trial/support_modes.h"
 #include "grasp/vision/object_blob.h"
 #include "render/render_scene.h"
 #include "render/renderer.h"
@@ -85,31 +87,20 @@ Footprint trueFootprint(const SceneModel& m, const SimState& s, int body, const 
   return f;
 }
 
-// Resting poses to try: upright, and on its side about x and about y (lowest point on the table).
-std::vector<Pose> poses(const SceneModel& m, int body) {
-  std::vector<Pose> out;
-  for (const Mat3& R : {Mat3(Mat3::Identity()), Mat3(axisAngle(Vec3::UnitX(), kPi / 2)), Mat3(axisAngle(Vec3::UnitY(), kPi / 2))}) {
-    double zmin = 1e9;
-    for (const Geometry& g : m.bodies[body].geometries)
-      for (const Vec3& v : std::get<MeshShape>(g.shape).mesh->vertices) zmin = std::min(zmin, (R * (g.X_BG * v)).z());
-    out.push_back(makePose(Vec3(0.03, -0.02, -zmin), R));
-  }
-  return out;
-}
-
-TEST(ObjectBlob, BackProjectedContourMatchesTrueFootprintForEveryDatabaseObject) {
+TEST(ObjectBlob, BackProjectedContourMatchesTrueFootprintForEveryObjectInEverySupportMode) {
   render::Renderer renderer;
   const std::string assets = GRASPSIM_ASSET_DIR;
-  const auto robot = loadScene(assets + "/scenes/robot_cell.xml");
-  for (const auto& entry : fs::directory_iterator(assets + "/scenes")) {
-    const std::string name = entry.path().stem().string();
-    if (name.rfind("object_", 0) != 0) continue;
-    const auto model = loadScene(entry.path().string());
-    const std::string object = name.substr(7);
-    const int body = model->body(object);
+  for (const std::string& object : databaseObjects(assets)) {
+    ObjectSource source;
+    source.name = object;
+    const ObjectScene scene = buildObjectScene(assets, source);
+    const auto model = scene.model;
+    const int body = scene.object_body;
     const render::RenderModel rmodel(*model);
     int k = 0;
-    for (const Pose& X : poses(*model, body)) {
+    // Each of the object's three most probable support modes, as the trials use them.
+    for (const SupportMode& mode : supportModes(scene, 3)) {
+      const Pose& X = mode.X_WB;
       SimState s = makeInitialState(*model);
       setFloatingPose(*model, s, model->bodies[body].frame, X);
       const render::CameraView cam = render::cameraViewFromSensor(*model, s, "overhead");
