@@ -3,3 +3,14 @@ add_executable(graspsim_bench_render render_bench.cc)
 target_link_libraries(graspsim_bench_render PRIVATE graspsim_render graspsim_warnings)
 target_compile_definitions(graspsim_bench_render PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
 set_target_properties(graspsim_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The benchmark suite (docs/performance.md). It includes Bullet and ODE headers for its raw-engine
+# baselines: bench/ is not core, so the one-engine-per-folder rule does not apply here.
+pkg_check_modules(BENCH_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(BENCH_ODE REQUIRED IMPORTED_TARGET ode)
+add_executable(graspsim_bench bench_main.cc bench_engine.cc bench_collision.cc bench_tactile.cc bench_trial.cc)
+target_link_libraries(graspsim_bench PRIVATE graspsim_grasp graspsim_warnings PkgConfig::BENCH_BULLET PkgConfig::BENCH_ODE)
+target_include_directories(graspsim_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(graspsim_bench PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"
+                           GRASPSIM_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE}}")
+set_target_properties(graspsim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

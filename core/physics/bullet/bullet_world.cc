@@ -185,12 +185,12 @@ bool PairFilter::needBroadphaseCollision(btBroadphaseProxy* proxy0, btBroadphase
 // of the solve all the same. For a link driven by a joint torque (all our joint efforts are body
 // torques) the joint rows turn that impulse into a rotation about the joint axis, part of it
 // through the link's linear velocity; the friction rows see only that part, i.e. the link
-// rotating the other way about its centre of mass (for a finger: by tau dt (1/I_joint - 1/I_com),
-// larger than the true change and of the opposite sign). They then null, and past mu N oppose,
-// a slip that is not there: a squeezing finger drags the object along its fake slip (a closing
-// hand pushed the block into the table) and a lifting one lets it go. Adding the missing term to
-// each row's target (rhs = -J v / (J M^-1 J^T)) makes the friction rows see the velocity the others
-// see; the cone projection's slip (rowVelocity) reads the same target, so it is consistent too.
+// rotating the other way about its centre of mass (about the axis by tau dt (1/I_joint - 1/I_com)
+// instead of tau dt / I_joint: the opposite sign, and for a finger link larger). They null, and
+// past mu N oppose, a slip that is not there: a squeezing finger drags the object along its fake
+// slip (a closing hand pushed the block into the table) and a lifting one lets it go. Adding the
+// missing term to each row's target (rhs = -J v / (J M^-1 J^T)) makes the friction rows see the
+// velocity the others see; the cone projection's slip (rowVelocity) reads the same target.
 void ConeFrictionSolver::convertContacts(btPersistentManifold** manifoldPtr, int numManifolds,
                                          const btContactSolverInfo& infoGlobal) {
   const int first = m_tmpSolverContactFrictionConstraintPool.size();

@@ -1,0 +1,165 @@
+// graspsim_bench: the benchmark suite (engine overhead vs raw Bullet/ODE, collision queries and
+// approach verification, tactile update, trial throughput). Each group times warm-up + repeated
+// runs and reports the median, min/max and IQR, plus a ratio measured in the same run.
+//   graspsim_bench [--quick] [--out FILE] [--only GROUP]
+// --out FILE writes FILE.json and FILE.md (Markdown table). docs/performance.md has the results.
+#include <LinearMath/btScalar.h>
+#include <fcl/config.h>
+#include <ode/ode.h>
+#include <sched.h>
+#include <sys/utsname.h>
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "bench/bench_common.h"
+
+namespace graspsim::bench {
+namespace {
+
+nlohmann::json machineInfo() {
+  nlohmann::json m;
+  utsname u{};
+  if (uname(&u) == 0)
+    m["uname"] = std::string(u.sysname) + " " + u.nodename + " " + u.release + " " + u.version + " " + u.machine;
+  m["nproc_online"] = std::thread::hardware_concurrency();
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) m["nproc_affinity"] = CPU_COUNT(&set);
+  std::ifstream cpu("/proc/cpuinfo");
+  for (std::string line; std::getline(cpu, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      m["cpu"] = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  m["compiler"] = std::string("gcc/clang ") + __VERSION__;
+#ifdef GRASPSIM_BENCH_FLAGS
+  m["cxx_flags"] = GRASPSIM_BENCH_FLAGS;
+#endif
+#ifdef NDEBUG
+  m["ndebug"] = true;
+#else
+  m["ndebug"] = false;
+#endif
+  m["bullet"] = std::to_string(BT_BULLET_VERSION / 100) + "." + std::to_string(BT_BULLET_VERSION % 100) +
+                (sizeof(btScalar) == 8 ? " (double)" : " (float)");
+  m["ode"] = dGetConfiguration();
+  m["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+               std::to_string(EIGEN_MINOR_VERSION);
+  m["fcl"] = FCL_VERSION;
+  char when[64];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  m["date"] = when;
+  return m;
+}
+
+nlohmann::json statsJson(const Stats& s) {
+  return {{"median", s.median}, {"min", s.min}, {"max", s.max}, {"q1", s.q1}, {"q3", s.q3}, {"runs", s.n}};
+}
+
+std::string fmt(double v) {
+  char b[32];
+  if (v == 0) return "0";
+  const double a = std::abs(v);
+  if (a >= 1e5) std::snprintf(b, sizeof b, "%.3g", v);
+  else if (a >= 100) std::snprintf(b, sizeof b, "%.0f", v);
+  else if (a >= 10) std::snprintf(b, sizeof b, "%.1f", v);
+  else std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+std::string markdown(const nlohmann::json& machine, const std::vector<Row>& rows, bool quick) {
+  std::ostringstream s;
+  s << "| group | benchmark | median | unit | min–max | IQR | ratio | ratio median (min–max) | notes |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const Row& r : rows) {
+    s << "| " << r.group << " | " << r.name << " | " << fmt(r.value.median) << " | " << r.unit << " | "
+      << fmt(r.value.min) << "–" << fmt(r.value.max) << " | " << fmt(r.value.q1) << "–" << fmt(r.value.q3) << " | "
+      << r.ratio_label << " | ";
+    if (r.ratio.n > 0) s << fmt(r.ratio.median) << " (" << fmt(r.ratio.min) << "–" << fmt(r.ratio.max) << ")";
+    s << " | " << r.note << " |\n";
+  }
+  s << "\n" << (quick ? "Mode: --quick. " : "Mode: full. ") << "Machine: ";
+  bool first = true;
+  for (auto it = machine.begin(); it != machine.end(); ++it) {
+    s << (first ? "" : "; ") << it.key() << " = " << (it->is_string() ? it->get<std::string>() : it->dump());
+    first = false;
+  }
+  s << "\n";
+  return s.str();
+}
+
+}  // namespace
+}  // namespace graspsim::bench
+
+int main(int argc, char** argv) {
+  using namespace graspsim::bench;
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") o.quick = true;
+    else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
+    else if (a == "--only" && i + 1 < argc) o.only = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|collision|tactile|trial]\n", argv[0]);
+      return a == "--help" || a == "-h" ? 0 : 2;
+    }
+  }
+  const nlohmann::json machine = machineInfo();
+  std::vector<Row> rows;
+  nlohmann::json errors = nlohmann::json::array();
+  struct Group {
+    const char* name;
+    void (*run)(const Options&, std::vector<Row>&);
+  } groups[] = {{"engine", runEngineGroup},
+                {"collision", runCollisionGroup},
+                {"tactile", runTactileGroup},
+                {"trial", runTrialGroup}};
+  const auto t0 = Clock::now();
+  for (const Group& g : groups) {
+    if (!o.only.empty() && std::string(g.name).find(o.only) == std::string::npos) continue;
+    if (o.quick && std::string(g.name) == "trial") {
+      std::fprintf(stderr, "[trial] skipped in --quick mode\n");
+      continue;
+    }
+    std::fprintf(stderr, "[%s]\n", g.name);
+    const auto tg = Clock::now();
+    try {
+      g.run(o, rows);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "  %s failed: %s\n", g.name, e.what());
+      errors.push_back({{"group", g.name}, {"error", e.what()}});
+    }
+    std::fprintf(stderr, "  (%.1f s)\n", secondsSince(tg));
+  }
+  const double total = secondsSince(t0);
+  const std::string md = markdown(machine, rows, o.quick);
+  std::cout << md;
+  std::fprintf(stderr, "total %.1f s\n", total);
+  if (!o.out.empty()) {
+    nlohmann::json j;
+    j["machine"] = machine;
+    j["mode"] = o.quick ? "quick" : "full";
+    j["total_seconds"] = total;
+    j["errors"] = errors;
+    j["results"] = nlohmann::json::array();
+    for (const Row& r : rows) {
+      nlohmann::json x = {{"group", r.group}, {"name", r.name}, {"unit", r.unit}, {"value", statsJson(r.value)},
+                          {"note", r.note}};
+      if (r.ratio.n > 0) x["ratio"] = {{"label", r.ratio_label}, {"stats", statsJson(r.ratio)}};
+      j["results"].push_back(x);
+    }
+    std::ofstream(o.out + ".json") << j.dump(2) << "\n";
+    std::ofstream(o.out + ".md") << md;
+    std::fprintf(stderr, "wrote %s.json and %s.md\n", o.out.c_str(), o.out.c_str());
+  }
+  return errors.empty() ? 0 : 1;
+}
