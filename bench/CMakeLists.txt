@@ -11,6 +11,7 @@ pkg_check_modules(BENCH_ODE REQUIRED IMPORTED_TARGET ode)
 add_executable(graspsim_bench bench_main.cc bench_engine.cc bench_collision.cc bench_tactile.cc bench_trial.cc)
 target_link_libraries(graspsim_bench PRIVATE graspsim_grasp graspsim_warnings PkgConfig::BENCH_BULLET PkgConfig::BENCH_ODE)
 target_include_directories(graspsim_bench PRIVATE ${PROJECT_SOURCE_DIR})
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_build_type)
 target_compile_definitions(graspsim_bench PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"
-                           GRASPSIM_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE}}")
+                           GRASPSIM_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_build_type}}")
 set_target_properties(graspsim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -273,11 +273,11 @@ void compare(const Options& o, std::vector<Row>& rows, const std::string& label,
     tr.push_back(a), to.push_back(b), ratio.push_back(b / a);
   }
   char note[160];
-  std::snprintf(note, sizeof note, "%d boxes; contacts/step raw %d, ours %d; max |v| raw %.1e, ours %.1e m/s", nbox,
+  std::snprintf(note, sizeof note, "%d box(es); contacts/step raw %d, ours %d; max speed raw %.1e, ours %.1e m/s", nbox,
                 raw.contacts(), ours.contacts(), raw.maxSpeed(), ours.maxSpeed());
-  rows.push_back({"engine", "raw " + label + ", " + std::to_string(nbox) + " boxes", "us/step", Stats::of(tr), "", {},
+  rows.push_back({"engine", "raw " + label + ", " + std::to_string(nbox) + (nbox == 1 ? " box" : " boxes"), "us/step", Stats::of(tr), "", {},
                   note});
-  rows.push_back({"engine", "graspsim " + label + ", " + std::to_string(nbox) + " boxes", "us/step", Stats::of(to),
+  rows.push_back({"engine", "graspsim " + label + ", " + std::to_string(nbox) + (nbox == 1 ? " box" : " boxes"), "us/step", Stats::of(to),
                   "ours/raw", Stats::of(ratio), note});
   std::fprintf(stderr, "  %-8s %3d boxes: raw %.1f us, ours %.1f us, ratio %.2f\n", label.c_str(), nbox,
                rows[rows.size() - 2].value.median, rows.back().value.median, rows.back().ratio.median);
