@@ -37,9 +37,9 @@ add_test(NAME cli.usage_error COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> 
 add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim> --help)
 
 # Trials and campaigns end to end (a few seconds each).
-foreach(engine ode)
-  add_test(NAME cli.campaign_resume_and_jobs.${engine}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ${engine})
+add_test(NAME cli.campaign_resume_and_jobs.ode
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
+foreach(engine ode bullet)
   foreach(case 1 2)
     add_test(NAME cli.trial_block_succeeds.${engine}.case${case}
              COMMAND ${EXPECT} 0 "success" -- $<TARGET_FILE:graspsim> trial --object block --case ${case} --engine ${engine}
@@ -50,3 +50,8 @@ add_test(NAME cli.plan_any_mesh
          COMMAND ${EXPECT} 0 "chosen" -- $<TARGET_FILE:graspsim> plan --mesh ${CMAKE_CURRENT_SOURCE_DIR}/meshes/wedge_mm.stl
                  --scale 0.001 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wedge.json)
 add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
+# Without friction the block must not be held (Bullet; on ODE the closing law cages it: see the
+# issue note).
+add_test(NAME cli.trial_block_without_friction_fails.bullet
+         COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block --friction 0
+                 --engine bullet --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_bullet)
