@@ -4,12 +4,10 @@ target_link_libraries(graspsim_bench_render PRIVATE graspsim_render graspsim_war
 target_compile_definitions(graspsim_bench_render PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
 set_target_properties(graspsim_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# The benchmark suite (docs/performance.md). It includes Bullet and ODE headers for its raw-engine
-# baselines: bench/ is not core, so the one-engine-per-folder rule does not apply here.
-pkg_check_modules(BENCH_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-pkg_check_modules(BENCH_ODE REQUIRED IMPORTED_TARGET ode)
+# The benchmark suite (docs/performance.md). Its raw-engine baselines live in core/physics/<engine>/
+# (core/physics/raw_boxes.h), the only folders that include engine headers.
 add_executable(graspsim_bench bench_main.cc bench_engine.cc bench_collision.cc bench_tactile.cc bench_trial.cc)
-target_link_libraries(graspsim_bench PRIVATE graspsim_grasp graspsim_warnings PkgConfig::BENCH_BULLET PkgConfig::BENCH_ODE)
+target_link_libraries(graspsim_bench PRIVATE graspsim_grasp graspsim_warnings)
 target_include_directories(graspsim_bench PRIVATE ${PROJECT_SOURCE_DIR})
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_build_type)
 target_compile_definitions(graspsim_bench PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"

@@ -3,9 +3,7 @@
 // runs and reports the median, min/max and IQR, plus a ratio measured in the same run.
 //   graspsim_bench [--quick] [--out FILE] [--only GROUP]
 // --out FILE writes FILE.json and FILE.md (Markdown table). docs/performance.md has the results.
-#include <LinearMath/btScalar.h>
 #include <fcl/config.h>
-#include <ode/ode.h>
 #include <sched.h>
 #include <sys/utsname.h>
 
@@ -19,6 +17,7 @@
 #include <thread>
 
 #include "bench/bench_common.h"
+#include "core/physics/raw_boxes.h"
 
 namespace graspsim::bench {
 namespace {
@@ -48,9 +47,8 @@ nlohmann::json machineInfo() {
 #else
   m["ndebug"] = false;
 #endif
-  m["bullet"] = std::to_string(BT_BULLET_VERSION / 100) + "." + std::to_string(BT_BULLET_VERSION % 100) +
-                (sizeof(btScalar) == 8 ? " (double)" : " (float)");
-  m["ode"] = dGetConfiguration();
+  m["bullet"] = bulletVersion();
+  m["ode"] = odeConfiguration();
   m["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                std::to_string(EIGEN_MINOR_VERSION);
   m["fcl"] = FCL_VERSION;

@@ -1,0 +1,109 @@
+// Raw ODE baseline for the benchmarks (see core/physics/raw_boxes.h).
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "core/physics/raw_boxes.h"
+
+namespace graspsim {
+namespace {
+using namespace raw_boxes;
+
+// ---------------------------------------------------------------- raw ODE
+class RawOde : public RawBoxes {
+ public:
+  RawOde(int n, bool hash) {
+    static bool init = [] {
+      dInitODE2(0);
+      return true;
+    }();
+    (void)init;
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    world_ = dWorldCreate();
+    dWorldSetGravity(world_, 0, 0, -9.81);
+    dWorldSetQuickStepNumIterations(world_, kIterations);
+    dWorldSetERP(world_, 0.2);
+    dWorldSetCFM(world_, 1e-10);
+    space_ = hash ? dHashSpaceCreate(nullptr) : dSimpleSpaceCreate(nullptr);
+    group_ = dJointGroupCreate(0);
+    dGeomID table = dCreateBox(space_, 2.0, 2.0, 0.1);
+    dGeomSetPosition(table, 0, 0, -0.05);
+    const double k = kStiffness, c = contactDamping();
+    erp_ = kDt * k / (kDt * k + c);
+    cfm_ = 1.0 / (kDt * k + c);
+    for (int i = 0; i < n; ++i) {
+      double x, y, z;
+      boxPosition(i, n, x, y, z);
+      dBodyID b = dBodyCreate(world_);
+      dMass m;
+      dMassSetBoxTotal(&m, boxMass(), kBox, kBox, kBox);
+      dBodySetMass(b, &m);
+      dBodySetPosition(b, x, y, z);
+      dGeomID g = dCreateBox(space_, kBox, kBox, kBox);
+      dGeomSetBody(g, b);
+      bodies_.push_back(b);
+    }
+    poses_.resize(bodies_.size() * 3);
+  }
+  ~RawOde() {
+    dJointGroupDestroy(group_);
+    dSpaceDestroy(space_);
+    dWorldDestroy(world_);
+  }
+  void step(long n) override {
+    for (long i = 0; i < n; ++i) {
+      contacts_ = 0;
+      dSpaceCollide(space_, this, &RawOde::nearCallback);
+      dWorldQuickStep(world_, kDt);
+      dJointGroupEmpty(group_);
+      for (size_t k = 0; k < bodies_.size(); ++k) {
+        const dReal* p = dBodyGetPosition(bodies_[k]);
+        poses_[3 * k] = p[0], poses_[3 * k + 1] = p[1], poses_[3 * k + 2] = p[2];
+      }
+    }
+  }
+  int contacts() const override { return contacts_; }
+  double maxSpeed() const override {
+    double v = 0;
+    for (dBodyID b : bodies_) {
+      const dReal* l = dBodyGetLinearVel(b);
+      v = std::max(v, std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]));
+    }
+    return v;
+  }
+
+ private:
+  static void nearCallback(void* data, dGeomID a, dGeomID b) {
+    auto* self = static_cast<RawOde*>(data);
+    dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    dContact c[kMaxContacts];
+    const int n = dCollide(a, b, kMaxContacts, &c[0].geom, sizeof(dContact));
+    for (int i = 0; i < n; ++i) {
+      c[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c[i].surface.mu = kMu;
+      c[i].surface.soft_erp = self->erp_;
+      c[i].surface.soft_cfm = self->cfm_;
+      dJointID j = dJointCreateContact(self->world_, self->group_, &c[i]);
+      dJointAttach(j, ba, bb);
+    }
+    self->contacts_ += n;
+  }
+  dWorldID world_;
+  dSpaceID space_;
+  dJointGroupID group_;
+  std::vector<dBodyID> bodies_;
+  std::vector<double> poses_;
+  double erp_ = 0, cfm_ = 0;
+  int contacts_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<RawBoxes> makeRawOdeBoxes(int n, bool hash_space) { return std::make_unique<RawOde>(n, hash_space); }
+
+std::string odeConfiguration() { return dGetConfiguration(); }
+
+}  // namespace graspsim

@@ -1,0 +1,45 @@
+// Raw-engine baselines for the benchmarks (bench/): a pile of resting boxes built and stepped by
+// plain Bullet or ODE code, so graspsim's engine overhead can be measured against the engine alone
+// in the same run. The implementations live in core/physics/bullet/ and core/physics/ode/, the
+// only folders that may include engine headers; this header has none.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace graspsim {
+
+class RawBoxes {
+ public:
+  virtual ~RawBoxes() = default;
+  virtual void step(long n) = 0;          // n steps of the fixed dt
+  virtual int contacts() const = 0;       // contact points of the last step
+  virtual double maxSpeed() const = 0;    // fastest box [m/s] (they should rest)
+};
+
+// n boxes (5 cm, wood, resting on a grid) on a table, dt 0.5 ms, 50 iterations, friction 0.5,
+// contact stiffness 2e4 N/m with damping ratio 1: the same physics as graspsim's defaults.
+std::unique_ptr<RawBoxes> makeRawBulletBoxes(int n);
+std::unique_ptr<RawBoxes> makeRawOdeBoxes(int n, bool hash_space);
+
+std::string bulletVersion();     // e.g. "3.24 (double)"
+std::string odeConfiguration();  // dGetConfiguration()
+
+// The box layout both the raw baselines and graspsim's scene use.
+namespace raw_boxes {
+constexpr double kDt = 0.0005;
+constexpr int kIterations = 50;
+constexpr double kBox = 0.05;        // edge [m]
+constexpr double kDensity = 600;     // wood [kg/m^3]
+constexpr double kMu = 0.5;          // wood on wood (default material table)
+constexpr double kStiffness = 2.0e4; // ContactModelConfig defaults
+constexpr double kDampingRatio = 1.0;
+constexpr double kMargin = 0.001;
+constexpr int kMaxContacts = 8;
+constexpr double kSpacing = 0.08;
+double boxMass();
+double contactDamping();
+void boxPosition(int i, int n, double& x, double& y, double& z);
+}  // namespace raw_boxes
+
+}  // namespace graspsim
