@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled defaults: validate every shipped scene, then run the seed's
 # experiment (10 objects x 3 support modes x 2 control cases) on both cores, into out/campaign.
-# Pass --resume to continue an interrupted run; GRASPSIM_ENGINE=bullet|ode picks the engine.
+# Re-running it resumes where an interrupted run stopped (finished trials are kept); pass --fresh
+# to start over. GRASPSIM_ENGINE=bullet|ode picks the engine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/bin/graspsim
@@ -10,8 +11,7 @@ for scene in assets/scenes/*.xml; do
 done
 echo "main-job: all $(ls assets/scenes/*.xml | wc -l) shipped scenes validate"
 engine=${GRASPSIM_ENGINE:-}
-resume=()
-[ "${1:-}" = "--resume" ] && resume=(--resume)
-[ -f out/campaign/results.jsonl ] && [ ${#resume[@]} -eq 0 ] && rm -rf out/campaign
-"$bin" run assets/campaigns/default.json --out out/campaign ${engine:+--engine "$engine"} "${resume[@]}"
-echo "main-job: open out/campaign/index.html for the gallery; out/campaign/summary.md has the numbers"
+out=out/campaign${engine:+-$engine}
+[ "${1:-}" = "--fresh" ] && rm -rf "$out"
+"$bin" run assets/campaigns/default.json --out "$out" ${engine:+--engine "$engine"} --resume
+echo "main-job: open $out/index.html for the gallery; $out/summary.md has the numbers"
