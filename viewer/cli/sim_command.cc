@@ -146,11 +146,7 @@ Runner addSimCommand(CLI::App& app) {
   auto o = std::make_shared<SimOptions>();
   cmd->add_option("SCENE", o->scene, "Scene XML file")->required();
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
-  cmd->add_option("--engine", o->engine, "Physics engine: " + [] {
-    std::string s;
-    for (const auto& e : availableEngines()) s += (s.empty() ? "" : ", ") + e;
-    return s;
-  }())->capture_default_str();
+  cmd->add_option("--engine", o->engine, "Physics engine: " + engineList())->capture_default_str();
   cmd->add_option("--duration", o->duration, "Simulated time [s]")->capture_default_str();
   cmd->add_option("--dt", o->dt, "Physics step [s]")->capture_default_str();
   cmd->add_option("--control-period", o->control_period, "PD control period [s]")->capture_default_str();

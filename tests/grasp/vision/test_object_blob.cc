@@ -8,6 +8,7 @@
 #include "core/io/scene_xml.h"
 #include "core/kinematics/forward.h"
 #include "grasp/trial/object_scene.h"
+#include "grasp/trial/perception.h"
 #include "grasp/trial/support_modes.h"
 #include "grasp/vision/object_blob.h"
 #include "render/render_scene.h"
@@ -103,15 +104,9 @@ TEST(ObjectBlob, BackProjectedContourMatchesTrueFootprintForEveryObjectInEverySu
       const Pose& X = mode.X_WB;
       SimState s = makeInitialState(*model);
       setFloatingPose(*model, s, model->bodies[body].frame, X);
-      const render::CameraView cam = render::cameraViewFromSensor(*model, s, "overhead");
-      render::RenderScene with = render::makeRenderScene(rmodel, *model, s);
-      render::RenderScene without = with;
-      without.drawables.erase(std::remove_if(without.drawables.begin(), without.drawables.end(),
-                                             [&](const render::Drawable& d) { return d.body == body; }),
-                              without.drawables.end());
-      const auto image = renderer.render(with, cam).rgb;
-      const auto background = renderer.render(without, cam).rgb;
-      const ObjectBlob blob = extractObjectBlob(image, background, cam);
+      const Perception seen = perceive(renderer, rmodel, *model, s, body);
+      const render::CameraView& cam = seen.camera;
+      const ObjectBlob& blob = seen.blob;
       ASSERT_TRUE(blob.found) << object << " pose " << k << ": " << blob.problem;
       const Footprint truth = trueFootprint(*model, s, body, cam.X_WC.translation());
       const double area_err = std::abs(blob.contour.area() - truth.area) / truth.area;
