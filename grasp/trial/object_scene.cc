@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,52 @@ std::vector<std::string> databaseObjects(const std::string& asset_dir) {
   for (const auto& o : j.at("objects")) names.push_back(o.at("name").get<std::string>());
   return names;
 }
+
+namespace {
+
+void checkFriction(double mu, const char* option) {
+  if (!std::isnan(mu) && !(std::isfinite(mu) && mu >= 0)) throw InputError(SourceLoc{option, 0}, "must be a finite number >= 0");
+}
+
+// Gives the object (the last body of `spec`) a material of its own whose contacts with the robot's
+// materials (every non-fixed body but the object: hand and arm) use `grip_friction` (else
+// `friction`), and with the rest (table, pedestal) `friction`. An override left NaN keeps the value
+// of the object's original material, as does the restitution of every pair.
+void overrideObjectFriction(SceneSpec& spec, const std::string& body_name, const ObjectSource& source) {
+  checkFriction(source.friction, "--friction");
+  checkFriction(source.grip_friction, "--grip-friction");
+  if (std::isnan(source.friction) && std::isnan(source.grip_friction)) return;
+  const SceneModelPtr base = compileScene(spec);  // the friction table before the override
+  BodySpec& object = spec.bodies.back();
+  const int base_material = base->bodies[base->body(body_name)].material;
+  std::set<std::string> robot_materials;
+  for (const BodySpec& b : spec.bodies) {
+    if (&b == &object || b.kind == BodyKind::Fixed) continue;
+    robot_materials.insert(b.material.empty() ? "default" : b.material);
+    for (const auto& g : b.geometries)
+      if (!g.material.empty()) robot_materials.insert(g.material);
+  }
+  MaterialSpec own{body_name + "_material", base->materials[base_material].density > 0
+                                                  ? std::optional<double>(base->materials[base_material].density)
+                                                  : std::nullopt,
+                   object.loc};
+  for (const Material& other : base->materials) {
+    ContactProperties c = base->contact(base_material, base->findMaterial(other.name));
+    const bool robot = robot_materials.count(other.name) > 0;
+    const double mu = robot && !std::isnan(source.grip_friction) ? source.grip_friction : source.friction;
+    if (!std::isnan(mu)) c.friction = mu;
+    spec.contact_pairs.push_back({own.name, other.name, c.friction, c.restitution, object.loc});
+  }
+  // With itself (two objects of this kind never meet in a trial, but the table must be complete).
+  const ContactProperties self = base->contact(base_material, base_material);
+  spec.contact_pairs.push_back({own.name, own.name, std::isnan(source.friction) ? self.friction : source.friction,
+                                self.restitution, object.loc});
+  spec.materials.push_back(own);
+  object.material = own.name;
+  for (auto& g : object.geometries) g.material.clear();
+}
+
+}  // namespace
 
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
   Vec3 mesh_shift_out = Vec3::Zero();
@@ -73,21 +120,7 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
     b.geometries.push_back(std::move(g));
     spec.bodies.push_back(std::move(b));
   }
-  if (!std::isnan(source.friction)) {
-    if (!(std::isfinite(source.friction) && source.friction >= 0))
-      throw InputError(SourceLoc{"--friction", 0}, "must be a finite number >= 0");
-    // A material of the object's own, so the hand's materials keep their friction with each other.
-    BodySpec& b = spec.bodies.back();
-    MaterialSpec own{body_name + "_material", std::nullopt, b.loc};
-    for (const auto& m : spec.materials)
-      if (m.name == (b.material.empty() ? "default" : b.material)) own.density = m.density;
-    spec.materials.push_back(own);
-    b.material = own.name;
-    for (auto& g : b.geometries) g.material.clear();
-    std::vector<std::string> names{"default"};
-    for (const auto& m : spec.materials) names.push_back(m.name);
-    for (const auto& other : names) spec.contact_pairs.push_back({own.name, other, source.friction, 0.0, b.loc});
-  }
+  overrideObjectFriction(spec, body_name, source);
   spec.name = "trial_" + source.label();
   ObjectScene scene;
   scene.source = source;

@@ -15,9 +15,12 @@ struct ObjectSource {
   double scale = 1.0;
   double density = 400;            // [kg/m^3] for --mesh objects (the database gives its own)
   std::string material = "plastic";
-  // Override the Coulomb friction between the object and everything else (e.g. 0 to check that a
-  // grasp then fails). The object gets a material of its own for that. NaN: the material table.
+  // Coulomb friction overrides (e.g. 0 to check that a grasp then fails); the object gets a
+  // material of its own for them. NaN: the material table. `grip_friction` applies between the
+  // object and the robot (hand and arm), `friction` between the object and everything (but the
+  // robot when `grip_friction` is given).
   double friction = std::numeric_limits<double>::quiet_NaN();
+  double grip_friction = std::numeric_limits<double>::quiet_NaN();
   std::string label() const;       // what to call it in messages and file names
 };
 

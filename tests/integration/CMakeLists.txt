@@ -50,8 +50,19 @@ add_test(NAME cli.plan_any_mesh
          COMMAND ${EXPECT} 0 "chosen" -- $<TARGET_FILE:graspsim> plan --mesh ${CMAKE_CURRENT_SOURCE_DIR}/meshes/wedge_mm.stl
                  --scale 0.001 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wedge.json)
 add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
-# Without friction the block must not be held (Bullet; on ODE the closing law cages it: see the
-# issue note).
+# Without friction between hand and object the block must not be held, on both engines and in
+# both cases (the table keeps its friction, so the fingers still meet the block where it stands).
+foreach(engine ode bullet)
+  foreach(case 1 2)
+    add_test(NAME cli.trial_block_without_grip_friction_fails.${engine}.case${case}
+             COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block
+                     --grip-friction 0 --case ${case} --engine ${engine} --no-report
+                     --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_${engine}_c${case})
+  endforeach()
+endforeach()
+# With no friction anywhere (the table too) Bullet drops it as well. ODE in case 1 does not: the
+# first finger pushes the block across the frictionless table into the hand, where it ends up
+# wedged between the links (caged; force closure from the link contacts alone), so it is not tested.
 add_test(NAME cli.trial_block_without_friction_fails.bullet
          COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block --friction 0
                  --engine bullet --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_bullet)

@@ -104,6 +104,8 @@ void addObjectOptions(CLI::App* cmd, ObjectSource& object) {
   cmd->add_option("--density", object.density, "Density of --mesh [kg/m^3]")->capture_default_str();
   cmd->add_option("--material", object.material, "Material of --mesh (see docs/scene-format.md)")->capture_default_str();
   cmd->add_option("--friction", object.friction, "Override the object's friction with everything (e.g. 0)");
+  cmd->add_option("--grip-friction", object.grip_friction,
+                  "Override the object's friction with the robot only (hand and arm; the table keeps its own)");
 }
 
 Runner addPlanCommand(CLI::App& app) {

@@ -1,0 +1,86 @@
+// The trial's object scene: database objects and friction overrides resolve to the intended
+// contact table (the frictionless-grasp acceptance check depends on it).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/common/error.h"
+#include "grasp/trial/object_scene.h"
+
+namespace graspsim {
+namespace {
+
+ObjectSource databaseObject(const std::string& name) {
+  ObjectSource s;
+  s.name = name;
+  return s;
+}
+
+int materialOfBody(const SceneModel& m, const std::string& body) { return m.bodies[m.body(body)].material; }
+
+// The friction of the object with the body `other` (its default material).
+double objectFrictionWith(const ObjectScene& s, const std::string& other) {
+  const SceneModel& m = *s.model;
+  return m.contact(m.bodies[s.object_body].material, materialOfBody(m, other)).friction;
+}
+
+std::string firstBodyOfKind(const SceneModel& m, BodyKind kind, const std::string& except) {
+  for (const Body& b : m.bodies)
+    if (b.kind == kind && b.name != except) return b.name;
+  return "";
+}
+
+TEST(ObjectScene, GripFrictionOverridesOnlyTheRobotPairs) {
+  ObjectSource plain = databaseObject("block");
+  const ObjectScene base = buildObjectScene(GRASPSIM_ASSET_DIR, plain);
+  const std::string table = firstBodyOfKind(*base.model, BodyKind::Fixed, "");
+  const std::string link = firstBodyOfKind(*base.model, BodyKind::Rigid, "block");  // a finger link
+  ASSERT_FALSE(table.empty());
+  ASSERT_FALSE(link.empty());
+  const double mu_table = objectFrictionWith(base, table);
+  ASSERT_GT(objectFrictionWith(base, link), 0.0);
+
+  ObjectSource grip = plain;
+  grip.grip_friction = 0.0;
+  const ObjectScene s = buildObjectScene(GRASPSIM_ASSET_DIR, grip);
+  EXPECT_EQ(objectFrictionWith(s, link), 0.0);
+  EXPECT_EQ(objectFrictionWith(s, table), mu_table);
+  EXPECT_DOUBLE_EQ(s.model->bodies[s.object_body].mass.mass, base.model->bodies[base.object_body].mass.mass);
+
+  ObjectSource all = plain;
+  all.friction = 0.2;
+  const ObjectScene t = buildObjectScene(GRASPSIM_ASSET_DIR, all);
+  EXPECT_EQ(objectFrictionWith(t, link), 0.2);
+  EXPECT_EQ(objectFrictionWith(t, table), 0.2);
+
+  all.grip_friction = 0.7;
+  const ObjectScene u = buildObjectScene(GRASPSIM_ASSET_DIR, all);
+  EXPECT_EQ(objectFrictionWith(u, link), 0.7);
+  EXPECT_EQ(objectFrictionWith(u, table), 0.2);
+}
+
+TEST(ObjectScene, BadFrictionIsNamed) {
+  ObjectSource s = databaseObject("block");
+  s.grip_friction = -1;
+  try {
+    buildObjectScene(GRASPSIM_ASSET_DIR, s);
+    FAIL() << "accepted a negative friction";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--grip-friction"), std::string::npos) << e.what();
+  }
+  s.grip_friction = std::nan("");
+  s.friction = INFINITY;
+  EXPECT_THROW(buildObjectScene(GRASPSIM_ASSET_DIR, s), InputError);
+}
+
+TEST(ObjectScene, UnknownObjectListsTheDatabase) {
+  try {
+    buildObjectScene(GRASPSIM_ASSET_DIR, databaseObject("unicorn"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("block"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace graspsim
