@@ -17,7 +17,7 @@ add_library(graspsim_core STATIC ${GRASPSIM_CORE_SOURCES})
 target_include_directories(graspsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspsim_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE graspsim_warnings pugixml::pugixml assimp::assimp fcl)
+  PRIVATE graspsim_warnings pugixml::pugixml assimp::assimp fcl yaml-cpp)
 
 # Physics backends. Their sources are part of graspsim_core, but only they include engine headers;
 # the engine libraries are linked privately. Bullet is Debian's double-precision build.

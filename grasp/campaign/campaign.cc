@@ -12,7 +12,9 @@
 #include <thread>
 
 #include "core/physics/physics_engine.h"
+#include "core/io/config_file.h"
 #include "grasp/campaign/result_store.h"
+#include "grasp/control/control_json.h"
 #include "grasp/planning/plan_json.h"
 
 namespace graspsim {
@@ -52,40 +54,63 @@ void applyTrialOverrides(const json& j, TrialConfig& c, const std::string& where
 }
 }  // namespace
 
-CampaignConfig loadCampaign(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) bad(path, "cannot open campaign file");
-  json j;
-  try {
-    in >> j;
-  } catch (const json::exception& e) {
-    bad(path, std::string("malformed JSON: ") + e.what());
-  }
-  if (!j.is_object()) bad(path, "a campaign is a JSON object");
+CampaignConfig campaignFromJson(const json& j, const std::string& where) {
+  if (!j.is_object()) bad(where, "a campaign is an object (JSON or YAML mapping)");
   CampaignConfig c;
-  const std::set<std::string> known = {"name", "objects", "supports", "cases", "seeds", "engine", "trial", "planner", "reports"};
+  const std::set<std::string> known = {"name", "objects", "supports", "cases", "seeds", "engine",
+                                       "trial", "planner", "control", "reports"};
   for (const auto& [key, value] : j.items())
-    if (!known.count(key)) bad(path, "unknown field '" + key + "'");
-  if (j.contains("name")) c.name = j["name"].get<std::string>();
-  if (j.contains("objects")) c.objects = listOf<std::string>(j["objects"], path, "objects");
-  if (j.contains("supports")) c.supports = listOf<int>(j["supports"], path, "supports");
-  if (j.contains("cases")) c.cases = listOf<int>(j["cases"], path, "cases");
-  if (j.contains("seeds")) c.seeds = listOf<uint64_t>(j["seeds"], path, "seeds");
-  if (j.contains("engine")) c.engine = j["engine"].get<std::string>();
-  if (j.contains("trial")) c.trial = j["trial"];
-  if (j.contains("planner")) c.planner = j["planner"];
-  if (j.contains("reports")) c.write_reports = j["reports"].get<bool>();
-  for (int s : c.supports)
-    if (s < 0 || s > 20) bad(path, "supports: each must be in 0..20");
-  for (int k : c.cases)
-    if (k != 1 && k != 2) bad(path, "cases: each must be 1 or 2");
+    if (!known.count(key)) bad(where, "unknown field '" + key + "'");
+  auto text = [&](const char* key, std::string& out) {
+    if (!j.contains(key)) return;
+    if (!j[key].is_string()) bad(where, std::string(key) + ": expected a string");
+    out = j[key].get<std::string>();
+  };
+  auto object = [&](const char* key, json& out) {
+    if (!j.contains(key)) return;
+    if (!j[key].is_object()) bad(where, std::string(key) + ": expected an object (key: value pairs)");
+    out = j[key];
+  };
+  text("name", c.name);
+  text("engine", c.engine);
+  if (j.contains("objects")) c.objects = listOf<std::string>(j["objects"], where, "objects");
+  if (j.contains("supports")) c.supports = listOf<int>(j["supports"], where, "supports");
+  if (j.contains("cases")) c.cases = listOf<int>(j["cases"], where, "cases");
+  if (j.contains("seeds")) c.seeds = listOf<uint64_t>(j["seeds"], where, "seeds");
+  object("trial", c.trial);
+  object("planner", c.planner);
+  object("control", c.control);
+  if (j.contains("reports")) {
+    if (!j["reports"].is_boolean()) bad(where, "reports: expected true or false");
+    c.write_reports = j["reports"].get<bool>();
+  }
+  validateCampaign(c, where);
   return c;
 }
+
+void validateCampaign(const CampaignConfig& c, const std::string& where) {
+  if (c.supports.empty() || c.cases.empty() || c.seeds.empty()) bad(where, "supports, cases and seeds must not be empty");
+  for (int s : c.supports)
+    if (s < 0 || s > 20) bad(where, "supports: each must be in 0..20");
+  bool custom = false;
+  for (int k : c.cases) {
+    if (k < 0 || k > 2) bad(where, "cases: each must be 1, 2, or 0 (the weights of `control`)");
+    custom = custom || k == 0;
+  }
+  for (const char* w : {"b1", "b2", "b3"})
+    if (c.control.contains(w) && !custom)
+      bad(where, std::string("control.") + w + ": the weights apply to case 0 only (cases 1 and 2 fix them); add 0 to cases");
+  TactileControlParams probe;
+  controlParamsFromJson(c.control, probe, where);
+  probe.validate();
+}
+
+CampaignConfig loadCampaign(const std::string& path) { return campaignFromJson(readConfigFile(path), path); }
 
 json campaignToJson(const CampaignConfig& c) {
   return {{"name", c.name},   {"objects", c.objects}, {"supports", c.supports}, {"cases", c.cases},
           {"seeds", c.seeds}, {"engine", c.engine},   {"trial", c.trial},       {"planner", c.planner},
-          {"reports", c.write_reports}};
+          {"control", c.control}, {"reports", c.write_reports}};
 }
 
 std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string& asset_dir) {
@@ -108,6 +133,8 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
           t.config.seed = seed;
           t.config.planner.threads = 1;  // the campaign's workers use the cores
           applyTrialOverrides(c.trial, t.config, "campaign trial");
+          controlParamsFromJson(c.control, t.config.control, "campaign control");
+          t.config.applyCase();
           if (!c.planner.empty()) plannerConfigFromJson(c.planner, t.config.planner, "campaign planner");
           t.config.write_report = c.write_reports;
           t.id = t.config.defaultId();

@@ -17,16 +17,20 @@ struct CampaignConfig {
   std::string name = "default";
   std::vector<std::string> objects;  // empty: the whole database
   std::vector<int> supports = {0, 1, 2};
-  std::vector<int> cases = {1, 2};
+  std::vector<int> cases = {1, 2};   // 1, 2: the seed's cases; 0: the weights b1 b2 b3 of `control`
   std::vector<uint64_t> seeds = {1};
   std::string engine = "bullet";
   nlohmann::json trial = nlohmann::json::object();    // TrialConfig overrides (documented keys)
   nlohmann::json planner = nlohmann::json::object();  // PlannerConfig overrides
+  nlohmann::json control = nlohmann::json::object();  // TactileControlParams overrides (all cases)
   bool write_reports = true;
 };
 
-// Reads a campaign file (JSON, docs/campaign-format.md); unknown keys are errors naming them.
+// Reads a campaign file (JSON, or YAML for .yaml/.yml; docs/campaign-format.md); unknown keys
+// and bad values are InputErrors naming the file and field.
 CampaignConfig loadCampaign(const std::string& path);
+CampaignConfig campaignFromJson(const nlohmann::json& j, const std::string& where);
+void validateCampaign(const CampaignConfig& c, const std::string& where);
 nlohmann::json campaignToJson(const CampaignConfig& c);
 
 struct PlannedTrial {
@@ -49,6 +53,10 @@ struct CampaignSummary {
 // holds another campaign's results and --resume was not given.
 CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
                             const CampaignOptions& options);
+
+// Over result lines: trials, successes K, QF, QT (over the successes; docs/quality.md),
+// mean_epsilon and outcome counts, as summary.json gives them per case.
+nlohmann::json summarizeTrials(const std::vector<const nlohmann::json*>& results);
 
 // summary.json / summary.md / summary.png / index.html from results.jsonl (idempotent).
 void writeCampaignSummary(const std::string& out_dir);

@@ -65,16 +65,18 @@ void ResultStore::begin(const json& manifest, bool resume) {
   writeFileAtomically(manifest_path.string(), manifest.dump(2) + "\n");
 }
 
-std::vector<json> readResults(const std::string& dir) {
+std::vector<json> readResults(const std::string& dir) { return readJsonLines((fs::path(dir) / "results.jsonl").string()); }
+
+std::vector<json> readJsonLines(const std::string& path) {
   std::vector<json> out;
-  std::ifstream in(fs::path(dir) / "results.jsonl");
+  std::ifstream in(path);
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     try {
       out.push_back(json::parse(line));
     } catch (const json::exception&) {
-      // A line torn by a crash while writing: that trial is simply run again.
+      // A line torn by a crash while writing: that item is simply done again.
     }
   }
   return out;
@@ -92,8 +94,7 @@ int ResultStore::successes() const {
   return k;
 }
 
-void ResultStore::append(const json& result, const std::string& trial_dir) {
-  const std::string path = (fs::path(dir_) / "results.jsonl").string();
+void appendJsonLine(const std::string& path, const json& item) {
   // A torn last line (no newline) from a crash is cut first so the new line starts cleanly.
   if (fs::exists(path) && fs::file_size(path) > 0) {
     std::ifstream in(path, std::ios::binary);
@@ -103,12 +104,16 @@ void ResultStore::append(const json& result, const std::string& trial_dir) {
       fs::resize_file(path, cut == std::string::npos ? 0 : cut + 1);
     }
   }
-  const std::string line = result.dump() + "\n";
+  const std::string line = item.dump() + "\n";
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   if (fd < 0) throw std::runtime_error("cannot open '" + path + "'");
   const bool ok = ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size()) && ::fsync(fd) == 0;
   ::close(fd);
   if (!ok) throw std::runtime_error("cannot append to '" + path + "' (disk full?)");
+}
+
+void ResultStore::append(const json& result, const std::string& trial_dir) {
+  appendJsonLine((fs::path(dir_) / "results.jsonl").string(), result);
   const std::string id = result.value("trial", "");
   std::error_code ec;
   for (auto [src, dst] : {std::pair{fs::path(trial_dir) / "report.png", fs::path(dir_) / "reports" / (id + ".png")},

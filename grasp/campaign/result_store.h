@@ -32,6 +32,10 @@ class ResultStore {
 
 // Every complete line of results.jsonl (a torn last line from a crash is ignored).
 std::vector<nlohmann::json> readResults(const std::string& dir);
+// The same for any JSON-lines file; a missing file has no lines.
+std::vector<nlohmann::json> readJsonLines(const std::string& path);
+// Appends one line and fsyncs it before returning (a torn last line is cut first).
+void appendJsonLine(const std::string& path, const nlohmann::json& item);
 // Write `text` to `path` atomically (temp file + rename).
 void writeFileAtomically(const std::string& path, const std::string& text);
 

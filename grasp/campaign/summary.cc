@@ -31,7 +31,9 @@ std::string fmt(double v, int digits = 3) {
   return o.str();
 }
 
-json caseSummary(const std::vector<const json*>& rows) {
+}  // namespace
+
+json summarizeTrials(const std::vector<const json*>& rows) {
   int n = 0, k = 0;
   std::vector<double> fs_, ts;
   double eps_sum = 0;
@@ -53,6 +55,8 @@ json caseSummary(const std::vector<const json*>& rows) {
           {"mean_epsilon", eps_n ? eps_sum / eps_n : NAN}, {"outcomes", outcomes}};
 }
 
+namespace {
+
 std::string html(const std::string& s) {
   std::string o;
   for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
@@ -72,7 +76,7 @@ void writeCampaignSummary(const std::string& dir) {
     ++outcomes[r.value("outcome", "?")];
   }
   json summary{{"trials", results.size()}, {"outcomes", outcomes}, {"cases", json::object()}, {"objects", json::array()}};
-  for (const auto& [c, rows] : by_case) summary["cases"][std::to_string(c)] = caseSummary(rows);
+  for (const auto& [c, rows] : by_case) summary["cases"][std::to_string(c)] = summarizeTrials(rows);
   for (const auto& [key, cases] : by_object) {
     json o{{"object", key.first}, {"support", key.second}, {"cases", json::object()}};
     for (const auto& [c, r] : cases)

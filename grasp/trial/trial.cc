@@ -14,6 +14,7 @@
 #include "core/sensors/tactile_array.h"
 #include "core/sim/recording.h"
 #include "core/sim/simulator.h"
+#include "grasp/control/control_json.h"
 #include "grasp/planning/plan_json.h"
 #include "grasp/quality/torque_scale.h"
 #include "grasp/support/body_points.h"
@@ -32,6 +33,14 @@ TactileControlParams controlCase(int case_id) {
   TactileControlParams p;
   if (case_id == 2) p.b2 = 1.0;  // case 2: b1 = 0, b2 = 1 (minimise the tactile net torque)
   return p;                      // case 1: b1 = b2 = 0, keep closing; tactile data unused
+}
+
+void TrialConfig::applyCase() {
+  if (case_id <= 0) return;  // case 0: the weights are given
+  const TactileControlParams weights = controlCase(case_id);
+  control.b1 = weights.b1;
+  control.b2 = weights.b2;
+  control.b3 = weights.b3;
 }
 
 std::string TrialConfig::defaultId() const {
@@ -66,7 +75,7 @@ json TrialResult::toJson(const TrialConfig& c) const {
          {"object", c.object.label()},
          {"support", c.support},
          {"case", c.case_id},
-         {"control", {{"b1", c.control.b1}, {"b2", c.control.b2}, {"b3", c.control.b3}}},
+         {"control", controlParamsToJson(c.control)},
          {"engine", engine},
          {"seed", seed},
          {"outcome", outcome},
@@ -115,7 +124,7 @@ bool handTouches(const ContactList& contacts, int object, const BodySet& hand) {
 
 TrialResult runTrial(const TrialConfig& cfg_in, const std::string& asset_dir, const std::string& out_dir) {
   TrialConfig cfg = cfg_in;
-  if (cfg.case_id > 0) cfg.control = controlCase(cfg.case_id);
+  cfg.applyCase();
   cfg.planner.seed = cfg.seed;
   cfg.physics.engine = cfg.engine;
   cfg.physics.seed = static_cast<unsigned>(cfg.seed);

@@ -40,6 +40,8 @@ struct TrialConfig {
   bool write_report = true;
   std::string id;                    // trial id (file names, results); default from the config
   std::string defaultId() const;
+  // Cases 1 and 2 set the objective weights b1 b2 b3 of `control` (its other fields stay).
+  void applyCase();
   void validate() const;
 };
 

@@ -39,6 +39,13 @@ add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim>
 # Trials and campaigns end to end (a few seconds each).
 add_test(NAME cli.campaign_resume_and_jobs.ode
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
+add_test(NAME cli.search_resume.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_resume.sh $<TARGET_FILE:graspsim>)
+add_test(NAME cli.run_bad_yaml_campaign
+         COMMAND ${EXPECT} 2 "bad_campaign.yaml:4: .*malformed YAML" -- $<TARGET_FILE:graspsim> run
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_campaign.yaml --out ${CMAKE_BINARY_DIR}/artifacts/bad_campaign)
+add_test(NAME cli.run_campaign_bad_field
+         COMMAND ${EXPECT} 2 "control.b1: the weights apply to case 0 only" -- $<TARGET_FILE:graspsim> run
+                 ${CMAKE_CURRENT_SOURCE_DIR}/weights_without_case0.yaml --out ${CMAKE_BINARY_DIR}/artifacts/bad_campaign2)
 foreach(engine ode bullet)
   foreach(case 1 2)
     add_test(NAME cli.trial_block_succeeds.${engine}.case${case}

@@ -29,6 +29,7 @@ Runner addPlanCommand(CLI::App& app);
 Runner addTrialCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
+Runner addSearchCommand(CLI::App& app);
 // "bullet, ode": the engines compiled in, for --help texts.
 std::string engineList();
 

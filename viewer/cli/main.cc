@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   add(cli::addPlanCommand);
   add(cli::addTrialCommand);
   add(cli::addRunCommand);
+  add(cli::addSearchCommand);
   add(cli::addReportCommand);
   try {
     app.parse(argc, argv);

@@ -21,7 +21,7 @@ Runner addRunCommand(CLI::App& app) {
                                         "results.jsonl (appended per trial), summary.json/.md/.png, reports/, "
                                         "recordings/ and index.html into DIR.");
   auto o = std::make_shared<RunOptions>();
-  cmd->add_option("CAMPAIGN", o->campaign, "Campaign file (JSON, docs/campaign-format.md); default "
+  cmd->add_option("CAMPAIGN", o->campaign, "Campaign file (JSON, or YAML as .yaml/.yml; docs/campaign-format.md); default "
                                            "assets/campaigns/default.json");
   cmd->add_option("--out", o->out, "Campaign directory")->required();
   cmd->add_option("--engine", o->engine, "Override the campaign's engine: " + engineList());

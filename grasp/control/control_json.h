@@ -1,0 +1,23 @@
+// TactileControlParams as JSON: campaign files, parameter search files and trial results share
+// this one definition (keys = the struct's field names).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "grasp/control/tactile_grasp_controller.h"
+
+namespace graspsim {
+
+nlohmann::json controlParamsToJson(const TactileControlParams& p);
+// Reads the fields present in `j` over `p`; unknown keys or non-numbers are an InputError naming
+// `where` and the field.
+void controlParamsFromJson(const nlohmann::json& j, TactileControlParams& p, const std::string& where);
+// The field names, in declaration order.
+const std::vector<std::string>& controlParamNames();
+// The field called `name` (InputError naming `where` if there is none).
+double& controlParam(TactileControlParams& p, const std::string& name, const std::string& where);
+
+}  // namespace graspsim

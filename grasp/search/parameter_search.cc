@@ -1,0 +1,419 @@
+#include "grasp/search/parameter_search.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "core/common/error.h"
+#include "core/io/config_file.h"
+#include "grasp/campaign/result_store.h"
+#include "grasp/control/control_json.h"
+
+namespace graspsim {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+[[noreturn]] void bad(const std::string& where, const std::string& what) { throw InputError(SourceLoc{where, 0}, what); }
+
+// Parameters live in the unit cube u in [0, 1]; a log parameter spans three decades of its range
+// above lo: v = lo + (hi - lo) (1000^u - 1) / 999.
+constexpr double kLogSpan = 1000.0;
+double toValue(const SearchParameter& p, double u) {
+  const double s = p.log ? (std::pow(kLogSpan, u) - 1) / (kLogSpan - 1) : u;
+  return p.lo + (p.hi - p.lo) * s;
+}
+double toUnit(const SearchParameter& p, double v) {
+  const double s = (v - p.lo) / (p.hi - p.lo);
+  return p.log ? std::log1p(s * (kLogSpan - 1)) / std::log(kLogSpan) : s;
+}
+
+// Uniform and normal draws from mt19937_64's raw output with our own transforms, so a search seed
+// gives the same sets with any standard library.
+struct Rng {
+  std::mt19937_64 gen;
+  explicit Rng(uint64_t seed) : gen(seed) {}
+  double uniform() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
+  double normal() {  // Box-Muller
+    const double u1 = 1.0 - uniform(), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  }
+};
+
+// Keeps u in [0, 1] by reflection at the bounds (a perturbation never sticks to a bound).
+double reflect(double u) {
+  u = std::fmod(std::fabs(u), 2.0);
+  return u > 1 ? 2 - u : u;
+}
+
+double numberOr(const json& j, const char* key, double fallback) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
+}
+
+bool worseOrNan(double a, double b) {  // a > b with NaN as +inf
+  if (std::isnan(a)) return !std::isnan(b);
+  if (std::isnan(b)) return false;
+  return a > b;
+}
+
+std::string fmt(double v, int digits = 3) {
+  if (std::isnan(v)) return "–";
+  std::ostringstream o;
+  o << std::setprecision(digits) << v;
+  return o.str();
+}
+
+std::string evalName(int index) {
+  std::ostringstream o;
+  o << "e" << std::setw(3) << std::setfill('0') << index;
+  return o.str();
+}
+
+}  // namespace
+
+SearchConfig defaultSearchConfig() {
+  SearchConfig s;
+  s.campaign.engine = "ode";
+  s.campaign.write_reports = false;
+  s.parameters = {{"b1", 0, 2, true}, {"b2", 0, 2, true}, {"b3", 0, 2, true}};
+  s.start = {json{{"b1", 0.0}, {"b2", 0.0}, {"b3", 0.0}}, json{{"b1", 0.0}, {"b2", 1.0}, {"b3", 0.0}}};
+  return s;
+}
+
+json searchToJson(const SearchConfig& s) {
+  json params = json::array();
+  for (const auto& p : s.parameters) params.push_back({{"name", p.name}, {"lo", p.lo}, {"hi", p.hi}, {"log", p.log}});
+  json campaign = campaignToJson(s.campaign);
+  campaign.erase("cases");
+  return {{"name", s.name},       {"campaign", campaign},       {"parameters", params}, {"start", s.start},
+          {"random_starts", s.random_starts}, {"iterations", s.iterations}, {"step", s.step},
+          {"step_decay", s.step_decay}, {"seed", s.seed}};
+}
+
+void validateSearch(const SearchConfig& s, const std::string& where) {
+  if (s.parameters.empty()) bad(where, "parameters: at least one is needed");
+  std::set<std::string> names;
+  for (const auto& p : s.parameters) {
+    TactileControlParams probe;
+    controlParam(probe, p.name, where + " parameters");  // throws for unknown names
+    if (!names.insert(p.name).second) bad(where, "parameters: '" + p.name + "' appears twice");
+    if (!(std::isfinite(p.lo) && std::isfinite(p.hi) && p.lo < p.hi)) bad(where, "parameters." + p.name + ": need finite lo < hi");
+    // The controller's constraints on each field are intervals: both ends valid, all between are.
+    for (double v : {p.lo, p.hi}) {
+      TactileControlParams at_bound;
+      controlParam(at_bound, p.name, where) = v;
+      try {
+        at_bound.validate();
+      } catch (const InputError& e) {
+        bad(where, "parameters." + p.name + ": the range [lo, hi] leaves what the controller accepts (" + e.what() + ")");
+      }
+    }
+  }
+  for (size_t i = 0; i < s.start.size(); ++i) {
+    const std::string at = "start[" + std::to_string(i) + "]";
+    if (!s.start[i].is_object()) bad(where, at + ": expected an object of parameter values");
+    for (const auto& [key, value] : s.start[i].items()) {
+      auto it = std::find_if(s.parameters.begin(), s.parameters.end(), [&](const SearchParameter& p) { return p.name == key; });
+      if (it == s.parameters.end()) bad(where, at + "." + key + ": not a searched parameter");
+      if (!value.is_number()) bad(where, at + "." + key + ": expected a number");
+      const double v = value.get<double>();
+      if (!(v >= it->lo && v <= it->hi)) bad(where, at + "." + key + ": outside [lo, hi] of the parameter");
+    }
+  }
+  if (s.start.empty() && s.random_starts < 1) bad(where, "no initial sets: give start sets or random_starts >= 1");
+  if (s.random_starts < 0 || s.random_starts > 1000) bad(where, "random_starts: must be in 0..1000");
+  if (s.iterations < 0 || s.iterations > 1000) bad(where, "iterations: must be in 0..1000");
+  if (!(std::isfinite(s.step) && s.step > 0 && s.step <= 1)) bad(where, "step: must be in (0, 1]");
+  if (!(std::isfinite(s.step_decay) && s.step_decay > 0 && s.step_decay <= 1)) bad(where, "step_decay: must be in (0, 1]");
+  validateCampaign(s.campaign, where + " campaign");
+}
+
+SearchConfig searchFromJson(const json& j, const std::string& where) {
+  if (!j.is_object()) bad(where, "a search is an object (JSON or YAML mapping)");
+  const std::set<std::string> known = {"name", "campaign", "parameters", "start", "random_starts",
+                                       "iterations", "step", "step_decay", "seed"};
+  for (const auto& [key, value] : j.items())
+    if (!known.count(key)) bad(where, "unknown field '" + key + "'");
+  SearchConfig s = defaultSearchConfig();
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) bad(where, "name: expected a string");
+    s.name = j["name"].get<std::string>();
+  }
+  if (j.contains("campaign")) {
+    json c = j["campaign"];
+    if (!c.is_object()) bad(where, "campaign: expected an object (a campaign file's fields)");
+    if (c.contains("cases")) bad(where, "campaign.cases: not used by a search (every evaluation is case 0)");
+    if (!c.contains("engine")) c["engine"] = s.campaign.engine;
+    if (!c.contains("reports")) c["reports"] = s.campaign.write_reports;
+    c["cases"] = json::array({0});
+    s.campaign = campaignFromJson(c, where + " campaign");
+  }
+  if (j.contains("parameters")) {
+    const json& ps = j["parameters"];
+    if (!ps.is_array()) bad(where, "parameters: expected a list of {name, lo, hi, log}");
+    s.parameters.clear();
+    for (size_t i = 0; i < ps.size(); ++i) {
+      const std::string at = "parameters[" + std::to_string(i) + "]";
+      const json& p = ps[i];
+      if (!p.is_object() || !p.contains("name") || !p["name"].is_string() || !p.contains("lo") || !p["lo"].is_number() ||
+          !p.contains("hi") || !p["hi"].is_number())
+        bad(where, at + ": expected {name: TEXT, lo: NUMBER, hi: NUMBER, log: BOOL}");
+      for (const auto& [key, value] : p.items())
+        if (key != "name" && key != "lo" && key != "hi" && key != "log") bad(where, at + ": unknown field '" + key + "'");
+      if (p.contains("log") && !p["log"].is_boolean()) bad(where, at + ".log: expected true or false");
+      s.parameters.push_back({p["name"].get<std::string>(), p["lo"].get<double>(), p["hi"].get<double>(), p.value("log", false)});
+    }
+    if (!j.contains("start")) {  // the default start sets only make sense for b1 b2 b3
+      s.start.clear();
+      if (!j.contains("random_starts")) s.random_starts = 4;
+    }
+  }
+  if (j.contains("start")) {
+    if (!j["start"].is_array()) bad(where, "start: expected a list of parameter sets");
+    s.start = j["start"].get<std::vector<json>>();
+  }
+  auto integer = [&](const char* key, auto& out) {
+    if (!j.contains(key)) return;
+    if (!j[key].is_number_integer()) bad(where, std::string(key) + ": expected an integer");
+    out = j[key].get<std::decay_t<decltype(out)>>();
+  };
+  auto number = [&](const char* key, double& out) {
+    if (!j.contains(key)) return;
+    if (!j[key].is_number()) bad(where, std::string(key) + ": expected a number");
+    out = j[key].get<double>();
+  };
+  integer("random_starts", s.random_starts);
+  integer("iterations", s.iterations);
+  integer("seed", s.seed);
+  number("step", s.step);
+  number("step_decay", s.step_decay);
+  // Start sets may only name searched parameters (checked by validateSearch, after `parameters`).
+  validateSearch(s, where);
+  return s;
+}
+
+SearchConfig loadSearch(const std::string& path) { return searchFromJson(readConfigFile(path), path); }
+
+json Evaluation::toJson() const {
+  auto num = [](double v) { return std::isnan(v) ? json(nullptr) : json(v); };
+  return {{"evaluation", evalName(index)}, {"index", index},       {"iteration", iteration}, {"set", set},
+          {"params", params},              {"trials", trials},     {"successes", successes}, {"QF", num(qf)},
+          {"QT", num(qt)},                 {"mean_epsilon", num(mean_epsilon)},              {"accepted", accepted}};
+}
+
+bool betterThan(const Evaluation& a, const Evaluation& b) {
+  if (a.successes != b.successes) return a.successes > b.successes;
+  if (worseOrNan(b.qt, a.qt)) return true;
+  if (worseOrNan(a.qt, b.qt)) return false;
+  return worseOrNan(b.qf, a.qf);
+}
+
+namespace {
+
+class SearchRun {
+ public:
+  SearchRun(const SearchConfig& c, std::string asset_dir, std::string out_dir, const SearchOptions& o)
+      : c_(c), asset_dir_(std::move(asset_dir)), dir_(std::move(out_dir)), o_(o), rng_(c.seed) {}
+
+  SearchOutcome run() {
+    begin();
+    // Initial population: the start sets, then random ones (all drawn before any perturbation, so
+    // the sequence of draws does not depend on results).
+    std::vector<std::vector<double>> population;  // each set in the unit cube
+    std::vector<json> start_params;                // and its exact values (start sets as given)
+    for (const json& s : c_.start) {
+      std::vector<double> u;
+      json values = json::object();
+      for (const auto& p : c_.parameters) {
+        const double v = s.contains(p.name) ? s[p.name].get<double>() : baseValue(p);
+        u.push_back(toUnit(p, v));
+        values[p.name] = v;
+      }
+      population.push_back(u);
+      start_params.push_back(values);
+    }
+    for (int k = 0; k < c_.random_starts; ++k) {
+      std::vector<double> u;
+      for (size_t i = 0; i < c_.parameters.size(); ++i) u.push_back(rng_.uniform());
+      population.push_back(u);
+      start_params.push_back(paramsJson(u));
+    }
+    total_ = static_cast<int>(population.size()) * (1 + c_.iterations);
+    std::vector<int> best(population.size());
+    for (size_t s = 0; s < population.size(); ++s) best[s] = evaluate(start_params[s], 0, static_cast<int>(s), true);
+    double sigma = c_.step;
+    for (int it = 1; it <= c_.iterations; ++it, sigma *= c_.step_decay) {
+      for (size_t s = 0; s < population.size(); ++s) {
+        std::vector<double> u = population[s];
+        for (double& x : u) x = reflect(x + sigma * rng_.normal());
+        const int e = evaluate(paramsJson(u), it, static_cast<int>(s), false);
+        if (betterThan(out_.evaluations[e], out_.evaluations[best[s]])) {
+          out_.evaluations[e].accepted = true;
+          best[s] = e;
+          population[s] = u;
+        }
+        logEvaluation(out_.evaluations[e]);
+      }
+    }
+    out_.best_of_set = best;
+    out_.best = best.empty() ? -1 : best[0];
+    for (int b : best)
+      if (betterThan(out_.evaluations[b], out_.evaluations[out_.best])) out_.best = b;
+    writeReport();
+    return out_;
+  }
+
+ private:
+  double baseValue(const SearchParameter& p) {
+    TactileControlParams base;
+    controlParamsFromJson(c_.campaign.control, base, "search campaign control");
+    const double v = controlParam(base, p.name, "search");
+    return std::min(p.hi, std::max(p.lo, v));
+  }
+
+  json paramsJson(const std::vector<double>& u) const {
+    json j = json::object();
+    for (size_t i = 0; i < c_.parameters.size(); ++i) j[c_.parameters[i].name] = toValue(c_.parameters[i], u[i]);
+    return j;
+  }
+
+  void begin() {
+    const fs::path manifest = fs::path(dir_) / "search.json";
+    const json mine = searchToJson(c_);
+    if (fs::exists(manifest)) {
+      if (!o_.resume) bad(dir_, "holds a search already; give --resume to continue it, or another --out");
+      json old;
+      try {
+        old = readConfigFile(manifest.string());
+      } catch (const InputError&) {
+        bad(manifest.string(), "corrupt search manifest; cannot resume");
+      }
+      if (old != mine) bad(manifest.string(), "is a different search (settings differ); cannot resume");
+      for (const json& line : readJsonLines((fs::path(dir_) / "search.jsonl").string())) logged_[line.value("index", -1)] = line;
+    } else {
+      fs::create_directories(dir_);
+      writeFileAtomically(manifest.string(), mine.dump(2) + "\n");
+    }
+    t0_ = std::chrono::steady_clock::now();
+  }
+
+  // Evaluates a parameter set (a campaign in evals/eNNN) and returns its index in out_.evaluations.
+  // Start sets are logged here; perturbations after the acceptance decision.
+  int evaluate(const json& params, int iteration, int set, bool log_now) {
+    Evaluation e;
+    e.index = static_cast<int>(out_.evaluations.size());
+    e.iteration = iteration;
+    e.set = set;
+    e.params = params;
+    e.accepted = iteration == 0;
+    auto logged = logged_.find(e.index);
+    if (logged != logged_.end()) {
+      if (logged->second.value("params", json()) != e.params)
+        bad(dir_ + "/search.jsonl", evalName(e.index) + " was evaluated with other parameters; cannot resume");
+      e.trials = logged->second.value("trials", 0);
+      e.successes = logged->second.value("successes", 0);
+      e.qf = numberOr(logged->second, "QF", NAN);
+      e.qt = numberOr(logged->second, "QT", NAN);
+      e.mean_epsilon = numberOr(logged->second, "mean_epsilon", NAN);
+      resumed_ = true;
+    } else {
+      CampaignConfig cc = c_.campaign;
+      cc.name = c_.name + "/" + evalName(e.index);
+      cc.cases = {0};
+      for (const auto& [key, value] : e.params.items()) cc.control[key] = value;
+      CampaignOptions co;
+      co.jobs = o_.jobs;
+      co.resume = true;  // an evaluation that was in flight continues; the search's own check is above
+      co.progress = false;
+      const std::string eval_dir = (fs::path(dir_) / "evals" / evalName(e.index)).string();
+      runCampaign(cc, asset_dir_, eval_dir, co);
+      std::vector<json> rows = readResults(eval_dir);
+      std::vector<const json*> ptrs;
+      for (const json& r : rows) ptrs.push_back(&r);
+      const json s = summarizeTrials(ptrs);
+      e.trials = s.value("trials", 0);
+      e.successes = s.value("successes", 0);
+      e.qf = numberOr(s, "QF", NAN);
+      e.qt = numberOr(s, "QT", NAN);
+      e.mean_epsilon = numberOr(s, "mean_epsilon", NAN);
+    }
+    out_.evaluations.push_back(e);
+    if (log_now) logEvaluation(out_.evaluations.back());
+    return e.index;
+  }
+
+  void logEvaluation(const Evaluation& e) {
+    if (!logged_.count(e.index)) appendJsonLine((fs::path(dir_) / "search.jsonl").string(), e.toJson());
+    if (!o_.progress) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const int done = e.index + 1;
+    const double eta = resumed_ ? NAN : elapsed / done * (total_ - done);
+    std::ostringstream line;
+    line << "[" << done << "/" << total_ << "] " << evalName(e.index) << " iter " << e.iteration << " set " << e.set << ":";
+    for (const auto& [k, v] : e.params.items()) line << " " << k << "=" << fmt(v.get<double>());
+    line << "  " << e.successes << "/" << e.trials << " success, QF " << fmt(e.qf) << ", QT " << fmt(e.qt)
+         << (e.iteration > 0 ? (e.accepted ? "  accepted" : "  kept parent") : "");
+    if (!std::isnan(eta)) line << "  ETA " << static_cast<int>(eta / 60) << "m" << std::setw(2) << std::setfill('0') << static_cast<int>(eta) % 60 << "s";
+    std::cerr << line.str() << std::endl;
+  }
+
+  void writeReport() {
+    TactileControlParams best_params;
+    controlParamsFromJson(c_.campaign.control, best_params, "search campaign control");
+    const Evaluation& b = out_.evaluations[out_.best];
+    controlParamsFromJson(b.params, best_params, "search");
+    json best{{"evaluation", evalName(b.index)}, {"control", controlParamsToJson(best_params)}, {"result", b.toJson()},
+              {"use", "as a campaign's \"control\" with \"cases\": [0]"}};
+    writeFileAtomically((fs::path(dir_) / "best.json").string(), best.dump(2) + "\n");
+
+    std::ostringstream md;
+    md << "# Parameter search '" << c_.name << "'\n\n"
+       << out_.evaluations.size() << " evaluations of " << b.trials << " trials each (engine " << c_.campaign.engine
+       << "; objects " << (c_.campaign.objects.empty() ? "all" : std::to_string(c_.campaign.objects.size()))
+       << ", supports " << c_.campaign.supports.size() << ", seeds " << c_.campaign.seeds.size() << "). Score: successes, then lower QT, then lower QF"
+       << " (docs/parameter-search.md).\n\n## Best\n\n`" << evalName(b.index) << "`: ";
+    for (const auto& [k, v] : b.params.items()) md << k << " = " << fmt(v.get<double>(), 4) << ", ";
+    md << b.successes << " of " << b.trials << " successes, QF " << fmt(b.qf) << ", QT " << fmt(b.qt) << ", mean ε "
+       << fmt(b.mean_epsilon) << ". Full control parameters: best.json.\n\n## Every evaluation\n\n| eval | iter | set |";
+    for (const auto& p : c_.parameters) md << " " << p.name << " |";
+    md << " K of N | QF | QT | mean ε | kept |\n|---|---|---|";
+    for (size_t i = 0; i < c_.parameters.size(); ++i) md << "---|";
+    md << "---|---|---|---|---|\n";
+    for (const Evaluation& e : out_.evaluations) {
+      md << "| " << evalName(e.index) << " | " << e.iteration << " | " << e.set << " |";
+      for (const auto& p : c_.parameters) md << " " << fmt(e.params[p.name].get<double>()) << " |";
+      md << " " << e.successes << " of " << e.trials << " | " << fmt(e.qf) << " | " << fmt(e.qt) << " | "
+         << fmt(e.mean_epsilon) << " | " << (e.accepted ? "yes" : "") << " |\n";
+    }
+    writeFileAtomically((fs::path(dir_) / "search.md").string(), md.str());
+  }
+
+  const SearchConfig& c_;
+  std::string asset_dir_, dir_;
+  SearchOptions o_;
+  Rng rng_;
+  SearchOutcome out_;
+  std::map<int, json> logged_;
+  int total_ = 0;
+  bool resumed_ = false;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace
+
+SearchOutcome runSearch(const SearchConfig& config, const std::string& asset_dir, const std::string& out_dir,
+                        const SearchOptions& options) {
+  validateSearch(config, "search");
+  if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
+  return SearchRun(config, asset_dir, out_dir, options).run();
+}
+
+}  // namespace graspsim

@@ -1,0 +1,116 @@
+// Campaign and search files: defaults, YAML = JSON, and every bad field named.
+#include <gtest/gtest.h>
+
+#include "core/common/error.h"
+#include "core/io/config_file.h"
+#include "grasp/campaign/campaign.h"
+#include "grasp/control/control_json.h"
+#include "grasp/search/parameter_search.h"
+
+namespace graspsim {
+namespace {
+
+using json = nlohmann::json;
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(CampaignFile, BundledCampaignsLoad) {
+  const CampaignConfig d = loadCampaign(std::string(GRASPSIM_ASSET_DIR) + "/campaigns/default.json");
+  EXPECT_EQ(d.cases, (std::vector<int>{1, 2}));
+  const CampaignConfig q = loadCampaign(std::string(GRASPSIM_ASSET_DIR) + "/campaigns/quick.yaml");
+  EXPECT_EQ(q.name, "quick");
+  EXPECT_EQ(q.cases, (std::vector<int>{1, 2, 0}));
+  EXPECT_EQ(q.control["b2"], 1.0);
+  // Round trip through the manifest form.
+  EXPECT_EQ(campaignToJson(campaignFromJson(campaignToJson(q), "round trip")), campaignToJson(q));
+}
+
+TEST(CampaignFile, ControlOverridesReachEveryTrialAndCasesKeepTheirWeights) {
+  CampaignConfig c = campaignFromJson(json{{"objects", {"block"}}, {"supports", {0}}, {"cases", {1, 2, 0}},
+                                           {"control", {{"b3", 0.25}, {"grip_effort", 0.6}}}},
+                                      "test");
+  const auto trials = planTrials(c, GRASPSIM_ASSET_DIR);
+  ASSERT_EQ(trials.size(), 3u);
+  for (const auto& t : trials) {
+    EXPECT_EQ(t.config.control.grip_effort, 0.6);
+    if (t.config.case_id == 2) {
+      EXPECT_EQ(t.config.control.b2, 1.0);
+    }
+    EXPECT_EQ(t.config.control.b3, t.config.case_id == 0 ? 0.25 : 0.0) << t.id;
+  }
+}
+
+TEST(CampaignFile, BadFieldsAreNamed) {
+  auto err = [](json j) { return errorOf([&] { campaignFromJson(j, "c.yaml"); }); };
+  EXPECT_NE(err({{"control", {{"b1", 1.0}}}}).find("control.b1"), std::string::npos);  // weights need case 0
+  EXPECT_NE(err({{"control", {{"grip", 1.0}}}}).find("unknown control parameter 'grip'"), std::string::npos);
+  EXPECT_NE(err({{"control", {{"grip_effort", "high"}}}}).find("control.grip_effort"), std::string::npos);
+  EXPECT_NE(err({{"control", {{"grip_effort", -1.0}}}}).find("grip_effort"), std::string::npos);
+  EXPECT_NE(err({{"cases", {3}}}).find("cases"), std::string::npos);
+  EXPECT_NE(err({{"engine", 5}}).find("engine: expected a string"), std::string::npos);
+  EXPECT_NE(err({{"reports", "yes"}}).find("reports"), std::string::npos);
+  EXPECT_NE(err({{"trail", json::object()}}).find("unknown field 'trail'"), std::string::npos);
+  EXPECT_NE(err({{"supports", json::array()}}).find("must not be empty"), std::string::npos);
+  EXPECT_NE(err({{"cases", {0}}, {"control", {{"b1", ".nan"}}}}).find("control.b1: expected a number"), std::string::npos);
+}
+
+TEST(ControlJson, RoundTripsEveryField) {
+  TactileControlParams p;
+  double v = 0.125;
+  for (const auto& name : controlParamNames()) controlParam(p, name, "test") = (v += 0.0625);
+  TactileControlParams q;
+  controlParamsFromJson(controlParamsToJson(p), q, "test");
+  EXPECT_EQ(controlParamsToJson(q), controlParamsToJson(p));
+}
+
+TEST(SearchFile, DefaultsAndExampleLoad) {
+  const SearchConfig d = defaultSearchConfig();
+  EXPECT_NO_THROW(validateSearch(d, "defaults"));
+  EXPECT_EQ(d.parameters.size(), 3u);
+  EXPECT_EQ(d.start.size(), 2u);
+  const SearchConfig s = loadSearch(std::string(GRASPSIM_ASSET_DIR) + "/campaigns/search-example.yaml");
+  EXPECT_EQ(s.parameters.size(), 2u);
+  EXPECT_EQ(s.parameters[1].name, "grip_effort");
+  EXPECT_EQ(s.campaign.cases, (std::vector<int>{0}));
+  EXPECT_EQ(s.campaign.objects.size(), 4u);
+}
+
+TEST(SearchFile, BadFieldsAreNamed) {
+  auto err = [](json j) { return errorOf([&] { searchFromJson(j, "s.yaml"); }); };
+  EXPECT_NE(err({{"parameters", {{{"name", "b9"}, {"lo", 0}, {"hi", 1}}}}}).find("unknown control parameter 'b9'"), std::string::npos);
+  EXPECT_NE(err({{"parameters", {{{"name", "b1"}, {"lo", 1}, {"hi", 1}}}}}).find("lo < hi"), std::string::npos);
+  EXPECT_NE(err({{"parameters", {{{"name", "grip_effort"}, {"lo", 0}, {"hi", 1}}}}}).find("parameters.grip_effort"), std::string::npos);
+  EXPECT_NE(err({{"start", {{{"b1", 5.0}}}}}).find("start[0].b1: outside"), std::string::npos);
+  EXPECT_NE(err({{"start", {{{"grip_effort", 0.5}}}}}).find("not a searched parameter"), std::string::npos);
+  EXPECT_NE(err({{"campaign", {{"cases", {1}}}}}).find("campaign.cases"), std::string::npos);
+  EXPECT_NE(err({{"step", 0}}).find("step"), std::string::npos);
+  EXPECT_NE(err({{"iterations", 1.5}}).find("iterations: expected an integer"), std::string::npos);
+  EXPECT_NE(err({{"start", json::array()}, {"random_starts", 0}}).find("no initial sets"), std::string::npos);
+}
+
+Evaluation eval(int k, double qf, double qt) {
+  Evaluation e;
+  e.successes = k;
+  e.qf = qf;
+  e.qt = qt;
+  return e;
+}
+
+TEST(SearchScore, SuccessesThenQtThenQf) {
+  EXPECT_TRUE(betterThan(eval(3, 9, 9), eval(2, 1, 1)));
+  EXPECT_TRUE(betterThan(eval(2, 9, 1), eval(2, 1, 2)));
+  EXPECT_TRUE(betterThan(eval(2, 1, 2), eval(2, 2, 2)));
+  EXPECT_FALSE(betterThan(eval(2, 1, 2), eval(2, 1, 2)));  // strictly better only
+  EXPECT_TRUE(betterThan(eval(1, 5, 5), eval(1, NAN, NAN)));
+  EXPECT_FALSE(betterThan(eval(0, NAN, NAN), eval(0, NAN, NAN)));
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -1,0 +1,4 @@
+name: broken
+objects: [block]
+supports: [0
+cases: [1]
