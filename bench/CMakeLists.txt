@@ -5,11 +5,25 @@ target_compile_definitions(graspsim_bench_render PRIVATE GRASPSIM_ASSET_DIR="${G
 set_target_properties(graspsim_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 # The benchmark suite (docs/performance.md). Its raw-engine baselines live in core/physics/<engine>/
-# (core/physics/raw_boxes.h), the only folders that include engine headers.
-add_executable(graspsim_bench bench_main.cc bench_engine.cc bench_collision.cc bench_tactile.cc bench_trial.cc)
+# (core/physics/raw_boxes.h, raw_hand.h), the only folders that include engine headers.
+add_executable(graspsim_bench bench_main.cc bench_engine.cc bench_hand.cc mujoco_reference.cc bench_collision.cc
+                              bench_tactile.cc bench_trial.cc)
 target_link_libraries(graspsim_bench PRIVATE graspsim_grasp graspsim_warnings)
 target_include_directories(graspsim_bench PRIVATE ${PROJECT_SOURCE_DIR})
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_build_type)
 target_compile_definitions(graspsim_bench PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"
+                           GRASPSIM_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                            GRASPSIM_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_build_type}}")
 set_target_properties(graspsim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# MuJoCo (Debian's libmujoco-dev) is optional: a reference row for the grasp scene when found.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  message(STATUS "MuJoCo found: ${MUJOCO_LIBRARY} (graspsim_bench reference rows)")
+  target_include_directories(graspsim_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(graspsim_bench PRIVATE ${MUJOCO_LIBRARY})
+  target_compile_definitions(graspsim_bench PRIVATE GRASPSIM_HAVE_MUJOCO)
+else()
+  message(STATUS "MuJoCo not found: graspsim_bench skips its reference rows")
+endif()

@@ -79,6 +79,7 @@ inline double timePer(const std::function<void(long)>& f, long n) {
 
 // The benchmark groups (one file each).
 void runEngineGroup(const Options& o, std::vector<Row>& rows);
+void runHandRows(const Options& o, std::vector<Row>& rows);  // engine rows of the grasp scene (bench_hand.cc)
 void runCollisionGroup(const Options& o, std::vector<Row>& rows);
 void runTactileGroup(const Options& o, std::vector<Row>& rows);
 void runTrialGroup(const Options& o, std::vector<Row>& rows);

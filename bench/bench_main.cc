@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "bench/bench_common.h"
+#include "bench/bench_hand.h"
 #include "core/physics/raw_boxes.h"
 
 namespace graspsim::bench {
@@ -52,6 +53,7 @@ nlohmann::json machineInfo() {
   m["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                std::to_string(EIGEN_MINOR_VERSION);
   m["fcl"] = FCL_VERSION;
+  m["mujoco"] = mujocoVersion().empty() ? "not found" : mujocoVersion();
   char when[64];
   const std::time_t t = std::time(nullptr);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
     else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
     else if (a == "--only" && i + 1 < argc) o.only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|collision|tactile|trial]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|hand|collision|tactile|trial]\n", argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
     const char* name;
     void (*run)(const Options&, std::vector<Row>&);
   } groups[] = {{"engine", runEngineGroup},
+                {"engine_hand", runHandRows},  // `--only hand` runs just the grasp scene
                 {"collision", runCollisionGroup},
                 {"tactile", runTactileGroup},
                 {"trial", runTrialGroup}};

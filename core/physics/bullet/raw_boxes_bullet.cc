@@ -3,83 +3,53 @@
 #include <string>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
-
+#include "core/physics/bullet/raw_bullet_world.h"
 #include "core/physics/raw_boxes.h"
 
 namespace graspsim {
 namespace {
 using namespace raw_boxes;
 
-// ---------------------------------------------------------------- raw Bullet
 class RawBullet : public RawBoxes {
  public:
-  explicit RawBullet(int n) {
-    config_ = std::make_unique<btDefaultCollisionConfiguration>();
-    dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
-    broadphase_ = std::make_unique<btDbvtBroadphase>();
-    solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-    world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
-    world_->setGravity(btVector3(0, 0, -9.81));
-    world_->getSolverInfo().m_numIterations = kIterations;
+  explicit RawBullet(int n) : world_(btVector3(0, 0, -9.81), kIterations) {
     table_shape_ = std::make_unique<btBoxShape>(btVector3(1.0, 1.0, 0.05));
     table_shape_->setMargin(kMargin);
     box_shape_ = std::make_unique<btBoxShape>(btVector3(kBox / 2, kBox / 2, kBox / 2));
     box_shape_->setMargin(kMargin);
-    add(table_shape_.get(), 0, btVector3(0, 0, -0.05), 1.0);  // 1.0 * 0.5: Bullet multiplies frictions
-    table_->setContactStiffnessAndDamping(1e15, 1e15);       // combined ≈ the box's (harmonic mean)
+    btRigidBody* table = world_.addBody(table_shape_.get(), 0, btVector3(0, 0, 0), btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.05)));
+    table->setFriction(1.0);                          // 1.0 * 0.5: Bullet multiplies frictions
+    table->setContactStiffnessAndDamping(1e15, 1e15);  // combined ≈ the box's (harmonic mean)
+    btVector3 inertia;
+    box_shape_->calculateLocalInertia(boxMass(), inertia);
     for (int i = 0; i < n; ++i) {
       double x, y, z;
       boxPosition(i, n, x, y, z);
-      btRigidBody* b = add(box_shape_.get(), boxMass(), btVector3(x, y, z), kMu);
+      btRigidBody* b = world_.addBody(box_shape_.get(), boxMass(), inertia, btTransform(btQuaternion::getIdentity(), btVector3(x, y, z)));
+      b->setFriction(kMu);
       b->setContactStiffnessAndDamping(kStiffness, contactDamping());
+      boxes_.push_back(b);
     }
-  }
-  ~RawBullet() {
-    for (auto& b : bodies_) world_->removeRigidBody(b.get());
+    poses_.resize(boxes_.size());
   }
   void step(long n) override {
     for (long i = 0; i < n; ++i) {
-      world_->stepSimulation(kDt, 0, kDt);
-      for (size_t k = 0; k < bodies_.size(); ++k) poses_[k] = bodies_[k]->getWorldTransform();
+      world_.step(kDt);
+      for (size_t k = 0; k < boxes_.size(); ++k) poses_[k] = boxes_[k]->getWorldTransform();
     }
   }
-  int contacts() const override {
-    int c = 0;
-    for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) c += dispatcher_->getManifoldByIndexInternal(m)->getNumContacts();
-    return c;
-  }
+  int contacts() const override { return world_.contacts(); }
   double maxSpeed() const override {
     double v = 0;
-    for (auto& b : bodies_) v = std::max(v, static_cast<double>(b->getLinearVelocity().length()));
+    for (const btRigidBody* b : boxes_) v = std::max(v, static_cast<double>(b->getLinearVelocity().length()));
     return v;
   }
 
  private:
-  btRigidBody* add(btCollisionShape* shape, double mass, const btVector3& p, double mu) {
-    btVector3 inertia(0, 0, 0);
-    if (mass > 0) shape->calculateLocalInertia(mass, inertia);
-    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, inertia);
-    info.m_startWorldTransform.setOrigin(p);
-    info.m_friction = mu;
-    auto body = std::make_unique<btRigidBody>(info);
-    body->setActivationState(DISABLE_DEACTIVATION);
-    world_->addRigidBody(body.get());
-    btRigidBody* raw = body.get();
-    if (mass == 0) table_ = raw;
-    bodies_.push_back(std::move(body));
-    poses_.emplace_back();
-    return raw;
-  }
-  std::unique_ptr<btDefaultCollisionConfiguration> config_;
-  std::unique_ptr<btCollisionDispatcher> dispatcher_;
-  std::unique_ptr<btBroadphaseInterface> broadphase_;
-  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
-  std::unique_ptr<btDiscreteDynamicsWorld> world_;
-  std::unique_ptr<btBoxShape> table_shape_, box_shape_;
-  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  std::unique_ptr<btBoxShape> table_shape_, box_shape_;  // declared before the world, destroyed after it
+  raw_bullet::RawBulletWorld world_;
+  std::vector<btRigidBody*> boxes_;
   std::vector<btTransform> poses_;
-  btRigidBody* table_ = nullptr;
 };
 
 }  // namespace

@@ -4,32 +4,17 @@
 #include <string>
 #include <vector>
 
-#include <ode/ode.h>
-
+#include "core/physics/ode/raw_ode_world.h"
 #include "core/physics/raw_boxes.h"
 
 namespace graspsim {
 namespace {
 using namespace raw_boxes;
 
-// ---------------------------------------------------------------- raw ODE
 class RawOde : public RawBoxes {
  public:
-  RawOde(int n, bool hash) {
-    static bool init = [] {
-      dInitODE2(0);
-      return true;
-    }();
-    (void)init;
-    dAllocateODEDataForThread(dAllocateMaskAll);
-    world_ = dWorldCreate();
-    dWorldSetGravity(world_, 0, 0, -9.81);
-    dWorldSetQuickStepNumIterations(world_, kIterations);
-    dWorldSetERP(world_, 0.2);
-    dWorldSetCFM(world_, 1e-10);
-    space_ = hash ? dHashSpaceCreate(nullptr) : dSimpleSpaceCreate(nullptr);
-    group_ = dJointGroupCreate(0);
-    dGeomID table = dCreateBox(space_, 2.0, 2.0, 0.1);
+  RawOde(int n, bool hash) : ode_(0, 0, -9.81, kIterations, hash) {
+    dGeomID table = dCreateBox(ode_.space(), 2.0, 2.0, 0.1);
     dGeomSetPosition(table, 0, 0, -0.05);
     const double k = kStiffness, c = contactDamping();
     erp_ = kDt * k / (kDt * k + c);
@@ -37,28 +22,21 @@ class RawOde : public RawBoxes {
     for (int i = 0; i < n; ++i) {
       double x, y, z;
       boxPosition(i, n, x, y, z);
-      dBodyID b = dBodyCreate(world_);
+      dBodyID b = dBodyCreate(ode_.world());
       dMass m;
       dMassSetBoxTotal(&m, boxMass(), kBox, kBox, kBox);
       dBodySetMass(b, &m);
       dBodySetPosition(b, x, y, z);
-      dGeomID g = dCreateBox(space_, kBox, kBox, kBox);
+      dGeomID g = dCreateBox(ode_.space(), kBox, kBox, kBox);
       dGeomSetBody(g, b);
       bodies_.push_back(b);
     }
     poses_.resize(bodies_.size() * 3);
   }
-  ~RawOde() {
-    dJointGroupDestroy(group_);
-    dSpaceDestroy(space_);
-    dWorldDestroy(world_);
-  }
   void step(long n) override {
     for (long i = 0; i < n; ++i) {
       contacts_ = 0;
-      dSpaceCollide(space_, this, &RawOde::nearCallback);
-      dWorldQuickStep(world_, kDt);
-      dJointGroupEmpty(group_);
+      ode_.step(kDt, &RawOde::nearCallback, this);
       for (size_t k = 0; k < bodies_.size(); ++k) {
         const dReal* p = dBodyGetPosition(bodies_[k]);
         poses_[3 * k] = p[0], poses_[3 * k + 1] = p[1], poses_[3 * k + 2] = p[2];
@@ -86,14 +64,12 @@ class RawOde : public RawBoxes {
       c[i].surface.mu = kMu;
       c[i].surface.soft_erp = self->erp_;
       c[i].surface.soft_cfm = self->cfm_;
-      dJointID j = dJointCreateContact(self->world_, self->group_, &c[i]);
+      dJointID j = dJointCreateContact(self->ode_.world(), self->ode_.contactGroup(), &c[i]);
       dJointAttach(j, ba, bb);
     }
     self->contacts_ += n;
   }
-  dWorldID world_;
-  dSpaceID space_;
-  dJointGroupID group_;
+  raw_ode::RawOdeWorld ode_;
   std::vector<dBodyID> bodies_;
   std::vector<double> poses_;
   double erp_ = 0, cfm_ = 0;

@@ -1,0 +1,55 @@
+// The grasp scene of the engine group (bench/sdh_grasp.xml): the SDH, mounted fixed above the
+// table, closes on a block under PD joint control. Every side (graspsim on Bullet/ODE, raw
+// Bullet, raw ODE, MuJoCo) runs the same episode from the same compiled model and computes its
+// joint efforts with the same PdController from its own joint readings.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/control/pd_controller.h"
+#include "core/physics/physics_config.h"
+#include "core/scene/model.h"
+#include "core/scene/state.h"
+
+namespace graspsim::bench {
+
+struct GraspScene {
+  SceneModelPtr model;
+  PhysicsConfig config;  // engine unset; dt, iterations, contact model as graspsim's defaults
+  SimState initial;      // hand open, forward kinematics current
+  int device = -1;       // the hand
+  int object = -1;       // the block's body
+  int table = -1;        // the table's body
+  long steps = 0;        // of one episode
+  std::vector<int> fingers;  // proximal and distal joints, reported in the sanity check
+
+  static GraspScene load();
+  // The hand's controller (stable gains for a control period of dt), references at time t: a
+  // linear ramp from the open pose to a pose past the block's faces, then held (squeezing).
+  PdController controller() const;
+  void setReferences(PdController& pd, double t) const;
+};
+
+// What one side reports at the end of an episode.
+struct GraspEnd {
+  VecX q;                 // (njoint)
+  int hand_contacts = 0;  // contact points between the hand and the block in the last step
+  Vec3 object_com = Vec3::Zero();  // [m]
+};
+
+// One side: built (untimed), then stepped through the episode (timed).
+class GraspSide {
+ public:
+  virtual ~GraspSide() = default;
+  virtual void step() = 0;  // controller + one physics step
+  virtual GraspEnd end() const = 0;
+};
+
+// MuJoCo (bench/mujoco_reference.cc). writeMujocoScene writes the scene as MJCF; false with `why`
+// when MuJoCo was not found at build time. makeMujocoSide loads that file (mj_loadXML).
+bool writeMujocoScene(const GraspScene& scene, const std::string& mjcf_path, std::string& why);
+std::unique_ptr<GraspSide> makeMujocoSide(const GraspScene& scene, const std::string& mjcf_path);
+std::string mujocoVersion();  // "" when not built with MuJoCo
+
+}  // namespace graspsim::bench
