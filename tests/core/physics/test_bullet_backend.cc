@@ -14,186 +14,36 @@
 #include <thread>
 #include <vector>
 
-#include "core/io/scene_xml.h"
-#include "core/kinematics/forward.h"
-#include "core/physics/articulation.h"
-#include "core/physics/physics_engine.h"
-#include "core/scene/state.h"
+#include "tests/core/physics/engine_rig.h"
 
 namespace graspsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kObjects = std::string(GRASPSIM_ASSET_DIR) + "/objects";
+using test::EngineRig;
+using test::identical;
+using test::kNoGravity;
+using test::kObjects;
+using test::kTable;
+using test::scene;
 
-const char* kTable = R"(<body name="table" kind="fixed" material="wood">
-  <geom type="box" size="1 1 0.1" pos="0 0 -0.05"/>
-</body>)";
-const char* kNoGravity = R"(<gravity value="0 0 0"/>)";
-
-std::string scene(const std::string& inner) { return "<graspsim>\n" + inner + "\n</graspsim>"; }
-
-// A Bullet engine on an inline scene, started from the model's initial state. Kinematic targets
-// default to "stay where you are"; tests move them with moveKinematic().
-class Bullet {
+// A Bullet engine on an inline scene (test/engine_rig.h).
+class Bullet : public EngineRig {
  public:
   explicit Bullet(const std::string& xml, PhysicsConfig config = {}, const std::string& base = kObjects)
-      : Bullet(loadSceneString(xml, "<test>", base), config) {}
-  Bullet(SceneModelPtr model, PhysicsConfig config) : model_(std::move(model)) {
-    config.engine = "bullet";
-    engine_ = createPhysicsEngine(model_, config);
-    state_ = makeInitialState(*model_);
-    input_.resize(model_->bodies.size());
-    velocity_.assign(model_->bodies.size(), Twist{});
-    reset();
-  }
-  // Recomputes body states from sim() (after changing q) and teleports the engine there.
-  void reset() {
-    forwardKinematics(*model_, state_);
-    bodies_ = bodyStatesFromState(*model_, state_);
-    engine_->setBodyStates(bodies_);
-  }
-  // Kinematic body `name` moves with this constant twist (about its own origin).
-  void moveKinematic(const std::string& name, const Twist& v) { velocity_[body(name)] = v; }
-  void step(int n = 1) {
-    const double dt = engine_->config().dt;
-    for (int i = 0; i < n; ++i) {
-      for (size_t b = 0; b < bodies_.size(); ++b) {
-        if (model_->bodies[b].kind != BodyKind::Kinematic) continue;
-        BodyState& t = input_.kinematic_target[b];
-        t = bodies_[b];
-        const Twist& v = velocity_[b];
-        t.X_WB.translation() += v.linear * dt;
-        if (v.angular.norm() > 0) t.X_WB.linear() = axisAngle(v.angular.normalized(), v.angular.norm() * dt) * t.X_WB.linear();
-        t.V_WB = v;
-      }
-      engine_->step(input_);
-      engine_->getBodyStates(bodies_);
-    }
-  }
-  void run(double seconds) { step(static_cast<int>(std::lround(seconds / engine_->config().dt))); }
-
-  int body(const std::string& name) const { return model_->body(name); }
-  const BodyState& state(const std::string& name) const { return bodies_[body(name)]; }
-  double mass(const std::string& name) const { return model_->bodies[body(name)].mass.mass; }
-  ContactList contacts() const {
-    ContactList c;
-    engine_->getContacts(c);
-    return c;
-  }
-  // Net contact force on body `name` (sum over its contacts, either side).
-  Vec3 contactForceOn(const std::string& name) const {
-    Vec3 f = Vec3::Zero();
-    for (const Contact& c : contacts()) {
-      if (c.body_b == body(name)) f += c.force_on_b();
-      if (c.body_a == body(name)) f -= c.force_on_b();
-    }
-    return f;
-  }
-  const JointAttachment& attachment(const std::string& joint) const {
-    return articulation_.joints[articulation_.joint_attachment[model_->joint(joint)]];
-  }
-  double jointPosition(const std::string& joint) const {
-    const JointAttachment& a = attachment(joint);
-    const Pose X_WP = a.parent_body < 0 ? Pose::Identity() : bodies_[a.parent_body].X_WB;
-    return jointPositionFromPoses(*model_, a, X_WP, bodies_[a.child_body].X_WB);
-  }
-  double jointVelocity(const std::string& joint) const {
-    const JointAttachment& a = attachment(joint);
-    const BodyState P = a.parent_body < 0 ? BodyState{} : bodies_[a.parent_body];
-    const BodyState& C = bodies_[a.child_body];
-    return jointVelocityFromTwists(*model_, a, P.X_WB, P.V_WB.angular, P.V_WB.linear, C.X_WB, C.V_WB.angular,
-                                   C.V_WB.linear);
-  }
-  Vec3 jointAxis(const std::string& joint) const {
-    const JointAttachment& a = attachment(joint);
-    const Pose X_WP = a.parent_body < 0 ? Pose::Identity() : bodies_[a.parent_body].X_WB;
-    return (X_WP * a.X_PJ).linear() * a.axis_J;
-  }
-  // Lowest point of a body's mesh geometries in the world.
-  double lowestMeshPoint(const std::string& name) const {
-    double z = std::numeric_limits<double>::infinity();
-    for (const Geometry& g : model_->bodies[body(name)].geometries)
-      if (const auto* m = std::get_if<MeshShape>(&g.shape))
-        for (const Vec3& v : m->mesh->vertices) z = std::min(z, (state(name).X_WB * g.X_BG * v).z());
-    return z;
-  }
-
-  const SceneModel& model() const { return *model_; }
-  PhysicsEngine& engine() { return *engine_; }
-  SimState& sim() { return state_; }
-  StepInput& input() { return input_; }
-  std::vector<BodyState>& bodies() { return bodies_; }
-
- private:
-  SceneModelPtr model_;
-  Articulation articulation_ = describeArticulation(*model_);
-  std::unique_ptr<PhysicsEngine> engine_;
-  SimState state_;
-  std::vector<BodyState> bodies_;
-  StepInput input_;
-  std::vector<Twist> velocity_;
+      : EngineRig("bullet", xml, config, base) {}
+  Bullet(SceneModelPtr model, PhysicsConfig config) : EngineRig("bullet", std::move(model), config) {}
 };
-
-bool identical(const std::vector<BodyState>& a, const std::vector<BodyState>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (std::memcmp(a[i].X_WB.data(), b[i].X_WB.data(), sizeof(double) * 16) != 0 ||
-        std::memcmp(a[i].V_WB.linear.data(), b[i].V_WB.linear.data(), sizeof(double) * 3) != 0 ||
-        std::memcmp(a[i].V_WB.angular.data(), b[i].V_WB.angular.data(), sizeof(double) * 3) != 0)
-      return false;
-  return true;
-}
 
 class BulletBackend : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto names = availableEngines();
-    if (std::find(names.begin(), names.end(), "bullet") == names.end()) GTEST_SKIP() << "Bullet backend not built";
-  }
+  void SetUp() override { GRASPSIM_SKIP_UNLESS_ENGINE("bullet"); }
 };
 
 // [SECTION] body frames and stepping ------------------------------------------------------------
 
-// An off-centre COM with rotated principal axes (non-diagonal inertia in the body frame).
-const char* kSkewBody = R"(<body name="skew" kind="rigid" pos="0.1 0.2 0.5" rpy="0.3 -0.2 0.7">
-  <inertial mass="0.7" com="0.03 -0.02 0.05" inertia="0.004 0.003 0.002 0.0005 -0.0003 0.0002"/>
-  <geom type="box" size="0.08 0.06 0.04"/>
-</body>)";
-
-TEST_F(BulletBackend, BodyFrameStateRoundTripsWithOffCentreComAndRotatedPrincipalAxes) {
-  Bullet bt(scene(kSkewBody));
-  BodyState s;
-  s.X_WB = makePose(Vec3(0.1, 0.2, 0.5), Vec3(0.3, -0.2, 0.7));
-  s.V_WB.linear = Vec3(0.3, -0.1, 0.2);
-  s.V_WB.angular = Vec3(1.0, -2.0, 0.5);
-  bt.engine().setBodyStates({s});
-  std::vector<BodyState> got;
-  bt.engine().getBodyStates(got);
-  EXPECT_LT((got[0].X_WB.matrix() - s.X_WB.matrix()).norm(), 1e-14);
-  EXPECT_LT((got[0].V_WB.linear - s.V_WB.linear).norm(), 1e-14);
-  EXPECT_LT((got[0].V_WB.angular - s.V_WB.angular).norm(), 1e-14);
-}
-
-TEST_F(BulletBackend, FreeSpinningSkewBodyKeepsItsComOnTheBallisticPath) {
-  Bullet bt(scene(kSkewBody));
-  bt.bodies()[0].V_WB.angular = Vec3(3, -1, 2);
-  bt.engine().setBodyStates(bt.bodies());
-  const Vec3 com = bt.model().bodies[0].mass.com;
-  const BodyState s0 = bt.state("skew");
-  const Vec3 c0 = s0.X_WB * com;
-  const Vec3 v0 = s0.V_WB.linear + s0.V_WB.angular.cross(s0.X_WB.linear() * com);
-  bt.run(0.2);
-  const BodyState& s1 = bt.state("skew");
-  const Vec3 c1 = s1.X_WB * com;
-  const Vec3 expected = c0 + 0.2 * v0 + 0.5 * 0.2 * 0.2 * bt.model().gravity;
-  EXPECT_LT((c1 - expected).head<2>().norm(), 1e-9);
-  EXPECT_NEAR(c1.z(), expected.z(), 9.81 * 0.2 * bt.engine().config().dt);
-  // The body-origin velocity is the COM's transported to the origin.
-  const Vec3 v_com = s1.V_WB.linear + s1.V_WB.angular.cross(s1.X_WB.linear() * com);
-  EXPECT_LT((v_com.head<2>() - v0.head<2>()).norm(), 1e-9);
-}
+// (Body-frame round trips and the free-spinning skew body: test_engine_physics.cc, every engine.)
 
 TEST_F(BulletBackend, OneStepIsExactlyOneSemiImplicitEulerStepOfDt) {
   PhysicsConfig config;
@@ -222,52 +72,7 @@ TEST_F(BulletBackend, AppliedWrenchesActForOneStepOnly) {
 
 // [SECTION] joints -----------------------------------------------------------------------------
 
-// A chain hanging from a fixed support, with a revolute and a prismatic joint, neither axis aligned
-// with the world, and a hinge on the world itself.
-const char* kChain = R"(<body name="support" kind="fixed" pos="0 0 1"><geom type="box" size="0.02 0.02 0.02"/></body>
-  <body name="arm" kind="rigid" parent="support" pos="0.05 0 0" rpy="0.2 0.4 0.1" density="1000">
-    <joint name="hinge" type="revolute" axis="0.6 0 0.8" lower="-1" upper="0.8"/>
-    <geom type="capsule" radius="0.01" length="0.1" pos="0 0 0.05"/>
-    <body name="slider" kind="rigid" pos="0 0 0.12" rpy="0 0.3 0" density="1000">
-      <joint name="slide" type="prismatic" axis="0 0.6 0.8" lower="-0.03" upper="0.05"/>
-      <geom type="box" size="0.02 0.02 0.02"/>
-    </body>
-  </body>
-  <body name="free_hinge" kind="rigid" pos="0.5 0 1" density="1000">
-    <joint name="world_hinge" type="revolute" axis="0 1 0" lower="-2" upper="1.5"/>
-    <geom type="box" size="0.1 0.02 0.02" pos="0.05 0 0"/>
-  </body>)";
-
-TEST_F(BulletBackend, JointPositionsKeepTheSignOfJointPositionFromPoses) {
-  Bullet bt(scene(std::string(kNoGravity) + kChain));
-  bt.sim().q[bt.model().joint("hinge")] = 0.3;
-  bt.sim().q[bt.model().joint("slide")] = 0.02;
-  bt.sim().q[bt.model().joint("world_hinge")] = -0.7;
-  bt.reset();
-  EXPECT_NEAR(bt.jointPosition("hinge"), 0.3, 1e-12);
-  bt.step();
-  EXPECT_NEAR(bt.jointPosition("hinge"), 0.3, 1e-6);
-  EXPECT_NEAR(bt.jointPosition("slide"), 0.02, 1e-6);
-  EXPECT_NEAR(bt.jointPosition("world_hinge"), -0.7, 1e-6);
-}
-
-TEST_F(BulletBackend, JointLimitsStopOnTheSideTheyBelongTo) {
-  for (const double push : {1.0, -1.0}) {
-    Bullet bt(scene(std::string(kNoGravity) + kChain));
-    for (const char* name : {"hinge", "slide", "world_hinge"}) {
-      const JointAttachment& a = bt.attachment(name);
-      const Vec3 axis_W = bt.jointAxis(name);
-      if (bt.model().joints[a.joint].type == JointType::Revolute) bt.input().torque_W[a.child_body] += 0.05 * push * axis_W;
-      else bt.input().force_W[a.child_body] += 0.5 * push * axis_W;
-    }
-    bt.run(1.0);
-    for (const char* name : {"hinge", "slide", "world_hinge"}) {
-      const JointLimits& lim = bt.model().joints[bt.model().joint(name)].limits;
-      const double range = lim.upper - lim.lower;
-      EXPECT_NEAR(bt.jointPosition(name), push > 0 ? lim.upper : lim.lower, 0.02 * range) << name << " push " << push;
-    }
-  }
-}
+using test::kChain;  // (joint signs and limits on it: test_engine_physics.cc, every engine)
 
 TEST_F(BulletBackend, PositiveJointEffortMovesTheJointPositive) {
   Bullet bt(scene(std::string(kNoGravity) + kChain));

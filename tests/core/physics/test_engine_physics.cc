@@ -3,83 +3,33 @@
 
 #include <cstring>
 
-#include "core/io/scene_xml.h"
-#include "core/physics/physics_engine.h"
-#include "core/scene/state.h"
+#include "tests/core/physics/engine_rig.h"
 
 namespace graspsim {
 namespace {
 
-const char* kTable = R"(<body name="table" kind="fixed" material="wood">
-  <geom type="box" size="1 1 0.1" pos="0 0 -0.05"/>
-</body>)";
+using test::EngineRig;
+using test::kChain;
+using test::kNoGravity;
+using test::kSkewBody;
+using test::kTable;
+using test::scene;
+using test::withDt;
 
-// A model and an engine stepped with no forces but gravity; kinematic bodies may be given a
-// constant velocity.
-class EngineHarness {
- public:
-  EngineHarness(const std::string& xml, const std::string& engine, double dt = 0.001) {
-    model_ = loadSceneString(xml);
-    PhysicsConfig config;
-    config.engine = engine;
-    config.dt = dt;
-    engine_ = createPhysicsEngine(model_, config);
-    state_ = makeInitialState(*model_);
-    bodies_ = bodyStatesFromState(*model_, state_);
-    engine_->setBodyStates(bodies_);
-    input_.resize(model_->bodies.size());
-    kinematic_velocity_.assign(model_->bodies.size(), Vec3::Zero());
-  }
-  void setKinematicVelocity(const std::string& body, const Vec3& v) { kinematic_velocity_[model_->body(body)] = v; }
-  void run(double seconds) {
-    const double dt = engine_->config().dt;
-    const int steps = static_cast<int>(std::lround(seconds / dt));
-    for (int i = 0; i < steps; ++i) {
-      for (size_t b = 0; b < model_->bodies.size(); ++b) {
-        if (model_->bodies[b].kind != BodyKind::Kinematic) continue;
-        BodyState& t = input_.kinematic_target[b];
-        t = bodies_[b];
-        t.X_WB.translation() += kinematic_velocity_[b] * dt;
-        t.V_WB.linear = kinematic_velocity_[b];
-      }
-      engine_->step(input_);
-      engine_->getBodyStates(bodies_);
-      time_ += dt;
-    }
-  }
-  const BodyState& body(const std::string& name) const { return bodies_[model_->body(name)]; }
-  const std::vector<BodyState>& bodies() const { return bodies_; }
-  ContactList contacts() const {
-    ContactList c;
-    engine_->getContacts(c);
-    return c;
-  }
-  const SceneModel& model() const { return *model_; }
-  double time() const { return time_; }
-
- private:
-  SceneModelPtr model_;
-  std::unique_ptr<PhysicsEngine> engine_;
-  SimState state_;
-  std::vector<BodyState> bodies_;
-  StepInput input_;
-  std::vector<Vec3> kinematic_velocity_;
-  double time_ = 0;
-};
+// The physical truths below use a 1 ms step unless they say otherwise.
+constexpr double kDt = 0.001;
 
 class EnginePhysics : public ::testing::TestWithParam<std::string> {};
 
-std::string scene(const std::string& inner) { return "<graspsim>\n" + inner + "\n</graspsim>"; }
-
 TEST_P(EnginePhysics, RestingBoxStaysPut) {
-  EngineHarness h(scene(std::string(kTable) + R"(
+  EngineRig h(GetParam(), scene(std::string(kTable) + R"(
     <body name="box" kind="rigid" material="wood" density="500" pos="0.1 -0.05 0.04" rpy="0 0 0.3">
       <geom type="box" size="0.12 0.08 0.08"/>
     </body>)"),
-                  GetParam());
-  const Pose X0 = h.body("box").X_WB;
+               withDt(kDt));
+  const Pose X0 = h.state("box").X_WB;
   h.run(2.0);
-  const Pose& X = h.body("box").X_WB;
+  const Pose& X = h.state("box").X_WB;
   EXPECT_LT((X.translation() - X0.translation()).norm(), 1e-3);
   EXPECT_LT(rotationDistance(X.linear(), X0.linear()), 0.01);
   // The table carries the box's weight, through normals pointing up, inside the friction cone.
@@ -96,13 +46,13 @@ TEST_P(EnginePhysics, RestingBoxStaysPut) {
 
 TEST_P(EnginePhysics, FreeFallMatchesBallisticWithFirstOrderErrorThatHalvesWithDt) {
   auto fallError = [&](double dt) {
-    EngineHarness h(scene(R"(<body name="ball" kind="rigid" density="1000" pos="0 0 1">
-                               <geom type="sphere" radius="0.02"/></body>)"),
-                    GetParam(), dt);
+    EngineRig h(GetParam(), scene(R"(<body name="ball" kind="rigid" density="1000" pos="0 0 1">
+                                      <geom type="sphere" radius="0.02"/></body>)"),
+                withDt(dt));
     h.run(0.3);
     const double t = h.time();
     const double exact = 1.0 - 9.81 * t * t / 2;
-    const double err = std::abs(h.body("ball").X_WB.translation().z() - exact);
+    const double err = std::abs(h.state("ball").X_WB.translation().z() - exact);
     EXPECT_LE(err, 9.81 * t * dt * 1.01) << "dt " << dt;  // first-order integrator bound g t dt
     return err;
   };
@@ -125,37 +75,37 @@ TEST_P(EngineIncline, StickingAndSlidingFollowCoulomb) {
                                 R"(" rpy="0 )" + std::to_string(angle) + R"( 0">
         <geom type="box" size="0.06 0.06 0.06"/>
       </body>)");
-  EngineHarness h(xml, engine);
-  const Vec3 p0 = h.body("block").X_WB.translation();
+  EngineRig h(engine, xml, withDt(kDt));
+  const Vec3 p0 = h.state("block").X_WB.translation();
   h.run(1.0);
-  const double moved = (h.body("block").X_WB.translation() - p0).norm();
+  const double moved = (h.state("block").X_WB.translation() - p0).norm();
   if (tan_offset < 0) EXPECT_LT(moved, 0.002) << "should stick at tan = mu " << tan_offset;
   else EXPECT_GT(moved, 0.05) << "should slide at tan = mu + " << tan_offset;
 }
 
 TEST_P(EnginePhysics, KinematicBodyPushesRigidBoxAndIsNotSlowed) {
-  EngineHarness h(scene(std::string(kTable) + R"(
+  EngineRig h(GetParam(), scene(std::string(kTable) + R"(
     <body name="pusher" kind="kinematic" pos="-0.1 0 0.05"><geom type="box" size="0.04 0.2 0.1"/></body>
     <body name="box" kind="rigid" material="wood" density="500" pos="0 0 0.03"><geom type="box" size="0.06 0.06 0.06"/></body>)"),
-                  GetParam());
-  h.setKinematicVelocity("pusher", Vec3(0.1, 0, 0));
-  const double x0 = h.body("box").X_WB.translation().x();
+               withDt(kDt));
+  h.moveKinematic("pusher", Twist{Vec3(0.1, 0, 0), Vec3::Zero()});
+  const double x0 = h.state("box").X_WB.translation().x();
   h.run(1.0);
-  EXPECT_NEAR(h.body("pusher").X_WB.translation().x(), -0.1 + 0.1 * h.time(), 1e-9);
-  EXPECT_NEAR(h.body("pusher").V_WB.linear.x(), 0.1, 1e-9);
-  EXPECT_GT(h.body("box").X_WB.translation().x() - x0, 0.02);
+  EXPECT_NEAR(h.state("pusher").X_WB.translation().x(), -0.1 + 0.1 * h.time(), 1e-9);
+  EXPECT_NEAR(h.state("pusher").V_WB.linear.x(), 0.1, 1e-9);
+  EXPECT_GT(h.state("box").X_WB.translation().x() - x0, 0.02);
 }
 
 TEST_P(EnginePhysics, RevoluteJointHoldsItsAxisAndStopsAtItsLimit) {
   // A link hanging from a fixed support, released horizontally: it swings down to its limit.
-  EngineHarness h(scene(R"(<body name="support" kind="fixed" pos="0 0 1"><geom type="box" size="0.02 0.02 0.02"/></body>
+  EngineRig h(GetParam(), scene(R"(<body name="support" kind="fixed" pos="0 0 1"><geom type="box" size="0.02 0.02 0.02"/></body>
     <body name="link" kind="rigid" parent="support" density="1000" pos="0 0 0" rpy="0 1.5707963 0">
       <joint name="hinge" type="revolute" axis="0 1 0" lower="-0.5" upper="0.5"/>
       <geom type="capsule" radius="0.01" length="0.2" pos="0 0 0.1"/>
     </body>)"),
-                  GetParam());
+               withDt(kDt));
   h.run(1.5);
-  const Pose& X = h.body("link").X_WB;
+  const Pose& X = h.state("link").X_WB;
   EXPECT_LT((X.translation() - Vec3(0, 0, 1)).norm(), 1e-3);  // pivot stays put
   // Rotation about y only; angle from its zero pose (pi/2 about y) clamped at +0.5 (it falls to +).
   const Mat3 R0 = rotationFromRpy(Vec3(0, 1.5707963, 0));
@@ -169,12 +119,80 @@ TEST_P(EnginePhysics, SameInputsGiveBitIdenticalStates) {
     <body name="a" kind="rigid" density="500" pos="0 0 0.3" rpy="0.3 0.2 0.1"><geom type="box" size="0.05 0.07 0.03"/></body>
     <body name="b" kind="rigid" density="800" pos="0.01 0.02 0.5"><geom type="capsule" radius="0.02" length="0.05"/></body>
     <body name="c" kind="rigid" density="300" pos="-0.02 0 0.7"><geom type="sphere" radius="0.03"/></body>)");
-  EngineHarness h1(xml, GetParam()), h2(xml, GetParam());
+  EngineRig h1(GetParam(), xml, withDt(kDt)), h2(GetParam(), xml, withDt(kDt));
   h1.run(1.0);
   h2.run(1.0);
   for (size_t b = 0; b < h1.bodies().size(); ++b) {
     EXPECT_EQ(0, std::memcmp(h1.bodies()[b].X_WB.data(), h2.bodies()[b].X_WB.data(), sizeof(double) * 16)) << b;
     EXPECT_EQ(0, std::memcmp(h1.bodies()[b].V_WB.linear.data(), h2.bodies()[b].V_WB.linear.data(), sizeof(double) * 3));
+  }
+}
+
+// [moved here from the per-backend tests: the same checks on every engine]
+
+TEST_P(EnginePhysics, BodyFrameStateRoundTripsWithOffCentreComAndRotatedPrincipalAxes) {
+  EngineRig h(GetParam(), scene(kSkewBody));
+  BodyState s;
+  s.X_WB = makePose(Vec3(0.1, 0.2, 0.5), Vec3(0.3, -0.2, 0.7));
+  s.V_WB.linear = Vec3(0.3, -0.1, 0.2);
+  s.V_WB.angular = Vec3(1.0, -2.0, 0.5);
+  h.engine().setBodyStates({s});
+  std::vector<BodyState> got;
+  h.engine().getBodyStates(got);
+  EXPECT_LT((got[0].X_WB.matrix() - s.X_WB.matrix()).norm(), 1e-14);
+  EXPECT_LT((got[0].V_WB.linear - s.V_WB.linear).norm(), 1e-14);
+  EXPECT_LT((got[0].V_WB.angular - s.V_WB.angular).norm(), 1e-14);
+}
+
+TEST_P(EnginePhysics, FreeSpinningSkewBodyKeepsItsComOnTheBallisticPath) {
+  // Gravity acts at the COM: the COM (not the body origin) must follow the parabola.
+  EngineRig h(GetParam(), scene(kSkewBody));
+  h.bodies()[0].V_WB.angular = Vec3(3, -1, 2);
+  h.engine().setBodyStates(h.bodies());
+  const Vec3 com = h.model().bodies[0].mass.com;
+  const BodyState s0 = h.state("skew");
+  const Vec3 c0 = s0.X_WB * com;
+  const Vec3 v0 = s0.V_WB.linear + s0.V_WB.angular.cross(s0.X_WB.linear() * com);  // COM velocity
+  h.run(0.2);
+  const BodyState& s1 = h.state("skew");
+  const Vec3 c1 = s1.X_WB * com;
+  const Vec3 expected = c0 + 0.2 * v0 + 0.5 * 0.2 * 0.2 * h.model().gravity;
+  EXPECT_LT((c1 - expected).head<2>().norm(), 1e-9);
+  EXPECT_NEAR(c1.z(), expected.z(), 9.81 * 0.2 * h.engine().config().dt);
+  // The body-origin velocity is the COM's transported to the origin.
+  const Vec3 v_com = s1.V_WB.linear + s1.V_WB.angular.cross(s1.X_WB.linear() * com);
+  EXPECT_LT((v_com.head<2>() - v0.head<2>()).norm(), 1e-9);
+}
+
+TEST_P(EnginePhysics, JointPositionsKeepTheSignOfJointPositionFromPoses) {
+  EngineRig h(GetParam(), scene(std::string(kNoGravity) + kChain));
+  h.sim().q[h.model().joint("hinge")] = 0.3;
+  h.sim().q[h.model().joint("slide")] = 0.02;
+  h.sim().q[h.model().joint("world_hinge")] = -0.7;
+  h.reset();
+  EXPECT_NEAR(h.jointPosition("hinge"), 0.3, 1e-12);
+  h.step();
+  EXPECT_NEAR(h.jointPosition("hinge"), 0.3, 1e-6);
+  EXPECT_NEAR(h.jointPosition("slide"), 0.02, 1e-6);
+  EXPECT_NEAR(h.jointPosition("world_hinge"), -0.7, 1e-6);
+}
+
+TEST_P(EnginePhysics, JointLimitsStopOnTheSideTheyBelongTo) {
+  for (const double push : {1.0, -1.0}) {
+    EngineRig h(GetParam(), scene(std::string(kNoGravity) + kChain));
+    for (const char* name : {"hinge", "slide", "world_hinge"}) {
+      // A generalised push on the child only, in the joint's positive direction (or negative).
+      const JointAttachment& a = h.attachment(name);
+      const Vec3 axis_W = h.jointAxis(name);
+      if (h.model().joints[a.joint].type == JointType::Revolute) h.input().torque_W[a.child_body] += 0.05 * push * axis_W;
+      else h.input().force_W[a.child_body] += 0.5 * push * axis_W;
+    }
+    h.run(1.0);
+    for (const char* name : {"hinge", "slide", "world_hinge"}) {
+      const JointLimits& lim = h.model().joints[h.model().joint(name)].limits;
+      const double range = lim.upper - lim.lower;
+      EXPECT_NEAR(h.jointPosition(name), push > 0 ? lim.upper : lim.lower, 0.02 * range) << name << " push " << push;
+    }
   }
 }
 

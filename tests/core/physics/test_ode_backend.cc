@@ -7,105 +7,36 @@
 #include <limits>
 #include <thread>
 
-#include "core/io/scene_xml.h"
-#include "core/kinematics/forward.h"
-#include "core/physics/articulation.h"
 #include "core/physics/engine_registry.h"
 #include "core/physics/ode/principal_frame.h"
-#include "core/physics/physics_engine.h"
-#include "core/scene/state.h"
+#include "tests/core/physics/engine_rig.h"
 
 namespace graspsim {
 namespace {
 
-const std::string kObjects = std::string(GRASPSIM_ASSET_DIR) + "/objects";
+using test::EngineRig;
+using test::identical;
+using test::kObjects;
+using test::kTable;
+using test::scene;
 
-const char* kTable = R"(<body name="table" kind="fixed" material="wood">
-  <geom type="box" size="1 1 0.1" pos="0 0 -0.05"/>
-</body>)";
-
-std::string scene(const std::string& inner) { return "<graspsim>\n" + inner + "\n</graspsim>"; }
-
-// An ODE engine on an inline scene, started from a state (the model's initial one by default).
-class Ode {
+// An ODE engine on an inline scene (engine_rig.h).
+class Ode : public EngineRig {
  public:
-  explicit Ode(const std::string& xml, PhysicsConfig config = {}) : Ode(loadSceneString(xml, "<test>", kObjects), config) {}
-  Ode(SceneModelPtr model, PhysicsConfig config) : model_(std::move(model)) {
-    config.engine = "ode";
-    engine_ = createPhysicsEngine(model_, config);
-    state_ = makeInitialState(*model_);
-    input_.resize(model_->bodies.size());
-    reset();
-  }
-  // Recomputes body states from state() (after changing q) and teleports the engine there.
-  void reset() {
-    forwardKinematics(*model_, state_);
-    bodies_ = bodyStatesFromState(*model_, state_);
-    engine_->setBodyStates(bodies_);
-    for (size_t b = 0; b < bodies_.size(); ++b) input_.kinematic_target[b] = bodies_[b];
-  }
-  void step(int n = 1) {
-    for (int i = 0; i < n; ++i) {
-      engine_->step(input_);
-      engine_->getBodyStates(bodies_);
-    }
-  }
-  void run(double seconds) { step(static_cast<int>(std::lround(seconds / engine_->config().dt))); }
-  int body(const std::string& name) const { return model_->body(name); }
-  const BodyState& state(const std::string& name) const { return bodies_[body(name)]; }
-  ContactList contacts() const {
-    ContactList c;
-    engine_->getContacts(c);
-    return c;
-  }
-  double weight(const std::string& name) const { return model_->bodies[body(name)].mass.mass * 9.81; }
-  double jointPosition(const std::string& joint) const {
-    const Articulation art = describeArticulation(*model_);
-    const JointAttachment& a = art.joints[art.joint_attachment[model_->joint(joint)]];
-    const Pose X_WP = a.parent_body < 0 ? Pose::Identity() : bodies_[a.parent_body].X_WB;
-    return jointPositionFromPoses(*model_, a, X_WP, bodies_[a.child_body].X_WB);
-  }
-
-  const SceneModel& model() const { return *model_; }
-  PhysicsEngine& engine() { return *engine_; }
-  SimState& sim() { return state_; }
-  StepInput& input() { return input_; }
-  std::vector<BodyState>& bodies() { return bodies_; }
-
- private:
-  SceneModelPtr model_;
-  std::unique_ptr<PhysicsEngine> engine_;
-  SimState state_;
-  std::vector<BodyState> bodies_;
-  StepInput input_;
+  explicit Ode(const std::string& xml, PhysicsConfig config = {}) : EngineRig("ode", xml, config) {}
+  Ode(SceneModelPtr model, PhysicsConfig config) : EngineRig("ode", std::move(model), config) {}
 };
-
-bool identical(const std::vector<BodyState>& a, const std::vector<BodyState>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (std::memcmp(a[i].X_WB.data(), b[i].X_WB.data(), sizeof(double) * 16) != 0 ||
-        std::memcmp(a[i].V_WB.linear.data(), b[i].V_WB.linear.data(), sizeof(double) * 3) != 0 ||
-        std::memcmp(a[i].V_WB.angular.data(), b[i].V_WB.angular.data(), sizeof(double) * 3) != 0)
-      return false;
-  return true;
-}
 
 class OdeBackend : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto names = availableEngines();
-    if (std::find(names.begin(), names.end(), "ode") == names.end()) GTEST_SKIP() << "ODE backend not built";
-  }
+  void SetUp() override { GRASPSIM_SKIP_UNLESS_ENGINE("ode"); }
 };
 
-// An off-centre COM with rotated principal axes: the COM-frame conversions invert each other, and
-// the engine returns the body-frame state it was given.
-const char* kSkewBody = R"(<body name="skew" kind="rigid" pos="0.1 0.2 0.5" rpy="0.3 -0.2 0.7">
-  <inertial mass="0.7" com="0.03 -0.02 0.05" inertia="0.004 0.003 0.002 0.0005 -0.0003 0.0002"/>
-  <geom type="box" size="0.08 0.06 0.04"/>
-</body>)";
+// An off-centre COM with rotated principal axes: the COM-frame conversions invert each other
+// (the engine round trip and free flight of this body: test_engine_physics.cc, every engine).
+using test::kSkewBody;
 
-TEST_F(OdeBackend, ComFrameConversionRoundTripsWithOffCentreComAndRotatedPrincipalAxes) {
+TEST_F(OdeBackend, ComFrameConversionsInvertEachOtherWithOffCentreComAndRotatedPrincipalAxes) {
   const auto model = loadSceneString(scene(kSkewBody));
   const MassProperties& mass = model->bodies[0].mass;
   const PrincipalFrame pf = principalFrame(mass);
@@ -125,83 +56,6 @@ TEST_F(OdeBackend, ComFrameConversionRoundTripsWithOffCentreComAndRotatedPrincip
   const BodyState back = bodyFromCom(pf.X_BC, X_WC, v_WC, s.V_WB.angular);
   EXPECT_LT((back.X_WB.matrix() - s.X_WB.matrix()).norm(), 1e-14);
   EXPECT_LT((back.V_WB.linear - s.V_WB.linear).norm(), 1e-14);
-
-  PhysicsConfig config;
-  config.engine = "ode";
-  auto engine = createPhysicsEngine(model, config);
-  engine->setBodyStates({s});
-  std::vector<BodyState> got;
-  engine->getBodyStates(got);
-  EXPECT_LT((got[0].X_WB.matrix() - s.X_WB.matrix()).norm(), 1e-14);
-  EXPECT_LT((got[0].V_WB.linear - s.V_WB.linear).norm(), 1e-14);
-  EXPECT_LT((got[0].V_WB.angular - s.V_WB.angular).norm(), 1e-14);
-}
-
-TEST_F(OdeBackend, FreeSpinningSkewBodyKeepsItsComOnTheBallisticPath) {
-  // Gravity acts at the COM: the COM (not the body origin) must follow the parabola.
-  Ode ode(scene(kSkewBody));
-  ode.bodies()[0].V_WB.angular = Vec3(3, -1, 2);
-  ode.engine().setBodyStates(ode.bodies());
-  const Vec3 com = ode.model().bodies[0].mass.com;
-  const BodyState s0 = ode.state("skew");
-  const Vec3 c0 = s0.X_WB * com;
-  const Vec3 v0 = s0.V_WB.linear + s0.V_WB.angular.cross(s0.X_WB.linear() * com);  // COM velocity
-  ode.run(0.2);
-  const Vec3 c1 = ode.state("skew").X_WB * com;
-  const Vec3 expected = c0 + 0.2 * v0 + 0.5 * 0.2 * 0.2 * ode.model().gravity;
-  EXPECT_LT((c1 - expected).head<2>().norm(), 1e-9);
-  EXPECT_NEAR(c1.z(), expected.z(), 9.81 * 0.2 * ode.engine().config().dt);
-}
-
-// A two-link chain hanging from a fixed support, with a revolute and a prismatic joint, neither
-// axis aligned with the world.
-const char* kChain = R"(<body name="support" kind="fixed" pos="0 0 1"><geom type="box" size="0.02 0.02 0.02"/></body>
-  <body name="arm" kind="rigid" parent="support" pos="0.05 0 0" rpy="0.2 0.4 0.1" density="1000">
-    <joint name="hinge" type="revolute" axis="0.6 0 0.8" lower="-1" upper="1"/>
-    <geom type="capsule" radius="0.01" length="0.1" pos="0 0 0.05"/>
-    <body name="slider" kind="rigid" pos="0 0 0.12" rpy="0 0.3 0" density="1000">
-      <joint name="slide" type="prismatic" axis="0 0.6 0.8" lower="-0.05" upper="0.05"/>
-      <geom type="box" size="0.02 0.02 0.02"/>
-    </body>
-  </body>
-  <body name="free_hinge" kind="rigid" pos="0.5 0 1" density="1000">
-    <joint name="world_hinge" type="revolute" axis="0 1 0" lower="-2" upper="2"/>
-    <geom type="box" size="0.1 0.02 0.02" pos="0.05 0 0"/>
-  </body>)";
-
-TEST_F(OdeBackend, JointPositionsKeepTheSignOfJointPositionFromPoses) {
-  Ode ode(scene(std::string("<gravity value=\"0 0 0\"/>") + kChain));
-  ode.sim().q[ode.model().joint("hinge")] = 0.3;
-  ode.sim().q[ode.model().joint("slide")] = 0.02;
-  ode.sim().q[ode.model().joint("world_hinge")] = -0.7;
-  ode.reset();
-  EXPECT_NEAR(ode.jointPosition("hinge"), 0.3, 1e-12);
-  ode.step();
-  EXPECT_NEAR(ode.jointPosition("hinge"), 0.3, 1e-6);
-  EXPECT_NEAR(ode.jointPosition("slide"), 0.02, 1e-6);
-  EXPECT_NEAR(ode.jointPosition("world_hinge"), -0.7, 1e-6);
-}
-
-TEST_F(OdeBackend, JointLimitsStopOnTheSideTheyBelongTo) {
-  for (const double push : {1.0, -1.0}) {
-    Ode ode(scene(std::string("<gravity value=\"0 0 0\"/>") + kChain));
-    const Articulation art = describeArticulation(ode.model());
-    for (const char* name : {"hinge", "slide", "world_hinge"}) {
-      const JointAttachment& a = art.joints[art.joint_attachment[ode.model().joint(name)]];
-      const Pose X_WP = a.parent_body < 0 ? Pose::Identity() : ode.bodies()[a.parent_body].X_WB;
-      const Vec3 axis_W = (X_WP * a.X_PJ).linear() * a.axis_J;
-      // A generalised push on the child only, in the joint's positive direction (or negative).
-      if (ode.model().joints[a.joint].type == JointType::Revolute) ode.input().torque_W[a.child_body] += 0.05 * push * axis_W;
-      else ode.input().force_W[a.child_body] += 0.5 * push * axis_W;
-    }
-    ode.run(1.0);
-    for (const char* name : {"hinge", "slide", "world_hinge"}) {
-      const JointLimits& lim = ode.model().joints[ode.model().joint(name)].limits;
-      const double q = ode.jointPosition(name);
-      const double tol = ode.model().joints[ode.model().joint(name)].type == JointType::Revolute ? 0.02 : 0.002;
-      EXPECT_NEAR(q, push > 0 ? lim.upper : lim.lower, tol) << name << " pushed " << push;
-    }
-  }
 }
 
 TEST_F(OdeBackend, ContactNormalsPointFromAToBAndForcesCarryTheWeight) {
