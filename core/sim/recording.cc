@@ -79,7 +79,9 @@ void RecordingWriter::writeItem(const std::vector<std::uint8_t>& bytes) {
     throw std::runtime_error("cannot write recording '" + path_ + "' (disk full?)");
 }
 
-void RecordingWriter::write(const Simulator& sim, const TactileSystem* tactile) {
+void RecordingWriter::write(const Simulator& sim, const TactileSystem* tactile) { write(captureFrame(sim, tactile)); }
+
+RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile) {
   RecordedFrame f;
   f.time = sim.time();
   for (const auto& b : sim.bodyStates()) f.X_WB.push_back(b.X_WB);
@@ -93,7 +95,7 @@ void RecordingWriter::write(const Simulator& sim, const TactileSystem* tactile) 
       f.tactile_force.push_back(a.frame().total_force);
     }
   }
-  write(f);
+  return f;
 }
 
 void RecordingWriter::write(const RecordedFrame& f) {

@@ -29,6 +29,9 @@ struct RecordedFrame {
   std::vector<double> tactile_force;        // per pad: total normal force [N]
 };
 
+// What a recording stores of the simulation's current state (also what live viewers receive).
+RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile);
+
 class RecordingWriter {
  public:
   // Creates/truncates `path` and writes the header. `extra` (a JSON object) is stored in the

@@ -177,8 +177,11 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
       std::error_code ec;
       fs::remove_all(dir, ec);  // a trial that was in flight when a previous run died starts over
       json line;
+      if (options.on_trial_start) options.on_trial_start(t.id);
       try {
-        const TrialResult r = runTrial(t.config, asset_dir, dir);
+        TrialConfig config = t.config;
+        config.on_frame = options.on_frame;
+        const TrialResult r = runTrial(config, asset_dir, dir);
         line = r.toJson(t.config);
       } catch (const std::exception& e) {
         line = {{"trial", t.id}, {"object", t.config.object.label()}, {"support", t.config.support},
@@ -187,6 +190,7 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
       }
       std::lock_guard<std::mutex> lock(mutex);
       store.append(line, dir);
+      if (options.on_trial_end) options.on_trial_end(t.id, line);
       ++ran;
       ++summary.finished;
       if (line.value("outcome", "") == "success") ++summary.successes;

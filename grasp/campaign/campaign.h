@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct CampaignOptions {
   int jobs = 2;
   bool resume = false;
   bool progress = true;  // one line per finished trial on stderr
+  // Observers (e.g. the live viewer), called on the workers' threads; they must be cheap.
+  std::function<void(const std::string& trial_id)> on_trial_start;
+  std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
+  std::function<void(const std::string& trial_id, const nlohmann::json& result)> on_trial_end;
 };
 
 struct CampaignSummary {

@@ -216,7 +216,12 @@ TrialResult runTrial(const TrialConfig& cfg_in, const std::string& asset_dir, co
             {"object", {{"name", cfg.object.label()}, {"mesh", cfg.object.mesh}, {"scale", cfg.object.scale}}},
             {"case", cfg.case_id}, {"seed", cfg.seed}};
   RecordingWriter rec((fs::path(out_dir) / "recording.gsrec").string(), m, &tactile, sim.dt(), cfg.engine, meta);
-  rec.write(sim, &tactile);
+  auto record = [&] {
+    const RecordedFrame frame = captureFrame(sim, &tactile);
+    rec.write(frame);
+    if (cfg.on_frame) cfg.on_frame(r.id, frame);
+  };
+  record();
   const long control_every = std::max(1L, std::lround(cfg.control_period / sim.dt()));
   const long record_every = std::max(1L, std::lround(1.0 / (cfg.record_rate * sim.dt())));
   const Device& arm_dev = m.devices[arm];
@@ -235,7 +240,7 @@ TrialResult runTrial(const TrialConfig& cfg_in, const std::string& asset_dir, co
       }
       const bool ok = sim.step();
       tactile.update(sim.state(), sim.contacts(), sim.dt());
-      if (!ok || sim.stepCount() % record_every == 0) rec.write(sim, &tactile);
+      if (!ok || sim.stepCount() % record_every == 0) record();
       if (!ok) {
         stop = "simulation_failure";
         return false;

@@ -5,11 +5,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "core/physics/physics_config.h"
+#include "core/sim/recording.h"
 #include "grasp/control/tactile_grasp_controller.h"
 #include "grasp/planning/approach_planner.h"
 #include "grasp/quality/wrench_space.h"
@@ -38,6 +40,9 @@ struct TrialConfig {
   double record_rate = 100;          // [Hz] recording frames per simulated second
   double wall_timeout = 600;         // [s] wall-clock limit of the simulation: "timeout"
   bool write_report = true;
+  // Called with every recorded frame (and the trial id) as the trial runs, e.g. to stream it to a
+  // viewer; it runs on the trial's thread and must be cheap. Not part of the result.
+  std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
   std::string id;                    // trial id (file names, results); default from the config
   std::string defaultId() const;
   // Cases 1 and 2 set the objective weights b1 b2 b3 of `control` (its other fields stay).

@@ -30,6 +30,7 @@ Runner addTrialCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
 Runner addSearchCommand(CLI::App& app);
+Runner addServeCommand(CLI::App& app);
 // "bullet, ode": the engines compiled in, for --help texts.
 std::string engineList();
 

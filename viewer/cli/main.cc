@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   add(cli::addTrialCommand);
   add(cli::addRunCommand);
   add(cli::addSearchCommand);
+  add(cli::addServeCommand);
   add(cli::addReportCommand);
   try {
     app.parse(argc, argv);

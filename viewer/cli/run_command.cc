@@ -1,9 +1,11 @@
 // graspsim run [CAMPAIGN] --out DIR [--engine E] [--jobs N] [--resume]: the experiment campaign.
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
 #include "grasp/campaign/campaign.h"
 #include "viewer/cli/commands.h"
+#include "viewer/cli/serve_support.h"
 
 namespace graspsim::cli {
 
@@ -12,6 +14,7 @@ struct RunOptions {
   std::string campaign, out, engine;
   int jobs = 0;
   bool resume = false, quiet = false;
+  ServeFlags serve;
 };
 }  // namespace
 
@@ -28,6 +31,7 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: all cores)");
   cmd->add_flag("--resume", o->resume, "Continue a campaign in DIR: skip finished trials, re-run unfinished ones");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  addServeOptions(cmd, o->serve, true);
   return [o]() {
     CampaignConfig c = loadCampaign(o->campaign.empty() ? assetDir() + "/campaigns/default.json" : o->campaign);
     if (!o->engine.empty()) c.engine = o->engine;
@@ -35,10 +39,28 @@ Runner addRunCommand(CLI::App& app) {
     opt.jobs = o->jobs > 0 ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
     opt.resume = o->resume;
     opt.progress = !o->quiet;
+    // With --serve: the viewer on the campaign directory, each running trial streamed live, and
+    // serving on after the campaign until Ctrl+C.
+    std::unique_ptr<InterruptWatcher> interrupt;
+    viewer::LiveChannel live;
+    std::unique_ptr<viewer::ViewerServer> server;
+    if (o->serve.serve) {
+      interrupt = std::make_unique<InterruptWatcher>();
+      std::filesystem::create_directories(o->out);
+      server = startViewer(o->out, o->serve, &live, viewer::ResultDirectory::Layout::Campaign);
+      opt.on_trial_start = [&live](const std::string& id) { live.trialStarted(id); };
+      opt.on_frame = [&live](const std::string& id, const RecordedFrame& f) { live.frame(id, f); };
+      opt.on_trial_end = [&live](const std::string& id, const nlohmann::json& line) { live.trialFinished(id, line.dump()); };
+    }
     const CampaignSummary s = runCampaign(c, assetDir(), o->out, opt);
     std::cout << "campaign '" << c.name << "' on " << c.engine << ": " << s.successes << " successes in " << s.finished
               << " of " << s.planned << " trials\nresults: " << o->out << "/summary.md, " << o->out
-              << "/results.jsonl\ngallery: " << o->out << "/index.html (open it in a browser)\n";
+              << "/results.jsonl\ngallery: " << o->out << "/index.html (open it in a browser)" << std::endl;
+    if (server) {
+      std::cerr << "campaign done; still serving at " << server->url() << " (Ctrl+C to stop)\n";
+      interrupt->wait();
+      server->stop();
+    }
     return s.finished == s.planned ? 0 : 1;
   };
 }

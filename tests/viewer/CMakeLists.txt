@@ -1,0 +1,14 @@
+# The viewer's HTTP server against a real trial directory, through a real HTTP client.
+pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
+file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(test_viewer ${srcs})
+target_link_libraries(test_viewer PRIVATE graspsim_viewer GTest::gtest_main graspsim_warnings PkgConfig::HTTPLIB_TEST)
+target_compile_definitions(test_viewer PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
+gtest_discover_tests(test_viewer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer TIMEOUT 120)
+
+if(TARGET graspsim)
+  set(EXPECT ${PROJECT_SOURCE_DIR}/tests/integration/expect.sh)
+  add_test(NAME cli.serve_missing_dir COMMAND ${EXPECT} 2 "not a directory" -- $<TARGET_FILE:graspsim> serve /nonexistent/dir)
+  add_test(NAME cli.serve_not_results COMMAND ${EXPECT} 2 "neither a campaign directory" -- $<TARGET_FILE:graspsim> serve ${PROJECT_SOURCE_DIR}/docs)
+  add_test(NAME cli.serve_bad_port COMMAND ${EXPECT} 2 "port" -- $<TARGET_FILE:graspsim> serve ${PROJECT_SOURCE_DIR}/docs --port 70000)
+endif()

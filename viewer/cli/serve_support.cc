@@ -1,0 +1,83 @@
+#include "viewer/cli/serve_support.h"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <condition_variable>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+namespace graspsim::cli {
+
+void addServeOptions(CLI::App* cmd, ServeFlags& f, bool with_switch) {
+  if (with_switch)
+    cmd->add_flag("--serve", f.serve, "Serve the output directory to the browser viewer while running, with the running "
+                                      "trial streamed live (docs/http-api.md); keeps serving after the run until Ctrl+C");
+  cmd->add_option("--host", f.host, "Address to listen on (other than 127.0.0.1 exposes your results to the network)")
+      ->capture_default_str();
+  cmd->add_option("--port", f.port, "Port (0: any free port)")->check(CLI::Range(0, 65535))->capture_default_str();
+  cmd->add_option("--web", f.web, "The built viewer's directory (default: web/dist of this build)");
+}
+
+struct InterruptWatcher::Impl {
+  sigset_t signals;
+  std::thread thread;
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool waiting = false, interrupted = false;
+};
+
+InterruptWatcher::InterruptWatcher() : impl_(std::make_unique<Impl>()) {
+  sigemptyset(&impl_->signals);
+  sigaddset(&impl_->signals, SIGINT);
+  sigaddset(&impl_->signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &impl_->signals, nullptr);
+  impl_->thread = std::thread([impl = impl_.get()] {
+    int sig = 0;
+    sigwait(&impl->signals, &sig);
+    std::unique_lock<std::mutex> lock(impl->mutex);
+    if (!impl->waiting) {
+      std::cerr << "\ninterrupted; everything finished so far is on disk (resume with --resume)\n";
+      std::_Exit(130);
+    }
+    impl->interrupted = true;
+    impl->cv.notify_all();
+  });
+}
+
+InterruptWatcher::~InterruptWatcher() {
+  // Wake the watcher so it can be joined: a SIGTERM to ourselves while "waiting" is a no-op exit.
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->waiting = true;
+  }
+  if (impl_->thread.joinable()) {
+    pthread_kill(impl_->thread.native_handle(), SIGTERM);
+    impl_->thread.join();
+  }
+}
+
+void InterruptWatcher::wait() {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  impl_->waiting = true;
+  impl_->cv.wait(lock, [&] { return impl_->interrupted; });
+}
+
+std::unique_ptr<viewer::ViewerServer> startViewer(const std::string& dir, const ServeFlags& flags, viewer::LiveChannel* live,
+                                                  viewer::ResultDirectory::Layout layout, const std::string& trial_id) {
+  viewer::ServerOptions o;
+  o.host = flags.host;
+  o.port = flags.port;
+  const char* env = std::getenv("GRASPSIM_WEB");
+  o.web_root = !flags.web.empty() ? flags.web : env ? env : GRASPSIM_WEB_DIR;
+  auto server = std::make_unique<viewer::ViewerServer>(viewer::ResultDirectory(dir, layout, trial_id), o, live);
+  server->start();
+  if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")
+    std::cerr << "warning: listening on " << o.host << ": anyone who can reach this machine can read these results\n";
+  std::cerr << "viewer: " << server->url() << (live ? " (live)" : "") << "\n";
+  return server;
+}
+
+}  // namespace graspsim::cli
