@@ -1,0 +1,158 @@
+// The browser viewer against the real `graspsim serve` on a real trial (block, ODE): the page
+// must show the trial and its outcome, draw the scene, move the object along the timeline, show
+// tactile heatmaps at the grasp, and survive a trial without a recording. Run by CTest
+// (tests/web/CMakeLists.txt) with node's test runner.
+import assert from 'node:assert/strict';
+import { cpSync, rmSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import {
+  artifactsDir, buildViewer, launchBrowser, makeTempDir, requirePrerequisites, run, startServer, watchErrors,
+} from './harness.mjs';
+import { canvasStats, hueOf, padStats } from './pixels.mjs';
+
+let graspsim, work, webRoot, trialDir, browser;
+const servers = [];
+
+before(async () => {
+  graspsim = requirePrerequisites();
+  work = makeTempDir('graspsim-web-');
+  webRoot = buildViewer(join(work, 'dist'));
+  trialDir = join(work, 'trial');
+  run(graspsim, ['trial', '--object', 'block', '--engine', 'ode', '--out', trialDir], 'graspsim trial');
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+  await Promise.all(servers.map((s) => s.stop()));
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+async function serve(dir) {
+  const s = await startServer(graspsim, dir, webRoot);
+  servers.push(s);
+  return s;
+}
+
+// Waits for the viewer's own state (window.graspsimViewer, read-only) to satisfy `check`.
+async function waitForState(page, check, what, arg = null) {
+  try {
+    await page.waitForFunction(check, arg, { timeout: 45000 });
+  } catch {
+    const state = await page.evaluate(() => window.graspsimViewer?.state ?? null);
+    throw new Error(`timed out waiting for ${what}; viewer state: ${JSON.stringify(state)}`);
+  }
+}
+
+describe('viewer on a recorded trial', () => {
+  let page, errors, server, result, scene;
+
+  before(async () => {
+    server = await serve(trialDir);
+    const id = (await (await fetch(`${server.url}api/trials`)).json())[0].id;
+    result = (await (await fetch(`${server.url}api/trials/${id}`)).json()).result;
+    scene = await (await fetch(`${server.url}api/trials/${id}/scene`)).json();
+    page = await browser.newPage();
+    errors = watchErrors(page);
+    await page.goto(server.url);
+    await waitForState(page, () => window.graspsimViewer?.state.framesLoaded, 'all frames to load');
+  });
+
+  after(() => page?.close());
+
+  test('the trial list shows the trial with its outcome', async () => {
+    const row = page.locator('#trial-list tbody tr', { hasText: result.trial });
+    await row.waitFor();
+    assert.equal(await row.locator('.outcome').innerText(), result.outcome);
+    assert.match(await row.locator('.outcome').getAttribute('class'), /outcome-ok/);
+    assert.equal(await page.locator('#trial-outcome').innerText(), result.outcome);
+    assert.ok((await page.locator('#metrics').innerText()).includes('force closure'));
+  });
+
+  test('the 3D view is drawn: several colours, the object among them', async () => {
+    const object = scene.bodies.find((b) => b.name === result.object);
+    assert.ok(object, `scene has a body named ${result.object}`);
+    const objectHue = hueOf(object.geoms[0].color);
+    const stats = await canvasStats(page, '#view3d-canvas', objectHue);
+    assert.ok(stats.distinct >= 8, `only ${stats.distinct} distinct colours: ${JSON.stringify(stats)}`);
+    assert.ok(stats.objectPixels >= 200, `object colour (hue ${objectHue.toFixed(0)}°) on ${stats.objectPixels} pixels`);
+  });
+
+  test('the timeline moves the object: grasp vs after lift', async () => {
+    const { grasp, after_lift: afterLift } = result.instants;
+    await page.locator('.marker[data-instant="grasp"]').click();
+    await waitForState(page, (t) => Math.abs(window.graspsimViewer.state.time - t) < 1e-6, 'the grasp instant', grasp);
+    const atGrasp = await viewAt(page);
+    assert.match(atGrasp.label, new RegExp(`^t = ${grasp.toFixed(3)} `));
+
+    // The slider as a user drags it: value set, input event fired.
+    await page.locator('#timeline').evaluate((el, t) => {
+      el.value = String(t);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    }, afterLift);
+    const lifted = await viewAt(page);
+    assert.notEqual(lifted.label, atGrasp.label);
+    assert.ok(Math.abs(lifted.frameTime - afterLift) < 0.02, `frame at ${lifted.frameTime} for ${afterLift}`);
+    const dz = lifted.objectZ - atGrasp.objectZ;
+    assert.ok(dz > 0.08 && dz < 0.12, `object lifted by ${dz} m between the frames`);
+    assert.ok(atGrasp.screen.y - lifted.screen.y > 15, `object drawn ${atGrasp.screen.y - lifted.screen.y} px higher`);
+  });
+
+  test('the tactile heatmaps at the grasp are not uniform', async () => {
+    await page.locator('.marker[data-instant="grasp"]').click();
+    await page.waitForTimeout(100);
+    const pads = await padStats(page);
+    assert.equal(pads.length, 6, 'six pads');
+    const touching = pads.filter((p) => p.distinct > 1);
+    const fingers = new Set(touching.map((p) => p.name.match(/f1|f2|thumb/)?.[0]));
+    assert.equal(fingers.size, 3, `pads with a pressure pattern: ${touching.map((p) => p.name).join(', ')}`);
+    const forces = await page.locator('.pad-force').allInnerTexts();
+    assert.ok(forces.some((f) => parseFloat(f) > 0.5), `pad forces ${forces}`);
+  });
+
+  test('a screenshot; no console or page errors', async () => {
+    await page.locator('.marker[data-instant="grasp"]').click();
+    await page.waitForTimeout(200);
+    await page.screenshot({ path: join(artifactsDir(), 'web-viewer-trial.png') });
+    assert.deepEqual(errors, []);
+  });
+});
+
+// Where the viewer shows the object now: time label, frame time, world z, canvas position.
+async function viewAt(page) {
+  await page.waitForTimeout(50); // one animation frame for the render
+  return page.evaluate(() => {
+    const v = window.graspsimViewer;
+    const frame = v.currentFrame();
+    const objectIndex = v.objectIndex();
+    return {
+      label: document.getElementById('time-label').textContent,
+      frameTime: frame.t,
+      objectZ: frame.poses[objectIndex][2],
+      screen: v.objectOnScreen(),
+    };
+  });
+}
+
+describe('viewer on a trial without a recording', () => {
+  test('shows the result and says the recording is missing', async () => {
+    const dir = join(work, 'no-recording');
+    cpSync(trialDir, dir, { recursive: true });
+    rmSync(join(dir, 'recording.gsrec'));
+    const server = await serve(dir);
+    const page = await browser.newPage();
+    const errors = watchErrors(page);
+    await page.goto(server.url);
+    const note = page.locator('#messages .message[data-key="recording"]');
+    await note.waitFor({ timeout: 15000 });
+    assert.match(await note.innerText(), /no recording/);
+    assert.ok(await note.isVisible());
+    assert.match(await page.locator('#view3d-empty').innerText(), /no recording/);
+    assert.ok((await page.locator('#metrics').innerText()).includes('success'));
+    assert.equal(await page.locator('#trial-list tbody tr').count(), 1);
+    await page.screenshot({ path: join(artifactsDir(), 'web-viewer-no-recording.png') });
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+});

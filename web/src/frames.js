@@ -1,0 +1,96 @@
+// The frames of one trial, sorted by time: loaded from /frames in chunks (the server answers at
+// most 2000 frames per request) or appended one by one from the live stream. Lookup is by time,
+// nearest frame, so the timeline never has to wait for the whole recording.
+import { api } from './api.js';
+
+// The server's cap per answer is 2000 frames; smaller windows show progress sooner.
+export const CHUNK_FRAMES = 500;
+const OVERVIEW_FRAMES = 100;
+
+export class FrameStore {
+  constructor() {
+    this.frames = [];
+    this.generation = 0; // bumped by clear(): an old load stops appending to a new trial's store
+  }
+
+  clear() {
+    this.frames = [];
+    this.generation += 1;
+  }
+
+  get length() {
+    return this.frames.length;
+  }
+
+  get lastTime() {
+    return this.frames.length ? this.frames[this.frames.length - 1].t : -Infinity;
+  }
+
+  // Appends frames later than the newest one (the live stream: always in time order).
+  append(list) {
+    for (const f of list) if (f && Number.isFinite(f.t) && f.t > this.lastTime) this.frames.push(f);
+  }
+
+  // Merges frames from anywhere in time (an overview pass, then full-rate chunks); one per t.
+  merge(list) {
+    const fresh = list.filter((f) => f && Number.isFinite(f.t));
+    if (fresh.length === 0) return;
+    if (fresh[0].t > this.lastTime) {
+      this.append(fresh);
+      return;
+    }
+    const all = this.frames.concat(fresh).sort((a, b) => a.t - b.t);
+    this.frames = all.filter((f, i) => i === 0 || f.t !== all[i - 1].t);
+  }
+
+  // The frame nearest to time t, or null when empty.
+  at(t) {
+    const a = this.frames;
+    if (a.length === 0) return null;
+    let lo = 0;
+    let hi = a.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (a[mid].t < t) lo = mid + 1;
+      else hi = mid;
+    }
+    if (lo > 0 && Math.abs(a[lo - 1].t - t) <= Math.abs(a[lo].t - t)) return a[lo - 1];
+    return a[lo];
+  }
+
+  // Loads the whole recording in two passes, calling onChunk(store, fullRate) after every answer:
+  // first every k-th frame (≤ OVERVIEW_FRAMES in one request) so the whole timeline is usable at
+  // once, then every frame in windows of ≤ CHUNK_FRAMES. Windows follow the recording's mean
+  // rate; if the server still cuts one (truncated), the next starts after the last frame
+  // received. Resolves with the number of frames; throws on a server error.
+  async load(trialId, { count, tEnd, dt }, onChunk) {
+    const generation = this.generation;
+    const eps = Math.max(dt || 0, 1e-6) / 2;
+    const known = count > 1 && tEnd > 0;
+    const end = known ? tEnd + eps : 1e9; // unknown length: ask for everything, follow truncation
+    if (known && count > 2 * OVERVIEW_FRAMES) {
+      const stride = Math.ceil(count / OVERVIEW_FRAMES);
+      const answer = await api.frames(trialId, 0, end, stride);
+      if (generation !== this.generation) return this.frames.length; // trial changed meanwhile
+      this.merge(answer?.frames ?? []);
+      onChunk?.(this, false);
+    }
+    const window = known ? (tEnd * (CHUNK_FRAMES - 10)) / count : Infinity;
+    let from = 0;
+    for (let guard = 0; guard < 100000; ++guard) {
+      const to = Math.min(from + window, end);
+      const answer = await api.frames(trialId, from, to);
+      if (generation !== this.generation) return this.frames.length;
+      const frames = Array.isArray(answer?.frames) ? answer.frames : [];
+      this.merge(frames);
+      onChunk?.(this, true);
+      if (answer?.truncated && frames.length > 0) {
+        from = frames[frames.length - 1].t + eps;
+      } else {
+        if (to >= end) break;
+        from = to; // bounds are inclusive: a frame exactly at `to` comes twice and is kept once
+      }
+    }
+    return this.frames.length;
+  }
+}

@@ -1,0 +1,143 @@
+// Boot: read what the server serves (/api/campaign, /api/trials), build the panels, open a trial
+// (the one named in the URL hash, else the running one, else the first), and follow the live
+// stream when the campaign is live. Any uncaught failure ends up as a visible message.
+import { api } from './api.js';
+import { LiveStream } from './live.js';
+import { Messages } from './messages.js';
+import { Playback } from './playback.js';
+import { SceneView } from './scene-view.js';
+import { TactilePanel } from './tactile.js';
+import { TrialList } from './trial-list.js';
+import { TrialView } from './trial-view.js';
+
+const $ = (id) => document.getElementById(id);
+const messages = new Messages($('messages'));
+
+function hashState() {
+  const p = new URLSearchParams(location.hash.slice(1));
+  const t = Number(p.get('t'));
+  return { trial: p.get('trial'), t: p.has('t') && Number.isFinite(t) ? t : null };
+}
+
+async function boot() {
+  let sceneView = null;
+  try {
+    sceneView = new SceneView($('view3d'));
+  } catch (e) {
+    // No WebGL (old browser, GPU blocklisted): everything else still works.
+    messages.set('webgl', `3D view unavailable: ${e.message}`, 'error');
+    sceneView = nullSceneView();
+  }
+  const playback = new Playback({
+    play: $('play'), slider: $('timeline'), label: $('time-label'), speed: $('speed'), markers: $('markers'),
+    onTime: (t) => view.showTime(t),
+  });
+  const view = new TrialView({
+    dom: {
+      title: $('trial-title'), outcome: $('trial-outcome'), links: $('trial-links'), metrics: $('metrics'),
+      planCanvas: $('plan-canvas'), planCaption: $('plan-caption'), framesStatus: $('frames-status'),
+      viewEmpty: $('view3d-empty'), showContacts: $('show-contacts'), showForces: $('show-forces'),
+      showPads: $('show-pads'), forceScale: $('force-scale'),
+    },
+    sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages,
+  });
+  const list = new TrialList({
+    table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'),
+    onSelect: (id) => open(id),
+  });
+  let liveId = null;
+
+  function open(id, time = null) {
+    list.select(id);
+    history.replaceState(null, '', `#trial=${encodeURIComponent(id)}`);
+    return view.open(id, { live: id === liveId, time });
+  }
+
+  // Exposed read-only for tests and the console: what is loaded and where the object is drawn.
+  window.graspsimViewer = {
+    get state() {
+      const { detail, ...state } = view.state;
+      return { ...state, time: playback.t, frameTime: view.currentFrame?.t ?? null, frames: view.frames.length };
+    },
+    objectOnScreen: () => sceneView.objectOnScreen(),
+    objectIndex: () => sceneView.objectIndex ?? -1,
+    currentFrame: () => view.currentFrame ?? null,
+  };
+
+  const campaign = await api.campaign().catch((e) => {
+    messages.set('campaign', `cannot read the served directory: ${e.message}`, 'error');
+    return null;
+  });
+  showSource(campaign);
+  const trials = await refreshTrials(list);
+  const running = trials.find((t) => t.outcome === 'running');
+  if (campaign?.live) {
+    liveId = running?.id ?? null;
+    startLive({ list, view, open, setLiveId: (id) => (liveId = id) });
+  }
+  const wanted = hashState();
+  const first = trials.find((t) => t.id === wanted.trial) ?? running ?? trials[0];
+  if (first) await open(first.id, wanted.t);
+  else $('trial-title').textContent = 'no trials yet';
+}
+
+function nullSceneView() {
+  const noop = () => {};
+  return { setScene: () => [], clear: noop, showFrame: noop, objectOnScreen: () => null };
+}
+
+function showSource(campaign) {
+  if (!campaign) {
+    $('source-name').textContent = 'no data';
+    return;
+  }
+  $('source-name').textContent = `${campaign.kind ?? 'directory'} ${campaign.name ?? ''}`;
+  $('live-badge').hidden = !campaign.live;
+  $('follow-box').hidden = !campaign.live;
+  // summary.json: {"cases": {"1": {"trials", "successes", "QF", "QT", …}, …}} (grasp/campaign/summary.cc)
+  const cases = campaign.summary?.cases;
+  if (cases && typeof cases === 'object') {
+    $('summary-line').textContent = Object.entries(cases)
+      .map(([c, s]) => `case ${c}: ${s?.successes ?? '?'} of ${s?.trials ?? '?'} successes`)
+      .join(' · ');
+  }
+}
+
+async function refreshTrials(list) {
+  try {
+    const trials = await api.trials();
+    list.setTrials(trials);
+    messages.remove('trials');
+    return Array.isArray(trials) ? trials : [];
+  } catch (e) {
+    messages.set('trials', `cannot list trials: ${e.message}`, 'error');
+    list.setTrials([]);
+    return [];
+  }
+}
+
+function startLive({ list, view, open, setLiveId }) {
+  const follow = $('follow-live');
+  new LiveStream({
+    onTrial: async ({ id }) => {
+      setLiveId(id);
+      await refreshTrials(list);
+      if (follow.checked || !view.id) await open(id);
+    },
+    onFrame: (frame) => view.liveFrame(frame, follow.checked),
+    onResult: async (line) => {
+      setLiveId(null);
+      await refreshTrials(list);
+      // The finished trial is now on disk: reload it as a recorded trial.
+      if (line?.trial && view.id === line.trial) await open(line.trial, view.playback.t);
+    },
+    onStatus: (s) => {
+      $('live-badge').textContent = s === 'connected' ? 'live' : `live (${s})`;
+    },
+  });
+}
+
+window.addEventListener('unhandledrejection', (e) => {
+  messages.set('unhandled', `unexpected error: ${e.reason?.message ?? e.reason}`, 'error');
+});
+boot().catch((e) => messages.set('boot', `viewer failed to start: ${e.message}`, 'error'));

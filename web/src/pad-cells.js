@@ -1,0 +1,58 @@
+// The tactile pads as coloured cells on the hand in 3D: one instanced flat box per cell, in the
+// pad frame (docs/http-api.md: cell (i, j) centre at ((i − (rows−1)/2)·px, (j − (cols−1)/2)·py, 0),
+// outward normal +z), lifted 0.4 mm off the pad so it does not flicker against the finger.
+import * as THREE from 'three';
+import { applyPose } from './geometry.js';
+import { magnitudeColour, PRESSURE_MAX_PA } from './colormap.js';
+
+const LIFT = 0.0004;
+
+export class PadCells {
+  constructor(pads, bodyGroups) {
+    this.meshes = [];
+    const colour = new THREE.Color();
+    for (const pad of pads) {
+      const body = bodyGroups[pad.body];
+      const rows = pad.rows | 0;
+      const cols = pad.cols | 0;
+      if (!body || rows <= 0 || cols <= 0) {
+        this.meshes.push(null);
+        continue;
+      }
+      const [px, py] = pad.pitch ?? [0.0034, 0.0034];
+      const cell = new THREE.BoxGeometry(px * 0.88, py * 0.88, 0.0003);
+      const mesh = new THREE.InstancedMesh(cell, new THREE.MeshBasicMaterial(), rows * cols);
+      const m = new THREE.Matrix4();
+      for (let i = 0; i < rows; ++i) {
+        for (let j = 0; j < cols; ++j) {
+          m.makeTranslation((i - (rows - 1) / 2) * px, (j - (cols - 1) / 2) * py, LIFT);
+          mesh.setMatrixAt(i * cols + j, m);
+          mesh.setColorAt(i * cols + j, colour.setRGB(0.27, 0.0, 0.33, THREE.SRGBColorSpace));
+        }
+      }
+      const frame = new THREE.Group();
+      frame.name = `${pad.name}_cells`;
+      applyPose(frame, pad.pose);
+      frame.add(mesh);
+      body.add(frame);
+      mesh.userData = { rows, cols };
+      this.meshes.push(mesh);
+    }
+  }
+
+  // tactile: frame.tactile (per pad, Pa); visible: draw the cells at all.
+  show(tactile, visible) {
+    const colour = new THREE.Color();
+    this.meshes.forEach((mesh, k) => {
+      if (!mesh) return;
+      mesh.visible = !!visible;
+      const cells = tactile?.[k];
+      if (!visible || !Array.isArray(cells) || cells.length !== mesh.count) return;
+      for (let i = 0; i < mesh.count; ++i) {
+        const [r, g, b] = magnitudeColour(cells[i] / PRESSURE_MAX_PA);
+        mesh.setColorAt(i, colour.setRGB(r / 255, g / 255, b / 255, THREE.SRGBColorSpace));
+      }
+      mesh.instanceColor.needsUpdate = true;
+    });
+  }
+}

@@ -1,0 +1,104 @@
+// Timeline, play/pause, speed and time label. Owns the current time; calls onTime(t) whenever it
+// changes (slider, playing, a jump to a marker). Playing advances in real time × speed and stops
+// at the end. Markers show the result's instants (first_touch, grasp, after_lift); clicking one
+// jumps there.
+import { el } from './format.js';
+
+const MARKER_LABELS = { first_touch: 'first touch', grasp: 'grasp', after_lift: 'after lift' };
+
+export class Playback {
+  constructor({ play, slider, label, speed, markers, onTime }) {
+    Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime });
+    this.t = 0;
+    this.tEnd = 0;
+    this.playing = false;
+    slider.addEventListener('input', () => this.seek(Number(slider.value)));
+    play.addEventListener('click', () => this.toggle());
+    document.addEventListener('keydown', (e) => {
+      if (e.code === 'Space' && !['INPUT', 'SELECT', 'BUTTON'].includes(e.target.tagName)) {
+        e.preventDefault();
+        this.toggle();
+      }
+    });
+    this.setEnabled(false);
+  }
+
+  setEnabled(on) {
+    this.enabled = on;
+    this.slider.disabled = !on;
+    this.playButton.disabled = !on;
+    if (!on) {
+      this.pause();
+      this.label.textContent = 't = –';
+    }
+  }
+
+  // Sets the time range [0, tEnd]; keeps the current time when it still fits.
+  setRange(tEnd) {
+    this.tEnd = Math.max(0, tEnd || 0);
+    this.slider.max = String(this.tEnd);
+    if (this.t > this.tEnd) this.t = this.tEnd;
+    this.slider.value = String(this.t);
+    this.updateLabel();
+    this.placeMarkers();
+  }
+
+  // instants: result.json's {first_touch, grasp, after_lift} [s], any may be null or absent.
+  setMarkers(instants) {
+    this.instants = instants ?? {};
+    this.placeMarkers();
+  }
+
+  placeMarkers() {
+    this.markerBox.replaceChildren();
+    if (!(this.tEnd > 0)) return;
+    for (const [key, t] of Object.entries(this.instants ?? {})) {
+      if (!Number.isFinite(t)) continue;
+      const m = el('button', 'marker', MARKER_LABELS[key] ?? key);
+      m.type = 'button';
+      m.dataset.instant = key;
+      m.title = `${MARKER_LABELS[key] ?? key}: ${t.toFixed(3)} s`;
+      m.style.left = `${(100 * Math.min(t, this.tEnd)) / this.tEnd}%`;
+      m.addEventListener('click', () => this.seek(t));
+      this.markerBox.append(m);
+    }
+  }
+
+  seek(t) {
+    this.t = Math.min(Math.max(0, t), this.tEnd);
+    this.slider.value = String(this.t);
+    this.updateLabel();
+    this.onTime(this.t);
+  }
+
+  updateLabel() {
+    this.label.textContent = this.enabled ? `t = ${this.t.toFixed(3)} / ${this.tEnd.toFixed(2)} s` : 't = –';
+  }
+
+  toggle() {
+    if (this.playing) this.pause();
+    else this.play();
+  }
+
+  play() {
+    if (!this.enabled || this.playing) return;
+    if (this.t >= this.tEnd) this.seek(0);
+    this.playing = true;
+    this.playButton.textContent = '❚❚';
+    let last = performance.now();
+    const step = (now) => {
+      if (!this.playing) return;
+      const speed = Number(this.speedSelect.value) || 1;
+      this.seek(this.t + ((now - last) / 1000) * speed);
+      last = now;
+      if (this.t >= this.tEnd) this.pause();
+      else requestAnimationFrame(step);
+    };
+    requestAnimationFrame(step);
+  }
+
+  pause() {
+    this.playing = false;
+    this.playButton.textContent = '▶';
+  }
+}

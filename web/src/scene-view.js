@@ -1,0 +1,134 @@
+// The 3D view: a three.js scene built once per trial from /scene, then posed from frames. z is up
+// (graspsim's world). Draws on demand (a changed frame, an orbit move, a resize), not in a loop,
+// so an idle viewer costs nothing.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { buildBodies, setWorldPose } from './geometry.js';
+import { ContactLayer } from './contacts.js';
+import { PadCells } from './pad-cells.js';
+
+export class SceneView {
+  constructor(container) {
+    this.container = container;
+    // preserveDrawingBuffer: the canvas keeps its last image, so screenshots and pixel reads
+    // (tests, "save image as") see what the user sees.
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.shadowMap.enabled = true;
+    this.renderer.shadowMap.type = THREE.PCFShadowMap;
+    this.renderer.domElement.id = 'view3d-canvas';
+    container.append(this.renderer.domElement);
+
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 50);
+    this.camera.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.addEventListener('change', () => this.requestRender());
+
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xdfe3e8);
+    this.addLights();
+    this.bodies = [];
+    this.root = new THREE.Group();
+    this.scene.add(this.root);
+    this.contacts = new ContactLayer(this.scene);
+    this.padCells = null;
+    this.objectIndex = -1;
+
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  addLights() {
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f96, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+    sun.position.set(0.8, -0.6, 2.0);
+    sun.castShadow = true;
+    sun.shadow.mapSize.set(1024, 1024);
+    Object.assign(sun.shadow.camera, { left: -1, right: 1, top: 1, bottom: -1, near: 0.1, far: 5 });
+    sun.shadow.bias = -0.0005;
+    this.scene.add(sun);
+  }
+
+  // Replaces the scene. objectName picks the body the camera looks at and whose contact forces
+  // are drawn (the grasped object); returns names of geoms that could not be drawn.
+  setScene(scene, objectName) {
+    this.root.clear();
+    const { groups, unknown } = buildBodies(scene);
+    this.bodies = groups;
+    for (const g of groups) this.root.add(g);
+    this.objectIndex = findObject(scene.bodies ?? [], objectName);
+    this.padCells = new PadCells(scene.pads ?? [], groups);
+    this.contacts.clear();
+    this.framed = false;
+    this.requestRender();
+    return unknown;
+  }
+
+  clear() {
+    this.root.clear();
+    this.bodies = [];
+    this.padCells = null;
+    this.contacts.clear();
+    this.requestRender();
+  }
+
+  // Poses every body from a frame; the first posed frame also aims the camera at the object.
+  showFrame(frame, options) {
+    if (!frame) return;
+    const poses = frame.poses ?? [];
+    this.bodies.forEach((g, i) => setWorldPose(g, poses[i]));
+    this.contacts.show(frame.contacts ?? [], this.objectIndex, options);
+    this.padCells?.show(frame.tactile, options.pads);
+    if (!this.framed) this.frameCamera(poses[this.objectIndex]);
+    this.requestRender();
+  }
+
+  frameCamera(objectPose) {
+    const target = objectPose ? new THREE.Vector3(objectPose[0], objectPose[1], objectPose[2]) : new THREE.Vector3(0, 0, 0.1);
+    target.z += 0.06; // the hand above the object matters as much as the object
+    this.controls.target.copy(target);
+    this.camera.position.copy(target).add(new THREE.Vector3(0.44, -0.38, 0.26));
+    this.controls.update();
+    this.framed = true;
+  }
+
+  // The object's centre in canvas pixels (for tests and tooltips); null without an object.
+  objectOnScreen() {
+    const g = this.bodies[this.objectIndex];
+    if (!g) return null;
+    const v = g.getWorldPosition(new THREE.Vector3()).project(this.camera);
+    const c = this.renderer.domElement;
+    return { x: ((v.x + 1) / 2) * c.clientWidth, y: ((1 - v.y) / 2) * c.clientHeight };
+  }
+
+  resize() {
+    const w = Math.max(1, this.container.clientWidth);
+    const h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  requestRender() {
+    if (this.pending) return;
+    this.pending = true;
+    requestAnimationFrame(() => {
+      this.pending = false;
+      this.renderer.render(this.scene, this.camera);
+      this.renderedFrames = (this.renderedFrames ?? 0) + 1;
+    });
+  }
+}
+
+// The grasped object's body: the one named like the trial's object, else the last rigid body
+// that is not part of the robot (SDH or LWA3 links).
+function findObject(bodies, objectName) {
+  const exact = bodies.findIndex((b) => b.name === objectName);
+  if (exact >= 0) return exact;
+  for (let i = bodies.length - 1; i >= 0; --i) {
+    const b = bodies[i];
+    if (b.kind === 'rigid' && !/^(sdh|lwa3)_/.test(b.name ?? '')) return i;
+  }
+  return -1;
+}

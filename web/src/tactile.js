@@ -1,0 +1,115 @@
+// The six tactile pads as heatmaps on canvases, drawn like report.png: grouped per finger, distal
+// pad above proximal, fingertip up (row i runs along the pad's x from base to tip), one colour
+// scale 0–100 kPa for all pads, the pad's total normal force underneath.
+import { cssColour, magnitudeColour, PRESSURE_MAX_PA } from './colormap.js';
+import { el } from './format.js';
+
+const CELL = 9; // px per cell
+
+const FINGERS = ['f1', 'f2', 'thumb'];
+
+// Pads of the scene → [{label, pads: [{index, name, rows, cols}]}], distal first in each finger.
+export function fingerStacks(pads) {
+  const stacks = FINGERS.map((label) => ({ label, pads: [] }));
+  const others = [];
+  pads.forEach((p, index) => {
+    const pad = { index, name: p.name ?? `pad ${index}`, rows: p.rows | 0, cols: p.cols | 0 };
+    if (pad.rows <= 0 || pad.cols <= 0) return;
+    const f = FINGERS.findIndex((f) => pad.name.includes(`_${f}_`) || pad.name.startsWith(`${f}_`));
+    if (f < 0) others.push({ label: pad.name, pads: [pad] });
+    else if (pad.name.includes('distal')) stacks[f].pads.unshift(pad);
+    else stacks[f].pads.push(pad);
+  });
+  return [...stacks.filter((s) => s.pads.length), ...others];
+}
+
+export class TactilePanel {
+  constructor(container, timeLabel) {
+    this.container = container;
+    this.timeLabel = timeLabel;
+    this.canvases = []; // by pad index
+    this.forceLabels = [];
+    this.pads = [];
+  }
+
+  // Builds the canvases for a scene's pads; an empty list shows a note instead.
+  setPads(pads) {
+    this.pads = pads ?? [];
+    this.canvases = [];
+    this.forceLabels = [];
+    if (this.pads.length === 0) {
+      this.showNote('this scene has no tactile pads');
+      return;
+    }
+    const row = el('div', 'tactile-row');
+    for (const stack of fingerStacks(this.pads)) {
+      const column = el('div', 'finger');
+      column.append(el('div', 'finger-label', stack.label));
+      for (const pad of stack.pads) {
+        const canvas = el('canvas', 'pad');
+        canvas.width = pad.cols * CELL;
+        canvas.height = pad.rows * CELL;
+        canvas.title = pad.name;
+        canvas.dataset.pad = pad.name;
+        const force = el('div', 'pad-force', '– N');
+        column.append(canvas, force);
+        this.canvases[pad.index] = canvas;
+        this.forceLabels[pad.index] = force;
+        this.drawPad(pad.index, null);
+      }
+      row.append(column);
+    }
+    row.append(colourBar());
+    this.container.replaceChildren(row);
+  }
+
+  showNote(text) {
+    this.canvases = [];
+    this.container.replaceChildren(el('p', 'empty', text));
+    this.timeLabel.textContent = '';
+  }
+
+  // frame: a recorded or live frame (may lack tactile arrays: pads are then drawn empty).
+  show(frame) {
+    if (this.canvases.length === 0) return;
+    this.timeLabel.textContent = frame ? `t = ${frame.t.toFixed(3)} s` : '';
+    for (let i = 0; i < this.pads.length; ++i) {
+      this.drawPad(i, frame?.tactile?.[i] ?? null);
+      const f = frame?.tactile_force?.[i];
+      if (this.forceLabels[i]) this.forceLabels[i].textContent = Number.isFinite(f) ? `${f.toFixed(2)} N` : '– N';
+    }
+  }
+
+  drawPad(index, pressures) {
+    const canvas = this.canvases[index];
+    if (!canvas) return;
+    const { rows, cols } = this.pads[index];
+    const g = canvas.getContext('2d');
+    const ok = Array.isArray(pressures) && pressures.length === rows * cols;
+    for (let i = 0; i < rows; ++i) {
+      for (let j = 0; j < cols; ++j) {
+        g.fillStyle = ok ? cssColour(magnitudeColour(pressures[i * cols + j] / PRESSURE_MAX_PA)) : '#d9dce1';
+        g.fillRect(j * CELL, (rows - 1 - i) * CELL, CELL, CELL);
+      }
+    }
+  }
+}
+
+function colourBar() {
+  const box = el('div', 'colour-bar');
+  box.append(el('div', 'bar-title', 'kPa'));
+  const inner = el('div', 'bar-inner');
+  const canvas = el('canvas');
+  canvas.width = 14;
+  canvas.height = 200;
+  const g = canvas.getContext('2d');
+  for (let y = 0; y < canvas.height; ++y) {
+    g.fillStyle = cssColour(magnitudeColour(1 - y / (canvas.height - 1)));
+    g.fillRect(0, y, canvas.width, 1);
+  }
+  const ticks = el('div', 'bar-ticks');
+  for (const kpa of [100, 75, 50, 25, 0]) ticks.append(el('span', '', String(kpa)));
+  inner.append(canvas, ticks);
+  box.append(inner);
+  return box;
+}

@@ -1,0 +1,167 @@
+// One trial on screen: result panel, plan, image links, and — when it has a recording — the 3D
+// scene, the frames with their timeline, and the tactile heatmaps. Each piece is loaded and
+// shown on its own; a missing or failing piece becomes a message, the others still show.
+import { api } from './api.js';
+import { el } from './format.js';
+import { FrameStore } from './frames.js';
+import { renderMetrics } from './metrics.js';
+import { outcomeClass } from './outcome.js';
+import { renderPlan } from './plan-view.js';
+
+export class TrialView {
+  constructor({ dom, sceneView, playback, tactile, messages }) {
+    Object.assign(this, { dom, sceneView, playback, tactile, messages });
+    this.frames = new FrameStore();
+    this.id = null;
+    this.state = { trial: null, framesLoaded: false, sceneLoaded: false, live: false };
+    for (const box of [dom.showContacts, dom.showForces, dom.showPads, dom.forceScale]) {
+      box.addEventListener('change', () => this.showTime(this.playback.t));
+    }
+  }
+
+  viewOptions() {
+    const d = this.dom;
+    return {
+      contacts: d.showContacts.checked,
+      forces: d.showForces.checked,
+      pads: d.showPads.checked,
+      forceScale: Number(d.forceScale.value) || 1,
+    };
+  }
+
+  // Loads and shows trial `id`. live: the trial is running and its frames come from the stream.
+  async open(id, { live = false, time = null } = {}) {
+    this.id = id;
+    this.frames.clear();
+    this.state = { trial: id, framesLoaded: false, sceneLoaded: false, live, detail: null };
+    this.messages.clear();
+    this.playback.setEnabled(false);
+    this.playback.setMarkers({});
+    this.dom.title.textContent = id;
+    this.dom.framesStatus.textContent = '';
+
+    let detail = null;
+    try {
+      detail = await api.trial(id);
+    } catch (e) {
+      if (!live) this.messages.set('detail', `could not load this trial: ${e.message}`, 'error');
+    }
+    if (this.id !== id) return;
+    this.state.detail = detail;
+    const result = detail?.result ?? null;
+    const files = detail?.files ?? {};
+    this.showHeader(id, result, files, live);
+    renderMetrics(this.dom.metrics, result);
+    renderPlan(this.dom.planCanvas, this.dom.planCaption, detail?.plan ?? null);
+    if (detail && !detail.plan) this.messages.set('plan', 'no plan.json: the planner did not run or wrote nothing');
+    this.playback.setMarkers(result?.instants);
+
+    if (!live && detail && !files.recording) {
+      this.noRecording('this trial has no recording (recording.gsrec missing): no 3D view, playback or tactile heatmaps');
+      return;
+    }
+    const scene = await this.loadScene(id);
+    if (this.id !== id || !scene) return;
+    if (live) {
+      this.dom.framesStatus.textContent = 'live: waiting for frames…';
+      return;
+    }
+    await this.loadFrames(id, scene, time);
+  }
+
+  showHeader(id, result, files, live) {
+    const d = this.dom;
+    d.outcome.className = outcomeClass(live ? 'running' : result?.outcome);
+    d.outcome.textContent = live ? 'running' : result?.outcome ?? 'no result';
+    const links = [];
+    for (const [key, label] of [['report', 'report.png'], ['camera', 'camera.png']]) {
+      if (files[key]) {
+        const a = el('a', '', label);
+        a.href = api.imageUrl(id, label);
+        a.target = '_blank';
+        a.rel = 'noopener';
+        links.push(a);
+      } else {
+        links.push(el('span', 'muted', `no ${label}`));
+      }
+    }
+    d.links.replaceChildren(...links);
+  }
+
+  noRecording(text) {
+    this.messages.set('recording', text, 'warn');
+    this.sceneView.clear();
+    this.dom.viewEmpty.hidden = false;
+    this.dom.viewEmpty.textContent = 'no recording: nothing to show in 3D';
+    this.tactile.showNote('no tactile data (no recording)');
+  }
+
+  async loadScene(id) {
+    let scene;
+    try {
+      scene = await api.scene(id);
+    } catch (e) {
+      if (this.id === id) this.noRecording(`no 3D scene: ${e.message}`);
+      return null;
+    }
+    if (this.id !== id) return null;
+    const unknown = this.sceneView.setScene(scene, this.state.detail?.result?.object ?? id.split('_s')[0]);
+    if (unknown.length) this.messages.set('geoms', `not drawn (unknown geometry type): ${unknown.join(', ')}`, 'warn');
+    this.dom.viewEmpty.hidden = true;
+    this.tactile.setPads(scene.pads ?? []);
+    this.scene = scene;
+    this.state.sceneLoaded = true;
+    this.playback.setRange(scene.frames?.t_end ?? 0);
+    return scene;
+  }
+
+  async loadFrames(id, scene, time) {
+    const info = { count: scene.frames?.count ?? 0, tEnd: scene.frames?.t_end ?? 0, dt: scene.dt };
+    if (info.count === 0) {
+      this.messages.set('frames', 'the recording has no frames', 'warn');
+      return;
+    }
+    let first = true;
+    try {
+      await this.frames.load(id, info, (store) => {
+        if (this.id !== id) return;
+        this.dom.framesStatus.textContent = `loading frames: ${store.length} of ${info.count}`;
+        if (first && store.length) {
+          first = false;
+          this.playback.setEnabled(true);
+          this.playback.seek(time ?? 0);
+        } else {
+          this.showTime(this.playback.t); // a nearer frame may have arrived
+        }
+      });
+    } catch (e) {
+      if (this.id === id) this.messages.set('frames', `frames failed to load: ${e.message}`, 'error');
+    }
+    if (this.id !== id) return;
+    const n = this.frames.length;
+    this.dom.framesStatus.textContent = `${n} frames`;
+    if (n === 0) this.messages.set('frames', 'the recording has no readable frames', 'warn');
+    else this.playback.setRange(Math.max(info.tEnd, this.frames.lastTime));
+    this.state.framesLoaded = true;
+    this.showTime(this.playback.t);
+  }
+
+  // A frame from the live stream of this trial.
+  liveFrame(frame, follow) {
+    if (!this.state.live || !this.state.sceneLoaded) return;
+    this.frames.append([frame]);
+    if (!this.playback.enabled) this.playback.setEnabled(true);
+    this.playback.setRange(Math.max(this.playback.tEnd, frame.t));
+    this.dom.framesStatus.textContent = `live: ${this.frames.length} frames`;
+    if (follow) this.playback.seek(frame.t);
+  }
+
+  // Shows the frame nearest to t everywhere (3D, contacts, pads, heatmaps).
+  showTime(t) {
+    const frame = this.frames.at(t);
+    this.currentFrame = frame;
+    if (!frame) return;
+    this.sceneView.showFrame(frame, this.viewOptions());
+    this.tactile.show(frame);
+  }
+}
