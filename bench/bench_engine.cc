@@ -1,5 +1,5 @@
 // Group 1, engine overhead: the same resting-box scenes stepped by raw Bullet / raw ODE code
-// written here, and through graspsim's PhysicsEngine interface (same dt, iterations, friction,
+// (core/physics/raw_boxes.h), and through graspsim's PhysicsEngine interface (same dt, iterations, friction,
 // contact compliance). Raw and ours alternate in rounds; the ratio is taken per round.
 
 #include <cmath>
