@@ -116,20 +116,43 @@ async function refreshTrials(list) {
   }
 }
 
+// Live: a `trial` event names the running trial; its frames follow. A server may replay earlier
+// trial/result events to a new client, so a trial is opened only when its first frame arrives
+// (the newest `trial` event owns the frames), and list refreshes are coalesced.
 function startLive({ list, view, open, setLiveId }) {
   const follow = $('follow-live');
+  let current = null; // the trial the stream's frames belong to
+  let refreshTimer = null;
+  const refreshSoon = () => {
+    clearTimeout(refreshTimer);
+    refreshTimer = setTimeout(() => refreshTrials(list), 300);
+  };
   new LiveStream({
-    onTrial: async ({ id }) => {
+    onTrial: ({ id }) => {
+      current = id;
       setLiveId(id);
-      await refreshTrials(list);
-      if (follow.checked || !view.id) await open(id);
+      refreshSoon();
     },
-    onFrame: (frame) => view.liveFrame(frame, follow.checked),
-    onResult: async (line) => {
-      setLiveId(null);
-      await refreshTrials(list);
+    onFrame: (frame) => {
+      if (!current) return;
+      if (view.id !== current && (follow.checked || !view.id)) {
+        if (view.opening !== current) {
+          view.opening = current;
+          open(current).finally(() => (view.opening = null));
+        }
+        return;
+      }
+      if (view.id === current) view.liveFrame(frame, follow.checked);
+    },
+    onResult: (line) => {
+      const id = line?.trial;
+      if (id && id === current) {
+        current = null;
+        setLiveId(null);
+      }
+      refreshSoon();
       // The finished trial is now on disk: reload it as a recorded trial.
-      if (line?.trial && view.id === line.trial) await open(line.trial, view.playback.t);
+      if (id && view.id === id && view.state.live) open(id, view.playback.t);
     },
     onStatus: (s) => {
       $('live-badge').textContent = s === 'connected' ? 'live' : `live (${s})`;

@@ -60,6 +60,7 @@ export class SceneView {
     this.padCells = new PadCells(scene.pads ?? [], groups);
     this.contacts.clear();
     this.framed = false;
+    this.root.visible = false; // bodies sit at the origin until the first frame poses them
     this.requestRender();
     return unknown;
   }
@@ -77,6 +78,7 @@ export class SceneView {
     if (!frame) return;
     const poses = frame.poses ?? [];
     this.bodies.forEach((g, i) => setWorldPose(g, poses[i]));
+    this.root.visible = true;
     this.contacts.show(frame.contacts ?? [], this.objectIndex, options);
     this.padCells?.show(frame.tactile, options.pads);
     if (!this.framed) this.frameCamera(poses[this.objectIndex]);

@@ -56,7 +56,9 @@ export class TrialList {
     r.dataset.id = t.id;
     r.title = t.detail ? `${t.id}: ${t.detail}` : t.id;
     r.classList.toggle('selected', t.id === this.selected);
-    const cells = [t.id, t.object, t.support, t.case];
+    // A running trial is listed with its id only; the id spells <object>_s<support>_c<case>_….
+    const parsed = /^(.+)_s(\d+)_c(\d+)_/.exec(t.id ?? '') ?? [];
+    const cells = [t.id, t.object ?? parsed[1], t.support ?? parsed[2], t.case ?? parsed[3]];
     for (const v of cells) r.append(el('td', '', v ?? '—'));
     const outcome = el('td');
     outcome.append(el('span', outcomeClass(t.outcome), t.outcome ?? '—'));

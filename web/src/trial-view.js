@@ -33,6 +33,8 @@ export class TrialView {
   async open(id, { live = false, time = null } = {}) {
     this.id = id;
     this.frames.clear();
+    this.lastSceneTry = null;
+    this.currentFrame = null;
     this.state = { trial: id, framesLoaded: false, sceneLoaded: false, live, detail: null };
     this.messages.clear();
     this.playback.setEnabled(false);
@@ -53,20 +55,35 @@ export class TrialView {
     this.showHeader(id, result, files, live);
     renderMetrics(this.dom.metrics, result);
     renderPlan(this.dom.planCanvas, this.dom.planCaption, detail?.plan ?? null);
-    if (detail && !detail.plan) this.messages.set('plan', 'no plan.json: the planner did not run or wrote nothing');
+    if (detail && !detail.plan && !live) this.messages.set('plan', 'no plan.json: the planner did not run or wrote nothing');
     this.playback.setMarkers(result?.instants);
 
+    if (live && !files.recording) {
+      // Planning comes first; the recording appears when the simulation starts (liveFrame retries).
+      this.messages.set('live', 'running: waiting for the simulation to start recording');
+      return;
+    }
     if (!live && detail && !files.recording) {
       this.noRecording('this trial has no recording (recording.gsrec missing): no 3D view, playback or tactile heatmaps');
       return;
     }
+    await this.loadRecording(id, time);
+  }
+
+  // Scene, then frames (for a running trial: what is recorded so far; the stream appends the rest).
+  async loadRecording(id, time) {
     const scene = await this.loadScene(id);
     if (this.id !== id || !scene) return;
-    if (live) {
-      this.dom.framesStatus.textContent = 'live: waiting for frames…';
-      return;
-    }
+    this.messages.remove('live');
+    if (this.state.live && !this.state.detail?.plan) this.refreshPlan(id); // planned by now
     await this.loadFrames(id, scene, time);
+  }
+
+  async refreshPlan(id) {
+    const detail = await api.trial(id).catch(() => null);
+    if (this.id !== id || !detail) return;
+    renderPlan(this.dom.planCanvas, this.dom.planCaption, detail.plan ?? null);
+    this.showHeader(id, detail.result ?? null, detail.files ?? {}, this.state.live);
   }
 
   showHeader(id, result, files, live) {
@@ -101,11 +118,15 @@ export class TrialView {
     try {
       scene = await api.scene(id);
     } catch (e) {
-      if (this.id === id) this.noRecording(`no 3D scene: ${e.message}`);
+      if (this.id !== id) return null;
+      if (this.state.live) this.messages.set('live', `running: waiting for the recording (${e.message})`);
+      else this.noRecording(`no 3D scene: ${e.message}`);
       return null;
     }
     if (this.id !== id) return null;
-    const unknown = this.sceneView.setScene(scene, this.state.detail?.result?.object ?? id.split('_s')[0]);
+    // A running trial has no result yet: its id starts with the object (<object>_s<k>_c<n>_…).
+    const object = this.state.detail?.result?.object ?? id.match(/^(.+)_s\d+_c\d+_/)?.[1] ?? id;
+    const unknown = this.sceneView.setScene(scene, object);
     if (unknown.length) this.messages.set('geoms', `not drawn (unknown geometry type): ${unknown.join(', ')}`, 'warn');
     this.dom.viewEmpty.hidden = true;
     this.tactile.setPads(scene.pads ?? []);
@@ -146,10 +167,19 @@ export class TrialView {
     this.showTime(this.playback.t);
   }
 
-  // A frame from the live stream of this trial.
+  // A frame from the live stream of this trial. Until the scene is loaded, a frame only prompts
+  // (at most once a second) another try to load it: the recording may just have started.
   liveFrame(frame, follow) {
-    if (!this.state.live || !this.state.sceneLoaded) return;
-    this.frames.append([frame]);
+    if (!this.state.live) return;
+    if (!this.state.sceneLoaded) {
+      const now = performance.now();
+      if (!this.loadingRecording && !(now - (this.lastSceneTry ?? -Infinity) < 1000)) {
+        this.lastSceneTry = now;
+        this.loadingRecording = this.loadRecording(this.id, null).finally(() => (this.loadingRecording = null));
+      }
+      return;
+    }
+    this.frames.merge([frame]);
     if (!this.playback.enabled) this.playback.setEnabled(true);
     this.playback.setRange(Math.max(this.playback.tEnd, frame.t));
     this.dom.framesStatus.textContent = `live: ${this.frames.length} frames`;
