@@ -55,8 +55,10 @@ describe('viewer on a recorded trial', () => {
     scene = await (await fetch(`${server.url}api/trials/${id}/scene`)).json();
     page = await browser.newPage();
     errors = watchErrors(page);
+    const start = Date.now();
     await page.goto(server.url);
     await waitForState(page, () => window.graspsimViewer?.state.framesLoaded, 'all frames to load');
+    console.log(`page loaded with ${scene.frames.count} frames in ${((Date.now() - start) / 1000).toFixed(1)} s`);
   });
 
   after(() => page?.close());
@@ -97,6 +99,27 @@ describe('viewer on a recorded trial', () => {
     const dz = lifted.objectZ - atGrasp.objectZ;
     assert.ok(dz > 0.08 && dz < 0.12, `object lifted by ${dz} m between the frames`);
     assert.ok(atGrasp.screen.y - lifted.screen.y > 15, `object drawn ${atGrasp.screen.y - lifted.screen.y} px higher`);
+  });
+
+  test('play advances the time at the chosen speed, pause stops it', async () => {
+    await page.locator('.marker[data-instant="first_touch"]').click();
+    // Timed inside the page: the clock that playback uses, without the driver's latency.
+    const r = await page.evaluate(async () => {
+      const v = window.graspsimViewer;
+      const play = document.getElementById('play');
+      const t0 = v.state.time;
+      const w0 = performance.now();
+      play.click();
+      await new Promise((ok) => setTimeout(ok, 700));
+      play.click();
+      const wall = (performance.now() - w0) / 1000;
+      const t1 = v.state.time;
+      await new Promise((ok) => setTimeout(ok, 200));
+      return { t0, t1, t2: v.state.time, wall };
+    });
+    const played = r.t1 - r.t0;
+    assert.ok(played > 0.4 * r.wall && played < 1.2 * r.wall + 0.05, `played ${played} s in ${r.wall} s at 1x`);
+    assert.equal(r.t2, r.t1, 'paused');
   });
 
   test('the tactile heatmaps at the grasp are not uniform', async () => {

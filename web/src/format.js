@@ -7,7 +7,8 @@ export function num(v, digits = 3, unit = '') {
   if (missing(v)) return '—';
   if (typeof v !== 'number') return String(v);
   const a = Math.abs(v);
-  const s = a !== 0 && (a < 1e-3 || a >= 1e5) ? v.toExponential(2) : v.toFixed(digits);
+  let s = a !== 0 && (a < 1e-3 || a >= 1e5) ? v.toExponential(2) : v.toFixed(digits);
+  if (/^-0\.?0*$/.test(s)) s = s.slice(1); // a rounded tiny negative reads as a sign error
   return unit ? `${s} ${unit}` : s;
 }
 

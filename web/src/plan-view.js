@@ -38,8 +38,8 @@ export function renderPlan(canvas, caption, plan) {
   const bv = plan.bounding_volume;
   caption.textContent = chosen
     ? `${bv.kind ?? 'volume'} to zmax ${((bv.zmax ?? NaN) * 100).toFixed(1)} cm; chosen f2D ${Number(chosen.f2d).toExponential(2)}, ` +
-      `θ ${deg(chosen.theta)}°, φ ${deg(chosen.phi)}°; ${ranked.length} ranked; ` +
-      fingers.map((_, i) => FINGER_NAMES[i]).join(' / ') + ' = blue / orange / green'
+      `θ ${deg(chosen.theta)}°, φ ${deg(chosen.phi)}°; dots: the ${ranked.length} ranked hand centres (bluer = lower f2D); ` +
+      `${fingers.map((_, i) => FINGER_NAMES[i]).join(' / ')} = blue / orange / green, ○ open → ● touch, red: surface normal`
     : `no approach found (${JSON.stringify(plan.counts ?? {})})`;
 }
 

@@ -60,6 +60,10 @@ export class TactilePanel {
       row.append(column);
     }
     row.append(colourBar());
+    row.append(el('p', 'caption tactile-caption',
+      'Cell pressure, 0–100 kPa on one scale for all pads (the reports\' colour map); each pad drawn ' +
+      'with the finger\'s base down and tip up, distal pad above proximal; N = the pad\'s total ' +
+      'normal force. The same colours are on the pads in 3D ("pad cells").'));
     this.container.replaceChildren(row);
   }
 
