@@ -7,8 +7,9 @@ set_target_properties(graspsim_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 # The benchmark suite (docs/performance.md). Its raw-engine baselines live in core/physics/<engine>/
 # (core/physics/raw_boxes.h, raw_hand.h), the only folders that include engine headers.
 add_executable(graspsim_bench bench_main.cc bench_engine.cc bench_hand.cc mujoco_reference.cc bench_collision.cc
-                              bench_tactile.cc bench_trial.cc)
-target_link_libraries(graspsim_bench PRIVATE graspsim_grasp graspsim_warnings)
+                              bench_tactile.cc bench_trial.cc bench_viewer.cc)
+pkg_check_modules(HTTPLIB_BENCH REQUIRED IMPORTED_TARGET cpp-httplib)  # the viewer group's client
+target_link_libraries(graspsim_bench PRIVATE graspsim_viewer graspsim_warnings PkgConfig::HTTPLIB_BENCH)
 target_include_directories(graspsim_bench PRIVATE ${PROJECT_SOURCE_DIR})
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_build_type)
 target_compile_definitions(graspsim_bench PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"

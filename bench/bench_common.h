@@ -40,7 +40,7 @@ struct Stats {
 
 // One line of the results table.
 struct Row {
-  std::string group;   // "engine", "collision", "tactile", "trial"
+  std::string group;   // "engine", "collision", "tactile", "trial", "viewer"
   std::string name;    // what was measured
   std::string unit;    // of `value`
   Stats value;         // across runs
@@ -83,5 +83,6 @@ void runHandRows(const Options& o, std::vector<Row>& rows);  // engine rows of t
 void runCollisionGroup(const Options& o, std::vector<Row>& rows);
 void runTactileGroup(const Options& o, std::vector<Row>& rows);
 void runTrialGroup(const Options& o, std::vector<Row>& rows);
+void runViewerGroup(const Options& o, std::vector<Row>& rows);  // HTTP server: REST, SSE latency, step rate with clients
 
 }  // namespace graspsim::bench

@@ -1,5 +1,5 @@
 // graspsim_bench: the benchmark suite (engine overhead vs raw Bullet/ODE, collision queries and
-// approach verification, tactile update, trial throughput). Each group times warm-up + repeated
+// approach verification, tactile update, trial throughput, viewer server). Each group times warm-up + repeated
 // runs and reports the median, min/max and IQR, plus a ratio measured in the same run.
 //   graspsim_bench [--quick] [--out FILE] [--only GROUP]
 // --out FILE writes FILE.json and FILE.md (Markdown table). docs/performance.md has the results.
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
     else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
     else if (a == "--only" && i + 1 < argc) o.only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|hand|collision|tactile|trial]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|hand|collision|tactile|trial|viewer]\n", argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
@@ -123,7 +123,8 @@ int main(int argc, char** argv) {
                 {"engine_hand", runHandRows},  // `--only hand` runs just the grasp scene
                 {"collision", runCollisionGroup},
                 {"tactile", runTactileGroup},
-                {"trial", runTrialGroup}};
+                {"trial", runTrialGroup},
+                {"viewer", runViewerGroup}};
   const auto t0 = Clock::now();
   for (const Group& g : groups) {
     if (!o.only.empty() && std::string(g.name).find(o.only) == std::string::npos) continue;

@@ -148,18 +148,19 @@ void Simulator::checkFailure() {
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     if (m.bodies[b].kind != BodyKind::Rigid) continue;
     const BodyState& s = bodies_[b];
-    std::ostringstream what;
     if (!s.X_WB.matrix().allFinite() || !s.V_WB.linear.allFinite() || !s.V_WB.angular.allFinite()) {
       fail("non_finite", static_cast<int>(b), "has a non-finite pose or velocity (NaN/Inf)");
       return;
     }
-    if (s.V_WB.linear.norm() > bounds.max_linear_speed) {
-      what << "moves at " << s.V_WB.linear.norm() << " m/s (bound " << bounds.max_linear_speed << ")";
-      fail("speed", static_cast<int>(b), what.str());
-      return;
-    }
-    if (s.V_WB.angular.norm() > bounds.max_angular_speed) {
-      what << "spins at " << s.V_WB.angular.norm() << " rad/s (bound " << bounds.max_angular_speed << ")";
+    // Squared norms against squared bounds: this runs for every body every step, so the message
+    // is only composed once a bound is broken.
+    const double v2 = s.V_WB.linear.squaredNorm(), w2 = s.V_WB.angular.squaredNorm();
+    if (v2 > bounds.max_linear_speed * bounds.max_linear_speed || w2 > bounds.max_angular_speed * bounds.max_angular_speed) {
+      std::ostringstream what;
+      if (v2 > bounds.max_linear_speed * bounds.max_linear_speed)
+        what << "moves at " << std::sqrt(v2) << " m/s (bound " << bounds.max_linear_speed << ")";
+      else
+        what << "spins at " << std::sqrt(w2) << " rad/s (bound " << bounds.max_angular_speed << ")";
       fail("speed", static_cast<int>(b), what.str());
       return;
     }

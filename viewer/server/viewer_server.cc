@@ -346,6 +346,9 @@ void ViewerServer::start() {
   s.server.set_keep_alive_max_count(50);
   s.server.set_keep_alive_timeout(5);
   s.server.set_payload_max_length(1024);
+  // Headers and body go out in separate writes: without TCP_NODELAY, Nagle's algorithm and the
+  // client's delayed ACK hold every small answer back by ~40 ms (measured: 23 vs 1000+ requests/s).
+  s.server.set_tcp_nodelay(true);
   port_ = s.options.port == 0 ? s.server.bind_to_any_port(s.options.host) : (s.server.bind_to_port(s.options.host, s.options.port) ? s.options.port : -1);
   if (port_ <= 0)
     throw InputError(SourceLoc{s.options.host + ":" + std::to_string(s.options.port), 0},
