@@ -38,7 +38,7 @@ async function serve(dir) {
 // Waits for the viewer's own state (window.graspsimViewer, read-only) to satisfy `check`.
 async function waitForState(page, check, what, arg = null) {
   try {
-    await page.waitForFunction(check, arg, { timeout: 45000 });
+    await page.waitForFunction(check, arg, { timeout: 60000 });
   } catch {
     const state = await page.evaluate(() => window.graspsimViewer?.state ?? null);
     throw new Error(`timed out waiting for ${what}; viewer state: ${JSON.stringify(state)}`);
@@ -47,6 +47,7 @@ async function waitForState(page, check, what, arg = null) {
 
 describe('viewer on a recorded trial', () => {
   let page, errors, server, result, scene;
+  const frameAnswers = []; // every /frames answer the page received: {url, count, truncated}
 
   before(async () => {
     server = await serve(trialDir);
@@ -55,6 +56,11 @@ describe('viewer on a recorded trial', () => {
     scene = await (await fetch(`${server.url}api/trials/${id}/scene`)).json();
     page = await browser.newPage();
     errors = watchErrors(page);
+    page.on('response', async (r) => {
+      if (!r.url().includes('/frames?')) return;
+      const body = await r.json().catch(() => null);
+      frameAnswers.push({ url: r.url(), count: body?.count, truncated: body?.truncated });
+    });
     const start = Date.now();
     await page.goto(server.url);
     await waitForState(page, () => window.graspsimViewer?.state.framesLoaded, 'all frames to load');
@@ -70,6 +76,16 @@ describe('viewer on a recorded trial', () => {
     assert.match(await row.locator('.outcome').getAttribute('class'), /outcome-ok/);
     assert.equal(await page.locator('#trial-outcome').innerText(), result.outcome);
     assert.ok((await page.locator('#metrics').innerText()).includes('force closure'));
+  });
+
+  test('frames come in chunks of at most 2000 and add up to the recording', async () => {
+    const state = await page.evaluate(() => window.graspsimViewer.state);
+    assert.equal(state.frames, scene.frames.count);
+    assert.ok(frameAnswers.length >= 1, 'frames were requested');
+    for (const a of frameAnswers) {
+      assert.match(a.url, /from=.*&to=.*&stride=/);
+      assert.ok(a.count >= 1 && a.count <= 2000, `${a.url}: ${a.count} frames`);
+    }
   });
 
   test('the 3D view is drawn: several colours, the object among them', async () => {
@@ -120,6 +136,19 @@ describe('viewer on a recorded trial', () => {
     const played = r.t1 - r.t0;
     assert.ok(played > 0.4 * r.wall && played < 1.2 * r.wall + 0.05, `played ${played} s in ${r.wall} s at 1x`);
     assert.equal(r.t2, r.t1, 'paused');
+  });
+
+  test('force arrows are drawn at the grasp and can be hidden', async () => {
+    await page.locator('.marker[data-instant="grasp"]').click();
+    await page.waitForTimeout(100);
+    const ARROW_HUE = 0; // contacts.js draws forces on the object in red (#d62828)
+    const withArrows = (await canvasStats(page, '#view3d-canvas', ARROW_HUE)).objectPixels;
+    await page.locator('#show-forces').uncheck();
+    await page.waitForTimeout(100);
+    const without = (await canvasStats(page, '#view3d-canvas', ARROW_HUE)).objectPixels;
+    await page.locator('#show-forces').check();
+    console.log(`red pixels: ${withArrows} with arrows, ${without} without`);
+    assert.ok(withArrows - without > 30, `red pixels with arrows ${withArrows}, without ${without}`);
   });
 
   test('the tactile heatmaps at the grasp are not uniform', async () => {

@@ -5,7 +5,8 @@
 import * as THREE from 'three';
 
 const POINT_COLOUR = 0xffd21f;
-const ARROW_COLOUR = 0xd62828;
+const ARROW_COLOUR = 0xd62828; // as in report.png
+const ARROW_ON_RED = 0x1b8fd6; // for a red object, on which red arrows vanish
 const OTHER_COLOUR = 0x8a5a00;
 const MIN_FORCE = 1e-3; // [N] below this no arrow
 
@@ -22,6 +23,15 @@ export class ContactLayer {
     this.otherMaterial = new THREE.MeshBasicMaterial({ color: OTHER_COLOUR });
     this.points = [];
     this.arrows = [];
+  }
+
+  // The object's [r, g, b] (0..1): arrows switch to blue when the object itself is reddish.
+  setObjectColour(rgb) {
+    const [r, g, b] = rgb ?? [0.5, 0.5, 0.5];
+    const c = new THREE.Color().setRGB(r, g, b);
+    const { h, s } = c.getHSL({});
+    const reddish = s > 0.35 && (h < 0.06 || h > 0.94);
+    this.arrowMaterial.color.setHex(reddish ? ARROW_ON_RED : ARROW_COLOUR);
   }
 
   clear() {

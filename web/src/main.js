@@ -98,7 +98,10 @@ function showSource(campaign) {
   const cases = campaign.summary?.cases;
   if (cases && typeof cases === 'object') {
     $('summary-line').textContent = Object.entries(cases)
-      .map(([c, s]) => `case ${c}: ${s?.successes ?? '?'} of ${s?.trials ?? '?'} successes`)
+      .map(([c, s]) => {
+        const eps = Number.isFinite(s?.mean_epsilon) ? `, mean ε ${s.mean_epsilon.toFixed(3)}` : '';
+        return `case ${c}: ${s?.successes ?? '?'} of ${s?.trials ?? '?'} successes${eps}`;
+      })
       .join(' · ');
   }
 }

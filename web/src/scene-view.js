@@ -57,6 +57,7 @@ export class SceneView {
     this.bodies = groups;
     for (const g of groups) this.root.add(g);
     this.objectIndex = findObject(scene.bodies ?? [], objectName);
+    this.contacts.setObjectColour(scene.bodies?.[this.objectIndex]?.geoms?.[0]?.color);
     this.padCells = new PadCells(scene.pads ?? [], groups);
     this.contacts.clear();
     this.framed = false;

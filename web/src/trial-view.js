@@ -126,7 +126,14 @@ export class TrialView {
     if (this.id !== id) return null;
     // A running trial has no result yet: its id starts with the object (<object>_s<k>_c<n>_…).
     const object = this.state.detail?.result?.object ?? id.match(/^(.+)_s\d+_c\d+_/)?.[1] ?? id;
-    const unknown = this.sceneView.setScene(scene, object);
+    let unknown;
+    try {
+      unknown = this.sceneView.setScene(scene, object);
+    } catch (e) {
+      // A scene we cannot draw must not take the other panels down with it.
+      this.messages.set('scene', `could not draw the scene: ${e.message}`, 'error');
+      return null;
+    }
     if (unknown.length) this.messages.set('geoms', `not drawn (unknown geometry type): ${unknown.join(', ')}`, 'warn');
     this.dom.viewEmpty.hidden = true;
     this.tactile.setPads(scene.pads ?? []);
