@@ -187,11 +187,12 @@ async function viewAt(page) {
   });
 }
 
-describe('viewer on a trial without a recording', () => {
-  test('shows the result and says the recording is missing', async () => {
+describe('viewer on a trial without a recording or plan', () => {
+  test('shows the result and says what is missing', async () => {
     const dir = join(work, 'no-recording');
     cpSync(trialDir, dir, { recursive: true });
     rmSync(join(dir, 'recording.gsrec'));
+    rmSync(join(dir, 'plan.json'));
     const server = await serve(dir);
     const page = await browser.newPage();
     const errors = watchErrors(page);
@@ -203,6 +204,7 @@ describe('viewer on a trial without a recording', () => {
     assert.match(await page.locator('#view3d-empty').innerText(), /no recording/);
     assert.ok((await page.locator('#metrics').innerText()).includes('success'));
     assert.equal(await page.locator('#trial-list tbody tr').count(), 1);
+    assert.match(await page.locator('#messages .message[data-key="plan"]').innerText(), /no plan\.json/);
     await page.screenshot({ path: join(artifactsDir(), 'web-viewer-no-recording.png') });
     assert.deepEqual(errors, []);
     await page.close();
