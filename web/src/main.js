@@ -25,12 +25,15 @@ async function boot() {
     sceneView = new SceneView($('view3d'));
   } catch (e) {
     // No WebGL (old browser, GPU blocklisted): everything else still works.
-    messages.set('webgl', `3D view unavailable: ${e.message}`, 'error');
+    messages.set('app:webgl', `3D view unavailable: ${e.message}`, 'error');
     sceneView = nullSceneView();
   }
   const playback = new Playback({
     play: $('play'), slider: $('timeline'), label: $('time-label'), speed: $('speed'), markers: $('markers'),
-    onTime: (t) => view.showTime(t),
+    onTime: (t) => {
+      view.showTime(t);
+      rememberTime();
+    },
   });
   const view = new TrialView({
     dom: {
@@ -46,6 +49,19 @@ async function boot() {
     onSelect: (id) => open(id),
   });
   let liveId = null;
+
+  // The URL names the trial and time shown (#trial=…&t=…), so a view can be reloaded or shared;
+  // written at most every half second while playing.
+  let hashTimer = null;
+  const writeHash = () => {
+    hashTimer = null;
+    if (!view.id) return;
+    const t = playback.enabled ? `&t=${playback.t.toFixed(3)}` : '';
+    history.replaceState(null, '', `#trial=${encodeURIComponent(view.id)}${t}`);
+  };
+  function rememberTime() {
+    if (!hashTimer) hashTimer = setTimeout(writeHash, 500);
+  }
 
   function open(id, time = null) {
     list.select(id);
@@ -65,7 +81,7 @@ async function boot() {
   };
 
   const campaign = await api.campaign().catch((e) => {
-    messages.set('campaign', `cannot read the served directory: ${e.message}`, 'error');
+    messages.set('app:campaign', `cannot read the served directory: ${e.message}`, 'error');
     return null;
   });
   showSource(campaign);
@@ -110,10 +126,10 @@ async function refreshTrials(list) {
   try {
     const trials = await api.trials();
     list.setTrials(trials);
-    messages.remove('trials');
+    messages.remove('app:trials');
     return Array.isArray(trials) ? trials : [];
   } catch (e) {
-    messages.set('trials', `cannot list trials: ${e.message}`, 'error');
+    messages.set('app:trials', `cannot list trials: ${e.message}`, 'error');
     list.setTrials([]);
     return [];
   }
@@ -164,6 +180,6 @@ function startLive({ list, view, open, setLiveId }) {
 }
 
 window.addEventListener('unhandledrejection', (e) => {
-  messages.set('unhandled', `unexpected error: ${e.reason?.message ?? e.reason}`, 'error');
+  messages.set('app:unhandled', `unexpected error: ${e.reason?.message ?? e.reason}`, 'error');
 });
-boot().catch((e) => messages.set('boot', `viewer failed to start: ${e.message}`, 'error'));
+boot().catch((e) => messages.set('app:boot', `viewer failed to start: ${e.message}`, 'error'));

@@ -1,5 +1,6 @@
 // Notes shown above the trial ("this trial has no recording", a failed request): what is
-// missing is said, never silently left blank. Keyed, so a note can be replaced or withdrawn.
+// missing is said, never silently left blank. Keyed, so a note can be replaced or withdrawn;
+// keys starting with "app:" are about the whole page and outlive a change of trial.
 import { el } from './format.js';
 
 export class Messages {
@@ -17,8 +18,9 @@ export class Messages {
     if (this.notes.delete(key)) this.render();
   }
 
-  clear() {
-    this.notes.clear();
+  // Removes every note except those whose key `keep(key)` accepts.
+  clear(keep = () => false) {
+    for (const key of [...this.notes.keys()]) if (!keep(key)) this.notes.delete(key);
     this.render();
   }
 

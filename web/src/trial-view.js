@@ -36,7 +36,7 @@ export class TrialView {
     this.lastSceneTry = null;
     this.currentFrame = null;
     this.state = { trial: id, framesLoaded: false, sceneLoaded: false, live, detail: null };
-    this.messages.clear();
+    this.messages.clear((key) => key.startsWith('app:'));
     this.playback.setEnabled(false);
     this.playback.setMarkers({});
     this.dom.title.textContent = id;
