@@ -67,16 +67,22 @@ async function freePort() {
 }
 
 // Starts `graspsim serve DIR` and resolves once /api/campaign answers; returns {url, stop()}.
-export async function startServer(graspsim, dir, webRoot) {
+export function startServer(graspsim, dir, webRoot) {
+  return startServing(graspsim, ['serve', dir, '--web', webRoot]);
+}
+
+// Runs `graspsim ARGS… --port P` (serve, or run/trial with --serve) on a free port and resolves
+// once /api/campaign answers; returns {url, output(), stop()}.
+export async function startServing(graspsim, args) {
   const port = await freePort();
-  const child = spawn(graspsim, ['serve', dir, '--port', String(port), '--web', webRoot], { stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(graspsim, [...args, '--port', String(port)], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
   child.stdout.on('data', (d) => (output += d));
   child.stderr.on('data', (d) => (output += d));
   const url = `http://127.0.0.1:${port}/`;
   const deadline = Date.now() + 15000;
   for (;;) {
-    if (child.exitCode !== null) throw new Error(`graspsim serve exited (${child.exitCode}):\n${output}`);
+    if (child.exitCode !== null) throw new Error(`graspsim ${args[0]} exited (${child.exitCode}):\n${output}`);
     try {
       const r = await fetch(`${url}api/campaign`);
       if (r.ok) break;
@@ -85,9 +91,9 @@ export async function startServer(graspsim, dir, webRoot) {
     }
     if (Date.now() > deadline) {
       child.kill();
-      throw new Error(`graspsim serve did not answer on ${url} within 15 s:\n${output}`);
+      throw new Error(`graspsim ${args[0]} did not answer on ${url} within 15 s:\n${output}`);
     }
-    await new Promise((r) => setTimeout(r, 100));
+    await new Promise((r) => setTimeout(r, 50));
   }
   return {
     url,

@@ -3,11 +3,12 @@
 // tactile heatmaps at the grasp, and survive a trial without a recording. Run by CTest
 // (tests/web/CMakeLists.txt) with node's test runner.
 import assert from 'node:assert/strict';
-import { cpSync, rmSync } from 'node:fs';
+import { cpSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
 import {
-  artifactsDir, buildViewer, launchBrowser, makeTempDir, requirePrerequisites, run, startServer, watchErrors,
+  artifactsDir, buildViewer, launchBrowser, makeTempDir, requirePrerequisites, run, startServer, startServing,
+  watchErrors,
 } from './harness.mjs';
 import { canvasStats, hueOf, padStats } from './pixels.mjs';
 
@@ -206,6 +207,45 @@ describe('viewer on a trial without a recording or plan', () => {
     assert.equal(await page.locator('#trial-list tbody tr').count(), 1);
     assert.match(await page.locator('#messages .message[data-key="plan"]').innerText(), /no plan\.json/);
     await page.screenshot({ path: join(artifactsDir(), 'web-viewer-no-recording.png') });
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+});
+
+describe('viewer on a live campaign (graspsim run --serve)', () => {
+  test('follows the running trial as its frames stream in, then lists every result', async () => {
+    // Four short block trials (about 3 s each): the page is up while the first ones run.
+    const file = join(work, 'live.json');
+    writeFileSync(file, JSON.stringify({
+      name: 'web-live', objects: ['block'], supports: [0], cases: [1, 2], seeds: [1, 2], engine: 'ode', reports: false,
+    }));
+    const live = await startServing(graspsim, ['run', file, '--out', join(work, 'live'), '--jobs', '1', '--serve', '--web', webRoot]);
+    servers.push(live);
+    const page = await browser.newPage();
+    const errors = watchErrors(page);
+    await page.goto(live.url);
+    await waitForState(page, () => {
+      const s = window.graspsimViewer?.state;
+      return s?.live && s.sceneLoaded && s.frames > 5;
+    }, 'a running trial shown with streamed frames');
+    assert.equal(await page.locator('#live-badge').isVisible(), true);
+    await page.waitForFunction(() => {
+      const rows = [...document.querySelectorAll('#trial-list tbody tr .outcome')];
+      return rows.length === 4 && rows.every((r) => r.textContent !== 'running');
+    }, null, { timeout: 60000 });
+    const shown = await page.locator('#trial-list tbody .outcome').allInnerTexts();
+    const listed = (await (await fetch(`${live.url}api/trials`)).json()).map((t) => t.outcome);
+    assert.deepEqual(shown, listed, live.output());
+    // The last trial, followed live, is reopened from disk when its result arrives: all of it.
+    await waitForState(page, () => {
+      const s = window.graspsimViewer.state;
+      return !s.live && s.framesLoaded;
+    }, 'the finished trial reloaded from its recording');
+    const last = await page.evaluate(() => window.graspsimViewer.state);
+    const scene = await (await fetch(`${live.url}api/trials/${last.trial}/scene`)).json();
+    assert.equal(last.frames, scene.frames.count);
+    assert.equal(await page.locator('#messages .message').count(), 0, await page.locator('#messages').innerText());
+    await page.screenshot({ path: join(artifactsDir(), 'web-viewer-live.png') });
     assert.deepEqual(errors, []);
     await page.close();
   });

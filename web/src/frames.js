@@ -6,6 +6,7 @@ import { api } from './api.js';
 // The server's cap per answer is 2000 frames; smaller windows show progress sooner.
 export const CHUNK_FRAMES = 500;
 const OVERVIEW_FRAMES = 100;
+const PARALLEL = 2;
 
 export class FrameStore {
   constructor() {
@@ -58,39 +59,44 @@ export class FrameStore {
     return a[lo];
   }
 
-  // Loads the whole recording in two passes, calling onChunk(store, fullRate) after every answer:
-  // first every k-th frame (≤ OVERVIEW_FRAMES in one request) so the whole timeline is usable at
-  // once, then every frame in windows of ≤ CHUNK_FRAMES. Windows follow the recording's mean
-  // rate; if the server still cuts one (truncated), the next starts after the last frame
-  // received. Resolves with the number of frames; throws on a server error.
+  // Loads the whole recording in two passes, calling onChunk(store) after every answer: first
+  // every k-th frame (≤ OVERVIEW_FRAMES, one request) so the whole timeline is usable at once,
+  // then every frame in windows of ≤ CHUNK_FRAMES (by the recording's mean rate), PARALLEL at a
+  // time (the server answers requests on several threads). A window the server still cuts
+  // (truncated) is continued after the last frame received. Resolves with the number of frames;
+  // throws on a server error.
   async load(trialId, { count, tEnd, dt }, onChunk) {
     const generation = this.generation;
+    const stale = () => generation !== this.generation; // the store was cleared for another trial
     const eps = Math.max(dt || 0, 1e-6) / 2;
     const known = count > 1 && tEnd > 0;
     const end = known ? tEnd + eps : 1e9; // unknown length: ask for everything, follow truncation
     if (known && count > 2 * OVERVIEW_FRAMES) {
-      const stride = Math.ceil(count / OVERVIEW_FRAMES);
-      const answer = await api.frames(trialId, 0, end, stride);
-      if (generation !== this.generation) return this.frames.length; // trial changed meanwhile
+      const answer = await api.frames(trialId, 0, end, Math.ceil(count / OVERVIEW_FRAMES));
+      if (stale()) return this.frames.length;
       this.merge(answer?.frames ?? []);
-      onChunk?.(this, false);
+      onChunk?.(this);
     }
-    const window = known ? (tEnd * (CHUNK_FRAMES - 10)) / count : Infinity;
-    let from = 0;
-    for (let guard = 0; guard < 100000; ++guard) {
-      const to = Math.min(from + window, end);
-      const answer = await api.frames(trialId, from, to);
-      if (generation !== this.generation) return this.frames.length;
-      const frames = Array.isArray(answer?.frames) ? answer.frames : [];
-      this.merge(frames);
-      onChunk?.(this, true);
-      if (answer?.truncated && frames.length > 0) {
+    // Bounds are inclusive: a frame exactly on a window border comes twice and is kept once.
+    const step = known ? (tEnd * (CHUNK_FRAMES - 10)) / count : Infinity;
+    const windows = [];
+    for (let a = 0; a < end; a += step) windows.push([a, Math.min(a + step, end)]);
+    const loadWindow = async ([from, to]) => {
+      while (!stale()) {
+        const answer = await api.frames(trialId, from, to);
+        if (stale()) return;
+        const frames = Array.isArray(answer?.frames) ? answer.frames : [];
+        this.merge(frames);
+        onChunk?.(this);
+        if (!answer?.truncated || frames.length === 0) return;
         from = frames[frames.length - 1].t + eps;
-      } else {
-        if (to >= end) break;
-        from = to; // bounds are inclusive: a frame exactly at `to` comes twice and is kept once
       }
-    }
+    };
+    let next = 0;
+    const worker = async () => {
+      while (next < windows.length && !stale()) await loadWindow(windows[next++]);
+    };
+    await Promise.all(Array.from({ length: PARALLEL }, worker));
     return this.frames.length;
   }
 }

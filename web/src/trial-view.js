@@ -31,9 +31,14 @@ export class TrialView {
 
   // Loads and shows trial `id`. live: the trial is running and its frames come from the stream.
   async open(id, { live = false, time = null } = {}) {
+    // Each opening gets its own token: answers that arrive for an older opening (even of the same
+    // trial, e.g. reopened when its live run ends) are dropped.
+    const token = { id };
+    this.token = token;
     this.id = id;
     this.frames.clear();
     this.lastSceneTry = null;
+    this.loadingRecording = null;
     this.currentFrame = null;
     this.state = { trial: id, framesLoaded: false, sceneLoaded: false, live, detail: null };
     this.messages.clear((key) => key.startsWith('app:'));
@@ -48,7 +53,7 @@ export class TrialView {
     } catch (e) {
       if (!live) this.messages.set('detail', `could not load this trial: ${e.message}`, 'error');
     }
-    if (this.id !== id) return;
+    if (this.token !== token) return;
     this.state.detail = detail;
     const result = detail?.result ?? null;
     const files = detail?.files ?? {};
@@ -67,23 +72,23 @@ export class TrialView {
       this.noRecording('this trial has no recording (recording.gsrec missing): no 3D view, playback or tactile heatmaps');
       return;
     }
-    await this.loadRecording(id, time);
+    await this.loadRecording(token, time);
   }
 
   // Scene, then frames (for a running trial: what is recorded so far; the stream appends the rest).
-  async loadRecording(id, time) {
-    const scene = await this.loadScene(id);
-    if (this.id !== id || !scene) return;
+  async loadRecording(token, time) {
+    const scene = await this.loadScene(token);
+    if (this.token !== token || !scene) return;
     this.messages.remove('live');
-    if (this.state.live && !this.state.detail?.plan) this.refreshPlan(id); // planned by now
-    await this.loadFrames(id, scene, time);
+    if (this.state.live && !this.state.detail?.plan) this.refreshPlan(token); // planned by now
+    await this.loadFrames(token, scene, time);
   }
 
-  async refreshPlan(id) {
-    const detail = await api.trial(id).catch(() => null);
-    if (this.id !== id || !detail) return;
+  async refreshPlan(token) {
+    const detail = await api.trial(token.id).catch(() => null);
+    if (this.token !== token || !detail) return;
     renderPlan(this.dom.planCanvas, this.dom.planCaption, detail.plan ?? null);
-    this.showHeader(id, detail.result ?? null, detail.files ?? {}, this.state.live);
+    this.showHeader(token.id, detail.result ?? null, detail.files ?? {}, this.state.live);
   }
 
   showHeader(id, result, files, live) {
@@ -113,17 +118,18 @@ export class TrialView {
     this.tactile.showNote('no tactile data (no recording)');
   }
 
-  async loadScene(id) {
+  async loadScene(token) {
+    const { id } = token;
     let scene;
     try {
       scene = await api.scene(id);
     } catch (e) {
-      if (this.id !== id) return null;
+      if (this.token !== token) return null;
       if (this.state.live) this.messages.set('live', `running: waiting for the recording (${e.message})`);
       else this.noRecording(`no 3D scene: ${e.message}`);
       return null;
     }
-    if (this.id !== id) return null;
+    if (this.token !== token) return null;
     // A running trial has no result yet: its id starts with the object (<object>_s<k>_c<n>_…).
     const object = this.state.detail?.result?.object ?? id.match(/^(.+)_s\d+_c\d+_/)?.[1] ?? id;
     let unknown;
@@ -143,7 +149,8 @@ export class TrialView {
     return scene;
   }
 
-  async loadFrames(id, scene, time) {
+  async loadFrames(token, scene, time) {
+    const { id } = token;
     const info = { count: scene.frames?.count ?? 0, tEnd: scene.frames?.t_end ?? 0, dt: scene.dt };
     if (info.count === 0) {
       this.messages.set('frames', 'the recording has no frames', 'warn');
@@ -152,7 +159,7 @@ export class TrialView {
     let first = true;
     try {
       await this.frames.load(id, info, (store) => {
-        if (this.id !== id) return;
+        if (this.token !== token) return;
         this.dom.framesStatus.textContent = `loading frames: ${store.length} of ${info.count}`;
         if (first && store.length) {
           first = false;
@@ -163,9 +170,9 @@ export class TrialView {
         }
       });
     } catch (e) {
-      if (this.id === id) this.messages.set('frames', `frames failed to load: ${e.message}`, 'error');
+      if (this.token === token) this.messages.set('frames', `frames failed to load: ${e.message}`, 'error');
     }
-    if (this.id !== id) return;
+    if (this.token !== token) return;
     const n = this.frames.length;
     this.dom.framesStatus.textContent = `${n} frames`;
     if (n === 0) this.messages.set('frames', 'the recording has no readable frames', 'warn');
@@ -182,7 +189,7 @@ export class TrialView {
       const now = performance.now();
       if (!this.loadingRecording && !(now - (this.lastSceneTry ?? -Infinity) < 1000)) {
         this.lastSceneTry = now;
-        this.loadingRecording = this.loadRecording(this.id, null).finally(() => (this.loadingRecording = null));
+        this.loadingRecording = this.loadRecording(this.token, null).finally(() => (this.loadingRecording = null));
       }
       return;
     }
