@@ -58,8 +58,14 @@ export class TrialList {
     r.classList.toggle('selected', t.id === this.selected);
     // A running trial is listed with its id only; the id spells <object>_s<support>_c<case>_….
     const parsed = /^(.+)_s(\d+)_c(\d+)_/.exec(t.id ?? '') ?? [];
-    const cells = [t.id, t.object ?? parsed[1], t.support ?? parsed[2], t.case ?? parsed[3]];
-    for (const v of cells) r.append(el('td', '', v ?? '—'));
+    const idCell = el('td', 'trial-id');
+    // Break opportunities after each "_": long ids wrap instead of being cut.
+    for (const [i, part] of String(t.id).split('_').entries()) {
+      if (i > 0) idCell.append('_', el('wbr'));
+      idCell.append(part);
+    }
+    r.append(idCell);
+    for (const v of [t.object ?? parsed[1], t.support ?? parsed[2], t.case ?? parsed[3]]) r.append(el('td', '', v ?? '—'));
     const outcome = el('td');
     outcome.append(el('span', outcomeClass(t.outcome), t.outcome ?? '—'));
     r.append(outcome);
