@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <chrono>
 #include <thread>
 
 #include "core/common/error.h"
@@ -354,6 +355,9 @@ void ViewerServer::start() {
     throw InputError(SourceLoc{s.options.host + ":" + std::to_string(s.options.port), 0},
                      "cannot listen there (port in use, or not an address of this machine)");
   s.thread = std::thread([&s] { s.server.listen_after_bind(); });
+  // httplib's stop() does nothing until the accept loop runs, so a stop() right after start()
+  // would leave the thread listening forever: return only once it is up.
+  for (int i = 0; i < 5000 && !s.server.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 void ViewerServer::stop() {
