@@ -77,6 +77,12 @@ describe('viewer on a recorded trial', () => {
     assert.match(await row.locator('.outcome').getAttribute('class'), /outcome-ok/);
     assert.equal(await page.locator('#trial-outcome').innerText(), result.outcome);
     assert.ok((await page.locator('#metrics').innerText()).includes('force closure'));
+    for (const name of ['report.png', 'camera.png']) {
+      const href = await page.locator('#trial-links a', { hasText: name }).getAttribute('href');
+      const image = await page.request.get(new URL(href, server.url).href);
+      assert.equal(image.status(), 200, name);
+      assert.equal(image.headers()['content-type'], 'image/png', name);
+    }
   });
 
   test('frames come in chunks of at most 2000 and add up to the recording', async () => {
