@@ -1,7 +1,7 @@
 // Number and text formatting shared by the panels. Missing values (null, undefined, NaN) print
 // as an em dash so a table never shows "null" or "NaN".
 
-export const missing = (v) => v === null || v === undefined || (typeof v === 'number' && !Number.isFinite(v));
+const missing = (v) => v === null || v === undefined || (typeof v === 'number' && !Number.isFinite(v));
 
 export function num(v, digits = 3, unit = '') {
   if (missing(v)) return '—';

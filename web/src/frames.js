@@ -4,7 +4,7 @@
 import { api } from './api.js';
 
 // The server's cap per answer is 2000 frames; smaller windows show progress sooner.
-export const CHUNK_FRAMES = 500;
+const CHUNK_FRAMES = 500;
 const OVERVIEW_FRAMES = 100;
 const PARALLEL = 2;
 

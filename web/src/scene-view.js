@@ -119,7 +119,6 @@ export class SceneView {
     requestAnimationFrame(() => {
       this.pending = false;
       this.renderer.render(this.scene, this.camera);
-      this.renderedFrames = (this.renderedFrames ?? 0) + 1;
     });
   }
 }

@@ -9,7 +9,7 @@ const CELL = 9; // px per cell
 const FINGERS = ['f1', 'f2', 'thumb'];
 
 // Pads of the scene → [{label, pads: [{index, name, rows, cols}]}], distal first in each finger.
-export function fingerStacks(pads) {
+function fingerStacks(pads) {
   const stacks = FINGERS.map((label) => ({ label, pads: [] }));
   const others = [];
   pads.forEach((p, index) => {

@@ -143,7 +143,6 @@ export class TrialView {
     if (unknown.length) this.messages.set('geoms', `not drawn (unknown geometry type): ${unknown.join(', ')}`, 'warn');
     this.dom.viewEmpty.hidden = true;
     this.tactile.setPads(scene.pads ?? []);
-    this.scene = scene;
     this.state.sceneLoaded = true;
     this.playback.setRange(scene.frames?.t_end ?? 0);
     return scene;
