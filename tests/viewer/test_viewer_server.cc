@@ -74,11 +74,12 @@ class ViewerServerTest : public ::testing::Test {
   }
   static json getJson(const std::string& path, int expect = 200) {
     auto c = client();
-    auto res = c.Get(path.c_str());
+    auto res = c.Get(path.c_str(), httplib::Headers{{"Accept-Encoding", "gzip, deflate, br"}});
     EXPECT_TRUE(res) << path;
     if (!res) return nullptr;
     EXPECT_EQ(res->status, expect) << path << ": " << res->body;
-    EXPECT_EQ(res->get_header_value("Content-Type"), "application/json") << path;
+    EXPECT_EQ(res->get_header_value("Content-Type"), "application/json; charset=utf-8") << path;
+    EXPECT_FALSE(res->has_header("Content-Encoding")) << path << ": answers are not compressed on loopback";
     return json::parse(res->body);
   }
 
@@ -129,6 +130,8 @@ TEST_F(ViewerServerTest, SceneFollowsTheRecordingsBodyOrderAndPlacesThePads) {
       }
   }
   EXPECT_GE(meshes, 1);  // the block
+  ASSERT_GE(s["object"].get<int>(), 0);
+  EXPECT_EQ(s["bodies"][s["object"].get<int>()]["name"], "block");
   ASSERT_EQ(s["pads"].size(), 6u);
   for (const json& p : s["pads"]) {
     ASSERT_GE(p["body"].get<int>(), 0) << p.dump();
@@ -206,7 +209,7 @@ TEST_F(ViewerServerTest, NothingOutsideItsOwnFilesIsServed) {
   EXPECT_EQ(c.Get("/")->body, "<!doctype html><title>viewer</title>");
   auto js = c.Get("/js/app.js");
   EXPECT_EQ(js->status, 200);
-  EXPECT_EQ(js->get_header_value("Content-Type"), "text/javascript");
+  EXPECT_EQ(js->get_header_value("Content-Type"), "application/javascript; charset=utf-8");
   for (const std::string& p : std::vector<std::string>{"/.secret", "/link.txt", "/../graspsim_outside.txt", "/%2e%2e/graspsim_outside.txt",
                               "/js/../../graspsim_outside.txt", "/index.html/", "//etc/passwd", "/api/trials/..%2f..%2fetc%2fpasswd",
                               "/api/trials/%2e%2e/report.png", "/api/trials/.." , "/js%2f..%2f..%2fgraspsim_outside.txt",

@@ -60,6 +60,16 @@ json sceneToJson(const SceneModel& m, const Recording& rec) {
     bodies.push_back(std::move(bj));
   }
   out["bodies"] = std::move(bodies);
+  // The grasped object: the body named after the trial's object (trial recordings say which in
+  // their meta; --mesh objects are the body "object"), -1 when the recording is not a trial's.
+  const json meta = header.value("meta", json::object());
+  const std::string object_name = meta.contains("object") && meta["object"].is_object() ? meta["object"].value("name", "") : "";
+  int object = -1;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const std::string name = out["bodies"][k]["name"];
+    if (name == object_name || (object < 0 && name == "object" && !object_name.empty())) object = static_cast<int>(k);
+  }
+  out["object"] = object;
   out["joints"] = header.value("joints", json::array());
 
   // Pads: their pose in their body is constant (they are welded to it), so take it at q = 0.

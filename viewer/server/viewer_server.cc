@@ -29,9 +29,15 @@ constexpr size_t kMaxFramesPerAnswer = 2000;
 constexpr size_t kMaxHeaders = 64;
 constexpr size_t kCachedTrials = 4;
 
+// Media types with parameters on purpose: cpp-httplib compresses bare "application/json" and any
+// "text/*" answer with brotli at its slowest setting whenever the browser accepts it (Chromium
+// always does), which took a trial's 7 MB of frames from 0.3 s to 12 s. On loopback, plain is best.
+constexpr const char* kJson = "application/json; charset=utf-8";
+constexpr const char* kJavaScript = "application/javascript; charset=utf-8";
+
 void sendJson(httplib::Response& res, const json& j, int status = 200) {
   res.status = status;
-  res.set_content(j.dump(), "application/json");
+  res.set_content(j.dump(), kJson);
 }
 
 void sendError(httplib::Response& res, int status, const std::string& message) {
@@ -40,9 +46,9 @@ void sendError(httplib::Response& res, int status, const std::string& message) {
 
 std::string contentType(const fs::path& p) {
   static const std::map<std::string, std::string> types = {
-      {".html", "text/html; charset=utf-8"}, {".js", "text/javascript"}, {".mjs", "text/javascript"},
-      {".css", "text/css"},                  {".json", "application/json"}, {".png", "image/png"},
-      {".svg", "image/svg+xml"},             {".ico", "image/x-icon"},     {".map", "application/json"},
+      {".html", "text/html; charset=utf-8"}, {".js", kJavaScript},  {".mjs", kJavaScript},
+      {".css", "text/css"},                  {".json", kJson},        {".png", "image/png"},
+      {".svg", "image/svg+xml"},             {".ico", "image/x-icon"}, {".map", kJson},
       {".txt", "text/plain; charset=utf-8"}, {".wasm", "application/wasm"}};
   auto it = types.find(p.extension().string());
   return it == types.end() ? "application/octet-stream" : it->second;
