@@ -13,5 +13,9 @@ echo "main-job: all $(ls assets/scenes/*.xml | wc -l) shipped scenes validate"
 engine=${GRASPSIM_ENGINE:-}
 out=out/campaign${engine:+-$engine}
 [ "${1:-}" = "--fresh" ] && rm -rf "$out"
-"$bin" run assets/campaigns/default.json --out "$out" ${engine:+--engine "$engine"} --resume
+"$bin" run assets/campaigns/default.json --out "$out" ${engine:+--engine "$engine"} --resume || {
+  code=$?
+  [ $code -eq 2 ] && echo "main-job: could not resume $out (see above); bash scripts/main-job.sh --fresh starts over" >&2
+  exit $code
+}
 echo "main-job: open $out/index.html for the gallery; $out/summary.md has the numbers"
