@@ -1,4 +1,5 @@
 // summary.json, summary.md, summary.png and index.html, rebuilt from results.jsonl alone.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -51,7 +52,8 @@ json summarizeTrials(const std::vector<const json*>& rows) {
     if (!std::isnan(e)) eps_sum += e, ++eps_n;
   }
   const auto q = grasp::aggregateQuality(fs_, ts);
-  return {{"trials", n}, {"successes", k}, {"QF", q.qf}, {"QT", q.qt},
+  const auto zeros = [](const std::vector<double>& v) { return static_cast<int>(std::count(v.begin(), v.end(), 0.0)); };
+  return {{"trials", n}, {"successes", k}, {"QF", q.qf}, {"QT", q.qt}, {"f_zero", zeros(fs_)}, {"t_zero", zeros(ts)},
           {"mean_epsilon", eps_n ? eps_sum / eps_n : NAN}, {"outcomes", outcomes}};
 }
 
@@ -96,6 +98,14 @@ void writeCampaignSummary(const std::string& dir) {
     md << "| " << c << " | " << s["successes"].get<int>() << " of " << s["trials"].get<int>() << " | "
        << fmt(s["QF"].is_number() ? s["QF"].get<double>() : NAN) << " | " << fmt(s["QT"].is_number() ? s["QT"].get<double>() : NAN)
        << " | " << fmt(s["mean_epsilon"].is_number() ? s["mean_epsilon"].get<double>() : NAN) << " |\n";
+  for (const auto& [c, s] : summary["cases"].items()) {
+    const int fz = s.value("f_zero", 0), tz = s.value("t_zero", 0);
+    if (fz || tz)
+      md << "\nCase " << c << ": " << fz << " successful grasp(s) with f = 0 and " << tz
+         << " with t = 0: held against gravity, but their contacts cannot resist every force (or torque) "
+            "direction, e.g. all fingers below a ball's equator, so f (t) is 0 and QF (QT) infinite by "
+            "definition (docs/quality.md).\n";
+  }
   md << "\n## Outcomes\n\n| outcome | trials |\n| --- | --- |\n";
   for (const auto& [o, n] : outcomes) md << "| " << o << " | " << n << " |\n";
   md << "\n## Per object and support mode\n\n| object | support | ";

@@ -1,5 +1,4 @@
 // graspsim run [CAMPAIGN] --out DIR [--engine E] [--jobs N] [--resume]: the experiment campaign.
-#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -39,15 +38,9 @@ Runner addRunCommand(CLI::App& app) {
     opt.jobs = o->jobs > 0 ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
     opt.resume = o->resume;
     opt.progress = !o->quiet;
-    // With --serve: the viewer on the campaign directory, each running trial streamed live, and
-    // serving on after the campaign until Ctrl+C.
-    std::unique_ptr<InterruptWatcher> interrupt;
-    viewer::LiveChannel live;
-    std::unique_ptr<viewer::ViewerServer> server;
-    if (o->serve.serve) {
-      interrupt = std::make_unique<InterruptWatcher>();
-      std::filesystem::create_directories(o->out);
-      server = startViewer(o->out, o->serve, &live, viewer::ResultDirectory::Layout::Campaign);
+    auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Campaign);
+    if (session) {
+      viewer::LiveChannel& live = session->live();
       opt.on_trial_start = [&live](const std::string& id) { live.trialStarted(id); };
       opt.on_frame = [&live](const std::string& id, const RecordedFrame& f) { live.frame(id, f); };
       opt.on_trial_end = [&live](const std::string& id, const nlohmann::json& line) { live.trialFinished(id, line.dump()); };
@@ -56,11 +49,7 @@ Runner addRunCommand(CLI::App& app) {
     std::cout << "campaign '" << c.name << "' on " << c.engine << ": " << s.successes << " successes in " << s.finished
               << " of " << s.planned << " trials\nresults: " << o->out << "/summary.md, " << o->out
               << "/results.jsonl\ngallery: " << o->out << "/index.html (open it in a browser)" << std::endl;
-    if (server) {
-      std::cerr << "campaign done; still serving at " << server->url() << " (Ctrl+C to stop)\n";
-      interrupt->wait();
-      server->stop();
-    }
+    if (session) session->serveUntilInterrupted("campaign");
     return s.finished == s.planned ? 0 : 1;
   };
 }

@@ -5,6 +5,7 @@
 
 #include <condition_variable>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -78,6 +79,21 @@ std::unique_ptr<viewer::ViewerServer> startViewer(const std::string& dir, const 
     std::cerr << "warning: listening on " << o.host << ": anyone who can reach this machine can read these results\n";
   std::cerr << "viewer: " << server->url() << (live ? " (live)" : "") << "\n";
   return server;
+}
+
+std::unique_ptr<LiveSession> LiveSession::startIf(const ServeFlags& flags, const std::string& dir,
+                                                  viewer::ResultDirectory::Layout layout, const std::string& trial_id) {
+  if (!flags.serve) return nullptr;
+  std::unique_ptr<LiveSession> s(new LiveSession);
+  std::filesystem::create_directories(dir);
+  s->server_ = startViewer(dir, flags, &s->live_, layout, trial_id);
+  return s;
+}
+
+void LiveSession::serveUntilInterrupted(const std::string& job) {
+  std::cerr << job << " done; still serving at " << server_->url() << " (Ctrl+C to stop)" << std::endl;
+  interrupt_.wait();
+  server_->stop();
 }
 
 }  // namespace graspsim::cli

@@ -41,4 +41,22 @@ std::unique_ptr<viewer::ViewerServer> startViewer(const std::string& dir, const 
                                                   viewer::ResultDirectory::Layout layout = viewer::ResultDirectory::Layout::Detect,
                                                   const std::string& trial_id = "");
 
+// `--serve` on a command that writes results: the viewer over its output directory while it runs,
+// the running trial streamed live, and serving on after the job until Ctrl+C.
+class LiveSession {
+ public:
+  // Null unless flags.serve. Creates `dir` (the job writes into it) and starts the server.
+  static std::unique_ptr<LiveSession> startIf(const ServeFlags& flags, const std::string& dir,
+                                              viewer::ResultDirectory::Layout layout, const std::string& trial_id = "");
+  viewer::LiveChannel& live() { return live_; }
+  // Says the job is done and serves until Ctrl+C.
+  void serveUntilInterrupted(const std::string& job);
+
+ private:
+  LiveSession() = default;
+  InterruptWatcher interrupt_;  // first: the signals are blocked before the server's threads start
+  viewer::LiveChannel live_;
+  std::unique_ptr<viewer::ViewerServer> server_;
+};
+
 }  // namespace graspsim::cli

@@ -1,5 +1,4 @@
 // graspsim trial (--object NAME | --mesh FILE [--scale S]) [--support K] [--case N] [--engine E] --out DIR
-#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -58,33 +57,20 @@ Runner addTrialCommand(CLI::App& app) {
       c.control.b3 = o->b3.value_or(0);
     }
     c.write_report = !o->no_report;
-    // With --serve: the viewer on the trial directory, the trial streamed live, and serving on
-    // after the trial ends until Ctrl+C.
-    std::unique_ptr<InterruptWatcher> interrupt;
-    viewer::LiveChannel live;
-    std::unique_ptr<viewer::ViewerServer> server;
-    if (o->serve.serve) {
-      interrupt = std::make_unique<InterruptWatcher>();
-      std::filesystem::create_directories(o->out);
-      const std::string id = c.id.empty() ? c.defaultId() : c.id;
-      server = startViewer(o->out, o->serve, &live, viewer::ResultDirectory::Layout::Trial, id);
-      live.trialStarted(id);
-      c.on_frame = [&live](const std::string& trial, const RecordedFrame& f) { live.frame(trial, f); };
+    const std::string id = c.id.empty() ? c.defaultId() : c.id;
+    auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Trial, id);
+    if (session) {
+      session->live().trialStarted(id);
+      c.on_frame = [&live = session->live()](const std::string& trial, const RecordedFrame& f) { live.frame(trial, f); };
     }
     const TrialResult r = runTrial(c, assetDir(), o->out);
-    if (server) {
-      live.trialFinished(r.id, r.toJson(c).dump());
-      std::cerr << "trial done; still serving at " << server->url() << " (Ctrl+C to stop)\n";
-    }
+    if (session) session->live().trialFinished(r.id, r.toJson(c).dump());
     std::cout << r.id << ": " << r.outcome << (r.detail.empty() ? "" : " (" + r.detail + ")") << "; f2D " << r.f2d;
     if (r.after_hold.valid)
       std::cout << ", force closure " << (r.after_hold.q.force_closure ? "yes" : "no") << ", eps " << r.after_hold.q.epsilon
                 << ", f " << r.after_hold.q.f << ", t " << r.after_hold.q.t;
     std::cout << "\nwrote " << o->out << "/result.json (" << r.wall_seconds << " s)" << std::endl;
-    if (server) {
-      interrupt->wait();
-      server->stop();
-    }
+    if (session) session->serveUntilInterrupted("trial");
     return r.outcome == "success" ? 0 : 1;
   };
 }
