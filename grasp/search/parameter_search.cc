@@ -1,16 +1,19 @@
 #include "grasp/search/parameter_search.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/math.h"
 #include "core/io/config_file.h"
 #include "grasp/campaign/result_store.h"
 #include "grasp/control/control_json.h"
@@ -44,7 +47,7 @@ struct Rng {
   double uniform() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
   double normal() {  // Box-Muller
     const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
   }
 };
 
