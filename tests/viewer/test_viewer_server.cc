@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "core/sim/recording.h"
+#include "grasp/campaign/campaign.h"
+#include "grasp/campaign/result_store.h"
 #include "grasp/trial/trial.h"
 #include "render/png_io.h"
 #include "viewer/server/live_channel.h"
@@ -308,6 +310,46 @@ TEST_F(ViewerServerTest, BoundToLoopbackItIsNotReachableOnOtherAddresses) {
     c.set_connection_timeout(1, 0);
     EXPECT_FALSE(c.Get("/api/trials")) << "reachable on " << ip;
   }
+}
+
+TEST(ViewerServerCampaign, ServesTheSummaryImageAndDescribesTheRunningTrialFromTheManifest) {
+  const fs::path dir = tempDir("campaign");
+  CampaignConfig c;
+  c.objects = {"block"};
+  c.supports = {0};
+  c.cases = {1, 2};
+  c.engine = "ode";
+  c.write_reports = false;
+  CampaignOptions co;
+  co.progress = false;
+  runCampaign(c, GRASPSIM_ASSET_DIR, dir.string(), co);
+  // As if the campaign had died during its second trial, which the live channel reports running.
+  const std::vector<json> lines = readResults(dir.string());
+  ASSERT_EQ(lines.size(), 2u);
+  std::ofstream(dir / "results.jsonl") << lines[0].dump() << "\n";
+  const std::string running = lines[1]["trial"];
+  LiveChannel live;
+  ServerOptions o;
+  o.port = 0;
+  ViewerServer server(ResultDirectory(dir.string()), o, &live);
+  server.start();
+  live.trialStarted(running);
+  httplib::Client client("127.0.0.1", server.port());
+  const json list = json::parse(client.Get("/api/trials")->body);
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[1]["id"], running);
+  EXPECT_EQ(list[1]["outcome"], "running");
+  EXPECT_EQ(list[1]["object"], "block");
+  EXPECT_EQ(list[1]["case"], lines[1]["case"]);
+  EXPECT_EQ(list[1]["engine"], "ode");
+  EXPECT_EQ(json::parse(client.Get("/api/campaign")->body)["kind"], "campaign");
+  auto png = client.Get("/api/campaign/summary.png");
+  ASSERT_TRUE(png);
+  EXPECT_EQ(png->status, 200);
+  EXPECT_EQ(png->get_header_value("Content-Type"), "image/png");
+  EXPECT_EQ(png->body.substr(1, 3), "PNG");
+  server.stop();
+  fs::remove_all(dir);
 }
 
 TEST(ViewerServer, RefusesWhatItCannotServe) {

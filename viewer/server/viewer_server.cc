@@ -214,7 +214,19 @@ struct ViewerServer::Impl {
         seen.insert(r.value("trial", ""));
       }
       const std::string running = live->runningTrial();
-      if (!running.empty() && !seen.count(running)) list.push_back({{"id", running}, {"outcome", "running"}});
+      if (!running.empty() && !seen.count(running)) {
+        // What the campaign planned for it (object, support, case, seed), from the manifest.
+        json entry{{"id", running}, {"outcome", "running"}};
+        const json manifest = results.campaign()["manifest"];
+        if (manifest.is_object())
+          for (const json& t : manifest.value("trials", json::array()))
+            if (t.value("id", "") == running) {
+              for (const char* k : {"object", "support", "case", "seed"})
+                if (t.contains(k)) entry[k] = t[k];
+              entry["engine"] = manifest.value("engine", "");
+            }
+        list.push_back(entry);
+      }
       sendJson(res, list);
     });
     server.Get(R"(/api/trials/([^/]+))", [this](const httplib::Request& req, httplib::Response& res) {
@@ -293,6 +305,12 @@ struct ViewerServer::Impl {
       const auto p = results.trialFile(id, role);
       std::string body;
       if (!p || !readFile(*p, body)) return sendError(res, 404, "trial '" + id + "' has no " + role + ".png");
+      res.set_content(body, "image/png");
+    });
+    server.Get("/api/campaign/summary.png", [this](const httplib::Request&, httplib::Response& res) {
+      std::string body;
+      if (!results.isCampaign() || !readFile((fs::path(results.root()) / "summary.png").string(), body))
+        return sendError(res, 404, "no campaign summary image (it is drawn when a campaign ends)");
       res.set_content(body, "image/png");
     });
     server.Get("/api/live", [this](const httplib::Request&, httplib::Response& res) {

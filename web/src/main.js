@@ -92,7 +92,9 @@ async function boot() {
     startLive({ list, view, open, setLiveId: (id) => (liveId = id) });
   }
   const wanted = hashState();
-  const first = trials.find((t) => t.id === wanted.trial) ?? running ?? trials[0];
+  // Without a trial in the URL: the running one, else the first success (something to watch),
+  // else the first in the list.
+  const first = trials.find((t) => t.id === wanted.trial) ?? running ?? trials.find((t) => t.outcome === 'success') ?? trials[0];
   if (first) await open(first.id, wanted.t);
   else $('trial-title').textContent = 'no trials yet';
 }
@@ -120,6 +122,8 @@ function showSource(campaign) {
       })
       .join(' · ');
   }
+  // The summary image exists once a campaign has ended (summary.json is written with it).
+  $('summary-image').hidden = !(campaign.kind === 'campaign' && cases && typeof cases === 'object');
 }
 
 async function refreshTrials(list) {

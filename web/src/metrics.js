@@ -2,6 +2,8 @@
 // docs/campaign-format.md). Quality values may be null (no contacts, no hull): they print as "—"
 // with the quality note, never as "null".
 import { el, mm, num, seconds, yesNo } from './format.js';
+
+const instant = (t) => (typeof t === 'number' && t < 0 ? 'not reached' : seconds(t));
 import { outcomeClass } from './outcome.js';
 
 export function renderMetrics(container, result) {
@@ -28,9 +30,10 @@ export function renderMetrics(container, result) {
     ['f2D (planner objective)', num(m.f2d, 6)],
     ['contacts in the hull', q.contacts ?? '—'],
     ['section', 'Instants'],
-    ['first touch', seconds(inst.first_touch)],
-    ['grasp', seconds(inst.grasp)],
-    ['after lift', seconds(inst.after_lift)],
+    // result.json writes -1 for an instant the trial never reached (e.g. no approach).
+    ['first touch', instant(inst.first_touch)],
+    ['grasp', instant(inst.grasp)],
+    ['after lift', instant(inst.after_lift)],
     ['simulated / wall', `${seconds(result.simulated_time)} / ${seconds(result.wall_seconds)}`],
   ];
   if (q.note) rows.splice(14, 0, ['quality note', q.note]);
