@@ -4,6 +4,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
 
@@ -29,30 +30,47 @@ json plainScalar(const std::string& v) {
   if (std::regex_match(v, null_re)) return nullptr;
   if (std::regex_match(v, true_re)) return true;
   if (std::regex_match(v, false_re)) return false;
-  if (std::regex_match(v, int_re)) {
-    try {
-      return v[0] == '-' ? json(std::stoll(v)) : json(std::stoull(v[0] == '+' ? v.substr(1) : v));
-    } catch (const std::out_of_range&) {
-      return std::stod(v);
+  // Out of range (an integer beyond 64 bits, 1e999, 1e-400) is an error, not a silent infinity or 0.
+  try {
+    if (std::regex_match(v, int_re)) {
+      try {
+        return v[0] == '-' ? json(std::stoll(v)) : json(std::stoull(v[0] == '+' ? v.substr(1) : v));
+      } catch (const std::out_of_range&) {
+        return std::stod(v);
+      }
     }
+    if (std::regex_match(v, float_re)) return std::stod(v);
+  } catch (const std::out_of_range&) {
+    throw std::range_error("number out of range: " + v);
   }
-  if (std::regex_match(v, float_re)) return std::stod(v);
   // Everything else is a string, .inf and .nan included: they are not JSON numbers, and a field
   // expecting a number then rejects them by name instead of taking a silent conversion.
   return v;
 }
 
-json convert(const YAML::Node& node, const std::string& source) {
+// Limits against hostile files: an alias can refer to itself (infinite recursion) or be used to
+// expand a small file into an exponentially large value ("billion laughs").
+constexpr int kMaxDepth = 64;
+constexpr size_t kMaxNodes = 200000;
+
+json convert(const YAML::Node& node, const std::string& source, int depth, size_t& nodes) {
   auto where = [&](const YAML::Node& n) { return SourceLoc{source, n.Mark().line + 1}; };
+  if (depth > kMaxDepth) throw InputError(where(node), "nested more than " + std::to_string(kMaxDepth) + " levels (a self-referencing alias?)");
+  if (++nodes > kMaxNodes) throw InputError(where(node), "more than " + std::to_string(kMaxNodes) + " values (aliases expanding without bound?)");
   switch (node.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
       return nullptr;
     case YAML::NodeType::Scalar:
-      return node.Tag() == "!" ? json(node.Scalar()) : plainScalar(node.Scalar());  // "!" = quoted
+      if (node.Tag() == "!") return json(node.Scalar());  // quoted
+      try {
+        return plainScalar(node.Scalar());
+      } catch (const std::range_error& e) {
+        throw InputError(where(node), e.what());
+      }
     case YAML::NodeType::Sequence: {
       json a = json::array();
-      for (const auto& item : node) a.push_back(convert(item, source));
+      for (const auto& item : node) a.push_back(convert(item, source, depth + 1, nodes));
       return a;
     }
     case YAML::NodeType::Map: {
@@ -61,7 +79,7 @@ json convert(const YAML::Node& node, const std::string& source) {
         if (!kv.first.IsScalar()) throw InputError(where(kv.first), "mapping keys must be plain names");
         const std::string key = kv.first.Scalar();
         if (o.contains(key)) throw InputError(where(kv.first), "duplicate key '" + key + "'");
-        o[key] = convert(kv.second, source);
+        o[key] = convert(kv.second, source, depth + 1, nodes);
       }
       return o;
     }
@@ -75,7 +93,8 @@ json yamlToJson(const std::string& text, const std::string& source) {
   try {
     const std::vector<YAML::Node> docs = YAML::LoadAll(text);
     if (docs.size() > 1) throw InputError(SourceLoc{source, 0}, "expected one YAML document, found " + std::to_string(docs.size()));
-    return docs.empty() ? json(nullptr) : convert(docs.front(), source);
+    size_t nodes = 0;
+    return docs.empty() ? json(nullptr) : convert(docs.front(), source, 0, nodes);
   } catch (const YAML::Exception& e) {
     throw InputError(SourceLoc{source, e.mark.line + 1}, "malformed YAML: " + e.msg);
   }
@@ -96,6 +115,8 @@ json readConfigFile(const std::string& path) {
     const size_t upto = std::min<size_t>(e.byte, s.size());
     const int line = 1 + static_cast<int>(std::count(s.begin(), s.begin() + static_cast<long>(upto), '\n'));
     throw InputError(SourceLoc{path, line}, std::string("malformed JSON: ") + e.what());
+  } catch (const json::exception& e) {  // e.g. a number out of range (1e999)
+    throw InputError(SourceLoc{path, 0}, std::string("unreadable JSON: ") + e.what());
   }
 }
 

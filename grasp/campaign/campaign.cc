@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -25,15 +26,25 @@ using json = nlohmann::json;
 namespace {
 [[noreturn]] void bad(const std::string& where, const std::string& what) { throw InputError(SourceLoc{where, 0}, what); }
 
+// A list of T. Numbers are checked, not converted: 0.5, true, -1 or 2^40 where an int (or an
+// unsigned seed) is expected are errors naming the entry.
 template <class T>
 std::vector<T> listOf(const json& j, const std::string& where, const char* key) {
   if (!j.is_array()) bad(where, std::string(key) + ": expected a list");
   std::vector<T> out;
   for (size_t i = 0; i < j.size(); ++i) {
-    try {
+    const std::string at = std::string(key) + "[" + std::to_string(i) + "]";
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (!j[i].is_string()) bad(where, at + ": expected a string");
+      out.push_back(j[i].get<std::string>());
+    } else if constexpr (std::is_unsigned_v<T>) {
+      if (!j[i].is_number_unsigned()) bad(where, at + ": expected a whole number >= 0");
       out.push_back(j[i].get<T>());
-    } catch (const json::exception&) {
-      bad(where, std::string(key) + "[" + std::to_string(i) + "]: wrong type");
+    } else {
+      if (!j[i].is_number_integer() || j[i].get<std::int64_t>() < std::numeric_limits<T>::min() ||
+          j[i].get<std::int64_t>() > std::numeric_limits<T>::max())
+        bad(where, at + ": expected a whole number");
+      out.push_back(j[i].get<T>());
     }
   }
   return out;

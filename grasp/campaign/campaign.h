@@ -59,8 +59,9 @@ struct CampaignSummary {
 CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
                             const CampaignOptions& options);
 
-// Over result lines: trials, successes K, QF, QT (over the successes; docs/quality.md),
-// mean_epsilon and outcome counts, as summary.json gives them per case.
+// Over result lines (in any order: they are taken in trial-id order, so the sums are the same
+// bits whatever order the workers finished in): trials, successes K, QF, QT (over the successes;
+// docs/quality.md), mean_epsilon and outcome counts, as summary.json gives them per case.
 nlohmann::json summarizeTrials(const std::vector<const nlohmann::json*>& results);
 
 // summary.json / summary.md / summary.png / index.html from results.jsonl (idempotent).

@@ -34,7 +34,12 @@ std::string fmt(double v, int digits = 3) {
 
 }  // namespace
 
-json summarizeTrials(const std::vector<const json*>& rows) {
+json summarizeTrials(const std::vector<const json*>& rows_in) {
+  // In trial-id order: results.jsonl is in finishing order, which depends on the workers, and the
+  // sums below are not associative in floating point.
+  std::vector<const json*> rows = rows_in;
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const json* a, const json* b) { return a->value("trial", "") < b->value("trial", ""); });
   int n = 0, k = 0;
   std::vector<double> fs_, ts;
   double eps_sum = 0;

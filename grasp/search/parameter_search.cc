@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -57,8 +58,16 @@ double reflect(double u) {
   return u > 1 ? 2 - u : u;
 }
 
+// QF and QT are infinite when a success has f = 0 (docs/quality.md); JSON has no infinity, so the
+// search log writes "inf" and reads it back as such (null stays NaN: no successes).
+json scoreJson(double v) { return std::isnan(v) ? json(nullptr) : std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : json(v); }
+
 double numberOr(const json& j, const char* key, double fallback) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
+  if (!j.contains(key)) return fallback;
+  if (j[key].is_number()) return j[key].get<double>();
+  if (j[key] == "inf") return INFINITY;
+  if (j[key] == "-inf") return -INFINITY;
+  return fallback;
 }
 
 bool worseOrNan(double a, double b) {  // a > b with NaN as +inf
@@ -183,10 +192,15 @@ SearchConfig searchFromJson(const json& j, const std::string& where) {
     if (!j["start"].is_array()) bad(where, "start: expected a list of parameter sets");
     s.start = j["start"].get<std::vector<json>>();
   }
-  auto integer = [&](const char* key, auto& out) {
+  auto integer = [&](const char* key, auto& out) {  // checked, not converted (1.5, -1, 2^40 are errors)
+    using T = std::decay_t<decltype(out)>;
     if (!j.contains(key)) return;
-    if (!j[key].is_number_integer()) bad(where, std::string(key) + ": expected an integer");
-    out = j[key].get<std::decay_t<decltype(out)>>();
+    const json& v = j[key];
+    const bool ok = std::is_unsigned_v<T> ? v.is_number_unsigned()
+                                          : v.is_number_integer() && v.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
+                                                v.get<std::int64_t>() <= std::numeric_limits<T>::max();
+    if (!ok) bad(where, std::string(key) + (std::is_unsigned_v<T> ? ": expected a whole number >= 0" : ": expected a whole number"));
+    out = v.get<T>();
   };
   auto number = [&](const char* key, double& out) {
     if (!j.contains(key)) return;
@@ -206,10 +220,9 @@ SearchConfig searchFromJson(const json& j, const std::string& where) {
 SearchConfig loadSearch(const std::string& path) { return searchFromJson(readConfigFile(path), path); }
 
 json Evaluation::toJson() const {
-  auto num = [](double v) { return std::isnan(v) ? json(nullptr) : json(v); };
   return {{"evaluation", evalName(index)}, {"index", index},       {"iteration", iteration}, {"set", set},
-          {"params", params},              {"trials", trials},     {"successes", successes}, {"QF", num(qf)},
-          {"QT", num(qt)},                 {"mean_epsilon", num(mean_epsilon)},              {"accepted", accepted}};
+          {"params", params},              {"trials", trials},     {"successes", successes}, {"QF", scoreJson(qf)},
+          {"QT", scoreJson(qt)},                 {"mean_epsilon", scoreJson(mean_epsilon)},              {"accepted", accepted}};
 }
 
 bool betterThan(const Evaluation& a, const Evaluation& b) {

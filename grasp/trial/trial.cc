@@ -1,5 +1,6 @@
 #include "grasp/trial/trial.h"
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -44,9 +45,14 @@ void TrialConfig::applyCase() {
 }
 
 std::string TrialConfig::defaultId() const {
-  std::ostringstream id;
-  id << object.label() << "_s" << support << "_c" << case_id << "_" << engine << "_seed" << seed;
-  return id.str();
+  std::ostringstream out;
+  out << object.label() << "_s" << support << "_c" << case_id << "_" << engine << "_seed" << seed;
+  // Ids name folders and URLs: anything but [A-Za-z0-9_.-] (from a mesh file's name, say) becomes _.
+  std::string id = out.str();
+  for (char& ch : id)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.')) ch = '_';
+  if (!id.empty() && id[0] == '.') id[0] = '_';
+  return id;
 }
 
 void TrialConfig::validate() const {

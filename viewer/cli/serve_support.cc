@@ -27,7 +27,7 @@ struct InterruptWatcher::Impl {
   std::thread thread;
   std::mutex mutex;
   std::condition_variable cv;
-  bool waiting = false, interrupted = false;
+  bool waiting = false, interrupted = false, closing = false;
 };
 
 InterruptWatcher::InterruptWatcher() : impl_(std::make_unique<Impl>()) {
@@ -36,23 +36,28 @@ InterruptWatcher::InterruptWatcher() : impl_(std::make_unique<Impl>()) {
   sigaddset(&impl_->signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &impl_->signals, nullptr);
   impl_->thread = std::thread([impl = impl_.get()] {
-    int sig = 0;
-    sigwait(&impl->signals, &sig);
-    std::unique_lock<std::mutex> lock(impl->mutex);
-    if (!impl->waiting) {
-      std::cerr << "\ninterrupted; everything finished so far is on disk (resume with --resume)\n";
-      std::_Exit(130);
+    for (;;) {
+      int sig = 0;
+      sigwait(&impl->signals, &sig);
+      std::unique_lock<std::mutex> lock(impl->mutex);
+      if (impl->closing) return;
+      if (!impl->waiting || impl->interrupted) {
+        // Before wait(), or a second signal while a stop hangs (a client that never finishes its
+        // request holds a worker): leave at once. Results are on disk already.
+        std::cerr << "\ninterrupted; everything finished so far is on disk (resume with --resume)\n";
+        std::_Exit(130);
+      }
+      impl->interrupted = true;
+      impl->cv.notify_all();
     }
-    impl->interrupted = true;
-    impl->cv.notify_all();
   });
 }
 
 InterruptWatcher::~InterruptWatcher() {
-  // Wake the watcher so it can be joined: a SIGTERM to ourselves while "waiting" is a no-op exit.
+  // Wake the watcher so it can be joined: with `closing` set, the signal only ends its loop.
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    impl_->waiting = true;
+    impl_->closing = true;
   }
   if (impl_->thread.joinable()) {
     pthread_kill(impl_->thread.native_handle(), SIGTERM);

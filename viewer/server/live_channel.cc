@@ -30,6 +30,7 @@ void LiveChannel::frame(const std::string& id, const RecordedFrame& f) {
   j["trial"] = id;
   std::string data = j.dump();
   std::lock_guard<std::mutex> lock(mutex_);
+  if (id != current_trial_) return;  // another trial started while this frame was encoded
   latest_frame_ = {++seq_, "frame", std::move(data)};
   cv_.notify_all();
 }
@@ -60,11 +61,17 @@ bool LiveChannel::closed() const {
 
 LiveEvent LiveChannel::next(std::uint64_t after, double timeout_s) {
   std::unique_lock<std::mutex> lock(mutex_);
+  // The oldest event the client has not seen, in publishing order: a frame published before a
+  // "trial" event must not arrive after it (it would be drawn on the new trial's scene).
   auto pending = [&]() -> const LiveEvent* {
+    const LiveEvent* first = nullptr;
     for (const LiveEvent& e : events_)
-      if (e.seq > after) return &e;  // trial/result events in order, before a newer frame
-    if (latest_frame_.seq > after) return &latest_frame_;
-    return nullptr;
+      if (e.seq > after) {
+        first = &e;
+        break;
+      }
+    if (latest_frame_.seq > after && (!first || latest_frame_.seq < first->seq)) return &latest_frame_;
+    return first;
   };
   cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return closed_ || pending() != nullptr; });
   if (closed_) return {};

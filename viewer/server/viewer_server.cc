@@ -75,7 +75,10 @@ bool queryNumber(const httplib::Request& req, const char* key, double fallback, 
   return !v.empty() && end == v.c_str() + v.size() && std::isfinite(out);
 }
 
-bool isLoopback(const std::string& host) { return host == "127.0.0.1" || host == "localhost" || host == "::1"; }
+// Loopback: 127.0.0.0/8, ::1, localhost (the names a browser uses for this machine's own server).
+bool isLoopback(const std::string& host) {
+  return host.rfind("127.", 0) == 0 || host == "localhost" || host == "::1" || host == "[::1]";
+}
 
 }  // namespace
 
@@ -177,12 +180,13 @@ struct ViewerServer::Impl {
       if (isLoopback(options.host)) {
         std::string host = req.get_header_value("Host");
         host = host.substr(0, host.rfind(':') == std::string::npos || host.back() == ']' ? host.size() : host.rfind(':'));
-        if (!host.empty() && !isLoopback(host) && host != "[::1]") {
+        if (!host.empty() && !isLoopback(host)) {
           sendError(res, 403, "this server answers only to 127.0.0.1 / localhost");
           return httplib::Server::HandlerResponse::Handled;
         }
       }
       res.set_header("X-Content-Type-Options", "nosniff");
+      res.set_header("Cross-Origin-Resource-Policy", "same-origin");  // other sites' pages cannot embed or probe our files
       res.set_header("Cache-Control", "no-store");
       return httplib::Server::HandlerResponse::Unhandled;
     });
@@ -309,7 +313,8 @@ struct ViewerServer::Impl {
     });
     server.Get("/api/campaign/summary.png", [this](const httplib::Request&, httplib::Response& res) {
       std::string body;
-      if (!results.isCampaign() || !readFile((fs::path(results.root()) / "summary.png").string(), body))
+      const fs::path png = fs::path(results.root()) / "summary.png";
+      if (!results.isCampaign() || !fs::is_regular_file(fs::symlink_status(png)) || !readFile(png.string(), body))
         return sendError(res, 404, "no campaign summary image (it is drawn when a campaign ends)");
       res.set_content(body, "image/png");
     });

@@ -65,6 +65,16 @@ TEST(ConfigFile, ErrorsNameTheLine) {
   EXPECT_THROW(readConfigFile("/nonexistent/c.yaml"), InputError);
   EXPECT_THROW(yamlToJson("a: 1\n---\nb: 2\n", "two docs"), InputError);
   EXPECT_THROW(yamlToJson("? [1, 2]\n: x\n", "complex key"), InputError);
+  // Hostile or out-of-range input is an error naming the line, never a crash or a silent value.
+  EXPECT_EQ(lineOf([] { yamlToJson("a: 1\nobjects: &x [*x]\n", "alias.yaml"); }), 2);
+  EXPECT_THROW(yamlToJson("a: &a [1,1,1,1,1,1,1,1,1,1]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b,*b]\n"
+                          "d: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: [*e,*e,*e,*e,*e,*e,*e,*e,*e,*e]\n",
+                          "laughs.yaml"),
+               InputError);
+  EXPECT_EQ(lineOf([] { yamlToJson("seeds: [1]\nx: 1e999\n", "big.yaml"); }), 2);
+  EXPECT_THROW(yamlToJson("x: 1e-400\n", "small.yaml"), InputError);
+  const std::string huge = writeTemp("huge.json", "{\"seeds\": [1e999]}");
+  EXPECT_THROW(readConfigFile(huge), InputError);
 }
 
 }  // namespace

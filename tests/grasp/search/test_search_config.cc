@@ -59,6 +59,12 @@ TEST(CampaignFile, BadFieldsAreNamed) {
   EXPECT_NE(err({{"trail", json::object()}}).find("unknown field 'trail'"), std::string::npos);
   EXPECT_NE(err({{"supports", json::array()}}).find("must not be empty"), std::string::npos);
   EXPECT_NE(err({{"cases", {0}}, {"control", {{"b1", ".nan"}}}}).find("control.b1: expected a number"), std::string::npos);
+  // Numbers are checked, not converted.
+  EXPECT_NE(err({{"cases", {0.5}}}).find("cases[0]: expected a whole number"), std::string::npos);
+  EXPECT_NE(err({{"supports", {true}}}).find("supports[0]"), std::string::npos);
+  EXPECT_NE(err({{"seeds", {-1}}}).find("seeds[0]: expected a whole number >= 0"), std::string::npos);
+  EXPECT_NE(err({{"supports", {1LL << 40}}}).find("supports[0]"), std::string::npos);
+  EXPECT_NE(err({{"objects", {1}}}).find("objects[0]: expected a string"), std::string::npos);
 }
 
 TEST(ControlJson, RoundTripsEveryField) {
@@ -91,7 +97,10 @@ TEST(SearchFile, BadFieldsAreNamed) {
   EXPECT_NE(err({{"start", {{{"grip_effort", 0.5}}}}}).find("not a searched parameter"), std::string::npos);
   EXPECT_NE(err({{"campaign", {{"cases", {1}}}}}).find("campaign.cases"), std::string::npos);
   EXPECT_NE(err({{"step", 0}}).find("step"), std::string::npos);
-  EXPECT_NE(err({{"iterations", 1.5}}).find("iterations: expected an integer"), std::string::npos);
+  EXPECT_NE(err({{"iterations", 1.5}}).find("iterations: expected a whole number"), std::string::npos);
+  EXPECT_NE(err({{"iterations", 4294967297LL}}).find("iterations: expected a whole number"), std::string::npos);
+  EXPECT_NE(err({{"seed", -1}}).find("seed: expected a whole number >= 0"), std::string::npos);
+  EXPECT_NE(err({{"random_starts", true}}).find("random_starts"), std::string::npos);
   EXPECT_NE(err({{"start", json::array()}, {"random_starts", 0}}).find("no initial sets"), std::string::npos);
 }
 
