@@ -429,6 +429,10 @@ SearchOutcome runSearch(const SearchConfig& config, const std::string& asset_dir
                         const SearchOptions& options) {
   validateSearch(config, "search");
   if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
+  // Unknown objects or engines are refused now, before search.json is written.
+  CampaignConfig probe = config.campaign;
+  probe.cases = {0};
+  planTrials(probe, asset_dir);
   return SearchRun(config, asset_dir, out_dir, options).run();
 }
 

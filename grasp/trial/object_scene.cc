@@ -150,6 +150,9 @@ void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir
         << "\">\n    <geom name=\"shell\" type=\"mesh\" file=\"" << fs::absolute(s.mesh).string() << "\" scale=\""
         << s.scale << "\" pos=\"" << t.x() << " " << t.y() << " " << t.z() << "\" color=\"0.95 0.35 0.05\"/>\n  </body>\n";
   }
+  if (!std::isnan(s.friction) || !std::isnan(s.grip_friction))
+    out << "  <!-- Not in this file: the trial's friction overrides (--friction / --grip-friction), which\n"
+           "       gave the object a material of its own; result.json records them (friction, grip_friction). -->\n";
   out << "</graspsim>\n";
 }
 

@@ -92,6 +92,8 @@ json TrialResult::toJson(const TrialConfig& c) const {
          {"instants", {{"first_touch", first_touch}, {"grasp", grasp_done}, {"after_lift", lift_start >= 0 ? end_time : -1.0}}},
          {"simulated_time", end_time},
          {"wall_seconds", wall_seconds}};
+  if (!std::isnan(c.object.friction)) j["friction"] = c.object.friction;            // --friction
+  if (!std::isnan(c.object.grip_friction)) j["grip_friction"] = c.object.grip_friction;  // --grip-friction
   if (after_hold.valid)
     for (const char* k : {"force_closure", "epsilon", "f", "t", "volume"}) j["metrics"][k] = j["quality"][k];
   return j;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/common/error.h"
 #include "grasp/search/parameter_search.h"
 #include "viewer/cli/commands.h"
 
@@ -48,6 +49,14 @@ Runner addSearchCommand(CLI::App& app) {
     opt.jobs = o->jobs > 0 ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
     opt.resume = o->resume;
     opt.progress = !o->quiet;
+    try {  // objects and engine are checked against the database here, naming the search file
+      CampaignConfig probe = c.campaign;
+      probe.cases = {0};
+      planTrials(probe, assetDir());
+    } catch (const InputError& e) {
+      if (o->file.empty()) throw;
+      throw InputError(SourceLoc{o->file, 0}, std::string("campaign.") + e.what());
+    }
     const SearchOutcome r = runSearch(c, assetDir(), o->out, opt);
     const Evaluation& b = r.evaluations[r.best];
     std::cout << "search '" << c.name << "' on " << c.campaign.engine << ": " << r.evaluations.size()

@@ -130,26 +130,40 @@ struct ViewerServer::Impl {
     std::error_code ec;
     const auto size = fs::file_size(*path, ec);
     const auto mtime = fs::last_write_time(*path, ec);
-    std::lock_guard<std::mutex> lock(cache_mutex);
-    CachedTrial& c = cache[id];
-    if (!c.recording || c.path != *path || c.size != size || c.mtime != mtime) {
-      c.recording = std::make_shared<const Recording>(readRecording(*path));
+    std::shared_ptr<const Recording> recording;
+    SceneModelPtr scene_model;
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex);
+      auto it = cache.find(id);
+      if (it != cache.end()) {
+        if (it->second.path == *path && it->second.size == size && it->second.mtime == mtime) recording = it->second.recording;
+        scene_model = it->second.model;
+      }
+    }
+    // Parsing happens outside the lock: a running trial's recording changes with every frame, and
+    // one request re-reading it must not hold up the others.
+    if (!recording) recording = std::make_shared<const Recording>(readRecording(*path));
+    if (model && !scene_model) {
+      const auto scene = results.trialFile(id, "scene");
+      if (!scene) throw InputError(SourceLoc{id, 0}, "the trial has no scene.xml");
+      scene_model = loadScene(*scene);
+    }
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex);
+      CachedTrial& c = cache[id];
+      c.recording = recording;
       c.path = *path;
       c.size = size;
       c.mtime = mtime;
+      if (scene_model) c.model = scene_model;
+      c.used = ++cache_clock;
+      while (cache.size() > kCachedTrials) {
+        auto oldest = std::min_element(cache.begin(), cache.end(), [](const auto& a, const auto& b) { return a.second.used < b.second.used; });
+        cache.erase(oldest);
+      }
     }
-    if (model && !c.model) {
-      const auto scene = results.trialFile(id, "scene");
-      if (!scene) throw InputError(SourceLoc{id, 0}, "the trial has no scene.xml");
-      c.model = loadScene(*scene);
-    }
-    c.used = ++cache_clock;
-    rec = c.recording;
-    if (model) *model = c.model;
-    while (cache.size() > kCachedTrials) {
-      auto oldest = std::min_element(cache.begin(), cache.end(), [](const auto& a, const auto& b) { return a.second.used < b.second.used; });
-      cache.erase(oldest);
-    }
+    rec = recording;
+    if (model) *model = scene_model;
     return true;
   }
 

@@ -157,6 +157,9 @@ function startLive({ list, view, open, setLiveId }) {
       refreshSoon();
     },
     onFrame: (frame) => {
+      // Frames name their trial (docs/http-api.md): one from a trial that is not the current one
+      // (e.g. replayed to a client that connected between trials) is never drawn.
+      if (frame?.trial && frame.trial !== current) current = frame.trial;
       if (!current) return;
       if (view.id !== current && (follow.checked || !view.id)) {
         if (view.opening !== current) {
