@@ -81,7 +81,7 @@ json TrialResult::toJson(const TrialConfig& c) const {
          {"object", c.object.label()},
          {"support", c.support},
          {"case", c.case_id},
-         {"control", controlParamsToJson(c.control)},
+         {"control", controlParamsToJson(control)},
          {"engine", engine},
          {"seed", seed},
          {"outcome", outcome},
@@ -142,6 +142,7 @@ TrialResult runTrial(const TrialConfig& cfg_in, const std::string& asset_dir, co
   r.id = cfg.id.empty() ? cfg.defaultId() : cfg.id;
   r.engine = cfg.engine;
   r.seed = cfg.seed;
+  r.control = cfg.control;
   fs::create_directories(out_dir);
   auto finish = [&](const std::string& outcome, const std::string& detail) {
     r.outcome = outcome;

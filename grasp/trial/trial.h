@@ -68,6 +68,7 @@ struct TrialResult {
   double wall_seconds = 0;
   std::string engine;
   uint64_t seed = 0;
+  TactileControlParams control;  // as used: the case's weights applied (the config may not have them yet)
   nlohmann::json toJson(const TrialConfig& config) const;
 };
 

@@ -57,7 +57,6 @@ Runner addTrialCommand(CLI::App& app) {
       c.control.b3 = o->b3.value_or(0);
     }
     c.write_report = !o->no_report;
-    c.applyCase();  // so what --serve streams as the result says the weights the trial used
     const std::string id = c.id.empty() ? c.defaultId() : c.id;
     auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Trial, id);
     if (session) {

@@ -23,8 +23,9 @@ void LiveChannel::trialStarted(const std::string& id) {
 void LiveChannel::frame(const std::string& id, const RecordedFrame& f) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (id != current_trial_ || now() - last_frame_time_ < 1.0 / kMaxFrameRate) return;
-    last_frame_time_ = now();
+    const double t = now();
+    if (id != current_trial_ || t - last_frame_time_ < 1.0 / kMaxFrameRate) return;
+    last_frame_time_ = t;
   }
   nlohmann::json j = frameToJson(f);  // encoded outside the lock: publishers never wait on readers
   j["trial"] = id;
