@@ -12,6 +12,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+# ccache, where installed, makes rebuilds of unchanged sources (a second checkout, CI re-runs) cheap.
+find_program(GRASPSIM_CCACHE ccache)
+if(GRASPSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GRASPSIM_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${GRASPSIM_CCACHE})
+endif()
+
 # Warnings apply to our targets only (graspsim_warnings), never to system headers.
 add_library(graspsim_warnings INTERFACE)
 target_compile_options(graspsim_warnings INTERFACE -Wall -Wextra)
