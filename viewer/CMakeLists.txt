@@ -6,6 +6,3 @@ file(GLOB GRASPSIM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(graspsim_viewer STATIC ${GRASPSIM_VIEWER_SOURCES})
 target_link_libraries(graspsim_viewer PUBLIC graspsim_grasp PRIVATE graspsim_warnings PkgConfig::HTTPLIB)
 target_compile_definitions(graspsim_viewer PUBLIC GRASPSIM_WEB_DIR="${PROJECT_SOURCE_DIR}/web/dist")
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()

@@ -9,7 +9,7 @@
 #include "render/png_io.h"
 #include "render/report/campaign_summary.h"
 #include "render/report/trial_report.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 

@@ -14,7 +14,7 @@
 #include "grasp/trial/perception.h"
 #include "grasp/trial/support_modes.h"
 #include "render/png_io.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 

@@ -6,7 +6,7 @@
 
 #include "core/common/error.h"
 #include "grasp/search/parameter_search.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "core/io/scene_xml.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 

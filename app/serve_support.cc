@@ -1,4 +1,4 @@
-#include "viewer/cli/serve_support.h"
+#include "app/serve_support.h"
 
 #include <pthread.h>
 #include <signal.h>

@@ -17,7 +17,7 @@
 #include "core/sensors/tactile_array.h"
 #include "core/sim/recording.h"
 #include "core/sim/simulator.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 

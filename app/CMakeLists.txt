@@ -1,4 +1,5 @@
-# The graspsim executable: one subcommand per file, on top of every library.
+# The graspsim executable (the CLI): one subcommand per file, on top of every library; the top of
+# the layering (core <- render <- grasp <- viewer <- app).
 file(GLOB GRASPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(graspsim ${GRASPSIM_CLI_SOURCES})
 set_target_properties(graspsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -5,8 +5,8 @@
 #include "core/physics/physics_engine.h"
 #include "grasp/trial/object_scene.h"
 #include "grasp/trial/trial.h"
-#include "viewer/cli/commands.h"
-#include "viewer/cli/serve_support.h"
+#include "app/commands.h"
+#include "app/serve_support.h"
 
 namespace graspsim::cli {
 

@@ -10,7 +10,7 @@
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 

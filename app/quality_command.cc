@@ -10,7 +10,7 @@
 
 #include "core/common/error.h"
 #include "grasp/quality/wrench_space.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 

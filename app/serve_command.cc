@@ -2,8 +2,8 @@
 // campaign or trial directory, until Ctrl+C.
 #include <iostream>
 
-#include "viewer/cli/commands.h"
-#include "viewer/cli/serve_support.h"
+#include "app/commands.h"
+#include "app/serve_support.h"
 
 namespace graspsim::cli {
 

@@ -3,8 +3,8 @@
 #include <thread>
 
 #include "grasp/campaign/campaign.h"
-#include "viewer/cli/commands.h"
-#include "viewer/cli/serve_support.h"
+#include "app/commands.h"
+#include "app/serve_support.h"
 
 namespace graspsim::cli {
 

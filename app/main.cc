@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/common/error.h"
-#include "viewer/cli/commands.h"
+#include "app/commands.h"
 
 namespace graspsim::cli {
 
