@@ -1,0 +1,31 @@
+// Files that survive a crash of the writer: whole files replaced atomically, and JSON-lines files
+// (results.jsonl, search.jsonl) appended one fsync'd line at a time, with their one reader.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace graspsim {
+
+// Writes `text` to `path` atomically (temporary file, then rename).
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+// Appends one JSON line and fsyncs it before returning; a torn last line (no newline: the writer
+// died mid-line) is cut first, so the new line starts cleanly.
+void appendJsonLine(const std::string& path, const nlohmann::json& item);
+
+struct JsonLines {
+  std::vector<nlohmann::json> items;  // every complete line, in file order
+  std::vector<int> line_numbers;      // 1-based line of each item (blank lines skipped)
+  std::string torn_last_line;         // "" or what was skipped: "path:N: torn last line (...)"
+};
+
+// The one policy for a bad line: the last line, when it does not end in a newline and does not
+// parse, is a write cut short by a crash: skipped and reported in torn_last_line (its item is
+// simply done again). Any other line that does not parse as a JSON object is an InputError naming
+// path:line. A missing file has no lines.
+JsonLines readJsonLines(const std::string& path);
+
+}  // namespace graspsim

@@ -1,0 +1,61 @@
+// The result of one trial: what result.json holds and what every line of a campaign's
+// results.jsonl holds (the same object). One typed definition; result_json.h reads and writes it,
+// docs/results-format.md documents it and docs/results.schema.json checks it.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "grasp/control/tactile_grasp_controller.h"
+#include "grasp/results/outcome.h"
+
+namespace graspsim {
+
+// Grasp quality of the hand-object contacts at one instant (docs/quality.md).
+struct QualityRecord {
+  bool force_closure = false;
+  double epsilon = 0;  // [1] signed distance of the origin to the 6D wrench hull's boundary (torque / rho)
+  double f = 0;        // [N per N of summed normal force] distance to the force hull's boundary
+  double t = 0;        // [1] the same for the torque part (torque / rho)
+  double volume = 0;   // [1] 6D hull volume
+  int contacts = 0;    // hand-object contact points used
+  std::string note;    // why there is no force closure, in words; empty with force closure
+};
+
+// Simulated times of the trial's events [s]; -1 = never reached.
+struct TrialInstants {
+  double first_touch = -1;  // a hand link first touched the object
+  double grasp = -1;        // the grasp controller finished closing
+  double after_lift = -1;   // the lift and hold ended
+};
+
+struct TrialResult {
+  // Which trial: identity as planned.
+  std::string trial;      // trial id (folder and file names, URLs)
+  std::string object;     // database name, or the mesh's label
+  int support = 0;        // support mode index
+  int case_id = 1;        // control case: 1, 2, or 0 = the weights in `control`
+  TactileControlParams control;  // the control parameters as used (the case's weights applied)
+  std::string engine;     // physics engine
+  uint64_t seed = 0;
+  std::optional<double> friction;       // --friction override: the object's friction with everything
+  std::optional<double> grip_friction;  // --grip-friction override: with the robot only
+
+  // How it went.
+  Outcome outcome = Outcome::Crashed;
+  std::string detail;     // one line for a person: why, or slip and lift
+  double f2d = 0;         // [1] approach objective of the chosen approach (0: none chosen)
+  double slip = 0;        // [m] object displacement in the palm frame over lift and hold
+  double lift = 0;        // [m] how far the object rose
+  std::optional<QualityRecord> quality_before_lift;  // at the end of closing; none if never closed
+  std::optional<QualityRecord> quality;              // after the hold; none if never held
+  TrialInstants instants;
+  double simulated_time = 0;  // [s] simulated time when the trial ended
+  double wall_seconds = 0;    // [s] wall-clock time of the whole trial
+
+  bool succeeded() const { return outcome == Outcome::Success; }
+};
+
+}  // namespace graspsim

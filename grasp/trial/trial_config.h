@@ -1,0 +1,48 @@
+// What one trial is asked to do: the object, support mode, control case, engine, seed, and the
+// protocol's timings and thresholds (docs/method.md "Evaluation").
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/physics/physics_config.h"
+#include "core/sim/recording.h"
+#include "grasp/control/tactile_grasp_controller.h"
+#include "grasp/planning/approach_planner.h"
+#include "grasp/trial/object_scene.h"
+
+namespace graspsim {
+
+// The seed's two control cases (docs/method.md, step 2.4); any (b1, b2, b3) is accepted besides.
+TactileControlParams controlCase(int case_id);
+
+struct TrialConfig {
+  ObjectSource object;
+  int support = 0;                   // support mode index (0 = most probable)
+  int case_id = 1;                   // 1 or 2 set b1 b2 b3; 0 = use `control` as given
+  TactileControlParams control = controlCase(1);
+  std::string engine = "bullet";
+  uint64_t seed = 1;
+  PlannerConfig planner;
+  PhysicsConfig physics;
+  double control_period = 0.001;     // [s]
+  double approach_speed = 0.5;       // fraction of the arm's joint speed limits on the approach path
+  double lift_height = 0.10;         // [m]
+  double lift_speed = 0.05;          // [m/s]
+  double hold_time = 1.0;            // [s]
+  double slip_threshold = 0.02;      // [m] object motion in the hand beyond this: object_slipped
+  double record_rate = 100;          // [Hz] recording frames per simulated second
+  double wall_timeout = 600;         // [s] wall-clock limit of the simulation: "timeout"
+  bool write_report = true;
+  // Called with every recorded frame (and the trial id) as the trial runs, e.g. to stream it to a
+  // viewer; it runs on the trial's thread and must be cheap. Not part of the result.
+  std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
+  std::string id;                    // trial id (file names, results); default from the config
+  std::string defaultId() const;
+  // Cases 1 and 2 set the objective weights b1 b2 b3 of `control` (its other fields stay).
+  void applyCase();
+  void validate() const;
+};
+
+}  // namespace graspsim

@@ -1,0 +1,282 @@
+#include "grasp/trial/trial_phases.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/control/joint_trajectory.h"
+#include "core/kinematics/forward.h"
+#include "core/kinematics/ik.h"
+#include "grasp/planning/plan_json.h"
+#include "grasp/quality/torque_scale.h"
+#include "grasp/quality/wrench_space.h"
+#include "grasp/support/body_points.h"
+#include "render/png_io.h"
+
+namespace graspsim {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+// The approach runs this long past the end of its arm path, so the arm has settled on the path's
+// last point before closing starts.
+constexpr double kApproachSettleTime = 0.2;  // [s]
+// Closing is given this long beyond the controller's own timeout, so the controller, not the
+// phase, decides when closing has failed.
+constexpr double kCloseTimeMargin = 0.5;  // [s]
+// The lift's IK waypoints are this far apart along the flange's straight-up path.
+constexpr double kLiftWaypointSpacing = 0.01;  // [m]
+// Below this fraction of the lift height the IK reached, the object counts as dropped.
+constexpr double kLiftedFraction = 0.5;
+
+VecX toVec(const std::vector<double>& v) { return Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size())); }
+
+bool isHandObjectContact(const Contact& c, int object, const BodySet& hand) {
+  return (c.body_a == object && hand.hasBody(c.body_b)) || (c.body_b == object && hand.hasBody(c.body_a));
+}
+
+}  // namespace
+
+double wallClockNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir) {
+  ObjectScene scene = buildObjectScene(asset_dir, cfg.object);
+  writeObjectSceneFile(scene, asset_dir, (fs::path(out_dir) / "scene.xml").string());
+  const auto modes = supportModes(scene, cfg.support + 1, cfg.engine);
+  if (cfg.support >= static_cast<int>(modes.size()))
+    throw InputError(SourceLoc{"--support", 0}, "object '" + cfg.object.label() + "' has " + std::to_string(modes.size()) +
+                                                    " verified support modes; support " + std::to_string(cfg.support) + " does not exist");
+  const SceneModel& m = *scene.model;
+  HandModel hand(scene.model, HandNames{}, cfg.planner.closing);
+  const BodySet hand_set = BodySet::ofDevice(m, hand.device());
+  const int object = scene.object_body;
+  const int arm = m.device(cfg.planner.arm_device);
+  return TrialSetup{std::move(scene), modes[cfg.support], object, arm, std::move(hand), hand_set};
+}
+
+SimState homeState(const TrialSetup& setup, const TrialConfig& cfg) {
+  const SceneModel& m = *setup.scene.model;
+  SimState state = makeInitialState(m);
+  setDeviceDofs(m, state, setup.arm, toVec(cfg.planner.arm_home));
+  setup.hand.setHandJoints(state, 0.0, std::vector<double>(setup.hand.numFingers(), 0.0));
+  setFloatingPose(m, state, m.bodies[setup.object].frame, setup.mode.X_WB);
+  return state;
+}
+
+Perception perceivePhase(const TrialSetup& setup, const SimState& home, const std::string& out_dir) {
+  const SceneModel& m = *setup.scene.model;
+  render::Renderer renderer;
+  const render::RenderModel render_model(m);
+  Perception seen = perceive(renderer, render_model, m, home, setup.object);
+  render::writePng((fs::path(out_dir) / "camera.png").string(), seen.image);
+  return seen;
+}
+
+PlanResult planPhase(const TrialSetup& setup, const TrialConfig& cfg, const Perception& seen, const std::string& out_dir) {
+  const ApproachPlanner planner(setup.scene.model, cfg.planner);
+  PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation());
+  json pj = planToJson(plan, cfg.planner);
+  json outline = json::array();
+  for (const auto& p : seen.blob.outline_px) outline.push_back({p.x(), p.y()});
+  pj["blob"] = {{"area_px", seen.blob.area_px}, {"outline_px", outline}};
+  std::ofstream(fs::path(out_dir) / "plan.json") << pj.dump(1) << "\n";
+  return plan;
+}
+
+TrialStop noApproachStop(const PlanResult& plan) {
+  const bool unreachable = plan.rejected_unreachable > 0 && plan.rejected_collision == 0;
+  return {unreachable ? Outcome::Unreachable : Outcome::NoApproach,
+          std::to_string(plan.verified) + " candidates verified: " + std::to_string(plan.rejected_collision) +
+              " collide, " + std::to_string(plan.rejected_unreachable) + " unreachable"};
+}
+
+Placement placePhase(const TrialSetup& setup, const TrialConfig& /*cfg*/, const PlanResult& plan, const SimState& home) {
+  const SceneModel& m = *setup.scene.model;
+  Placement p;
+  for (size_t k = 1; k < plan.arm_path.size(); ++k) p.path.push_back(toVec(plan.arm_path[k]));
+  p.start = home;
+  setDeviceDofs(m, p.start, setup.arm, p.path.front());
+  setup.hand.setHandJoints(p.start, plan.chosen().phi, std::vector<double>(setup.hand.numFingers(), 0.0));
+  forwardKinematics(m, p.start);
+  CollisionWorld world(setup.scene.model);
+  world.update(p.start);
+  p.hand_touches_object = world.inCollision(setup.hand_set, BodySet::ofBody(setup.object));
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------------
+// TrialSimulation
+
+namespace {
+
+json recordingMeta(const TrialConfig& cfg, const std::string& trial_id, const std::string& out_dir) {
+  return {{"trial", trial_id}, {"scene_file", fs::absolute(fs::path(out_dir) / "scene.xml").string()},
+          {"object", {{"name", cfg.object.label()}, {"mesh", cfg.object.mesh}, {"scale", cfg.object.scale}}},
+          {"case", cfg.case_id}, {"seed", cfg.seed}};
+}
+
+}  // namespace
+
+TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg, const SimState& start,
+                                 const std::string& trial_id, const std::string& out_dir, double wall_start)
+    : setup_(setup),
+      cfg_(cfg),
+      trial_id_(trial_id),
+      sim_(setup.scene.model, cfg.physics, start),
+      tactile_(*setup.scene.model),
+      pd_(PdController::forDevice(*setup.scene.model, setup.hand.device(), PdGains{}, cfg.control_period)),
+      recording_((fs::path(out_dir) / "recording.gsrec").string(), *setup.scene.model, &tactile_, sim_.dt(), cfg.engine,
+                 recordingMeta(cfg, trial_id, out_dir)),
+      loop_(sim_, pd_, &tactile_, LoopTiming{cfg.control_period, cfg.record_rate}, [this] { record(); }),
+      wall_start_(wall_start) {
+  pd_.holdCurrent(sim_.state());
+  record();
+  loop_.setStopCheck([this] { return wallClockNow() - wall_start_ > cfg_.wall_timeout; });
+  loop_.setStepObserver([this] {
+    if (first_touch_ < 0 && handTouchesObject()) first_touch_ = sim_.time();
+  });
+}
+
+void TrialSimulation::record() {
+  const RecordedFrame frame = captureFrame(sim_, &tactile_);
+  recording_.write(frame);
+  if (cfg_.on_frame) cfg_.on_frame(trial_id_, frame);
+}
+
+bool TrialSimulation::run(double duration, const SteppingLoop::Control& control, const SteppingLoop::Check& done) {
+  last_end_ = loop_.run(duration, control, done);
+  return last_end_ == LoopEnd::Elapsed || last_end_ == LoopEnd::Done;
+}
+
+TrialStop TrialSimulation::stop() const {
+  if (last_end_ == LoopEnd::Failed)
+    return {Outcome::SimulationFailure, sim_.failure() ? sim_.failure()->message : "wall-clock limit reached"};
+  return {Outcome::Timeout, "wall-clock limit reached"};
+}
+
+bool TrialSimulation::handTouchesObject() const {
+  for (const Contact& c : sim_.contacts())
+    if (isHandObjectContact(c, setup_.object, setup_.hand_set)) return true;
+  return false;
+}
+
+void TrialSimulation::commandArm(const VecX& q, const VecX& qd) {
+  const Device& arm = sim_.model().devices[setup_.arm];
+  for (size_t k = 0; k < arm.dofs.size(); ++k) sim_.commandKinematicJoint(arm.dofs[k], q[k], qd[k]);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The dynamic phases
+
+bool approachPhase(TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg, const std::vector<VecX>& path) {
+  const SceneModel& m = ts.sim().model();
+  const Device& arm = m.devices[setup.arm];
+  VecX vmax(arm.dofs.size()), amax(arm.dofs.size());
+  for (size_t k = 0; k < arm.dofs.size(); ++k) {
+    vmax[k] = m.joints[arm.dofs[k]].limits.velocity;
+    amax[k] = m.joints[arm.dofs[k]].limits.acceleration;
+  }
+  const JointTrajectory approach(path, vmax, amax, cfg.approach_speed);
+  VecX q, qd;
+  return ts.run(approach.duration() + kApproachSettleTime, [&](double t) {
+    approach.sample(t, q, qd);
+    ts.commandArm(q, qd);
+  });
+}
+
+bool closePhase(TrialSimulation& ts, TactileGraspController& controller, const TrialConfig& cfg) {
+  controller.start(ts.sim().state());
+  const double dtc = ts.controlPeriod();
+  return ts.run(cfg.control.timeout + kCloseTimeMargin, [&](double) { controller.update(ts.sim().state(), dtc, ts.pd()); },
+                [&] { return controller.finished(); });
+}
+
+LiftPath planLift(const TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg) {
+  const SceneModel& m = ts.sim().model();
+  const int flange = m.frame(cfg.planner.arm_flange);
+  const Pose X_flange0 = ts.sim().state().X_WF[flange];
+  LiftPath lift;
+  lift.waypoints.push_back(deviceDofs(m, ts.sim().state(), setup.arm));
+  const int pieces = std::max(1, static_cast<int>(std::ceil(cfg.lift_height / kLiftWaypointSpacing)));
+  IkOptions ik;
+  ik.seed = cfg.seed;
+  for (int k = 1; k <= pieces; ++k) {
+    Pose target = X_flange0;
+    target.translation().z() += cfg.lift_height * k / pieces;
+    const IkResult res = solveIk(m, ts.sim().state(), setup.arm, flange, target, lift.waypoints.back(), ik);
+    if (!res.success) break;
+    lift.waypoints.push_back(res.q);
+  }
+  lift.pieces = pieces;
+  lift.height = cfg.lift_height;
+  lift.piece_time = (cfg.lift_height / pieces) / cfg.lift_speed;
+  return lift;
+}
+
+bool liftPhase(TrialSimulation& ts, TactileGraspController& controller, const LiftPath& lift) {
+  const auto& w = lift.waypoints;
+  const double dtc = ts.controlPeriod();
+  return ts.run(lift.piece_time * (w.size() - 1), [&](double t) {
+    const double s = std::min(t / lift.piece_time, double(w.size() - 1) - 1e-9);
+    const size_t i = static_cast<size_t>(s);
+    const double frac = s - i;
+    ts.commandArm((1 - frac) * w[i] + frac * w[i + 1], (w[i + 1] - w[i]) / lift.piece_time);
+    controller.update(ts.sim().state(), dtc, ts.pd());
+  });
+}
+
+bool holdPhase(TrialSimulation& ts, TactileGraspController& controller, const LiftPath& lift, const TrialConfig& cfg) {
+  ts.commandArm(lift.waypoints.back(), VecX::Zero(lift.waypoints.back().size()));
+  const double dtc = ts.controlPeriod();
+  return ts.run(cfg.hold_time, [&](double) { controller.update(ts.sim().state(), dtc, ts.pd()); });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Evaluation
+
+QualityRecord graspQualityNow(const TrialSimulation& ts, const TrialSetup& setup) {
+  const SceneModel& m = ts.sim().model();
+  const int object = setup.object;
+  // Hand-object contacts as grasp contacts, normals into the object.
+  std::vector<grasp::GraspContact> contacts;
+  for (const Contact& c : ts.sim().contacts()) {
+    if (!isHandObjectContact(c, object, setup.hand_set) || c.normal_force <= 0) continue;
+    const bool b_is_object = c.body_b == object;
+    const int ga = c.body_a >= 0 ? m.bodies[c.body_a].geometries[c.geom_a].material : 0;
+    const int gb = c.body_b >= 0 ? m.bodies[c.body_b].geometries[c.geom_b].material : 0;
+    contacts.push_back({c.p_W, b_is_object ? c.n_W : Vec3(-c.n_W), m.contact(ga, gb).friction});
+  }
+  grasp::QualityOptions options;
+  options.rho = grasp::torqueScale(grasp::bodyHullPoints(m, object), m.bodies[object].mass.com);
+  const Vec3 com_W = ts.sim().bodyStates()[object].X_WB * m.bodies[object].mass.com;
+  const grasp::GraspQuality q = grasp::evaluateGrasp(contacts, com_W, options);
+  return {q.force_closure, q.epsilon, q.f, q.t, q.volume, static_cast<int>(contacts.size()), q.note};
+}
+
+ObjectInPalm objectInPalm(const TrialSimulation& ts, const TrialSetup& setup) {
+  const Pose& X_WO = ts.sim().bodyStates()[setup.object].X_WB;
+  return {ts.sim().state().X_WF[setup.hand.palmFrame()].inverse() * X_WO, X_WO.translation().z()};
+}
+
+TrialStop evaluatePhase(const TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg,
+                        const ObjectInPalm& before_lift, const LiftPath& lift, TrialResult& r) {
+  const ObjectInPalm after = objectInPalm(ts, setup);
+  r.slip = (after.X_PO.translation() - before_lift.X_PO.translation()).norm();
+  r.lift = after.z - before_lift.z;
+  r.quality = graspQualityNow(ts, setup);
+  std::ostringstream detail;
+  detail << "slip " << r.slip * 1000 << " mm, lifted " << r.lift * 1000 << " mm";
+  // Dropped: no hand contact, or it rose less than half of what the IK let the flange rise.
+  const double reached = kLiftedFraction * (lift.waypoints.size() - 1) * lift.height / lift.pieces;
+  if (!ts.handTouchesObject() || r.lift < reached) return {Outcome::ObjectDropped, detail.str()};
+  if (r.slip > cfg.slip_threshold) return {Outcome::ObjectSlipped, detail.str()};
+  return {Outcome::Success, detail.str()};
+}
+
+}  // namespace graspsim
