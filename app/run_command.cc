@@ -4,6 +4,7 @@
 
 #include "grasp/campaign/campaign.h"
 #include "app/commands.h"
+#include "grasp/results/result_json.h"
 #include "app/serve_support.h"
 
 namespace graspsim::cli {
@@ -43,7 +44,7 @@ Runner addRunCommand(CLI::App& app) {
       viewer::LiveChannel& live = session->live();
       opt.on_trial_start = [&live](const std::string& id) { live.trialStarted(id); };
       opt.on_frame = [&live](const std::string& id, const RecordedFrame& f) { live.frame(id, f); };
-      opt.on_trial_end = [&live](const std::string& id, const nlohmann::json& line) { live.trialFinished(id, line.dump()); };
+      opt.on_trial_end = [&live](const TrialResult& r) { live.trialFinished(r.trial, resultToJson(r).dump()); };
     }
     const CampaignSummary s = runCampaign(c, assetDir(), o->out, opt);
     std::cout << "campaign '" << c.name << "' on " << c.engine << ": " << s.successes << " successes in " << s.finished

@@ -17,6 +17,7 @@
 #include "core/sensors/tactile_array.h"
 #include "core/sim/recording.h"
 #include "core/sim/simulator.h"
+#include "core/sim/stepping_loop.h"
 #include "app/commands.h"
 
 namespace graspsim::cli {
@@ -93,29 +94,22 @@ int runSim(const SimOptions& o) {
   RecordingWriter rec((fs::path(o.out) / "recording.gsrec").string(), m, &tactile, o.dt, o.engine, meta);
   rec.write(sim, &tactile);
 
-  const long steps = std::lround(o.duration / o.dt);
-  const long control_every = std::max(1L, std::lround(o.control_period / o.dt));
-  const long record_every = std::max(1L, std::lround(1.0 / (o.record_rate * o.dt)));
-  const auto wall0 = std::chrono::steady_clock::now();
-  VecX q, qd;
-  for (long i = 0; i < steps; ++i) {
-    if (i % control_every == 0) {
-      if (!moved.empty()) {
-        ramp.sample(sim.time(), q, qd);
-        for (size_t k = 0; k < moved.size(); ++k) {
-          const int j = moved[k];
-          if (m.bodies[m.frames[m.joints[j].frame].body].kind == BodyKind::Kinematic) sim.commandKinematicJoint(j, q[k], qd[k]);
-          else pd.setReference(j, q[k], qd[k]);
-        }
-      }
-      sim.jointEfforts().setZero();
-      pd.computeEfforts(sim.state(), sim.jointEfforts());
+  // Joints that --move ramps: kinematic ones are commanded directly, the others through PD.
+  auto follow_ramp = [&](double t) {
+    if (moved.empty()) return;
+    VecX q, qd;
+    ramp.sample(t, q, qd);
+    for (size_t k = 0; k < moved.size(); ++k) {
+      const int j = moved[k];
+      if (m.bodies[m.frames[m.joints[j].frame].body].kind == BodyKind::Kinematic) sim.commandKinematicJoint(j, q[k], qd[k]);
+      else pd.setReference(j, q[k], qd[k]);
     }
-    const bool ok = sim.step();
-    tactile.update(sim.state(), sim.contacts(), o.dt);
-    if (!ok || (i + 1) % record_every == 0 || i + 1 == steps) rec.write(sim, &tactile);
-    if (!ok) break;
-  }
+  };
+  const auto wall0 = std::chrono::steady_clock::now();
+  SteppingLoop loop(sim, pd, &tactile, LoopTiming{o.control_period, o.record_rate}, [&] { rec.write(sim, &tactile); });
+  const LoopEnd end = loop.runSteps(std::lround(o.duration / o.dt), follow_ramp);
+  // The last state is always in the recording, whatever the record rate.
+  if (end != LoopEnd::Failed && !loop.recordedLastStep()) rec.write(sim, &tactile);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   nlohmann::json summary{{"scene", o.scene},

@@ -6,6 +6,7 @@
 #include "grasp/trial/object_scene.h"
 #include "grasp/trial/trial.h"
 #include "app/commands.h"
+#include "grasp/results/result_json.h"
 #include "app/serve_support.h"
 
 namespace graspsim::cli {
@@ -64,14 +65,14 @@ Runner addTrialCommand(CLI::App& app) {
       c.on_frame = [&live = session->live()](const std::string& trial, const RecordedFrame& f) { live.frame(trial, f); };
     }
     const TrialResult r = runTrial(c, assetDir(), o->out);
-    if (session) session->live().trialFinished(r.id, r.toJson(c).dump());
-    std::cout << r.id << ": " << r.outcome << (r.detail.empty() ? "" : " (" + r.detail + ")") << "; f2D " << r.f2d;
-    if (r.after_hold.valid)
-      std::cout << ", force closure " << (r.after_hold.q.force_closure ? "yes" : "no") << ", eps " << r.after_hold.q.epsilon
-                << ", f " << r.after_hold.q.f << ", t " << r.after_hold.q.t;
+    if (session) session->live().trialFinished(r.trial, resultToJson(r).dump());
+    std::cout << r.trial << ": " << outcomeName(r.outcome) << (r.detail.empty() ? "" : " (" + r.detail + ")") << "; f2D " << r.f2d;
+    if (r.quality)
+      std::cout << ", force closure " << (r.quality->force_closure ? "yes" : "no") << ", eps " << r.quality->epsilon
+                << ", f " << r.quality->f << ", t " << r.quality->t;
     std::cout << "\nwrote " << o->out << "/result.json (" << r.wall_seconds << " s)" << std::endl;
     if (session) session->serveUntilInterrupted("trial");
-    return r.outcome == "success" ? 0 : 1;
+    return r.succeeded() ? 0 : 1;
   };
 }
 

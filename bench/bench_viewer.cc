@@ -112,10 +112,10 @@ void stepRateRows(const Options& o, std::vector<Row>& rows, viewer::LiveChannel&
       fs::remove_all(dir);
       const auto t0 = Clock::now();
       const TrialResult res = runTrial(c, GRASPSIM_ASSET_DIR, dir.string());
-      rate[watched] = res.end_time / secondsSince(t0);  // simulated seconds per wall second
+      rate[watched] = res.simulated_time / secondsSince(t0);  // simulated seconds per wall second
       if (watched) {
         stop = true;
-        live.trialFinished(res.id, "{}");
+        live.trialFinished(res.trial, "{}");
         for (auto& th : readers) th.join();
       }
     }
@@ -145,8 +145,8 @@ void runViewerGroup(const Options& o, std::vector<Row>& rows) {
   client.set_keep_alive(true);
   client.set_tcp_nodelay(true);  // as browsers do
   for (const auto& [path, label] : std::vector<std::pair<std::string, std::string>>{
-           {"/api/trials/" + trial.id, "GET /api/trials/{id} (result + plan)"},
-           {"/api/trials/" + trial.id + "/frames?from=3&to=3.1", "GET /frames, 0.1 s window (11 frames)"}}) {
+           {"/api/trials/" + trial.trial, "GET /api/trials/{id} (result + plan)"},
+           {"/api/trials/" + trial.trial + "/frames?from=3&to=3.1", "GET /frames, 0.1 s window (11 frames)"}}) {
     auto get = [&](long n) {
       for (long i = 0; i < n; ++i)
         if (auto r = client.Get(path.c_str()); !r || r->status != 200) throw std::runtime_error("viewer bench: GET " + path + " failed");

@@ -44,6 +44,8 @@ class SteppingLoop {
   LoopEnd runSteps(long steps, const Control& control, const Check& done = {});
 
   long controlEvery() const { return control_every_; }
+  // Whether the step just taken was recorded (by the record rate).
+  bool recordedLastStep() const { return record_every_ > 0 && sim_.stepCount() % record_every_ == 0; }
   double controlPeriod() const { return control_every_ * sim_.dt(); }  // [s] as rounded
 
  private:

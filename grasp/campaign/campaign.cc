@@ -157,6 +157,27 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
   return out;
 }
 
+namespace {
+
+// One planned trial; an exception ends it as `invalid` (a refused config or object) or `crashed`.
+TrialResult runPlannedTrial(const PlannedTrial& t, const std::string& asset_dir, const std::string& dir,
+                            const CampaignOptions& options) {
+  try {
+    TrialConfig config = t.config;
+    config.on_frame = options.on_frame;
+    return runTrial(config, asset_dir, dir);
+  } catch (const std::exception& e) {
+    TrialConfig config = t.config;
+    config.applyCase();
+    TrialResult r = resultIdentity(config);
+    r.outcome = dynamic_cast<const InputError*>(&e) ? Outcome::Invalid : Outcome::Crashed;
+    r.detail = e.what();
+    return r;
+  }
+}
+
+}  // namespace
+
 CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
                             const CampaignOptions& options) {
   if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
@@ -187,29 +208,19 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
       const std::string dir = (fs::path(out_dir) / "trials" / t.id).string();
       std::error_code ec;
       fs::remove_all(dir, ec);  // a trial that was in flight when a previous run died starts over
-      json line;
       if (options.on_trial_start) options.on_trial_start(t.id);
-      try {
-        TrialConfig config = t.config;
-        config.on_frame = options.on_frame;
-        const TrialResult r = runTrial(config, asset_dir, dir);
-        line = r.toJson(t.config);
-      } catch (const std::exception& e) {
-        line = {{"trial", t.id}, {"object", t.config.object.label()}, {"support", t.config.support},
-                {"case", t.config.case_id}, {"engine", t.config.engine}, {"seed", t.config.seed},
-                {"outcome", dynamic_cast<const InputError*>(&e) ? "invalid" : "crashed"}, {"detail", e.what()}};
-      }
+      const TrialResult result = runPlannedTrial(t, asset_dir, dir, options);
       std::lock_guard<std::mutex> lock(mutex);
-      store.append(line, dir);
-      if (options.on_trial_end) options.on_trial_end(t.id, line);
+      store.append(result, dir);
+      if (options.on_trial_end) options.on_trial_end(result);
       ++ran;
       ++summary.finished;
-      if (line.value("outcome", "") == "success") ++summary.successes;
+      if (result.succeeded()) ++summary.successes;
       if (options.progress) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double eta = elapsed / ran * (todo.size() - ran);
         std::fprintf(stderr, "[%d/%d] %-40s %-18s successes %d, ETA %dm%02ds\n", summary.finished, summary.planned,
-                     t.id.c_str(), line.value("outcome", "?").c_str(), summary.successes, int(eta) / 60, int(eta) % 60);
+                     t.id.c_str(), outcomeName(result.outcome), summary.successes, int(eta) / 60, int(eta) % 60);
       }
     }
   };

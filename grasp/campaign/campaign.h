@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/results/trial_result.h"
 #include "grasp/trial/trial.h"
 
 namespace graspsim {
@@ -47,7 +48,7 @@ struct CampaignOptions {
   // Observers (e.g. the live viewer), called on the workers' threads; they must be cheap.
   std::function<void(const std::string& trial_id)> on_trial_start;
   std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
-  std::function<void(const std::string& trial_id, const nlohmann::json& result)> on_trial_end;
+  std::function<void(const TrialResult& result)> on_trial_end;
 };
 
 struct CampaignSummary {
@@ -59,12 +60,8 @@ struct CampaignSummary {
 CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
                             const CampaignOptions& options);
 
-// Over result lines (in any order: they are taken in trial-id order, so the sums are the same
-// bits whatever order the workers finished in): trials, successes K, QF, QT (over the successes;
-// docs/quality.md), mean_epsilon and outcome counts, as summary.json gives them per case.
-nlohmann::json summarizeTrials(const std::vector<const nlohmann::json*>& results);
-
-// summary.json / summary.md / summary.png / index.html from results.jsonl (idempotent).
+// summary.json, summary.md, summary.png and index.html from results.jsonl (idempotent;
+// grasp/campaign/summary_*.cc, one file per output).
 void writeCampaignSummary(const std::string& out_dir);
 
 }  // namespace graspsim

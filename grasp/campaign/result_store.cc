@@ -1,16 +1,16 @@
 #include "grasp/campaign/result_store.h"
 
-#include <cstdio>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include "core/common/error.h"
 #include "core/physics/physics_engine.h"
+#include "core/io/durable_files.h"
 #include "grasp/campaign/campaign.h"
+#include "grasp/results/result_json.h"
+#include "grasp/results/results_file.h"
 
 namespace graspsim {
 
@@ -33,16 +33,6 @@ json campaignManifest(const CampaignConfig& config, const std::vector<PlannedTri
 
 ResultStore::ResultStore(std::string dir) : dir_(std::move(dir)) {}
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-    out << text;
-  }
-  fs::rename(tmp, path);
-}
-
 void ResultStore::begin(const json& manifest, bool resume) {
   fs::create_directories(fs::path(dir_) / "trials");
   fs::create_directories(fs::path(dir_) / "reports");
@@ -63,58 +53,26 @@ void ResultStore::begin(const json& manifest, bool resume) {
       throw InputError(SourceLoc{manifest_path.string(), 0}, "is a different campaign (trials or settings differ); cannot resume");
   }
   writeFileAtomically(manifest_path.string(), manifest.dump(2) + "\n");
-}
-
-std::vector<json> readResults(const std::string& dir) { return readJsonLines((fs::path(dir) / "results.jsonl").string()); }
-
-std::vector<json> readJsonLines(const std::string& path) {
-  std::vector<json> out;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    try {
-      out.push_back(json::parse(line));
-    } catch (const json::exception&) {
-      // A line torn by a crash while writing: that item is simply done again.
-    }
-  }
-  return out;
+  const ResultsFile file = readCampaignResults(dir_);
+  if (!file.torn_last_line.empty()) std::cerr << file.torn_last_line << "; that trial runs again\n";
+  existing_ = file.results;
 }
 
 std::set<std::string> ResultStore::finishedIds() const {
   std::set<std::string> ids;
-  for (const auto& r : readResults(dir_)) ids.insert(r.value("trial", ""));
+  for (const TrialResult& r : existing_) ids.insert(r.trial);
   return ids;
 }
 
 int ResultStore::successes() const {
   int k = 0;
-  for (const auto& r : readResults(dir_)) k += r.value("outcome", "") == "success";
+  for (const TrialResult& r : existing_) k += r.succeeded();
   return k;
 }
 
-void appendJsonLine(const std::string& path, const json& item) {
-  // A torn last line (no newline) from a crash is cut first so the new line starts cleanly.
-  if (fs::exists(path) && fs::file_size(path) > 0) {
-    std::ifstream in(path, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    if (!text.empty() && text.back() != '\n') {
-      const auto cut = text.find_last_of('\n');
-      fs::resize_file(path, cut == std::string::npos ? 0 : cut + 1);
-    }
-  }
-  const std::string line = item.dump() + "\n";
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd < 0) throw std::runtime_error("cannot open '" + path + "'");
-  const bool ok = ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size()) && ::fsync(fd) == 0;
-  ::close(fd);
-  if (!ok) throw std::runtime_error("cannot append to '" + path + "' (disk full?)");
-}
-
-void ResultStore::append(const json& result, const std::string& trial_dir) {
-  appendJsonLine((fs::path(dir_) / "results.jsonl").string(), result);
-  const std::string id = result.value("trial", "");
+void ResultStore::append(const TrialResult& result, const std::string& trial_dir) {
+  appendJsonLine((fs::path(dir_) / "results.jsonl").string(), resultToJson(result));
+  const std::string& id = result.trial;
   std::error_code ec;
   for (auto [src, dst] : {std::pair{fs::path(trial_dir) / "report.png", fs::path(dir_) / "reports" / (id + ".png")},
                           {fs::path(trial_dir) / "recording.gsrec", fs::path(dir_) / "recordings" / (id + ".gsrec")}}) {

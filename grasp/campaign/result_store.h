@@ -1,5 +1,5 @@
-// A campaign directory on disk: manifest.json, results.jsonl (one line per finished trial, appended
-// and flushed, fsync'ed), trials/<id>/ and the reports/ and recordings/ views of them.
+// A campaign directory on disk: manifest.json, results.jsonl (one typed result per finished
+// trial, appended and fsync'ed), trials/<id>/ and the reports/ and recordings/ views of them.
 #pragma once
 
 #include <set>
@@ -7,6 +7,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "grasp/results/trial_result.h"
 
 namespace graspsim {
 
@@ -20,23 +22,18 @@ class ResultStore {
   explicit ResultStore(std::string dir);
   // Creates the directory and writes the manifest; with resume, checks it is the same campaign.
   void begin(const nlohmann::json& manifest, bool resume);
+  // The results already in results.jsonl (read by the one reader: a torn last line is skipped and
+  // reported on stderr, a bad line elsewhere is an InputError naming it).
+  const std::vector<TrialResult>& existing() const { return existing_; }
   std::set<std::string> finishedIds() const;
   int successes() const;
   // Appends one result line (flushed to disk before returning) and links the trial's report and
   // recording into reports/ and recordings/.
-  void append(const nlohmann::json& result, const std::string& trial_dir);
+  void append(const TrialResult& result, const std::string& trial_dir);
 
  private:
   std::string dir_;
+  std::vector<TrialResult> existing_;
 };
-
-// Every complete line of results.jsonl (a torn last line from a crash is ignored).
-std::vector<nlohmann::json> readResults(const std::string& dir);
-// The same for any JSON-lines file; a missing file has no lines.
-std::vector<nlohmann::json> readJsonLines(const std::string& path);
-// Appends one line and fsyncs it before returning (a torn last line is cut first).
-void appendJsonLine(const std::string& path, const nlohmann::json& item);
-// Write `text` to `path` atomically (temp file + rename).
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace graspsim

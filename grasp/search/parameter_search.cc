@@ -16,7 +16,11 @@
 #include "core/common/error.h"
 #include "core/common/math.h"
 #include "core/io/config_file.h"
-#include "grasp/campaign/result_store.h"
+#include "core/io/durable_files.h"
+#include "grasp/campaign/campaign.h"
+#include "grasp/results/metric_text.h"
+#include "grasp/results/result_statistics.h"
+#include "grasp/results/results_file.h"
 #include "grasp/control/control_json.h"
 
 namespace graspsim {
@@ -74,13 +78,6 @@ bool worseOrNan(double a, double b) {  // a > b with NaN as +inf
   if (std::isnan(a)) return !std::isnan(b);
   if (std::isnan(b)) return false;
   return a > b;
-}
-
-std::string fmt(double v, int digits = 3) {
-  if (std::isnan(v)) return "–";
-  std::ostringstream o;
-  o << std::setprecision(digits) << v;
-  return o.str();
 }
 
 std::string evalName(int index) {
@@ -313,7 +310,7 @@ class SearchRun {
         bad(manifest.string(), "corrupt search manifest; cannot resume");
       }
       if (old != mine) bad(manifest.string(), "is a different search (settings differ); cannot resume");
-      for (const json& line : readJsonLines((fs::path(dir_) / "search.jsonl").string())) logged_[line.value("index", -1)] = line;
+      for (const json& line : readJsonLines((fs::path(dir_) / "search.jsonl").string()).items) logged_[line.value("index", -1)] = line;
     } else {
       fs::create_directories(dir_);
       writeFileAtomically(manifest.string(), mine.dump(2) + "\n");
@@ -351,15 +348,12 @@ class SearchRun {
       co.progress = false;
       const std::string eval_dir = (fs::path(dir_) / "evals" / evalName(e.index)).string();
       runCampaign(cc, asset_dir_, eval_dir, co);
-      std::vector<json> rows = readResults(eval_dir);
-      std::vector<const json*> ptrs;
-      for (const json& r : rows) ptrs.push_back(&r);
-      const json s = summarizeTrials(ptrs);
-      e.trials = s.value("trials", 0);
-      e.successes = s.value("successes", 0);
-      e.qf = numberOr(s, "QF", NAN);
-      e.qt = numberOr(s, "QT", NAN);
-      e.mean_epsilon = numberOr(s, "mean_epsilon", NAN);
+      const ResultStatistics s = summarizeResults(readCampaignResults(eval_dir).results);
+      e.trials = s.trials;
+      e.successes = s.successes;
+      e.qf = s.qf;
+      e.qt = s.qt;
+      e.mean_epsilon = s.mean_epsilon;
     }
     out_.evaluations.push_back(e);
     if (log_now) logEvaluation(out_.evaluations.back());
@@ -374,8 +368,8 @@ class SearchRun {
     const double eta = resumed_ ? NAN : elapsed / done * (total_ - done);
     std::ostringstream line;
     line << "[" << done << "/" << total_ << "] " << evalName(e.index) << " iter " << e.iteration << " set " << e.set << ":";
-    for (const auto& [k, v] : e.params.items()) line << " " << k << "=" << fmt(v.get<double>());
-    line << "  " << e.successes << "/" << e.trials << " success, QF " << fmt(e.qf) << ", QT " << fmt(e.qt)
+    for (const auto& [k, v] : e.params.items()) line << " " << k << "=" << metricText(v.get<double>());
+    line << "  " << e.successes << "/" << e.trials << " success, QF " << metricText(e.qf) << ", QT " << metricText(e.qt)
          << (e.iteration > 0 ? (e.accepted ? "  accepted" : "  kept parent") : "");
     if (!std::isnan(eta)) line << "  ETA " << static_cast<int>(eta / 60) << "m" << std::setw(2) << std::setfill('0') << static_cast<int>(eta) % 60 << "s";
     std::cerr << line.str() << std::endl;
@@ -396,18 +390,18 @@ class SearchRun {
        << "; objects " << (c_.campaign.objects.empty() ? "all" : std::to_string(c_.campaign.objects.size()))
        << ", supports " << c_.campaign.supports.size() << ", seeds " << c_.campaign.seeds.size() << "). Score: successes, then lower QT, then lower QF"
        << " (docs/parameter-search.md).\n\n## Best\n\n`" << evalName(b.index) << "`: ";
-    for (const auto& [k, v] : b.params.items()) md << k << " = " << fmt(v.get<double>(), 4) << ", ";
-    md << b.successes << " of " << b.trials << " successes, QF " << fmt(b.qf) << ", QT " << fmt(b.qt) << ", mean ε "
-       << fmt(b.mean_epsilon) << ". Full control parameters: best.json.\n\n## Every evaluation\n\n| eval | iter | set |";
+    for (const auto& [k, v] : b.params.items()) md << k << " = " << metricText(v.get<double>(), 4) << ", ";
+    md << b.successes << " of " << b.trials << " successes, QF " << metricText(b.qf) << ", QT " << metricText(b.qt) << ", mean ε "
+       << metricText(b.mean_epsilon) << ". Full control parameters: best.json.\n\n## Every evaluation\n\n| eval | iter | set |";
     for (const auto& p : c_.parameters) md << " " << p.name << " |";
     md << " K of N | QF | QT | mean ε | kept |\n|---|---|---|";
     for (size_t i = 0; i < c_.parameters.size(); ++i) md << "---|";
     md << "---|---|---|---|---|\n";
     for (const Evaluation& e : out_.evaluations) {
       md << "| " << evalName(e.index) << " | " << e.iteration << " | " << e.set << " |";
-      for (const auto& p : c_.parameters) md << " " << fmt(e.params[p.name].get<double>()) << " |";
-      md << " " << e.successes << " of " << e.trials << " | " << fmt(e.qf) << " | " << fmt(e.qt) << " | "
-         << fmt(e.mean_epsilon) << " | " << (e.accepted ? "yes" : "") << " |\n";
+      for (const auto& p : c_.parameters) md << " " << metricText(e.params[p.name].get<double>()) << " |";
+      md << " " << e.successes << " of " << e.trials << " | " << metricText(e.qf) << " | " << metricText(e.qt) << " | "
+         << metricText(e.mean_epsilon) << " | " << (e.accepted ? "yes" : "") << " |\n";
     }
     writeFileAtomically((fs::path(dir_) / "search.md").string(), md.str());
   }

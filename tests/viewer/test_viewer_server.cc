@@ -15,7 +15,8 @@
 
 #include "core/sim/recording.h"
 #include "grasp/campaign/campaign.h"
-#include "grasp/campaign/result_store.h"
+#include "grasp/results/result_json.h"
+#include "grasp/results/results_file.h"
 #include "grasp/trial/trial.h"
 #include "render/png_io.h"
 #include "viewer/server/live_channel.h"
@@ -46,7 +47,7 @@ class ViewerServerTest : public ::testing::Test {
     c.engine = "ode";
     c.write_report = false;
     const TrialResult r = runTrial(c, GRASPSIM_ASSET_DIR, trial_dir_->string());
-    id_ = new std::string(r.id);
+    id_ = new std::string(r.trial);
     // A web root with a page, a dotfile, and a symlink pointing out of it.
     web_ = new fs::path(tempDir("web"));
     std::ofstream(*web_ / "index.html") << "<!doctype html><title>viewer</title>";
@@ -324,10 +325,10 @@ TEST(ViewerServerCampaign, ServesTheSummaryImageAndDescribesTheRunningTrialFromT
   co.progress = false;
   runCampaign(c, GRASPSIM_ASSET_DIR, dir.string(), co);
   // As if the campaign had died during its second trial, which the live channel reports running.
-  const std::vector<json> lines = readResults(dir.string());
+  const std::vector<TrialResult> lines = readCampaignResults(dir.string()).results;
   ASSERT_EQ(lines.size(), 2u);
-  std::ofstream(dir / "results.jsonl") << lines[0].dump() << "\n";
-  const std::string running = lines[1]["trial"];
+  std::ofstream(dir / "results.jsonl") << resultToJson(lines[0]).dump() << "\n";
+  const std::string running = lines[1].trial;
   LiveChannel live;
   ServerOptions o;
   o.port = 0;
@@ -340,7 +341,7 @@ TEST(ViewerServerCampaign, ServesTheSummaryImageAndDescribesTheRunningTrialFromT
   EXPECT_EQ(list[1]["id"], running);
   EXPECT_EQ(list[1]["outcome"], "running");
   EXPECT_EQ(list[1]["object"], "block");
-  EXPECT_EQ(list[1]["case"], lines[1]["case"]);
+  EXPECT_EQ(list[1]["case"], lines[1].case_id);
   EXPECT_EQ(list[1]["engine"], "ode");
   EXPECT_EQ(json::parse(client.Get("/api/campaign")->body)["kind"], "campaign");
   auto png = client.Get("/api/campaign/summary.png");

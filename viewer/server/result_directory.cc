@@ -5,7 +5,8 @@
 #include <fstream>
 
 #include "core/common/error.h"
-#include "grasp/campaign/result_store.h"
+#include "grasp/results/result_json.h"
+#include "grasp/results/results_file.h"
 
 namespace graspsim::viewer {
 
@@ -34,6 +35,16 @@ json readJsonOrNull(const std::string& path) {
     return json::parse(in);
   } catch (const json::exception&) {
     return nullptr;
+  }
+}
+
+std::optional<TrialResult> readResultOrNothing(const std::string& path) {
+  const json j = readJsonOrNull(path);
+  if (j.is_null()) return std::nullopt;
+  try {
+    return resultFromJson(j, path);
+  } catch (const InputError&) {
+    return std::nullopt;
   }
 }
 
@@ -66,10 +77,9 @@ json ResultDirectory::campaign() const {
           {"summary", campaign_ ? readJsonOrNull((p / "summary.json").string()) : json(nullptr)}};
 }
 
-std::vector<json> ResultDirectory::finishedTrials() const {
-  if (campaign_) return readResults(root_);
-  json r = readJsonOrNull((fs::path(root_) / "result.json").string());
-  if (r.is_object()) return {r};
+std::vector<TrialResult> ResultDirectory::finishedTrials() const {
+  if (campaign_) return readCampaignResults(root_).results;
+  if (auto r = readResultOrNothing((fs::path(root_) / "result.json").string())) return {*r};
   return {};
 }
 
@@ -77,8 +87,8 @@ std::optional<std::string> ResultDirectory::trialDir(const std::string& id) cons
   if (!validId(id)) return std::nullopt;
   if (!campaign_) {
     // The single trial is known by the id in its result.json (or its folder name).
-    const json r = readJsonOrNull((fs::path(root_) / "result.json").string());
-    const std::string own = r.is_object() ? r.value("trial", name()) : trial_id_.empty() ? name() : trial_id_;
+    const auto r = readResultOrNothing((fs::path(root_) / "result.json").string());
+    const std::string own = r ? r->trial : trial_id_.empty() ? name() : trial_id_;
     return id == own ? std::optional<std::string>(root_) : std::nullopt;
   }
   const fs::path trials = fs::path(root_) / "trials";

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/results/trial_result.h"
+
 namespace graspsim::viewer {
 
 class ResultDirectory {
@@ -27,8 +29,9 @@ class ResultDirectory {
 
   // {"kind", "name", "manifest", "summary"} (docs/http-api.md), re-read on every call.
   nlohmann::json campaign() const;
-  // Finished trials (result lines, or the single result.json); re-read on every call.
-  std::vector<nlohmann::json> finishedTrials() const;
+  // Finished trials (result lines, or the single result.json); re-read on every call. A bad
+  // results.jsonl line is an InputError naming it (a torn last line is skipped: still being written).
+  std::vector<TrialResult> finishedTrials() const;
   // The folder of trial `id`, if it exists (ids are [A-Za-z0-9_.-]+, not starting with a dot).
   std::optional<std::string> trialDir(const std::string& id) const;
   // A file of a trial by its role: "result", "plan", "recording", "scene", "report", "camera".
@@ -44,5 +47,7 @@ class ResultDirectory {
 
 // A JSON file, or null when it is missing or unreadable (the viewer shows what is there).
 nlohmann::json readJsonOrNull(const std::string& path);
+// A result.json read by the one result reader, or nothing when missing or unreadable.
+std::optional<TrialResult> readResultOrNothing(const std::string& path);
 
 }  // namespace graspsim::viewer

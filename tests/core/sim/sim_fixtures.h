@@ -7,6 +7,7 @@
 #include "core/io/scene_xml.h"
 #include "core/sensors/tactile_array.h"
 #include "core/sim/simulator.h"
+#include "core/sim/stepping_loop.h"
 
 namespace graspsim::testing {
 
@@ -25,7 +26,7 @@ struct ControlledRun {
   Simulator sim;
   PdController pd;
   TactileSystem tactile;
-  long control_every;
+  double control_period;  // [s]
 
   ControlledRun(SceneModelPtr model, const std::string& engine, double dt = 0.0005, double control_period = 0.001)
       : sim(model, [&] {
@@ -36,23 +37,14 @@ struct ControlledRun {
         }()),
         pd(PdController::forDevice(*model, model->device("sdh"), PdGains{}, control_period)),
         tactile(*model),
-        control_every(std::max(1L, std::lround(control_period / dt))) {
+        control_period(control_period) {
     pd.holdCurrent(sim.state());
   }
   // Runs for `seconds`; stops early on failure. `each_control` is called before efforts are computed.
   template <class F>
   bool run(double seconds, F each_control) {
-    const long steps = std::lround(seconds / sim.dt());
-    for (long i = 0; i < steps; ++i) {
-      if (sim.stepCount() % control_every == 0) {
-        each_control();
-        sim.jointEfforts().setZero();
-        pd.computeEfforts(sim.state(), sim.jointEfforts());
-      }
-      if (!sim.step()) return false;
-      tactile.update(sim.state(), sim.contacts(), sim.dt());
-    }
-    return true;
+    SteppingLoop loop(sim, pd, &tactile, LoopTiming{control_period, 0});
+    return loop.runSteps(std::lround(seconds / sim.dt()), [&](double) { each_control(); }) != LoopEnd::Failed;
   }
   bool run(double seconds) {
     return run(seconds, [] {});

@@ -1,0 +1,39 @@
+// summary.json: the per-case statistics and the per object x support mode x case outcomes.
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/durable_files.h"
+#include "grasp/campaign/summary_tables.h"
+
+namespace graspsim {
+
+namespace {
+
+using json = nlohmann::json;
+
+json statisticsToJson(const ResultStatistics& s) {
+  return {{"trials", s.trials}, {"successes", s.successes}, {"QF", s.qf}, {"QT", s.qt}, {"f_zero", s.f_zero},
+          {"t_zero", s.t_zero}, {"mean_epsilon", s.mean_epsilon}, {"outcomes", s.outcomes}};
+}
+
+json cellToJson(const TrialResult& r) {
+  return {{"outcome", outcomeName(r.outcome)}, {"f", qualityValue(r, &QualityRecord::f)},
+          {"t", qualityValue(r, &QualityRecord::t)}, {"epsilon", qualityValue(r, &QualityRecord::epsilon)},
+          {"trial", r.trial}};
+}
+
+}  // namespace
+
+void writeSummaryJson(const SummaryTables& t, const std::string& dir) {
+  json summary{{"trials", t.results.size()}, {"outcomes", t.outcomes}, {"cases", json::object()}, {"objects", json::array()}};
+  for (const auto& [c, s] : t.cases) summary["cases"][std::to_string(c)] = statisticsToJson(s);
+  for (const auto& [key, cases] : t.cells) {
+    json o{{"object", key.first}, {"support", key.second}, {"cases", json::object()}};
+    for (const auto& [c, r] : cases) o["cases"][std::to_string(c)] = cellToJson(*r);
+    summary["objects"].push_back(o);
+  }
+  writeFileAtomically((std::filesystem::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+}
+
+}  // namespace graspsim

@@ -1,0 +1,68 @@
+// summary.md, shaped like the seed's results: per case K of N, QF, QT and mean epsilon; then the
+// outcomes; then each object and support mode per case.
+#include <filesystem>
+#include <sstream>
+
+#include "core/io/durable_files.h"
+#include "grasp/campaign/summary_tables.h"
+#include "grasp/results/metric_text.h"
+
+namespace graspsim {
+
+namespace {
+
+void writeCaseTable(const SummaryTables& t, std::ostream& md) {
+  md << "| case | successes K of N | QF | QT | mean epsilon |\n| --- | --- | --- | --- | --- |\n";
+  for (const auto& [c, s] : t.cases)
+    md << "| " << c << " | " << s.successes << " of " << s.trials << " | " << metricText(s.qf) << " | " << metricText(s.qt)
+       << " | " << metricText(s.mean_epsilon) << " |\n";
+  for (const auto& [c, s] : t.cases) {
+    if (!s.f_zero && !s.t_zero) continue;
+    md << "\nCase " << c << ": " << s.f_zero << " successful grasp(s) with f = 0 and " << s.t_zero
+       << " with t = 0: held against gravity, but their contacts cannot resist every force (or torque) "
+          "direction, e.g. all fingers below a ball's equator, so f (t) is 0 and QF (QT) infinite by "
+          "definition (docs/quality.md).\n";
+  }
+}
+
+void writeOutcomeTable(const SummaryTables& t, std::ostream& md) {
+  md << "\n## Outcomes\n\n| outcome | trials |\n| --- | --- |\n";
+  for (const auto& [o, n] : t.outcomes) md << "| " << o << " | " << n << " |\n";
+}
+
+std::string cellText(const TrialResult& r) {
+  std::string text = outcomeName(r.outcome);
+  if (r.succeeded())
+    text += " (f " + metricText(qualityValue(r, &QualityRecord::f)) + ", t " + metricText(qualityValue(r, &QualityRecord::t)) + ")";
+  return text;
+}
+
+void writeObjectTable(const SummaryTables& t, std::ostream& md) {
+  md << "\n## Per object and support mode\n\n| object | support | ";
+  for (const auto& entry : t.cases) md << "case " << entry.first << " | ";
+  md << "\n| --- | --- | ";
+  for (size_t i = 0; i < t.cases.size(); ++i) md << "--- | ";
+  md << "\n";
+  for (const auto& [key, cases] : t.cells) {
+    md << "| " << key.first << " | " << key.second << " | ";
+    for (const auto& entry : t.cases) {
+      const auto it = cases.find(entry.first);
+      md << (it == cases.end() ? std::string() : cellText(*it->second)) << " | ";
+    }
+    md << "\n";
+  }
+}
+
+}  // namespace
+
+void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
+  std::ostringstream md;
+  md << "# Campaign summary\n\n" << t.results.size() << " trials. QF = sqrt(mean f^-2), QT = sqrt(mean t^-2), and the "
+     << "mean epsilon, over the K successful grasps (lower QF and QT are better); definitions in docs/quality.md.\n\n";
+  writeCaseTable(t, md);
+  writeOutcomeTable(t, md);
+  writeObjectTable(t, md);
+  writeFileAtomically((std::filesystem::path(dir) / "summary.md").string(), md.str());
+}
+
+}  // namespace graspsim

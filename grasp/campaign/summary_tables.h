@@ -1,0 +1,34 @@
+// A campaign's results grouped the way its summaries show them: per control case, and per
+// object x support mode x case. Built once from results.jsonl; each output (summary_json.cc,
+// summary_markdown.cc, gallery_html.cc, and the summary image in grasp/report) reads it.
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grasp/results/result_statistics.h"
+#include "grasp/results/trial_result.h"
+
+namespace graspsim {
+
+struct SummaryTables {
+  std::vector<TrialResult> results;                  // file order (finishing order)
+  std::map<std::string, int> outcomes;               // over every trial
+  std::map<int, ResultStatistics> cases;             // case id -> statistics of its trials
+  // (object, support) -> case id -> that trial (the last one when seeds repeat a cell)
+  std::map<std::pair<std::string, int>, std::map<int, const TrialResult*>> cells;
+};
+
+SummaryTables buildSummaryTables(std::vector<TrialResult> results);
+
+// The outputs, each written atomically into `dir`.
+void writeSummaryJson(const SummaryTables& tables, const std::string& dir);      // summary.json
+void writeSummaryMarkdown(const SummaryTables& tables, const std::string& dir);  // summary.md
+void writeGalleryHtml(const SummaryTables& tables, const std::string& dir);      // index.html
+
+// The after-hold quality's value, NaN for a trial without one.
+double qualityValue(const TrialResult& r, double QualityRecord::*field);
+
+}  // namespace graspsim
