@@ -73,3 +73,11 @@ endforeach()
 add_test(NAME cli.trial_block_without_friction_fails.bullet
          COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block --friction 0
                  --engine bullet --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_bullet)
+
+# Their result.json files are checked against the results schema (tests/results).
+set_tests_properties(cli.trial_block_succeeds.ode.case1 cli.trial_block_succeeds.ode.case2
+                     cli.trial_block_succeeds.bullet.case1 cli.trial_block_succeeds.bullet.case2
+                     cli.trial_block_without_grip_friction_fails.ode.case1 cli.trial_block_without_grip_friction_fails.ode.case2
+                     cli.trial_block_without_grip_friction_fails.bullet.case1 cli.trial_block_without_grip_friction_fails.bullet.case2
+                     cli.trial_block_without_friction_fails.bullet
+                     PROPERTIES FIXTURES_SETUP cli_trial_results)

@@ -33,4 +33,5 @@ fi
 [ "$(wc -l < "$work/k/results.jsonl")" -eq 4 ] || { echo "resume did not give exactly 4 results"; exit 1; }
 diff <(canon "$work/j1") <(canon "$work/k") || { echo "killed + resumed differs from an uninterrupted run"; exit 1; }
 grep -q "successes" "$work/k/summary.md" && [ -f "$work/k/index.html" ] || { echo "summary or gallery missing"; exit 1; }
+/usr/bin/python3 "$(dirname "$0")/../results/validate_results.py" "$work/j1" "$work/k" || { echo "results do not match the schema"; exit 1; }
 echo "campaign_resume: jobs 1 == jobs 2 == killed after $before and resumed (4 trials, $engine)"

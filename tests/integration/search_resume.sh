@@ -31,4 +31,5 @@ YAML
 if "$bin" search "$work/other.yaml" --out "$work/b" --resume --quiet > /dev/null 2>&1; then
   echo "resuming a different search must be refused"; exit 1
 fi
+/usr/bin/python3 "$(dirname "$0")/../results/validate_results.py" "$work/a" || { echo "results do not match the schema"; exit 1; }
 echo "search_resume: 4 evaluations, resumed after a torn line identically"
