@@ -1,14 +1,14 @@
 <?xml version="1.0"?>
 <!--
-  Schunk LWA3, 7 DOF, in the "lwa_extended" configuration (sdh-lwa3-facts.md section 3.1):
+  Schunk LWA3, 7 DOF, in the "lwa_extended" configuration (ROS URDF lwa_extended):
   spherical shoulder (j1 yaw, j2 pitch, j3 roll), elbow pitch j4, spherical wrist (j5 roll,
   j6 pitch, j7 roll). Link lengths: base to shoulder 0.30, upper arm 0.328, forearm 0.2765,
   wrist (j6) to flange 0.2374; all DH offsets a_i = 0. Limits: rolls +-6.25 rad, pitches
-  +-1.97 rad, 2 rad/s (URDF). Masses are the URDF's commented real values (section 3.2).
+  +-1.97 rad, 2 rad/s (URDF). Masses are the URDF's commented real values (ROS URDF).
 
   Frame convention differs from the URDF only in where zero is: at q = 0 the arm stands straight
   up along its base z. Links are kinematic (the arm is position controlled and stiff compared to
-  what it touches); geometry is cylinders and spheres of the module diameters (section 3.3).
+  what it touches); geometry is cylinders and spheres of the module diameters (URDF meshes).
   The flange frame lwa3_flange has z pointing out of the flange: mount the hand there.
 -->
 <graspsim name="lwa3">

@@ -1,8 +1,10 @@
 <?xml version="1.0"?>
 <!--
   Schunk Dextrous Hand (SDH), 7 DOF, with six Weiss DSA 9205-type tactile pads.
-  Sources and numbers: shared/reference/sdh-lwa3-facts.md (section 1 kinematics from the ROS URDF,
-  section 1.3 SDHLibrary limits, section 1.5 masses, section 2 pads, section 4 torques/materials).
+  Sources (public): kinematics and link masses from the ROS URDF (ipa320/schunk_modular_robotics,
+  schunk_description/urdf/sdh), joint limits and speeds from Schunk's SDHLibrary-CPP (sdh/sdh.cpp),
+  pad layout from the Weiss DSA 9205 pads as SDHLibrary (sdh/dsa.cpp) and RobWorkSim's SDH model
+  place them, torques and materials from RobWorkSim's SDH dynamics files. assets/README.md lists them.
 
   Frame sdh_palm: origin at the mounting face, z out of the palm along the fingers. The thumb sits
   on -x, the two rotating fingers on +x. Positive flexion closes every finger; each link's +x face

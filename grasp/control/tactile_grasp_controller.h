@@ -1,4 +1,4 @@
-// Online grasp control from tactile data (method.md Step 2): close the fingers (distal joints at
+// Online grasp control from tactile data (docs/method.md, Step 2): close the fingers (distal joints at
 // half the proximal speed), stop each finger at first touch until all three touched, then adjust
 // the finger tilts alpha_i >= 0 to minimise
 //     J(alpha) = b1 F(alpha)^2 + b2 T(alpha)^2 - b3 sum_i z_i alpha_i

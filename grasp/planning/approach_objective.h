@@ -1,4 +1,4 @@
-// The 2D approach objective f2D of method.md Step 1.5, evaluated on the cross-section of the
+// The 2D approach objective f2D of docs/method.md Step 1.5, evaluated on the cross-section of the
 // bounding volume at the touch height.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The region an unknown object must lie in, from its 2D blob and the height limits (method.md,
+// The region an unknown object must lie in, from its 2D blob and the height limits (docs/method.md,
 // Step 1.3): (a) the contour extruded from the table to zmax, or (b) the camera's view cone
 // through the contour, cut at zmax. Its cross-section at height h is the contour scaled towards
 // the camera's nadir by the factor 1 - h / camera height, so it leans towards the optical axis and

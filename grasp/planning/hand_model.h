@@ -32,7 +32,7 @@ struct HandNames {
 };
 
 // How the fingers close in the plan: from the pre-shape (proximal b_open, distal -b_open so the
-// distal link hangs vertically), proximal by +s and distal by +s * distal_ratio (method.md Step 2:
+// distal link hangs vertically), proximal by +s and distal by +s * distal_ratio (docs/method.md, Step 2:
 // distal joints at half the proximal speed).
 struct ClosingConfig {
   double b_open = -0.7;         // [rad] proximal pre-shape (negative opens outwards): wide, so the

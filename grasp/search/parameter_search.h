@@ -1,4 +1,4 @@
-// Stochastic search over the tactile controller's parameters (the seed's "next step", method.md
+// Stochastic search over the tactile controller's parameters (the seed's "next step", docs/method.md
 // Evaluation): start from a list of parameter sets, and every iteration perturb each set once and
 // keep the perturbation when it scores better (a (1+1) local search per set, steps shrinking per
 // iteration). A parameter set is scored by running a campaign with it (case 0: its b1 b2 b3 and

@@ -1,4 +1,4 @@
-// The object's support modes for trials (method.md "Evaluation": each object's three most
+// The object's support modes for trials (docs/method.md "Evaluation": each object's three most
 // probable resting poses, checked by letting it settle in the physics engine).
 #pragma once
 
