@@ -49,45 +49,65 @@ std::map<int, double> parseAssignments(const SceneModel& model, const std::vecto
   return out;
 }
 
-int runSim(const SimOptions& o) {
-  namespace fs = std::filesystem;
-  SceneModelPtr model = loadScene(o.scene);
-  const SceneModel& m = *model;
+void validateSimOptions(const SimOptions& o) {
   if (!(o.duration > 0 && o.duration <= 3600)) throw InputError(SourceLoc{"--duration", 0}, "must be in (0, 3600] s");
   if (!(o.record_rate > 0 && o.record_rate <= 10000)) throw InputError(SourceLoc{"--record-rate", 0}, "must be in (0, 10000] Hz");
   if (!(o.control_period >= o.dt && o.control_period <= 0.1))
     throw InputError(SourceLoc{"--control-period", 0}, "must be between dt and 0.1 s");
+}
+
+// PD on every joint that moves a rigid body; kinematic joints are commanded directly.
+PdController drivenJointsPd(const SceneModel& m) {
+  std::vector<int> driven;
+  for (const auto& d : m.devices)
+    for (int j : d.joints)
+      if (m.bodies[m.frames[m.joints[j].frame].body].kind == BodyKind::Rigid) driven.push_back(j);
+  return PdController(m, driven);
+}
+
+// One synchronous ramp over every --move joint, from its initial position to its target.
+struct JointRamp {
+  std::vector<int> joints;
+  SynchronousRamp ramp;
+};
+JointRamp rampFor(const SceneModel& m, const SimState& initial, const std::map<int, double>& moves) {
+  JointRamp r;
+  const Eigen::Index n = static_cast<Eigen::Index>(moves.size());
+  VecX q0(n), q1(n), vmax(n), amax(n);
+  Eigen::Index k = 0;
+  for (auto [j, v] : moves) {
+    r.joints.push_back(j);
+    q0[k] = initial.q[j];
+    q1[k] = v;
+    vmax[k] = m.joints[j].limits.velocity;
+    amax[k] = m.joints[j].limits.acceleration;
+    ++k;
+  }
+  if (n > 0) r.ramp = SynchronousRamp(q0, q1, vmax, amax);
+  return r;
+}
+
+int runSim(const SimOptions& o) {
+  namespace fs = std::filesystem;
+  validateSimOptions(o);
+  SceneModelPtr model = loadScene(o.scene);
+  const SceneModel& m = *model;
 
   SimState initial = makeInitialState(m);
   for (auto [j, v] : parseAssignments(m, o.set, "--set")) initial.q[j] = v;
   applyCouplings(m, initial);
   forwardKinematics(m, initial);
-  const auto moves = parseAssignments(m, o.move, "--move");
+  const JointRamp moves = rampFor(m, initial, parseAssignments(m, o.move, "--move"));
+  const std::vector<int>& moved = moves.joints;
+  const SynchronousRamp& ramp = moves.ramp;
 
   PhysicsConfig config;
   config.engine = o.engine;
   config.dt = o.dt;
   Simulator sim(model, config, initial);
   TactileSystem tactile(m);
-
-  // PD on every joint that moves a rigid body; kinematic joints are commanded directly.
-  std::vector<int> driven;
-  for (const auto& d : m.devices)
-    for (int j : d.joints)
-      if (m.bodies[m.frames[m.joints[j].frame].body].kind == BodyKind::Rigid) driven.push_back(j);
-  PdController pd(m, driven);
+  PdController pd = drivenJointsPd(m);
   pd.holdCurrent(sim.state());
-  // One synchronous ramp over every moved independent joint.
-  std::vector<int> moved;
-  VecX q0, q1, vmax, amax;
-  for (auto [j, v] : moves) {
-    moved.push_back(j);
-    q0.conservativeResize(q0.size() + 1), q0[q0.size() - 1] = initial.q[j];
-    q1.conservativeResize(q1.size() + 1), q1[q1.size() - 1] = v;
-    vmax.conservativeResize(vmax.size() + 1), vmax[vmax.size() - 1] = m.joints[j].limits.velocity;
-    amax.conservativeResize(amax.size() + 1), amax[amax.size() - 1] = m.joints[j].limits.acceleration;
-  }
-  const SynchronousRamp ramp = moved.empty() ? SynchronousRamp() : SynchronousRamp(q0, q1, vmax, amax);
 
   fs::create_directories(o.out);
   nlohmann::json meta{{"command", "sim"}, {"scene", o.scene}, {"dt", o.dt}, {"control_period", o.control_period}};
