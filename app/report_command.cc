@@ -5,11 +5,12 @@
 #include <iostream>
 #include <memory>
 
-#include "core/common/error.h"
-#include "render/png_io.h"
-#include "render/report/campaign_summary.h"
-#include "render/report/trial_report.h"
 #include "app/commands.h"
+#include "core/common/error.h"
+#include "grasp/report/campaign_summary.h"
+#include "grasp/report/trial_report.h"
+#include "grasp/results/results_file.h"
+#include "render/png_io.h"
 
 namespace graspsim::cli {
 
@@ -26,27 +27,29 @@ int runSummary(const ReportArgs& a) {
   const fs::path results = fs::path(a.dir) / "results.jsonl";
   if (!fs::exists(results))
     throw InputError(SourceLoc{results.string(), 0}, "no results.jsonl: --summary needs a campaign directory");
-  const auto lines = render::report::readResultsJsonl(results.string());
+  const ResultsFile file = readResultsFile(results.string());
+  if (!file.torn_last_line.empty()) std::cerr << file.torn_last_line << "\n";
   const std::string out = a.out.empty() ? (fs::path(a.dir) / "summary.png").string() : a.out;
   const render::ImageRGB8 image =
-      render::report::composeCampaignSummary(lines, "Campaign " + fs::path(a.dir).filename().string());
+      report::composeCampaignSummary(file.results, "Campaign " + fs::path(a.dir).filename().string());
   render::writePng(out, image);
-  std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", " << lines.size() << " trials)\n";
+  std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", " << file.results.size()
+            << " trials)\n";
   return 0;
 }
 
 int runTrialReport(const ReportArgs& a) {
   if (fs::exists(fs::path(a.dir) / "results.jsonl") && !fs::exists(fs::path(a.dir) / "result.json"))
     throw InputError(SourceLoc{a.dir, 0}, "a campaign directory (results.jsonl): use --summary, or give one trial's folder");
-  render::report::ReportOptions options;
+  report::ReportOptions options;
   options.asset_dir = assetDir();
   options.snapshots = !a.no_3d;
   options.strict = true;  // a damaged file is named, not drawn around
-  const render::report::TrialReport report = render::report::buildTrialReport(a.dir, options);
+  const report::TrialReport trial_report = report::buildTrialReport(a.dir, options);
   const std::string out = a.out.empty() ? (fs::path(a.dir) / "report.png").string() : a.out;
-  render::writePng(out, report.image);
-  std::cout << "wrote " << out << " (" << report.image.width << "x" << report.image.height << ")\n";
-  for (const auto& note : report.notes) std::cout << "  not available: " << note << "\n";
+  render::writePng(out, trial_report.image);
+  std::cout << "wrote " << out << " (" << trial_report.image.width << "x" << trial_report.image.height << ")\n";
+  for (const auto& note : trial_report.notes) std::cout << "  not available: " << note << "\n";
   return 0;
 }
 

@@ -1,21 +1,20 @@
-#include "render/report/campaign_summary.h"
+#include "grasp/report/campaign_summary.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstdlib>
 #include <map>
 #include <set>
 
-#include "core/common/error.h"
-#include "render/report/colormap.h"
-#include "render/report/gui_widgets.h"
-#include "render/report/imgui_offscreen.h"
-#include "render/report/trial_data.h"
-#include "render/report/trial_panels.h"
+#include "grasp/report/trial_panels.h"
+#include "render/gui/colormap.h"
+#include "render/gui/gui_widgets.h"
+#include "render/gui/imgui_offscreen.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
-using json = nlohmann::json;
+using namespace render::gui;
+using render::Rgb8;
 
 namespace {
 
@@ -24,7 +23,7 @@ constexpr int kCellW = 124, kCellH = 64, kLabelW = 170, kMargin = 16, kHeaderH =
 constexpr ImU32 kInk = IM_COL32(26, 28, 33, 255);
 constexpr ImU32 kMuted = IM_COL32(115, 119, 126, 255);
 
-// Sorts "2" before "10" (support modes and cases are usually numbers), text after numbers.
+// Sorts "2" before "10" (object names may be numbers), text after numbers.
 struct NaturalLess {
   bool operator()(const std::string& a, const std::string& b) const {
     char* ea = nullptr;
@@ -37,36 +36,75 @@ struct NaturalLess {
   }
 };
 
-struct Stats {
-  int trials = 0, successes = 0;
-  double eps = 0, f = 0, t = 0;
-  int n_eps = 0, n_f = 0, n_t = 0;
-  void add(const json& r) {
-    ++trials;
-    if (jsonString(r, "outcome").value_or("") == "success") ++successes;
-    const json m = r.is_object() && r.contains("metrics") ? r["metrics"] : json();
-    if (auto v = jsonNumber(m, "epsilon")) eps += *v, ++n_eps;
-    if (auto v = jsonNumber(m, "f")) f += *v, ++n_f;
-    if (auto v = jsonNumber(m, "t")) t += *v, ++n_t;
-  }
-  double rate() const { return trials ? double(successes) / trials : NAN; }
+using Column = std::pair<int, int>;  // (support mode, case)
+
+// The results grouped into the table: rows = objects, columns = (support, case); the last row
+// and the last column are the totals. stats[i][j] for i <= rows.size(), j <= cols.size().
+struct SummaryGrid {
+  std::vector<std::string> rows;
+  std::vector<Column> cols;
+  std::vector<std::vector<ResultStatistics>> stats;
+  std::set<std::string> engines;
+  int nrow() const { return int(rows.size()); }
+  int ncol() const { return int(cols.size()); }
+  const ResultStatistics& all() const { return stats[rows.size()][cols.size()]; }
 };
 
-using Column = std::pair<std::string, std::string>;  // (support, case)
+std::string rowName(const TrialResult& r) { return r.object.empty() ? "?" : r.object; }
 
-struct ColumnLess {
-  bool operator()(const Column& a, const Column& b) const {
-    NaturalLess less;
-    if (a.first != b.first) return less(a.first, b.first);
-    return less(a.second, b.second);
+SummaryGrid groupResults(const std::vector<TrialResult>& results) {
+  std::set<std::string, NaturalLess> objects;
+  std::set<Column> columns;
+  SummaryGrid g;
+  for (const TrialResult& r : results) {
+    objects.insert(rowName(r));
+    columns.insert({r.support, r.case_id});
+    if (!r.engine.empty()) g.engines.insert(r.engine);
   }
-};
+  g.rows.assign(objects.begin(), objects.end());
+  g.cols.assign(columns.begin(), columns.end());
+  std::vector<std::vector<std::vector<const TrialResult*>>> buckets(
+      g.rows.size() + 1, std::vector<std::vector<const TrialResult*>>(g.cols.size() + 1));
+  for (const TrialResult& r : results) {
+    const int i = int(std::lower_bound(g.rows.begin(), g.rows.end(), rowName(r), NaturalLess()) - g.rows.begin());
+    const int j = int(std::lower_bound(g.cols.begin(), g.cols.end(), Column{r.support, r.case_id}) - g.cols.begin());
+    for (int row : {i, g.nrow()})
+      for (int col : {j, g.ncol()}) buckets[row][col].push_back(&r);
+  }
+  g.stats.resize(buckets.size());
+  for (size_t i = 0; i < buckets.size(); ++i)
+    for (const auto& bucket : buckets[i]) g.stats[i].push_back(summarizeResults(bucket));
+  return g;
+}
 
-std::string mean(double sum, int n, const char* fmt) { return n ? format(fmt, sum / n) : std::string("n/a"); }
+PixelRect cellRect(int row, int col) {
+  return PixelRect{kMargin + kLabelW + col * kCellW, kHeaderH + kColumnHeadH + row * kCellH, kCellW, kCellH};
+}
 
-void drawCell(ImDrawList* draw, const GuiFonts& fonts, const PixelRect& r, const Stats& s, bool total) {
+std::vector<SummaryCell> summaryCells(const SummaryGrid& g) {
+  std::vector<SummaryCell> cells;
+  for (int i = 0; i <= g.nrow(); ++i)
+    for (int j = 0; j <= g.ncol(); ++j) {
+      SummaryCell c;
+      if (i < g.nrow()) c.object = g.rows[i];
+      if (j < g.ncol()) c.support = g.cols[j].first, c.case_id = g.cols[j].second;
+      c.stats = g.stats[i][j];
+      c.rect = cellRect(i, j);
+      cells.push_back(c);
+    }
+  return cells;
+}
+
+// A statistic for a cell: "n/a" for NaN (no successful grasp with a quality), ∞ for infinity.
+std::string statText(const GuiFonts& fonts, double v) {
+  if (std::isnan(v)) return "n/a";
+  if (std::isinf(v)) return fonts.label("∞", "inf");
+  return format("%.3g", v);
+}
+
+void drawCell(ImDrawList* draw, const GuiFonts& fonts, const PixelRect& r, const ResultStatistics& s, bool total) {
   const ImVec2 p0(float(r.x), float(r.y)), p1(float(r.right()), float(r.bottom()));
-  const Rgb8 bg = s.trials ? rateColour(s.rate()) : Rgb8{236, 237, 240};
+  const Rgb8 bg = s.trials ? rateColour(s.successRate()) : Rgb8{236, 237, 240};
   draw->AddRectFilled(p0, p1, colourU32(bg));
   draw->AddRect(p0, p1, total ? IM_COL32(60, 62, 66, 255) : IM_COL32(255, 255, 255, 255), 0, 0, total ? 1.5f : 2.0f);
   if (!s.trials) {
@@ -76,167 +114,111 @@ void drawCell(ImDrawList* draw, const GuiFonts& fonts, const PixelRect& r, const
   const ImU32 ink = colourU32(contrastingText(bg));
   const float cx = 0.5f * (p0.x + p1.x);
   drawTextCentred(draw, fonts.bold, ImVec2(cx, p0.y + 5), ink,
-                  format("%d/%d  %.0f%%", s.successes, s.trials, 100 * s.rate()));
+                  format("%d/%d  %.0f%%", s.successes, s.trials, 100 * s.successRate()));
   drawTextCentred(draw, fonts.small, ImVec2(cx, p0.y + 25), ink,
-                  std::string(fonts.label("ε ", "eps ")) + mean(s.eps, s.n_eps, "%.3g"));
+                  std::string(fonts.label("ε ", "eps ")) + statText(fonts, s.mean_epsilon));
   drawTextCentred(draw, fonts.small, ImVec2(cx, p0.y + 42), ink,
-                  "f " + mean(s.f, s.n_f, "%.3g") + "   t " + mean(s.t, s.n_t, "%.3g"));
+                  "QF " + statText(fonts, s.qf) + "   QT " + statText(fonts, s.qt));
+}
+
+// Title, the totals line (trials, successes, engines) and the outcome counts as coloured chips.
+void drawSummaryHeader(ImDrawList* draw, const GuiFonts& fonts, const SummaryGrid& g, const std::string& title) {
+  const ResultStatistics& all = g.all();
+  const std::string heading = title.empty() ? "Campaign summary" : title;
+  draw->AddText(fonts.title, fonts.title->FontSize, ImVec2(kMargin, 12), kInk, heading.c_str());
+  std::string line = format("%d trial%s, %d success%s", all.trials, all.trials == 1 ? "" : "s", all.successes,
+                            all.successes == 1 ? "" : "es");
+  if (all.trials) line += format(" (%.0f%%)", 100 * all.successRate());
+  std::string engine_list;
+  for (const auto& e : g.engines) engine_list += (engine_list.empty() ? "" : ", ") + e;
+  line += "   engine: " + (engine_list.empty() ? std::string("n/a") : engine_list);
+  draw->AddText(fonts.regular, fonts.regular->FontSize, ImVec2(kMargin, 42), kInk, line.c_str());
+  float cx = kMargin;
+  for (const auto& [outcome, count] : all.outcomes) {
+    const std::string chip = format("%s %d", withSpaces(outcome).c_str(), count);
+    const float w = fonts.small->CalcTextSizeA(fonts.small->FontSize, FLT_MAX, 0, chip.c_str()).x + 16;
+    draw->AddRectFilled(ImVec2(cx, 68), ImVec2(cx + w, 90), colourU32(outcomeColour(parseOutcome(outcome))), 4);
+    draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(cx + 8, 72), IM_COL32(255, 255, 255, 255), chip.c_str());
+    cx += w + 8;
+  }
+}
+
+// Column heads (a support mode spans its cases) and row labels.
+void drawTableHeads(ImDrawList* draw, const GuiFonts& fonts, const SummaryGrid& g) {
+  const float head_y = kHeaderH;
+  for (int j = 0; j < g.ncol(); ++j) {
+    const PixelRect r = cellRect(0, j);
+    if (j == 0 || g.cols[j - 1].first != g.cols[j].first) {
+      int span = 1;
+      while (j + span < g.ncol() && g.cols[j + span].first == g.cols[j].first) ++span;
+      const float xa = float(r.x), xb = float(r.x + span * kCellW);
+      drawTextCentred(draw, fonts.bold, ImVec2(0.5f * (xa + xb), head_y), kInk, format("support %d", g.cols[j].first));
+      draw->AddLine(ImVec2(xa + 4, head_y + 20), ImVec2(xb - 4, head_y + 20), IM_COL32(150, 153, 160, 255));
+    }
+    drawTextCentred(draw, fonts.regular, ImVec2(r.x + 0.5f * kCellW, head_y + 24), kInk,
+                    format("case %d", g.cols[j].second));
+  }
+  const PixelRect tr = cellRect(0, g.ncol());
+  drawTextCentred(draw, fonts.bold, ImVec2(tr.x + 0.5f * kCellW, head_y + 12), kInk, "all");
+  for (int i = 0; i <= g.nrow(); ++i) {
+    const PixelRect r = cellRect(i, 0);
+    const std::string label = i < g.nrow() ? g.rows[i] : "all objects";
+    draw->AddText(i < g.nrow() ? fonts.regular : fonts.bold, fonts.regular->FontSize,
+                  ImVec2(float(kMargin + 4), r.y + 0.5f * kCellH - 0.5f * fonts.regular->FontSize), kInk, label.c_str());
+  }
+}
+
+// The success colour scale and what the numbers are, under the table.
+void drawSummaryLegend(ImDrawList* draw, const GuiFonts& fonts, const SummaryGrid& g, int width) {
+  const float ly = float(cellRect(g.nrow() + 1, 0).y + 16);
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly), kInk, "success rate");
+  for (int k = 0; k < 200; ++k)
+    draw->AddRectFilled(ImVec2(kMargin + 90 + k, ly), ImVec2(kMargin + 91 + k, ly + 14), colourU32(rateColour(k / 199.0)));
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 90, ly + 16), kInk, "0%");
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 268, ly + 16), kInk, "100%");
+  const char* explain = fonts.label(
+      "Cells: successes / trials and the success rate; over the successful grasps, after the hold: mean ε "
+      "(Ferrari–Canny, L1), QF = √(mean 1/f²) and QT = √(mean 1/t²), lower is better (f, t: force- and "
+      "torque-space depth; docs/quality.md). Framed cells are totals.",
+      "Cells: successes / trials and the success rate; over the successful grasps, after the hold: mean eps "
+      "(Ferrari-Canny, L1), QF = sqrt(mean 1/f^2) and QT = sqrt(mean 1/t^2), lower is better (f, t: force- and "
+      "torque-space depth; docs/quality.md). Framed cells are totals.");
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly + 36), kMuted, explain, nullptr,
+                float(width - 2 * kMargin));
+}
+
+void drawSummary(const GuiFonts& fonts, const SummaryGrid& g, const std::string& title, int width, int height) {
+  beginPanel(fonts, "", "summary", PixelRect{0, 0, width, height});
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  drawSummaryHeader(draw, fonts, g, title);
+  if (g.all().trials == 0) {
+    drawTextCentred(draw, fonts.bold, ImVec2(0.5f * width, 0.5f * height), kMuted, "no results yet", true);
+  } else {
+    drawTableHeads(draw, fonts, g);
+    for (int i = 0; i <= g.nrow(); ++i)
+      for (int j = 0; j <= g.ncol(); ++j)
+        drawCell(draw, fonts, cellRect(i, j), g.stats[i][j], i == g.nrow() || j == g.ncol());
+    drawSummaryLegend(draw, fonts, g, width);
+  }
+  endPanel();
 }
 
 }  // namespace
 
-CampaignSummary buildCampaignSummary(const std::vector<json>& results, const std::string& title) {
-  std::set<std::string, NaturalLess> objects;
-  std::set<Column, ColumnLess> columns;
-  std::map<std::string, std::map<Column, Stats, ColumnLess>> cells;
-  std::map<std::string, Stats> per_object;
-  std::map<Column, Stats, ColumnLess> per_column;
-  std::map<std::string, int> outcomes;
-  std::set<std::string> engines;
-  Stats all;
-  for (const json& r : results) {
-    const std::string object = jsonString(r, "object").value_or("?");
-    const Column c{jsonString(r, "support").value_or("?"), jsonString(r, "case").value_or("?")};
-    objects.insert(object);
-    columns.insert(c);
-    cells[object][c].add(r);
-    per_object[object].add(r);
-    per_column[c].add(r);
-    all.add(r);
-    ++outcomes[jsonString(r, "outcome").value_or("unknown")];
-    if (auto e = jsonString(r, "engine")) engines.insert(*e);
-  }
-
-  const int ncol = int(columns.size()), nrow = int(objects.size());
-  const int table_w = kLabelW + (ncol + 1) * kCellW, table_h = kColumnHeadH + (nrow + 1) * kCellH;
+CampaignSummary buildCampaignSummary(const std::vector<TrialResult>& results, const std::string& title) {
+  const SummaryGrid grid = groupResults(results);
+  const int table_w = kLabelW + (grid.ncol() + 1) * kCellW, table_h = kColumnHeadH + (grid.nrow() + 1) * kCellH;
   const int width = std::clamp(2 * kMargin + table_w, 900, 16000);
   const int height = std::clamp(kHeaderH + table_h + kLegendH + 2 * kMargin, 400, 16000);
-
   CampaignSummary out;
-  const int x0 = kMargin, y0 = kHeaderH + kColumnHeadH;
-  std::vector<Column> cols(columns.begin(), columns.end());
-  std::vector<std::string> rows(objects.begin(), objects.end());
-  auto cellRect = [&](int row, int col) {
-    return PixelRect{x0 + kLabelW + col * kCellW, y0 + row * kCellH, kCellW, kCellH};
-  };
-  for (int i = 0; i < nrow; ++i) {
-    for (int j = 0; j < ncol; ++j) {
-      const Stats& s = cells[rows[i]][cols[j]];
-      out.cells.push_back({rows[i], cols[j].first, cols[j].second, s.trials, s.successes, cellRect(i, j)});
-    }
-    const Stats& s = per_object[rows[i]];
-    out.cells.push_back({rows[i], "", "", s.trials, s.successes, cellRect(i, ncol)});
-  }
-  for (int j = 0; j < ncol; ++j) {
-    const Stats& s = per_column[cols[j]];
-    out.cells.push_back({"", cols[j].first, cols[j].second, s.trials, s.successes, cellRect(nrow, j)});
-  }
-  out.cells.push_back({"", "", "", all.trials, all.successes, cellRect(nrow, ncol)});
-
+  out.cells = summaryCells(grid);
   OffscreenGui gui(width, height);
-  const GuiFonts& fonts = gui.fonts();
-  out.image = gui.draw([&] {
-    beginPanel(fonts, "", "summary", PixelRect{0, 0, width, height});
-    ImDrawList* draw = ImGui::GetWindowDrawList();
-    const std::string heading = title.empty() ? "Campaign summary" : title;
-    draw->AddText(fonts.title, fonts.title->FontSize, ImVec2(kMargin, 12), kInk, heading.c_str());
-    std::string line = format("%d trial%s, %d success%s", all.trials, all.trials == 1 ? "" : "s", all.successes,
-                              all.successes == 1 ? "" : "es");
-    if (all.trials) line += format(" (%.0f%%)", 100 * all.rate());
-    std::string engine_list;
-    for (const auto& e : engines) engine_list += (engine_list.empty() ? "" : ", ") + e;
-    line += "   engine: " + (engine_list.empty() ? std::string("n/a") : engine_list);
-    draw->AddText(fonts.regular, fonts.regular->FontSize, ImVec2(kMargin, 42), kInk, line.c_str());
-    // Outcome counts as coloured chips.
-    float cx = kMargin;
-    for (const auto& [outcome, count] : outcomes) {
-      const std::string chip = format("%s %d", outcomeLabel(outcome).c_str(), count);
-      const float w = fonts.small->CalcTextSizeA(fonts.small->FontSize, FLT_MAX, 0, chip.c_str()).x + 16;
-      draw->AddRectFilled(ImVec2(cx, 68), ImVec2(cx + w, 90), colourU32(outcomeColour(outcome)), 4);
-      draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(cx + 8, 72), IM_COL32(255, 255, 255, 255), chip.c_str());
-      cx += w + 8;
-    }
-    if (results.empty()) {
-      drawTextCentred(draw, fonts.bold, ImVec2(0.5f * width, 0.5f * height), kMuted, "no results yet", true);
-      endPanel();
-      return;
-    }
-    // Column heads: support mode spans its cases.
-    const float head_y = kHeaderH;
-    for (int j = 0; j < ncol; ++j) {
-      const PixelRect r = cellRect(0, j);
-      const bool first_of_support = j == 0 || cols[j - 1].first != cols[j].first;
-      if (first_of_support) {
-        int span = 1;
-        while (j + span < ncol && cols[j + span].first == cols[j].first) ++span;
-        const float xa = float(r.x), xb = float(r.x + span * kCellW);
-        drawTextCentred(draw, fonts.bold, ImVec2(0.5f * (xa + xb), head_y), kInk, "support " + cols[j].first);
-        draw->AddLine(ImVec2(xa + 4, head_y + 20), ImVec2(xb - 4, head_y + 20), IM_COL32(150, 153, 160, 255));
-      }
-      drawTextCentred(draw, fonts.regular, ImVec2(r.x + 0.5f * kCellW, head_y + 24), kInk, "case " + cols[j].second);
-    }
-    const PixelRect tr = cellRect(0, ncol);
-    drawTextCentred(draw, fonts.bold, ImVec2(tr.x + 0.5f * kCellW, head_y + 12), kInk, "all");
-    for (int i = 0; i <= nrow; ++i) {
-      const PixelRect r = cellRect(i, 0);
-      const std::string label = i < nrow ? rows[i] : "all objects";
-      draw->AddText(i < nrow ? fonts.regular : fonts.bold, fonts.regular->FontSize,
-                    ImVec2(float(x0 + 4), r.y + 0.5f * kCellH - 0.5f * fonts.regular->FontSize), kInk, label.c_str());
-    }
-    for (int i = 0; i < nrow; ++i) {
-      for (int j = 0; j < ncol; ++j) drawCell(draw, fonts, cellRect(i, j), cells[rows[i]][cols[j]], false);
-      drawCell(draw, fonts, cellRect(i, ncol), per_object[rows[i]], true);
-    }
-    for (int j = 0; j < ncol; ++j) drawCell(draw, fonts, cellRect(nrow, j), per_column[cols[j]], true);
-    drawCell(draw, fonts, cellRect(nrow, ncol), all, true);
-
-    // Legend: the success colour scale and what the numbers are.
-    const float ly = float(y0 + (nrow + 1) * kCellH + 16);
-    draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly), kInk, "success rate");
-    for (int k = 0; k < 200; ++k)
-      draw->AddRectFilled(ImVec2(kMargin + 90 + k, ly), ImVec2(kMargin + 91 + k, ly + 14), colourU32(rateColour(k / 199.0)));
-    draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 90, ly + 16), kInk, "0%");
-    draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 268, ly + 16), kInk, "100%");
-    const char* explain = fonts.label(
-        "Cells: successes / trials and the success rate; mean ε (Ferrari–Canny, L1), f (force-space depth) and t "
-        "(torque-space depth) over the trials that report them. Framed cells are totals.",
-        "Cells: successes / trials and the success rate; mean eps (Ferrari-Canny, L1), f (force-space depth) and t "
-        "(torque-space depth) over the trials that report them. Framed cells are totals.");
-    draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly + 36), kMuted, explain, nullptr,
-                  float(width - 2 * kMargin));
-    endPanel();
-  });
+  out.image = gui.draw([&] { drawSummary(gui.fonts(), grid, title, width, height); });
   return out;
 }
 
-ImageRGB8 composeCampaignSummary(const std::vector<json>& results, const std::string& title) {
+render::ImageRGB8 composeCampaignSummary(const std::vector<TrialResult>& results, const std::string& title) {
   return buildCampaignSummary(results, title).image;
 }
 
-std::vector<json> readResultsJsonl(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open results file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::vector<json> out;
-  size_t start = 0;
-  int line = 0;
-  while (start < text.size()) {
-    ++line;
-    const size_t end = text.find('\n', start);
-    const bool last_unterminated = end == std::string::npos;
-    const std::string s = text.substr(start, last_unterminated ? std::string::npos : end - start);
-    start = last_unterminated ? text.size() : end + 1;
-    if (s.find_first_not_of(" \t\r") == std::string::npos) continue;
-    try {
-      json j = json::parse(s);
-      if (!j.is_object()) throw InputError(SourceLoc{path, line}, "expected one JSON object per line");
-      out.push_back(std::move(j));
-    } catch (const json::exception& e) {
-      if (last_unterminated) break;  // a line still being written
-      throw InputError(SourceLoc{path, line}, std::string("malformed JSON: ") + e.what());
-    }
-  }
-  return out;
-}
-
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

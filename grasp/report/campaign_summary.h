@@ -1,36 +1,36 @@
 // The campaign summary image: success rate and grasp quality per object x support mode x case,
-// as a colour-coded table with totals, from the trials' result objects (results.jsonl lines;
-// fields as in result.json: object, support, case, outcome, metrics.{epsilon, f, t}).
+// as a colour-coded table with totals, from the trials' typed results (grasp/results/). Every
+// number in it is a ResultStatistics of summarizeResults: K of N, mean epsilon, QF and QT over
+// the successful grasps, as in summary.json.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "grasp/report/report_layout.h"
+#include "grasp/results/result_statistics.h"
+#include "grasp/results/trial_result.h"
 #include "render/image.h"
-#include "render/report/report_layout.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 struct SummaryCell {
-  std::string object, support, case_id;  // "" in a total: all supports / cases (or all objects)
-  int trials = 0, successes = 0;
-  PixelRect rect;                        // where the cell is in the image
+  std::string object;                   // "" in a total over all objects
+  std::optional<int> support, case_id;  // none in a total over all support modes and cases
+  ResultStatistics stats;               // of the cell's trials
+  PixelRect rect;                       // where the cell is in the image
 };
 
 struct CampaignSummary {
-  ImageRGB8 image;  // at least 900 x 400; grows with the number of objects and columns
+  render::ImageRGB8 image;         // at least 900 x 400; grows with the number of objects and columns
   std::vector<SummaryCell> cells;  // per object x (support, case), then the totals
 };
 
-// Results without "object" count under "?"; any other missing field is shown as n/a. Throws
-// std::runtime_error when no GL context can be made. Thread-safe like the trial report.
-CampaignSummary buildCampaignSummary(const std::vector<nlohmann::json>& results, const std::string& title = "");
-ImageRGB8 composeCampaignSummary(const std::vector<nlohmann::json>& results, const std::string& title = "");
+// Results with an empty object name count under "?". Throws std::runtime_error when no GL
+// context can be made. Thread-safe like the trial report. The same results in any order give the
+// same pixels (summarizeResults orders by trial id).
+CampaignSummary buildCampaignSummary(const std::vector<TrialResult>& results, const std::string& title = "");
+render::ImageRGB8 composeCampaignSummary(const std::vector<TrialResult>& results, const std::string& title = "");
 
-// The objects of a results.jsonl file (one JSON object per line; blank lines skipped). A bad line
-// is an InputError naming file:line; a truncated last line (a campaign still writing) is skipped.
-std::vector<nlohmann::json> readResultsJsonl(const std::string& path);
-
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

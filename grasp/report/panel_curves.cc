@@ -3,13 +3,15 @@
 #include <cmath>
 
 #include "core/common/math.h"
-#include "render/report/colormap.h"
-#include "render/report/gui_widgets.h"
-#include "render/report/plot.h"
-#include "render/report/trial_panels.h"
+#include "grasp/report/trial_panels.h"
+#include "render/gui/colormap.h"
+#include "render/gui/gui_widgets.h"
+#include "render/gui/plot.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
+using namespace render::gui;
+using render::Rgb8;
 using json = nlohmann::json;
 
 namespace {
@@ -104,4 +106,4 @@ void drawCurvesPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialDa
   endPanel();
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

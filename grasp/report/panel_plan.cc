@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/report/axis_ticks.h"
-#include "render/report/gui_widgets.h"
-#include "render/report/trial_panels.h"
+#include "grasp/report/trial_panels.h"
+#include "render/gui/axis_ticks.h"
+#include "render/gui/gui_widgets.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
+using namespace render::gui;
+using render::Rgb8;
 using json = nlohmann::json;
 
 const char* const kFingerNames[3] = {"f1", "f2", "thumb"};
@@ -98,6 +100,115 @@ void drawFingers(ImDrawList* draw, const TopMap& map, const json& fingers, bool 
   }
 }
 
+// The contour and the chosen fingers' paths fill the area (rejected candidates may lie outside).
+TopMap fitTopMap(const std::vector<std::pair<double, double>>& contour, const json& chosen, ImVec2 area0,
+                 ImVec2 area1) {
+  std::vector<std::pair<double, double>> pts = contour;
+  if (chosen.is_object()) addPoints(chosen.value("fingers", json()), pts, true);
+  if (pts.empty()) pts.push_back({0, 0});
+  double x0 = pts[0].first, x1 = x0, y0 = pts[0].second, y1 = y0;
+  for (const auto& [x, y] : pts) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  TopMap map;
+  map.cx = 0.5 * (x0 + x1);
+  map.cy = 0.5 * (y0 + y1);
+  map.scale = 0.88 * std::min((area1.x - area0.x) / std::max(0.02, x1 - x0), (area1.y - area0.y) / std::max(0.02, y1 - y0));
+  map.centre = (area0 + area1) * 0.5f;
+  return map;
+}
+
+// A light grid every niceStep, in metres of the table frame.
+void drawTableGrid(ImDrawList* draw, const TopMap& map, ImVec2 area0, ImVec2 area1) {
+  const double half_w = 0.5 * (area1.x - area0.x) / map.scale, half_h = 0.5 * (area1.y - area0.y) / map.scale;
+  const double grid = niceStep(0, 2 * half_w, 8);
+  for (double gx : niceTicks(map.cx - half_w, map.cx + half_w, int(2 * half_w / grid)))
+    draw->AddLine(ImVec2(map(gx, 0).x, area0.y), ImVec2(map(gx, 0).x, area1.y), IM_COL32(232, 234, 238, 255));
+  for (double gy : niceTicks(map.cy - half_h, map.cy + half_h, int(2 * half_h / grid)))
+    draw->AddLine(ImVec2(area0.x, map(0, gy).y), ImVec2(area1.x, map(0, gy).y), IM_COL32(232, 234, 238, 255));
+}
+
+void drawContour(ImDrawList* draw, const TopMap& map, const std::vector<std::pair<double, double>>& contour) {
+  if (contour.size() < 3) return;
+  std::vector<ImVec2> poly;
+  for (const auto& [x, y] : contour) poly.push_back(map(x, y));
+  if (isConvex(poly)) draw->AddConvexPolyFilled(poly.data(), int(poly.size()), IM_COL32(170, 200, 235, 110));
+  draw->AddPolyline(poly.data(), int(poly.size()), IM_COL32(40, 90, 160, 255), ImDrawFlags_Closed, 2.0f);
+}
+
+// Up to three rejected candidates in grey (drawn under the chosen one); one legend line each.
+std::vector<std::string> drawRejected(ImDrawList* draw, const TopMap& map, const json& rejected) {
+  std::vector<std::string> lines;
+  if (!rejected.is_array()) return lines;
+  for (size_t k = 0; k < rejected.size() && k < 3; ++k) {
+    drawFingers(draw, map, rejected[k].value("fingers", json()), false);
+    std::string line = format("#%zu %s", k + 1, withSpaces(rejected[k].value("status", std::string("?"))).c_str());
+    if (auto f = jsonNumber(rejected[k], "f2d")) line += format(" (f2D %.3g)", *f);
+    const std::string detail = rejected[k].value("detail", std::string());
+    if (!detail.empty()) line += ": " + detail;
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+// The chosen approach's fingers and a cross at the hand centre.
+void drawChosen(ImDrawList* draw, const TopMap& map, const json& chosen) {
+  if (!chosen.is_object()) return;
+  drawFingers(draw, map, chosen.value("fingers", json()), true);
+  const auto x = jsonNumber(chosen, "x"), y = jsonNumber(chosen, "y");
+  if (!x || !y) return;
+  const ImVec2 c = map(*x, *y);
+  draw->AddLine(c - ImVec2(7, 0), c + ImVec2(7, 0), kInk, 1.5f);
+  draw->AddLine(c - ImVec2(0, 7), c + ImVec2(0, 7), kInk, 1.5f);
+}
+
+// A round-length scale bar at the bottom left, the x and y axes at the bottom right.
+void drawScaleAndAxes(ImDrawList* draw, const GuiFonts& fonts, const TopMap& map, ImVec2 area0, ImVec2 area1) {
+  const double bar = niceStep(0, 0.25 * (area1.x - area0.x) / map.scale, 1);
+  const ImVec2 s0 = area0 + ImVec2(14, area1.y - area0.y - 16), s1 = s0 + ImVec2(float(bar * map.scale), 0);
+  draw->AddLine(s0, s1, kInk, 2.0f);
+  draw->AddLine(s0 - ImVec2(0, 4), s0 + ImVec2(0, 4), kInk, 1.5f);
+  draw->AddLine(s1 - ImVec2(0, 4), s1 + ImVec2(0, 4), kInk, 1.5f);
+  const std::string bar_label = bar >= 0.01 ? format("%g cm", bar * 100) : format("%g mm", bar * 1000);
+  const ImVec2 label_at = (s0 + s1) * 0.5f - ImVec2(0, fonts.small->FontSize + 4);
+  const float lw = fonts.small->CalcTextSizeA(fonts.small->FontSize, FLT_MAX, 0, bar_label.c_str()).x;
+  draw->AddRectFilled(label_at - ImVec2(0.5f * lw + 3, 0), label_at + ImVec2(0.5f * lw + 3, fonts.small->FontSize),
+                      IM_COL32(250, 250, 252, 220));
+  drawTextCentred(draw, fonts.small, label_at, kInk, bar_label);
+  const ImVec2 o = area1 - ImVec2(50, 14);
+  drawArrow(draw, o, o + ImVec2(30, 0), kInk, 1.5f, 7);
+  drawArrow(draw, o, o - ImVec2(0, 30), kInk, 1.5f, 7);
+  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(32, -8), kInk, "x");
+  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(4, -40), kInk, "y");
+}
+
+// Three lines under the drawing from `at`: what the marks are, the finger colours and the chosen
+// approach, the rejected candidates.
+void drawTopViewLegend(ImDrawList* draw, const GuiFonts& fonts, ImVec2 at, float width, const json& volume,
+                       const json& chosen, const std::vector<std::string>& rejected_lines) {
+  const float fs = fonts.small->FontSize;
+  float ly = at.y;
+  std::string first = "blue: bounding volume contour";
+  if (auto z = jsonNumber(volume, "zmax")) first += format(" (zmax %.1f cm)", *z * 100);
+  first += fonts.label(";  ○ open point → touch ●, red: surface normal", ";  o open point -> touch *, red: surface normal");
+  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMuted, first.c_str());
+  ly += fs + 2;
+  float lx = at.x;
+  for (int f = 0; f < 3; ++f) {
+    draw->AddRectFilled(ImVec2(lx, ly + 3), ImVec2(lx + 10, ly + fs - 1), colourU32(fingerColour(f)));
+    draw->AddText(fonts.small, fs, ImVec2(lx + 14, ly), kInk, kFingerNames[f]);
+    lx += 60;
+  }
+  std::string chosen_text = chosen.is_object() ? "chosen approach" : "no chosen approach";
+  if (auto f = jsonNumber(chosen, "f2d")) chosen_text += format(", f2D %.3g", *f);
+  chosen_text += ";  + hand centre";
+  draw->AddText(fonts.small, fs, ImVec2(lx + 10, ly), kInk, chosen_text.c_str());
+  ly += fs + 2;
+  std::string rej = rejected_lines.empty() ? "best rejected: none recorded" : "grey, best rejected: ";
+  for (size_t k = 0; k < rejected_lines.size(); ++k) rej += (k ? ";  " : "") + rejected_lines[k];
+  draw->PushClipRect(ImVec2(at.x, ly), ImVec2(at.x + width, ly + fs + 2), true);
+  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMuted, rej.c_str());
+  draw->PopClipRect();
+}
+
 }  // namespace
 
 void drawCameraPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data, ImTextureID camera) {
@@ -138,7 +249,6 @@ void drawTopViewPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
   beginPanel(fonts, "Top view: bounding volume and approach", "topview", rect);
   const json& volume = planPart(data, "bounding_volume");
   const json& chosen = planPart(data, "chosen");
-  const json& rejected = planPart(data, "best_rejected");
   std::vector<std::pair<double, double>> contour;
   if (volume.is_object() && volume.contains("contour") && volume["contour"].is_array())
     for (const auto& q : volume["contour"])
@@ -152,101 +262,20 @@ void drawTopViewPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
   const ImVec2 at = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
   const float legend_h = 3 * (fonts.small->FontSize + 2) + 6;
   const ImVec2 area0 = at, area1 = at + ImVec2(avail.x, avail.y - legend_h);
-
-  // Fit the contour and the chosen fingers' paths (rejected candidates may lie outside).
-  std::vector<std::pair<double, double>> pts = contour;
-  if (chosen.is_object()) addPoints(chosen.value("fingers", json()), pts, true);
-  if (pts.empty()) pts.push_back({0, 0});
-  double x0 = pts[0].first, x1 = x0, y0 = pts[0].second, y1 = y0;
-  for (const auto& [x, y] : pts) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-  TopMap map;
-  map.cx = 0.5 * (x0 + x1);
-  map.cy = 0.5 * (y0 + y1);
-  map.scale = 0.88 * std::min((area1.x - area0.x) / std::max(0.02, x1 - x0), (area1.y - area0.y) / std::max(0.02, y1 - y0));
-  map.centre = (area0 + area1) * 0.5f;
+  const TopMap map = fitTopMap(contour, chosen, area0, area1);
 
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->PushClipRect(area0, area1, true);
   draw->AddRectFilled(area0, area1, IM_COL32(250, 250, 252, 255));
-  // Light grid every niceStep, in metres of the table frame.
-  const double half_w = 0.5 * (area1.x - area0.x) / map.scale, half_h = 0.5 * (area1.y - area0.y) / map.scale;
-  const double grid = niceStep(0, 2 * half_w, 8);
-  for (double gx : niceTicks(map.cx - half_w, map.cx + half_w, int(2 * half_w / grid)))
-    draw->AddLine(ImVec2(map(gx, 0).x, area0.y), ImVec2(map(gx, 0).x, area1.y), IM_COL32(232, 234, 238, 255));
-  for (double gy : niceTicks(map.cy - half_h, map.cy + half_h, int(2 * half_h / grid)))
-    draw->AddLine(ImVec2(area0.x, map(0, gy).y), ImVec2(area1.x, map(0, gy).y), IM_COL32(232, 234, 238, 255));
-
-  if (contour.size() >= 3) {
-    std::vector<ImVec2> poly;
-    for (const auto& [x, y] : contour) poly.push_back(map(x, y));
-    if (isConvex(poly)) draw->AddConvexPolyFilled(poly.data(), int(poly.size()), IM_COL32(170, 200, 235, 110));
-    draw->AddPolyline(poly.data(), int(poly.size()), IM_COL32(40, 90, 160, 255), ImDrawFlags_Closed, 2.0f);
-  }
-  // Up to three rejected candidates in grey, under the chosen one.
-  std::vector<std::string> rejected_lines;
-  if (rejected.is_array())
-    for (size_t k = 0; k < rejected.size() && k < 3; ++k) {
-      drawFingers(draw, map, rejected[k].value("fingers", json()), false);
-      std::string line = format("#%zu %s", k + 1, outcomeLabel(rejected[k].value("status", std::string("?"))).c_str());
-      if (auto f = jsonNumber(rejected[k], "f2d")) line += format(" (f2D %.3g)", *f);
-      const std::string detail = rejected[k].value("detail", std::string());
-      if (!detail.empty()) line += ": " + detail;
-      rejected_lines.push_back(line);
-    }
-  if (chosen.is_object()) {
-    drawFingers(draw, map, chosen.value("fingers", json()), true);
-    const auto x = jsonNumber(chosen, "x"), y = jsonNumber(chosen, "y");
-    if (x && y) {
-      const ImVec2 c = map(*x, *y);
-      draw->AddLine(c - ImVec2(7, 0), c + ImVec2(7, 0), kInk, 1.5f);
-      draw->AddLine(c - ImVec2(0, 7), c + ImVec2(0, 7), kInk, 1.5f);
-    }
-  }
-  // Scale bar and axes, bottom left.
-  const double bar = niceStep(0, 0.25 * (area1.x - area0.x) / map.scale, 1);
-  const ImVec2 s0 = area0 + ImVec2(14, area1.y - area0.y - 16), s1 = s0 + ImVec2(float(bar * map.scale), 0);
-  draw->AddLine(s0, s1, kInk, 2.0f);
-  draw->AddLine(s0 - ImVec2(0, 4), s0 + ImVec2(0, 4), kInk, 1.5f);
-  draw->AddLine(s1 - ImVec2(0, 4), s1 + ImVec2(0, 4), kInk, 1.5f);
-  const std::string bar_label = bar >= 0.01 ? format("%g cm", bar * 100) : format("%g mm", bar * 1000);
-  const ImVec2 label_at = (s0 + s1) * 0.5f - ImVec2(0, fonts.small->FontSize + 4);
-  const float lw = fonts.small->CalcTextSizeA(fonts.small->FontSize, FLT_MAX, 0, bar_label.c_str()).x;
-  draw->AddRectFilled(label_at - ImVec2(0.5f * lw + 3, 0), label_at + ImVec2(0.5f * lw + 3, fonts.small->FontSize),
-                      IM_COL32(250, 250, 252, 220));
-  drawTextCentred(draw, fonts.small, label_at, kInk, bar_label);
-  const ImVec2 o = area1 - ImVec2(50, 14);
-  drawArrow(draw, o, o + ImVec2(30, 0), kInk, 1.5f, 7);
-  drawArrow(draw, o, o - ImVec2(0, 30), kInk, 1.5f, 7);
-  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(32, -8), kInk, "x");
-  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(4, -40), kInk, "y");
+  drawTableGrid(draw, map, area0, area1);
+  drawContour(draw, map, contour);
+  const std::vector<std::string> rejected_lines = drawRejected(draw, map, planPart(data, "best_rejected"));
+  drawChosen(draw, map, chosen);
+  drawScaleAndAxes(draw, fonts, map, area0, area1);
   draw->PopClipRect();
   draw->AddRect(area0, area1, IM_COL32(200, 203, 208, 255));
-
-  // Legend under the drawing: what the marks are, the finger colours, the rejected candidates.
-  float ly = area1.y + 4;
-  const float fs = fonts.small->FontSize;
-  std::string first = "blue: bounding volume contour";
-  if (auto z = jsonNumber(volume, "zmax")) first += format(" (zmax %.1f cm)", *z * 100);
-  first += fonts.label(";  ○ open point → touch ●, red: surface normal", ";  o open point -> touch *, red: surface normal");
-  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMuted, first.c_str());
-  ly += fs + 2;
-  float lx = at.x;
-  for (int f = 0; f < 3; ++f) {
-    draw->AddRectFilled(ImVec2(lx, ly + 3), ImVec2(lx + 10, ly + fs - 1), colourU32(fingerColour(f)));
-    draw->AddText(fonts.small, fs, ImVec2(lx + 14, ly), kInk, kFingerNames[f]);
-    lx += 60;
-  }
-  std::string chosen_text = chosen.is_object() ? "chosen approach" : "no chosen approach";
-  if (auto f = jsonNumber(chosen, "f2d")) chosen_text += format(", f2D %.3g", *f);
-  chosen_text += ";  + hand centre";
-  draw->AddText(fonts.small, fs, ImVec2(lx + 10, ly), kInk, chosen_text.c_str());
-  ly += fs + 2;
-  std::string rej = rejected_lines.empty() ? "best rejected: none recorded" : "grey, best rejected: ";
-  for (size_t k = 0; k < rejected_lines.size(); ++k) rej += (k ? ";  " : "") + rejected_lines[k];
-  draw->PushClipRect(ImVec2(at.x, ly), ImVec2(at.x + avail.x, ly + fs + 2), true);
-  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMuted, rej.c_str());
-  draw->PopClipRect();
+  drawTopViewLegend(draw, fonts, ImVec2(at.x, area1.y + 4), avail.x, volume, chosen, rejected_lines);
   endPanel();
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

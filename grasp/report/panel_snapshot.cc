@@ -2,10 +2,12 @@
 // over it (never hidden by a finger), and a caption with the time and the arrow scale.
 #include <cmath>
 
-#include "render/report/gui_widgets.h"
-#include "render/report/trial_panels.h"
+#include "grasp/report/trial_panels.h"
+#include "render/gui/gui_widgets.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
+
+using namespace render::gui;
 
 void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::string& title, const Snapshot* shot,
                        ImTextureID image, double newtons_per_metre, const std::string& note) {
@@ -38,4 +40,4 @@ void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::
   endPanel();
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

@@ -4,13 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/report/axis_ticks.h"
-#include "render/report/colormap.h"
-#include "render/report/gui_widgets.h"
-#include "render/report/trial_panels.h"
+#include "grasp/report/trial_panels.h"
+#include "render/gui/axis_ticks.h"
+#include "render/gui/colormap.h"
+#include "render/gui/gui_widgets.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
+using namespace render::gui;
+using render::Rgb8;
 using json = nlohmann::json;
 
 namespace {
@@ -70,39 +72,17 @@ std::vector<FingerStack> stacks(const json& header) {
   return out;
 }
 
-}  // namespace
+// Where the heatmaps go: every instant's finger stacks side by side, then the colour bar.
+struct TactileGrid {
+  float cell = 0;     // [px] side of one tactile cell: the largest whole number that fits
+  float group_w = 0;  // [px] one instant's finger stacks
+  float x_start = 0;  // [px] left edge of the first instant's group
+  float pads_y = 0;   // [px] top of the pads, under the instant's title
+  float foot_y = 0;   // [px] finger names and forces, under the tallest stack
+};
 
-void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data,
-                      const std::vector<ReportInstant>& instants, TrialReportLayout& layout) {
-  beginPanel(fonts, "Tactile pads (fingertips up)", "tactile", rect);
-  layout.tactile_instants.clear();
-  layout.tactile_cells.clear();
-  if (!data.recording) {
-    drawNotAvailable(fonts, data.recording_note);
-    endPanel();
-    return;
-  }
-  const Recording& rec = *data.recording;
-  const std::vector<FingerStack> fingers = stacks(*rec.header);
-  std::vector<const ReportInstant*> shown;
-  for (const auto& i : instants)
-    if (i.frame >= 0) shown.push_back(&i);
-  if (fingers.empty() || shown.empty()) {
-    drawNotAvailable(fonts, fingers.empty() ? "the recording has no tactile pads" : "no instant to show");
-    endPanel();
-    return;
-  }
-  const size_t npads = rec.header->value("tactile", json::array()).size();
-
-  // One scale: the largest cell pressure shown, rounded up to a tick.
-  double max_pa = 0;
-  for (const auto* i : shown)
-    for (const auto& pad : rec.frames[i->frame].tactile)
-      for (float v : pad) max_pa = std::max(max_pa, double(v));
-  const double scale_kpa = std::max(kMinScaleKPa, niceCeil(max_pa / 1000, 5));
-
-  // Cell size: the largest whole number of pixels that fits every instant side by side.
-  const ImVec2 at = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
+TactileGrid tactileGrid(const GuiFonts& fonts, const std::vector<FingerStack>& fingers, size_t instants, ImVec2 at,
+                        ImVec2 avail) {
   const float fs = fonts.small->FontSize, label_h = fonts.regular->FontSize + 6, foot_h = 2 * fs + 8;
   int cols_total = 0, rows_max = 0, pads_max = 1;
   for (const auto& s : fingers) {
@@ -110,59 +90,105 @@ void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     rows_max = std::max(rows_max, s.rowsTotal());
     pads_max = std::max(pads_max, int(s.pads.size()));
   }
-  const float n = float(shown.size()), g = float(fingers.size());
+  const float n = float(instants), g = float(fingers.size());
   const float width_for_cells = avail.x - kBarWidth - (n - 1) * kInstantGap - n * (g - 1) * kFingerGap;
   const float height_for_cells = avail.y - label_h - foot_h - (pads_max - 1) * kPadGap;
-  const float c = std::clamp(std::floor(std::min(width_for_cells / (n * cols_total), height_for_cells / rows_max)), 2.0f, 14.0f);
-  float group_w = 0;
-  for (const auto& s : fingers) group_w += s.colsMax() * c;
-  group_w += (g - 1) * kFingerGap;
-  const float used_w = n * group_w + (n - 1) * kInstantGap;
-  const float x_start = at.x + std::max(0.0f, 0.5f * (avail.x - kBarWidth - used_w));
+  TactileGrid grid;
+  grid.cell = std::clamp(std::floor(std::min(width_for_cells / (n * cols_total), height_for_cells / rows_max)), 2.0f, 14.0f);
+  for (const auto& s : fingers) grid.group_w += s.colsMax() * grid.cell;
+  grid.group_w += (g - 1) * kFingerGap;
+  const float used_w = n * grid.group_w + (n - 1) * kInstantGap;
+  grid.x_start = at.x + std::max(0.0f, 0.5f * (avail.x - kBarWidth - used_w));
+  grid.pads_y = at.y + label_h;
+  grid.foot_y = grid.pads_y + rows_max * grid.cell + (pads_max - 1) * kPadGap + 4;
+  return grid;
+}
+
+// The largest cell pressure [Pa] at the instants shown.
+double maxPressure(const Recording& rec, const std::vector<const ReportInstant*>& shown) {
+  double max_pa = 0;
+  for (const auto* i : shown)
+    for (const auto& pad : rec.frames[i->frame].tactile)
+      for (float v : pad) max_pa = std::max(max_pa, double(v));
+  return max_pa;
+}
+
+// One pad's heatmap with its top-left corner at (x, y), fingertip up; returns where it is.
+PixelRect drawPad(ImDrawList* draw, const Pad& pad, const RecordedFrame& frame, float x, float y, float c,
+                  double scale_kpa) {
+  const bool has = pad.index < int(frame.tactile.size()) && int(frame.tactile[pad.index].size()) == pad.rows * pad.cols;
+  for (int i = 0; i < pad.rows; ++i)
+    for (int j = 0; j < pad.cols; ++j) {
+      // Row i runs along the pad's x, from the finger's base (0) to its tip: tip up.
+      const double kpa = has ? frame.tactile[pad.index][i * pad.cols + j] / 1000.0 : 0.0;
+      const ImVec2 p0(x + j * c, y + (pad.rows - 1 - i) * c);
+      draw->AddRectFilled(p0, p0 + ImVec2(c, c), has ? colourU32(magnitudeColour(kpa / scale_kpa)) : IM_COL32(210, 210, 210, 255));
+    }
+  draw->AddRect(ImVec2(x - 1, y - 1), ImVec2(x + pad.cols * c + 1, y + pad.rows * c + 1), kInk);
+  return PixelRect{int(x), int(y), int(pad.cols * c), int(pad.rows * c)};
+}
+
+// One finger's pads at a frame, top to bottom from x, its name and summed pad force underneath;
+// records each pad's rectangle in cells (by pad index). Returns the stack's width [px].
+float drawFingerStack(ImDrawList* draw, const GuiFonts& fonts, const FingerStack& s, const RecordedFrame& frame,
+                      float x, const TactileGrid& grid, double scale_kpa, std::vector<PixelRect>& cells) {
+  const float c = grid.cell, sw = s.colsMax() * c;
+  float y = grid.pads_y;
+  double force = 0;
+  for (const Pad& pad : s.pads) {
+    cells[pad.index] = drawPad(draw, pad, frame, std::round(x + 0.5f * (sw - pad.cols * c)), y, c, scale_kpa);
+    if (pad.index < int(frame.tactile_force.size())) force += frame.tactile_force[pad.index];
+    y += pad.rows * c + kPadGap;
+  }
+  const ImU32 name_colour = s.finger >= 0 ? colourU32(fingerColour(s.finger)) : kInk;
+  drawTextCentred(draw, fonts.small, ImVec2(x + 0.5f * sw, grid.foot_y), name_colour, s.label);
+  drawTextCentred(draw, fonts.small, ImVec2(x + 0.5f * sw, grid.foot_y + fonts.small->FontSize + 2), kInk,
+                  format("%.2f N", force));
+  return sw;
+}
+
+}  // namespace
+
+void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data,
+                      const std::vector<ReportInstant>& instants, TrialReportLayout& layout) {
+  beginPanel(fonts, "Tactile pads (fingertips up)", "tactile", rect);
+  layout.tactile_instants.clear();
+  layout.tactile_cells.clear();
+  const Recording* rec = data.recording ? &*data.recording : nullptr;
+  const std::vector<FingerStack> fingers = rec ? stacks(*rec->header) : std::vector<FingerStack>{};
+  std::vector<const ReportInstant*> shown;
+  for (const auto& i : instants)
+    if (i.frame >= 0) shown.push_back(&i);
+  if (!rec || fingers.empty() || shown.empty()) {
+    drawNotAvailable(fonts, !rec ? data.recording_note
+                                 : fingers.empty() ? "the recording has no tactile pads" : "no instant to show");
+    endPanel();
+    return;
+  }
+  const size_t npads = rec->header->value("tactile", json::array()).size();
+  // One scale: the largest cell pressure shown, rounded up to a tick.
+  const double max_pa = maxPressure(*rec, shown);
+  const double scale_kpa = std::max(kMinScaleKPa, niceCeil(max_pa / 1000, 5));
+  const ImVec2 at = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
+  const TactileGrid grid = tactileGrid(fonts, fingers, shown.size(), at, avail);
 
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (size_t k = 0; k < shown.size(); ++k) {
-    const ReportInstant& inst = *shown[k];
-    const RecordedFrame& frame = rec.frames[inst.frame];
-    layout.tactile_instants.push_back(inst.label);
+    const RecordedFrame& frame = rec->frames[shown[k]->frame];
+    layout.tactile_instants.push_back(shown[k]->label);
     layout.tactile_cells.emplace_back(npads);
-    const float gx = x_start + k * (group_w + kInstantGap);
-    drawTextCentred(draw, fonts.regular, ImVec2(gx + 0.5f * group_w, at.y), kInk,
-                    format("%s  %.2f s", inst.label.c_str(), frame.time));
-    float fx = gx;
-    for (const auto& s : fingers) {
-      const float sw = s.colsMax() * c;
-      float y = at.y + label_h;
-      double force = 0;
-      for (const Pad& pad : s.pads) {
-        const float px = std::round(fx + 0.5f * (sw - pad.cols * c));
-        const bool has = pad.index < int(frame.tactile.size()) && int(frame.tactile[pad.index].size()) == pad.rows * pad.cols;
-        for (int i = 0; i < pad.rows; ++i)
-          for (int j = 0; j < pad.cols; ++j) {
-            // Row i runs along the pad's x, from the finger's base (0) to its tip: tip up.
-            const double kpa = has ? frame.tactile[pad.index][i * pad.cols + j] / 1000.0 : 0.0;
-            const ImVec2 p0(px + j * c, y + (pad.rows - 1 - i) * c);
-            draw->AddRectFilled(p0, p0 + ImVec2(c, c), has ? colourU32(magnitudeColour(kpa / scale_kpa)) : IM_COL32(210, 210, 210, 255));
-          }
-        draw->AddRect(ImVec2(px - 1, y - 1), ImVec2(px + pad.cols * c + 1, y + pad.rows * c + 1), kInk);
-        layout.tactile_cells.back()[pad.index] = PixelRect{int(px), int(y), int(pad.cols * c), int(pad.rows * c)};
-        if (pad.index < int(frame.tactile_force.size())) force += frame.tactile_force[pad.index];
-        y += pad.rows * c + kPadGap;
-      }
-      const float foot = at.y + label_h + rows_max * c + (pads_max - 1) * kPadGap + 4;
-      drawTextCentred(draw, fonts.small, ImVec2(fx + 0.5f * sw, foot), s.finger >= 0 ? colourU32(fingerColour(s.finger)) : kInk,
-                      s.label);
-      drawTextCentred(draw, fonts.small, ImVec2(fx + 0.5f * sw, foot + fs + 2), kInk, format("%.2f N", force));
-      fx += sw + kFingerGap;
-    }
+    float x = grid.x_start + k * (grid.group_w + kInstantGap);
+    drawTextCentred(draw, fonts.regular, ImVec2(x + 0.5f * grid.group_w, at.y), kInk,
+                    format("%s  %.2f s", shown[k]->label.c_str(), frame.time));
+    for (const auto& s : fingers)
+      x += drawFingerStack(draw, fonts, s, frame, x, grid, scale_kpa, layout.tactile_cells.back()) + kFingerGap;
   }
-  const float bar_x = at.x + avail.x - kBarWidth + 14;
+  const float fs = fonts.small->FontSize, bar_x = at.x + avail.x - kBarWidth + 14;
   layout.colour_bar = drawColourBar(draw, fonts, ImVec2(bar_x, at.y), ImVec2(16, std::min(avail.y - fs - 6, 240.0f)),
                                     scale_kpa, "pressure [kPa]");
-  std::string note = "one scale for all pads; N = pad forces per finger";
-  if (max_pa <= 0) note = "no pad touched at these instants";
-  draw->AddText(fonts.small, fs, ImVec2(at.x, at.y + avail.y - fs), kMuted, note.c_str());
+  const char* note = max_pa > 0 ? "one scale for all pads; N = pad forces per finger" : "no pad touched at these instants";
+  draw->AddText(fonts.small, fs, ImVec2(at.x, at.y + avail.y - fs), kMuted, note);
   endPanel();
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

@@ -1,4 +1,4 @@
-#include "render/report/recorded_scene.h"
+#include "grasp/report/recorded_scene.h"
 
 #include <filesystem>
 
@@ -7,7 +7,7 @@
 #include "core/io/scene_xml.h"
 #include "core/scene/compile.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -86,7 +86,7 @@ RecordedScene::RecordedScene(const json& header, const std::string& trial_dir, c
   SceneSpec spec = loadSceneSpecFile(file);
   addObject(spec, meta, recorded, file, asset_dir, trial_dir);
   model_ = compileScene(spec);
-  render_model_ = std::make_unique<RenderModel>(*model_);
+  render_model_ = std::make_unique<render::RenderModel>(*model_);
   initial_ = makeInitialState(*model_);
 
   const std::string object_name =
@@ -99,27 +99,27 @@ RecordedScene::RecordedScene(const json& header, const std::string& trial_dir, c
   }
 }
 
-RenderScene RecordedScene::at(const RecordedFrame& frame) const {
+render::RenderScene RecordedScene::at(const RecordedFrame& frame) const {
   SimState state = initial_;
   for (size_t k = 0; k < model_body_.size() && k < frame.X_WB.size(); ++k)
     if (model_body_[k] >= 0) state.X_WF[model_->bodies[model_body_[k]].frame] = frame.X_WB[k];
-  return makeRenderScene(*render_model_, *model_, state);
+  return render::makeRenderScene(*render_model_, *model_, state);
 }
 
 bool RecordedScene::isHandBody(int b) const { return b >= 0 && b < static_cast<int>(hand_.size()) && hand_[b]; }
 
 RecordedScene::Focus RecordedScene::focusBounds(const RecordedFrame& frame) const {
   Focus focus;
-  const RenderScene scene = at(frame);
-  for (const Drawable& d : scene.drawables) {
+  const render::RenderScene scene = at(frame);
+  for (const render::Drawable& d : scene.drawables) {
     // Drawables carry model body indices; map back to the recorded ones.
     for (size_t k = 0; k < model_body_.size(); ++k) {
       if (model_body_[k] != d.body) continue;
-      if (hand_[k]) focus.hand.extend(boundsInWorld(*d.mesh, d.X_WG));
-      if (static_cast<int>(k) == object_recorded_) focus.object.extend(boundsInWorld(*d.mesh, d.X_WG));
+      if (hand_[k]) focus.hand.extend(render::boundsInWorld(*d.mesh, d.X_WG));
+      if (static_cast<int>(k) == object_recorded_) focus.object.extend(render::boundsInWorld(*d.mesh, d.X_WG));
     }
   }
   return focus;
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

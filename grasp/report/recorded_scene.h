@@ -16,7 +16,7 @@
 #include "core/sim/recording.h"
 #include "render/render_scene.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 class RecordedScene {
  public:
@@ -26,7 +26,7 @@ class RecordedScene {
 
   const SceneModel& model() const { return *model_; }
   // Recorded bodies at their recorded poses; bodies the recording lacks stay at the initial state.
-  RenderScene at(const RecordedFrame& frame) const;
+  render::RenderScene at(const RecordedFrame& frame) const;
   // World bounds of the hand (bodies named "sdh*") and of the object at a frame (empty boxes
   // when the scene has no such bodies).
   struct Focus {
@@ -40,11 +40,11 @@ class RecordedScene {
 
  private:
   SceneModelPtr model_;
-  std::unique_ptr<RenderModel> render_model_;
+  std::unique_ptr<render::RenderModel> render_model_;
   SimState initial_;
   std::vector<int> model_body_;  // (recorded body) -> model body, -1 when the model lacks it
   std::vector<bool> hand_;       // (recorded body)
   int object_recorded_ = -1;
 };
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

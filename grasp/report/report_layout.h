@@ -5,14 +5,12 @@
 #include <string>
 #include <vector>
 
-namespace graspsim::render::report {
+#include "render/gui/pixel_rect.h"
 
-struct PixelRect {
-  int x = 0, y = 0, w = 0, h = 0;
-  bool empty() const { return w <= 0 || h <= 0; }
-  int right() const { return x + w; }
-  int bottom() const { return y + h; }
-};
+namespace graspsim::report {
+
+// The report speaks in the drawing toolkit's rectangles.
+using render::gui::PixelRect;
 
 // The report's fixed size: legible when printed on A4 landscape or shown on a laptop screen.
 constexpr int kTrialReportWidth = 1600, kTrialReportHeight = 1200;
@@ -37,4 +35,4 @@ struct TrialReportLayout {
 // The panel rectangles (the tactile_* fields and colour_bar are left empty).
 TrialReportLayout trialReportPanels();
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

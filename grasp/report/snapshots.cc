@@ -1,9 +1,9 @@
-#include "render/report/snapshots.h"
+#include "grasp/report/snapshots.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 namespace {
 
@@ -34,10 +34,10 @@ Vec3 forceOnTarget(const RecordedScene& scene, const Contact& c) {
 
 }  // namespace
 
-CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int height) {
-  CameraView view;
+render::CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int height) {
+  render::CameraView view;
   view.name = "report snapshot";
-  CameraIntrinsics& K = view.intrinsics;
+  render::CameraIntrinsics& K = view.intrinsics;
   K.width = width;
   K.height = height;
   K.fy = K.fx = 0.5 * height / std::tan(0.5 * kFovY);
@@ -59,7 +59,7 @@ CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int heigh
   return view;
 }
 
-SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, const Recording& recording,
+SnapshotSet renderSnapshots(render::Renderer& renderer, const RecordedScene& scene, const Recording& recording,
                             const std::vector<ReportInstant>& instants, int width, int height) {
   SnapshotSet out;
   // Frame the hand over all instants, and the object where it is near the hand: an object
@@ -79,7 +79,7 @@ SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, cons
   }
   if (focus.isEmpty() && !instants.empty() && instants.front().frame >= 0)
     focus = scene.at(recording.frames[instants.front().frame]).bounds_W;
-  const CameraView view = snapshotView(focus, width, height);
+  const render::CameraView view = snapshotView(focus, width, height);
   const double radius = focusRadius(focus);
   out.newtons_per_metre = max_force > 0 ? max_force / (kLongestArrow * radius) : 0;
 
@@ -90,11 +90,12 @@ SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, cons
     s.key = i.key;
     s.label = i.label;
     s.time = f.time;
-    s.image = renderer.render(scene.at(f), view, RenderPreset::Report).rgb;
+    s.image = renderer.render(scene.at(f), view, render::RenderPreset::Report).rgb;
     for (const Contact& c : f.contacts) {
       if (!involvesTarget(scene, c) || out.newtons_per_metre <= 0) continue;
       const Vec3 force = forceOnTarget(scene, c);
-      const PixelPoint head = project(view, c.p_W), tail = project(view, c.p_W - force / out.newtons_per_metre);
+      const render::PixelPoint head = render::project(view, c.p_W),
+                                tail = render::project(view, c.p_W - force / out.newtons_per_metre);
       if (head.depth <= 0 || tail.depth <= 0) continue;
       s.forces.push_back({Eigen::Vector2d(tail.u, tail.v), Eigen::Vector2d(head.u, head.v), force.norm()});
     }
@@ -103,4 +104,4 @@ SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, cons
   return out;
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

@@ -8,18 +8,18 @@
 #include <vector>
 
 #include "core/sim/recording.h"
+#include "grasp/report/recorded_scene.h"
+#include "grasp/report/trial_data.h"
 #include "render/image.h"
 #include "render/renderer.h"
-#include "render/report/recorded_scene.h"
-#include "render/report/trial_data.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 struct Snapshot {
   std::string key;    // the instant's key ("first_touch", ...)
   std::string label;
   double time = 0;  // [s] of the frame shown
-  ImageRGB8 image;
+  render::ImageRGB8 image;
   struct Arrow {
     Eigen::Vector2d tail_px, head_px;  // head at the contact point, tail outside along -force
     double force = 0;                  // [N]
@@ -34,9 +34,9 @@ struct SnapshotSet {
 
 // One viewpoint framing the hand and object over all instants: from the front-left, 20 degrees
 // above the horizontal, vertical field of view 35 degrees.
-CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int height);
+render::CameraView snapshotView(const Eigen::AlignedBox3d& focus_W, int width, int height);
 
-SnapshotSet renderSnapshots(Renderer& renderer, const RecordedScene& scene, const Recording& recording,
+SnapshotSet renderSnapshots(render::Renderer& renderer, const RecordedScene& scene, const Recording& recording,
                             const std::vector<ReportInstant>& instants, int width, int height);
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

@@ -1,4 +1,4 @@
-#include "render/report/trial_data.h"
+#include "grasp/report/trial_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,10 @@
 #include <fstream>
 
 #include "core/common/error.h"
+#include "grasp/results/result_json.h"
 #include "render/png_io.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -66,9 +67,10 @@ TrialData loadTrialData(const std::string& dir, bool strict) {
                                         "recording.gsrec is there");
   TrialData data;
   data.dir = dir;
-  loadPart(d / "result.json", strict, data.result_note, [&](const std::string& p) { data.result = readJsonObject(p); });
+  loadPart(d / "result.json", strict, data.result_note,
+           [&](const std::string& p) { data.result = resultFromJson(readJsonObject(p), p); });
   loadPart(d / "plan.json", strict, data.plan_note, [&](const std::string& p) { data.plan = readJsonObject(p); });
-  loadPart(d / "camera.png", strict, data.camera_note, [&](const std::string& p) { data.camera = readPng(p); });
+  loadPart(d / "camera.png", strict, data.camera_note, [&](const std::string& p) { data.camera = render::readPng(p); });
   loadPart(d / "recording.gsrec", strict, data.recording_note,
            [&](const std::string& p) { data.recording = readRecording(p); });
   if (data.recording && data.recording->frames.empty()) {
@@ -93,38 +95,49 @@ double totalTactileForce(const RecordedFrame& frame) {
   return sum;
 }
 
-std::vector<ReportInstant> reportInstants(const TrialData& data) {
-  const json instants = data.result.is_object() && data.result.contains("instants") ? data.result["instants"] : json();
-  const Recording* rec = data.recording ? &*data.recording : nullptr;
+namespace {
 
-  // Estimates from the recording, used where result.json gives no time.
-  std::optional<double> touch, grasp, end;
-  if (rec) {
-    double max_force = 0;
-    for (const auto& f : rec->frames) max_force = std::max(max_force, totalTactileForce(f));
-    for (const auto& f : rec->frames) {
-      const double force = totalTactileForce(f);
-      if (!touch && force > kTouchForce) touch = f.time;
-      if (touch && !grasp && force >= kGraspForceFraction * max_force) grasp = f.time;
-    }
-    end = rec->frames.back().time;
+// Instants estimated from the recording's pad forces, for where result.json gives no time.
+struct InstantEstimates {
+  std::optional<double> first_touch, grasp, end;
+};
+
+InstantEstimates estimateInstants(const Recording& rec) {
+  InstantEstimates e;
+  double max_force = 0;
+  for (const auto& f : rec.frames) max_force = std::max(max_force, totalTactileForce(f));
+  for (const auto& f : rec.frames) {
+    const double force = totalTactileForce(f);
+    if (!e.first_touch && force > kTouchForce) e.first_touch = f.time;
+    if (e.first_touch && !e.grasp && force >= kGraspForceFraction * max_force) e.grasp = f.time;
   }
+  e.end = rec.frames.back().time;
+  return e;
+}
+
+}  // namespace
+
+std::vector<ReportInstant> reportInstants(const TrialData& data) {
+  const Recording* rec = data.recording ? &*data.recording : nullptr;
+  const InstantEstimates estimates = rec ? estimateInstants(*rec) : InstantEstimates{};
+  const TrialInstants recorded = data.result ? data.result->instants : TrialInstants{};
   struct Want {
     const char* key;
     const char* label;
     const char* estimated_label;
+    double recorded;  // [s], negative = not reached (or no result.json)
     std::optional<double> estimate;
   };
-  const Want wants[] = {{"first_touch", "first touch", "first touch", touch},
-                        {"grasp", "grasp", "grasp (force 90%)", grasp},
-                        {"after_lift", "after lift", "end of recording", end}};
+  const Want wants[] = {{"first_touch", "first touch", "first touch", recorded.first_touch, estimates.first_touch},
+                        {"grasp", "grasp", "grasp (force 90%)", recorded.grasp, estimates.grasp},
+                        {"after_lift", "after lift", "end of recording", recorded.after_lift, estimates.end}};
   std::vector<ReportInstant> out;
   for (const Want& w : wants) {
     ReportInstant i;
     i.key = w.key;
     // Trials write -1 for an instant never reached (e.g. no lift); the recording may still tell.
-    if (auto t = jsonNumber(instants, w.key); t && *t >= 0) {
-      i.time = *t;
+    if (w.recorded >= 0) {
+      i.time = w.recorded;
       i.label = w.label;
     } else if (w.estimate) {
       i.time = *w.estimate;
@@ -148,13 +161,6 @@ std::optional<double> jsonNumber(const json& object, const char* key) {
   return v;
 }
 
-std::optional<bool> jsonBool(const json& object, const char* key) {
-  if (!object.is_object()) return std::nullopt;
-  const auto it = object.find(key);
-  if (it == object.end() || !it->is_boolean()) return std::nullopt;
-  return it->get<bool>();
-}
-
 std::optional<std::string> jsonString(const json& object, const char* key) {
   if (!object.is_object()) return std::nullopt;
   const auto it = object.find(key);
@@ -169,4 +175,4 @@ std::optional<std::pair<double, double>> jsonPoint(const json& value) {
   return std::make_pair(value[0].get<double>(), value[1].get<double>());
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

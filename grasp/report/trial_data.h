@@ -1,25 +1,27 @@
 // A trial directory read for a report, tolerantly: each part (result.json, plan.json, camera.png,
 // recording.gsrec) is either loaded or absent with a one-line reason, which the report shows in
 // place of the panels that need it. Plain C++ (no GL, no ImGui); the layout of a trial directory
-// is described in render/report/README.md.
+// is described in grasp/report/README.md.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/sim/recording.h"
+#include "grasp/results/trial_result.h"
 #include "render/image.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 struct TrialData {
   std::string dir;
-  nlohmann::json result;  // result.json, or null
-  nlohmann::json plan;    // plan.json, or null
-  ImageRGB8 camera;       // camera.png, or empty
+  std::optional<TrialResult> result;  // result.json (grasp/results/result_json.h reads it)
+  nlohmann::json plan;                // plan.json, or null (the planner's own JSON format)
+  render::ImageRGB8 camera;           // camera.png, or empty
   std::optional<Recording> recording;
   // Why a part is missing ("" when it loaded), e.g. "no plan.json" or "plan.json: malformed JSON ...".
   std::string result_note, plan_note, camera_note, recording_note;
@@ -34,7 +36,7 @@ TrialData loadTrialData(const std::string& dir, bool strict);
 struct ReportInstant {
   std::string key;    // "first_touch", "grasp", "after_lift"
   std::string label;  // "first touch", ...
-  double time = 0;    // [s] as recorded in result.json (negative there = never reached), or estimated
+  double time = 0;    // [s] from result.json's instants (-1 there = never reached), or estimated
   int frame = -1;     // frameAtOrAfter(time); -1 without a recording
   bool estimated = false;  // not in result.json: derived from the tactile forces (see .cc)
 };
@@ -49,11 +51,11 @@ int frameAtOrAfter(const Recording& recording, double t);
 // Sum of every pad's total normal force [N] in a frame.
 double totalTactileForce(const RecordedFrame& frame);
 
-// Small JSON helpers shared by the panels: a number/bool/string at a key, or nothing.
+// Readers for the two JSON formats the report reads besides results: plan.json and the recording
+// header's meta. A finite number / a string (or integer, as text) at a key, or nothing.
 std::optional<double> jsonNumber(const nlohmann::json& object, const char* key);
-std::optional<bool> jsonBool(const nlohmann::json& object, const char* key);
 std::optional<std::string> jsonString(const nlohmann::json& object, const char* key);
 // [x, y] as a pair, or nothing when not two numbers.
 std::optional<std::pair<double, double>> jsonPoint(const nlohmann::json& value);
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

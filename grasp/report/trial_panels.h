@@ -1,19 +1,23 @@
 // The panels of the trial report, one function each, drawn inside the current ImGui frame at a
-// fixed rectangle. Each shows "not available" (and why) when its data is missing. Internal to
-// render/report: trial_report.cc composes them.
+// fixed rectangle with render/gui's toolkit. Each shows "not available" (and why) when its data
+// is missing. Internal to grasp/report (includes ImGui): trial_report.cc composes them.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <imgui.h>
 
-#include "render/report/imgui_offscreen.h"
-#include "render/report/report_layout.h"
-#include "render/report/snapshots.h"
-#include "render/report/trial_data.h"
+#include "grasp/report/report_layout.h"
+#include "grasp/report/snapshots.h"
+#include "grasp/report/trial_data.h"
+#include "grasp/results/outcome.h"
+#include "render/gui/imgui_offscreen.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
+
+using render::gui::GuiFonts;
 
 // Title (trial, object, support, case), outcome badge, engine and seed.
 void drawHeaderPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data);
@@ -34,13 +38,15 @@ void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
 void drawCurvesPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data,
                      const std::vector<ReportInstant>& instants);
 
-// Short display forms shared by panels.
-std::string outcomeLabel(const std::string& outcome);  // "object_slipped" -> "object slipped"
-Rgb8 outcomeColour(const std::string& outcome);        // green for success, amber / red otherwise
+// Short display forms shared by the trial report and the campaign summary.
+std::string withSpaces(const std::string& snake_case);  // "object_slipped" -> "object slipped"
+std::string outcomeLabel(Outcome outcome);                // the same for an outcome's name
+// Green for success, amber for slipped or timed out, red otherwise; grey for none.
+render::Rgb8 outcomeColour(std::optional<Outcome> outcome);
 // The SDH's fingers in planner order (f1, f2, thumb), one colour each across all panels.
-Rgb8 fingerColour(int finger);
+render::Rgb8 fingerColour(int finger);
 // 0, 1, 2 for a name containing "f1", "f2", "thumb" (joints, pads, bodies); -1 otherwise.
 int fingerOf(const std::string& name);
 extern const char* const kFingerNames[3];
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

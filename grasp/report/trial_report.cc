@@ -1,17 +1,19 @@
-#include "render/report/trial_report.h"
+#include "grasp/report/trial_report.h"
 
 #include <filesystem>
 
 #include "core/common/error.h"
+#include "grasp/report/recorded_scene.h"
+#include "grasp/report/snapshots.h"
+#include "grasp/report/trial_data.h"
+#include "grasp/report/trial_panels.h"
+#include "render/gui/imgui_offscreen.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
-#include "render/report/imgui_offscreen.h"
-#include "render/report/recorded_scene.h"
-#include "render/report/snapshots.h"
-#include "render/report/trial_data.h"
-#include "render/report/trial_panels.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
+
+using render::gui::OffscreenGui;
 
 namespace {
 
@@ -51,31 +53,57 @@ TrialReportLayout trialReportPanels() {
   return l;
 }
 
+namespace {
+
+// The 3D pictures at the instants, or why there are none (`note`; a scene that cannot be loaded
+// also goes to `notes`). Rendered before the GUI lock is taken: OffscreenGui serialises reports
+// across threads, the renders need not wait.
+SnapshotSet renderTrialSnapshots(const TrialData& data, const std::vector<ReportInstant>& instants,
+                                 const ReportOptions& options, std::string& note, std::vector<std::string>& notes) {
+  if (!options.snapshots) {
+    note = "3D snapshots switched off";
+    return {};
+  }
+  if (!data.recording) {
+    note = data.recording_note;
+    return {};
+  }
+  try {
+    const RecordedScene scene(*data.recording->header, data.dir, options.asset_dir);
+    render::Renderer renderer;
+    return renderSnapshots(renderer, scene, *data.recording, instants, kSnapshotWidth, kSnapshotHeight);
+  } catch (const InputError& e) {
+    // A scene that cannot be loaded only costs the 3D panels.
+    note = std::string("scene: ") + e.what();
+    notes.push_back(note);
+    return {};
+  }
+}
+
+// The three snapshot panels: the shot for each slot's instant, else `note` (or why none).
+void drawSnapshotPanels(const GuiFonts& fonts, const TrialReportLayout& layout, const SnapshotSet& snapshots,
+                        const std::vector<ImTextureID>& textures, const std::string& note) {
+  for (size_t k = 0; k < 3; ++k) {
+    const Snapshot* shot = nullptr;
+    ImTextureID texture = nullptr;
+    for (size_t s = 0; s < snapshots.shots.size(); ++s)
+      if (snapshots.shots[s].key == kSlots[k].key) shot = &snapshots.shots[s], texture = textures[s];
+    const std::string why = note.empty() ? "no such instant in result.json or the recording" : note;
+    drawSnapshotPanel(fonts, layout.snapshots[k], shot ? std::string("3D: ") + shot->label : kSlots[k].title,
+                      shot, texture, snapshots.newtons_per_metre, why);
+  }
+}
+
+}  // namespace
+
 TrialReport buildTrialReport(const std::string& trial_dir, const ReportOptions& options) {
   TrialReport report;
   const TrialData data = loadTrialData(trial_dir, options.strict);
   for (const std::string* note : {&data.result_note, &data.plan_note, &data.camera_note, &data.recording_note})
     if (!note->empty()) report.notes.push_back(*note);
   const std::vector<ReportInstant> instants = reportInstants(data);
-
-  // The 3D pictures first, outside the GUI lock (OffscreenGui serialises reports across threads).
-  SnapshotSet snapshots;
   std::string snapshot_note;
-  if (!options.snapshots) {
-    snapshot_note = "3D snapshots switched off";
-  } else if (!data.recording) {
-    snapshot_note = data.recording_note;
-  } else {
-    try {
-      const RecordedScene scene(*data.recording->header, trial_dir, options.asset_dir);
-      Renderer renderer;
-      snapshots = renderSnapshots(renderer, scene, *data.recording, instants, kSnapshotWidth, kSnapshotHeight);
-    } catch (const InputError& e) {
-      // A scene that cannot be loaded only costs the 3D panels.
-      snapshot_note = std::string("scene: ") + e.what();
-      report.notes.push_back(snapshot_note);
-    }
-  }
+  const SnapshotSet snapshots = renderTrialSnapshots(data, instants, options, snapshot_note, report.notes);
 
   OffscreenGui gui(kTrialReportWidth, kTrialReportHeight);
   const ImTextureID camera = data.camera.empty() ? nullptr : gui.texture(data.camera);
@@ -90,31 +118,22 @@ TrialReport buildTrialReport(const std::string& trial_dir, const ReportOptions& 
     drawCameraPanel(fonts, layout.camera, data, camera);
     drawTopViewPanel(fonts, layout.top_view, data);
     drawMetricsPanel(fonts, layout.metrics, data, instants);
-    for (size_t k = 0; k < 3; ++k) {
-      const Snapshot* shot = nullptr;
-      ImTextureID texture = nullptr;
-      for (size_t s = 0; s < snapshots.shots.size(); ++s)
-        if (snapshots.shots[s].key == kSlots[k].key) shot = &snapshots.shots[s], texture = shot_textures[s];
-      std::string note = snapshot_note;
-      if (note.empty()) note = "no such instant in result.json or the recording";
-      drawSnapshotPanel(fonts, layout.snapshots[k], shot ? std::string("3D: ") + shot->label : kSlots[k].title, shot,
-                        texture, snapshots.newtons_per_metre, note);
-    }
+    drawSnapshotPanels(fonts, layout, snapshots, shot_textures, snapshot_note);
     drawTactilePanel(fonts, layout.tactile, data, instants, layout);
     drawCurvesPanel(fonts, layout.curves, data, instants);
   });
   return report;
 }
 
-ImageRGB8 composeTrialReport(const std::string& trial_dir, const ReportOptions& options) {
+render::ImageRGB8 composeTrialReport(const std::string& trial_dir, const ReportOptions& options) {
   return buildTrialReport(trial_dir, options).image;
 }
 
 std::string writeTrialReport(const std::string& trial_dir, const ReportOptions& options) {
-  const ImageRGB8 image = composeTrialReport(trial_dir, options);
+  const render::ImageRGB8 image = composeTrialReport(trial_dir, options);
   const std::string path = (std::filesystem::path(trial_dir) / "report.png").string();
-  writePng(path, image);
+  render::writePng(path, image);
   return path;
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

@@ -3,16 +3,16 @@
 // extracted contour, top view of the bounding volume with the chosen approach and the best
 // rejected candidates, a metrics table, 3D snapshots at first touch / grasp / after lift, the
 // tactile pads as heatmaps at those instants, and joint angle and finger force curves.
-// Missing files give "not available" panels, not errors (see render/report/README.md).
+// Missing files give "not available" panels, not errors (see grasp/report/README.md).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "grasp/report/report_layout.h"
 #include "render/image.h"
-#include "render/report/report_layout.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 
 struct ReportOptions {
   // Where database objects live (<asset_dir>/objects/NAME.xml), for 3D snapshots of trials whose
@@ -26,7 +26,7 @@ struct ReportOptions {
 };
 
 struct TrialReport {
-  ImageRGB8 image;  // kTrialReportWidth x kTrialReportHeight
+  render::ImageRGB8 image;  // kTrialReportWidth x kTrialReportHeight
   TrialReportLayout layout;
   std::vector<std::string> notes;  // what was not available, and why (one line each)
 };
@@ -36,8 +36,8 @@ struct TrialReport {
 // Thread-safe: the drawing is serialised across threads (ImGui has one global context), the file
 // reading and 3D rendering are not.
 TrialReport buildTrialReport(const std::string& trial_dir, const ReportOptions& options = {});
-ImageRGB8 composeTrialReport(const std::string& trial_dir, const ReportOptions& options = {});
+render::ImageRGB8 composeTrialReport(const std::string& trial_dir, const ReportOptions& options = {});
 // Writes <trial_dir>/report.png and returns its path.
 std::string writeTrialReport(const std::string& trial_dir, const ReportOptions& options = {});
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report

@@ -1,10 +1,10 @@
-#include "render/report/axis_ticks.h"
+#include "render/gui/axis_ticks.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 double niceStep(double lo, double hi, int max_ticks) {
   const double span = std::abs(hi - lo);
@@ -44,4 +44,4 @@ std::string tickLabel(double value, double step) {
   return buf;
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 // The smallest "nice" step (1, 2, 2.5, 5 x 10^k) that splits [lo, hi] into at most max_ticks
 // intervals.
@@ -20,4 +20,4 @@ double niceCeil(double x, int max_ticks);
 // A tick label with as many decimals as `step` needs ("0.25", "40", "-1.5"); never "-0".
 std::string tickLabel(double value, double step);
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

@@ -1,10 +1,10 @@
-#include "render/report/colormap.h"
+#include "render/gui/colormap.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 namespace {
 
@@ -48,4 +48,4 @@ Rgb8 contrastingText(const Rgb8& c) {
   return luma < 110 ? Rgb8{255, 255, 255} : Rgb8{0, 0, 0};
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

@@ -5,7 +5,7 @@
 
 #include "render/image.h"
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 // Dark blue-violet (0) through teal and green to yellow (1), in the manner of matplotlib's
 // viridis: lightness rises monotonically, so the map reads in grey print and for colour-blind
@@ -22,4 +22,4 @@ Rgb8 mix(const Rgb8& a, const Rgb8& b, double t);
 // Black or white, whichever reads better on `background` (for labels on coloured cells).
 Rgb8 contrastingText(const Rgb8& background);
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

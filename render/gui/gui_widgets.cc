@@ -1,13 +1,13 @@
-#include "render/report/gui_widgets.h"
+#include "render/gui/gui_widgets.h"
 
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 
-#include "render/report/axis_ticks.h"
-#include "render/report/colormap.h"
+#include "render/gui/axis_ticks.h"
+#include "render/gui/colormap.h"
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 ImU32 colourU32(const Rgb8& c, int alpha) { return IM_COL32(c.r, c.g, c.b, alpha); }
 ImVec2 operator+(const ImVec2& a, const ImVec2& b) { return ImVec2(a.x + b.x, a.y + b.y); }
@@ -102,4 +102,4 @@ PixelRect drawColourBar(ImDrawList* draw, const GuiFonts& fonts, ImVec2 top_left
   return PixelRect{int(x0), int(y0), int(x1 - x0), int(y1 - y0)};
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

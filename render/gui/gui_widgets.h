@@ -1,16 +1,16 @@
-// Drawing helpers shared by the report panels: fixed panels, "not available" notes, arrows,
-// centred text and the colour bar. Internal to render/report (includes ImGui).
+// Drawing helpers for off-screen ImGui pictures (reports): fixed panels, "not available" notes,
+// arrows, centred text and the colour bar. Includes ImGui: for .cc files and private headers only.
 #pragma once
 
 #include <string>
 
 #include <imgui.h>
 
+#include "render/gui/imgui_offscreen.h"
+#include "render/gui/pixel_rect.h"
 #include "render/image.h"
-#include "render/report/imgui_offscreen.h"
-#include "render/report/report_layout.h"
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 ImU32 colourU32(const Rgb8& c, int alpha = 255);
 ImVec2 operator+(const ImVec2& a, const ImVec2& b);
@@ -40,4 +40,4 @@ void drawTextCentred(ImDrawList* draw, ImFont* font, ImVec2 at, ImU32 colour, co
 PixelRect drawColourBar(ImDrawList* draw, const GuiFonts& fonts, ImVec2 top_left, ImVec2 size, double max_value,
                         const std::string& title);
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

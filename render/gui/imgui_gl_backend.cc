@@ -1,9 +1,9 @@
-#include "render/report/imgui_gl_backend.h"
+#include "render/gui/imgui_gl_backend.h"
 
 #include <cstddef>
 #include <cstdint>
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 namespace {
 
@@ -137,4 +137,4 @@ void ImGuiGlRenderer::render(const ImDrawData& data, int fb_width, int fb_height
   gl::checkError("drawing ImGui");
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

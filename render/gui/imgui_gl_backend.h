@@ -3,7 +3,7 @@
 //
 // Why our own: the OpenGL3 backend shipped with libimgui-dev loads libGL.so by itself and so
 // never reaches an OSMesa context, and the OpenGL2 backend needs the fixed-function pipeline,
-// which a core context does not have. Internal to render/report (never include from a public header).
+// which a core context does not have. Internal to render/gui (only imgui_offscreen.cc includes it).
 #pragma once
 
 #include <vector>
@@ -13,7 +13,7 @@
 #include "render/gl_api.h"
 #include "render/image.h"
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 class ImGuiGlRenderer {
  public:
@@ -39,4 +39,4 @@ class ImGuiGlRenderer {
   std::vector<GLuint> textures_;
 };
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

@@ -1,13 +1,13 @@
-#include "render/report/imgui_offscreen.h"
+#include "render/gui/imgui_offscreen.h"
 
 #include <filesystem>
 #include <vector>
 
 #include "render/gl_api.h"
+#include "render/gui/imgui_gl_backend.h"
 #include "render/osmesa_context.h"
-#include "render/report/imgui_gl_backend.h"
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 namespace {
 
@@ -16,9 +16,9 @@ std::mutex& guiMutex() {
   return m;
 }
 
-// Latin-1, Greek (ε, μ, Δ), dashes, bullets, minus, ≤ ≥, arrows, circles and squares, check marks.
+// Latin-1, Greek (ε, μ, Δ), dashes, bullets, arrows, minus, √ ∞, ≤ ≥, circles and squares, check marks.
 const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2012, 0x2026, 0x2190, 0x2193, 0x2212, 0x2212,
-                                0x2264, 0x2265, 0x25A0, 0x25CF, 0x2713, 0x2717, 0};
+                                0x221A, 0x221E, 0x2264, 0x2265, 0x25A0, 0x25CF, 0x2713, 0x2717, 0};
 
 // DejaVu (Debian's fonts-dejavu-core) is on nearly every Linux system; without it the built-in
 // ProggyClean font (ASCII, 13 px) still gives readable, if plainer, reports.
@@ -146,4 +146,4 @@ ImageRGB8 OffscreenGui::draw(const std::function<void()>& build, Rgb8 background
   return out;
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

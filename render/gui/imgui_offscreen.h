@@ -1,5 +1,6 @@
 // Dear ImGui drawn off-screen into a CPU image: an OSMesa GL context of the picture's size, an
-// ImGui context with fonts, and our GL 3.3 draw-data renderer. Internal to render/report.
+// ImGui context with fonts, and our GL 3.3 draw-data renderer. Includes ImGui: for .cc files and
+// private headers only (a library drawing with it links Dear ImGui privately).
 //
 // ImGui keeps its current context in one process-wide pointer, so only one OffscreenGui exists at
 // a time: the constructor waits on a process-wide mutex, held until destruction. Do slow work
@@ -19,7 +20,7 @@ namespace graspsim::render {
 class OffscreenContext;
 }
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 class ImGuiGlRenderer;
 
@@ -66,4 +67,4 @@ class OffscreenGui {
 // The report's look: light background, square corners, thin borders, quiet title bars.
 void applyReportStyle(ImGuiStyle& style);
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

@@ -1,13 +1,13 @@
-#include "render/report/plot.h"
+#include "render/gui/plot.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "render/report/axis_ticks.h"
-#include "render/report/gui_widgets.h"
+#include "render/gui/axis_ticks.h"
+#include "render/gui/gui_widgets.h"
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 namespace {
 
@@ -129,4 +129,4 @@ void drawPlot(const GuiFonts& fonts, ImVec2 pos, ImVec2 size, const PlotSpec& sp
   }
 }
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

@@ -1,6 +1,6 @@
 // Line plots drawn with ImDrawList: axes with round ticks, a legend, and labelled vertical
 // markers (instants). ImGui::PlotLines has no axes or legend, so reports draw their own.
-// Internal to render/report.
+// Includes ImGui, like imgui_offscreen.h.
 #pragma once
 
 #include <optional>
@@ -9,9 +9,9 @@
 
 #include <imgui.h>
 
-#include "render/report/imgui_offscreen.h"
+#include "render/gui/imgui_offscreen.h"
 
-namespace graspsim::render::report {
+namespace graspsim::render::gui {
 
 struct PlotSeries {
   std::string label;
@@ -37,4 +37,4 @@ struct PlotSpec {
 // Draws into [pos, pos + size) of the current window's draw list.
 void drawPlot(const GuiFonts& fonts, ImVec2 pos, ImVec2 size, const PlotSpec& spec);
 
-}  // namespace graspsim::render::report
+}  // namespace graspsim::render::gui

@@ -1,5 +1,8 @@
 # Grasp tests: one executable per sub-module folder (tests/grasp/<sub>/*.cc → test_grasp_<sub>),
-# discovered by CTest; plus end-to-end checks of `graspsim quality`.
+# discovered by CTest; plus end-to-end checks of `graspsim quality`. Pictures tests draw (report/)
+# are kept under build/artifacts for people to look at.
+set(GRASPSIM_GRASP_ARTIFACTS ${CMAKE_BINARY_DIR}/artifacts)
+file(MAKE_DIRECTORY ${GRASPSIM_GRASP_ARTIFACTS})
 file(GLOB GRASPSIM_GRASP_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${GRASPSIM_GRASP_TEST_DIRS})
   if(IS_DIRECTORY ${dir})
@@ -8,7 +11,8 @@ foreach(dir ${GRASPSIM_GRASP_TEST_DIRS})
     if(srcs)
       add_executable(test_grasp_${sub} ${srcs})
       target_link_libraries(test_grasp_${sub} PRIVATE graspsim_grasp GTest::gtest_main graspsim_warnings)
-      target_compile_definitions(test_grasp_${sub} PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
+      target_compile_definitions(test_grasp_${sub} PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"
+        GRASPSIM_ARTIFACT_DIR="${GRASPSIM_GRASP_ARTIFACTS}")
       gtest_discover_tests(test_grasp_${sub} DISCOVERY_TIMEOUT 60)
     endif()
   endif()

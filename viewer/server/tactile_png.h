@@ -1,5 +1,5 @@
 // A tactile pad's frame as a heatmap PNG: one 16x16 block per cell, image row i = pad x index,
-// column j = pad y index, 0-100 kPa on the reports' magnitude colour map (render/report/colormap.h).
+// column j = pad y index, 0-100 kPa on the reports' magnitude colour map (render/gui/colormap.h).
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,7 @@
-// Trial reports and campaign summaries (render/report/): composed off-screen from a trial
-// directory. The trial is the SDH closing on a cylinder, simulated by a real engine when one is
-// built in (a synthetic recording with tactile blobs otherwise). Needs a GL context.
+// Trial reports and campaign summaries (grasp/report/): composed off-screen from a trial
+// directory and from typed results. The trial is the SDH closing on a cylinder, simulated by a
+// real engine when one is built in (a synthetic recording with tactile blobs otherwise). Needs a
+// GL context.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,18 +16,21 @@
 #include "core/common/error.h"
 #include "core/physics/physics_engine.h"
 #include "core/sim/recording.h"
+#include "grasp/report/campaign_summary.h"
+#include "grasp/report/trial_data.h"
+#include "grasp/report/trial_report.h"
+#include "grasp/results/result_json.h"
+#include "grasp/results/results_file.h"
 #include "render/png_io.h"
-#include "render/report/axis_ticks.h"
-#include "render/report/campaign_summary.h"
-#include "render/report/colormap.h"
-#include "render/report/trial_report.h"
 #include "tests/core/sim/sim_fixtures.h"
 
-namespace graspsim::render::report {
+namespace graspsim::report {
 namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
+using render::ImageRGB8;
+using render::Rgb8;
 
 // Parked in a corner of the table while the hand opens, then moved under it.
 const char* kCan =
@@ -34,6 +38,25 @@ const char* kCan =
     "<geom type='cylinder' radius='0.033' length='0.12' color='0.85 0.3 0.1'/></body>";
 
 void writeJson(const fs::path& path, const json& j) { std::ofstream(path) << j.dump(2) << "\n"; }
+
+TrialResult result(const std::string& trial, const std::string& object, int support, int case_id, Outcome outcome) {
+  TrialResult r;
+  r.trial = trial;
+  r.object = object;
+  r.support = support;
+  r.case_id = case_id;
+  r.outcome = outcome;
+  r.engine = "bullet";
+  return r;
+}
+
+QualityRecord quality(double epsilon, double f, double t) {
+  QualityRecord q;
+  q.force_closure = epsilon > 0;
+  q.epsilon = epsilon, q.f = f, q.t = t;
+  q.contacts = 4;
+  return q;
+}
 
 // Pads that touch the object close on it over 0.2 s after first touch: a blob per pad.
 void writeSyntheticRecording(const fs::path& path, SceneModelPtr model, const json& meta) {
@@ -109,8 +132,10 @@ struct CylinderTrial {
     } else {
       simulateGrasp(model, engine, dir / "recording.gsrec", meta);
     }
-    writeJson(dir / "result.json", {{"trial", "cylinder-0"}, {"object", "can"}, {"support", 0}, {"case", 1},
-                                    {"engine", engine}, {"seed", 7}});
+    TrialResult r = result("cylinder-0", "can", 0, 1, Outcome::Success);
+    r.engine = engine;
+    r.seed = 7;  // no instants: the report estimates them from the recording
+    writeJson(dir / "result.json", resultToJson(r));
   }
   ~CylinderTrial() { fs::remove_all(dir); }
 };
@@ -128,9 +153,9 @@ bool uniform(const ImageRGB8& image, const PixelRect& r) {
   return true;
 }
 
-// Saved for people to look at (tests/render/CMakeLists.txt: GRASPSIM_RENDER_ARTIFACT_DIR).
+// Saved for people to look at (tests/grasp/CMakeLists.txt: GRASPSIM_ARTIFACT_DIR).
 void keep(const ImageRGB8& image, const std::string& name) {
-  writePng(std::string(GRASPSIM_RENDER_ARTIFACT_DIR) + "/" + name, image);
+  render::writePng(std::string(GRASPSIM_ARTIFACT_DIR) + "/" + name, image);
 }
 
 TEST(TrialReport, FromSdhCylinderRecordingHasDocumentedSizeAndLitTactilePads) {
@@ -167,7 +192,7 @@ TEST(TrialReport, WriteTrialReportWritesReportPngInTheTrialDirectory) {
   options.snapshots = false;
   const std::string path = writeTrialReport(trial().dir.string(), options);
   EXPECT_EQ(path, (trial().dir / "report.png").string());
-  const ImageRGB8 back = readPng(path);
+  const ImageRGB8 back = render::readPng(path);
   EXPECT_EQ(back.width, kTrialReportWidth);
   EXPECT_EQ(back.height, kTrialReportHeight);
 }
@@ -208,7 +233,7 @@ TEST(TrialReport, PlanAndCameraFillTheirPanels) {
     fingers.push_back({{"open_point", {0.09 * c, 0.09 * s}}, {"direction", {-c, -s}}, {"touch_point", {0.033 * c, 0.033 * s}},
                        {"normal", {c, s}}});
   }
-  writePng((dir / "camera.png").string(), camera);
+  render::writePng((dir / "camera.png").string(), camera);
   json rejected = {{"x", 0.01}, {"y", 0.0}, {"status", "collision"}, {"detail", "palm hits the object"}, {"f2d", 0.4},
                    {"fingers", fingers}};
   for (auto& f : rejected["fingers"]) f["touch_point"][0] = f["touch_point"][0].get<double>() + 0.01;
@@ -216,10 +241,13 @@ TEST(TrialReport, PlanAndCameraFillTheirPanels) {
                                 {"bounding_volume", {{"contour", contour}, {"zmax", 0.12}}},
                                 {"chosen", {{"x", 0}, {"y", 0}, {"theta", 0}, {"phi", kPi / 3}, {"f2d", 0.01}, {"fingers", fingers}}},
                                 {"best_rejected", json::array({rejected})}});
-  writeJson(dir / "result.json",
-            {{"trial", "disc-3"}, {"object", "can"}, {"support", 1}, {"case", 2}, {"engine", "bullet"}, {"seed", 3},
-             {"outcome", "object_slipped"},
-             {"metrics", {{"f2d", 0.01}, {"force_closure", true}, {"epsilon", 0.082}, {"f", 0.41}, {"t", 0.12}, {"slip", 0.024}}}});
+  TrialResult r = result("disc-3", "can", 1, 2, Outcome::ObjectSlipped);
+  r.seed = 3;
+  r.f2d = 0.01;
+  r.slip = 0.024;
+  r.quality_before_lift = quality(0.09, 0.45, 0.13);
+  r.quality = quality(0.082, 0.41, 0.12);
+  writeJson(dir / "result.json", resultToJson(r));
   ReportOptions options;
   options.snapshots = false;
   const TrialReport report = buildTrialReport(dir.string(), options);
@@ -253,28 +281,100 @@ TEST(TrialReport, BadDirectoriesAndStrictBadFilesAreInputErrorsNamingThem) {
   EXPECT_NE(report.notes[0].find("result.json: "), std::string::npos) << report.notes[0];
 }
 
+TEST(TrialReport, AResultThatIsNotATrialResultIsANoteOrAStrictError) {
+  // Well-formed JSON, but not a result: the typed reader refuses an unknown outcome.
+  const fs::path dir = trial().dir / "unknown_outcome";
+  fs::create_directories(dir);
+  writeJson(dir / "result.json", {{"trial", "x-1"}, {"object", "can"}, {"outcome", "flew_away"}});
+  ReportOptions strict;
+  strict.strict = true;
+  strict.snapshots = false;
+  try {
+    buildTrialReport(dir.string(), strict);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("result.json"), std::string::npos) << what;
+    EXPECT_NE(what.find("outcome"), std::string::npos) << what;
+  }
+  ReportOptions lenient = strict;
+  lenient.strict = false;
+  const TrialReport report = buildTrialReport(dir.string(), lenient);
+  EXPECT_EQ(report.image.width, kTrialReportWidth);
+  ASSERT_FALSE(report.notes.empty());
+  EXPECT_EQ(report.notes[0].rfind("result.json: ", 0), 0u) << report.notes[0];
+  EXPECT_NE(report.notes[0].find("flew_away"), std::string::npos) << report.notes[0];
+}
+
+TEST(TrialData, InstantsComeFromTheResultElseFromTheRecording) {
+  const fs::path dir = trial().dir / "instants";
+  fs::create_directories(dir);
+  fs::copy_file(trial().dir / "recording.gsrec", dir / "recording.gsrec", fs::copy_options::overwrite_existing);
+  const Recording rec = readRecording((dir / "recording.gsrec").string());
+  ASSERT_GT(rec.frames.size(), 30u);
+  TrialResult r = result("instants-0", "can", 0, 1, Outcome::ObjectDropped);
+  r.instants.first_touch = rec.frames[10].time;                                  // exactly a frame
+  r.instants.grasp = 0.5 * (rec.frames[20].time + rec.frames[21].time);          // between two frames
+  r.instants.after_lift = -1;                                                    // never reached
+  writeJson(dir / "result.json", resultToJson(r));
+
+  const TrialData data = loadTrialData(dir.string(), true);
+  ASSERT_TRUE(data.result);
+  EXPECT_EQ(data.result->outcome, Outcome::ObjectDropped);
+  const std::vector<ReportInstant> instants = reportInstants(data);
+  ASSERT_EQ(instants.size(), 3u);
+  EXPECT_EQ(instants[0].key, "first_touch");
+  EXPECT_FALSE(instants[0].estimated);
+  EXPECT_EQ(instants[0].time, r.instants.first_touch);
+  EXPECT_EQ(instants[0].frame, 10);
+  EXPECT_EQ(instants[1].key, "grasp");
+  EXPECT_FALSE(instants[1].estimated);
+  EXPECT_EQ(instants[1].frame, 21) << "the first frame at or after the instant";
+  // No lift in the result: the end of the recording stands in, and says so.
+  EXPECT_EQ(instants[2].key, "after_lift");
+  EXPECT_TRUE(instants[2].estimated);
+  EXPECT_EQ(instants[2].label, "end of recording");
+  EXPECT_EQ(instants[2].frame, int(rec.frames.size()) - 1);
+  EXPECT_EQ(instants[2].time, rec.frames.back().time);
+}
+
+// Three objects over two support modes: a success and a drop of the can in one cell.
+std::vector<TrialResult> summaryResults() {
+  std::vector<TrialResult> rs = {result("can-0", "can", 0, 1, Outcome::Success),
+                                 result("can-1", "can", 0, 1, Outcome::ObjectDropped),
+                                 result("can-2", "can", 1, 1, Outcome::ObjectDropped),
+                                 result("banana-0", "banana", 0, 1, Outcome::ObjectSlipped),
+                                 result("ball-0", "ball", 1, 1, Outcome::Success)};
+  rs[0].quality = quality(0.08, 0.4, 0.1);
+  rs[1].quality = quality(-0.01, 0.0, 0.0);  // a failure's quality counts in no mean
+  rs[2].quality = quality(-0.02, 0.0, 0.0);
+  rs[4].quality = quality(0.05, 0.2, 0.05);
+  return rs;
+}
+
+const SummaryCell* findCell(const CampaignSummary& s, const std::string& object, std::optional<int> support,
+                            std::optional<int> case_id) {
+  for (const auto& c : s.cells)
+    if (c.object == object && c.support == support && c.case_id == case_id) return &c;
+  return nullptr;
+}
+
 TEST(CampaignSummary, CellsAreColouredBySuccess) {
-  const std::vector<json> results = {
-      {{"object", "can"}, {"support", 0}, {"case", 0}, {"engine", "bullet"}, {"outcome", "success"},
-       {"metrics", {{"epsilon", 0.08}, {"f", 0.4}, {"t", 0.1}}}},
-      {{"object", "can"}, {"support", 1}, {"case", 0}, {"engine", "bullet"}, {"outcome", "object_dropped"},
-       {"metrics", {{"epsilon", -0.01}, {"f", 0.0}, {"t", 0.0}}}},
-      {{"object", "banana"}, {"support", 0}, {"case", 0}, {"engine", "bullet"}, {"outcome", "object_slipped"}}};
-  const CampaignSummary summary = buildCampaignSummary(results, "test campaign");
+  const CampaignSummary summary = buildCampaignSummary(summaryResults(), "test campaign");
   keep(summary.image, "campaign_summary.png");
   EXPECT_GE(summary.image.width, 900);
   EXPECT_GE(summary.image.height, 400);
-  const SummaryCell* ok = nullptr;
-  const SummaryCell* dropped = nullptr;
   for (const auto& c : summary.cells) {
     EXPECT_LE(c.rect.right(), summary.image.width);
     EXPECT_LE(c.rect.bottom(), summary.image.height);
-    if (c.object == "can" && c.support == "0" && c.case_id == "0") ok = &c;
-    if (c.object == "can" && c.support == "1" && c.case_id == "0") dropped = &c;
   }
-  ASSERT_TRUE(ok && dropped);
-  EXPECT_EQ(ok->successes, 1);
-  EXPECT_EQ(dropped->successes, 0);
+  const SummaryCell* half = findCell(summary, "can", 0, 1);
+  const SummaryCell* dropped = findCell(summary, "can", 1, 1);
+  const SummaryCell* ok = findCell(summary, "ball", 1, 1);
+  ASSERT_TRUE(half && dropped && ok);
+  EXPECT_EQ(half->stats.successes, 1);
+  EXPECT_EQ(half->stats.trials, 2);
+  EXPECT_EQ(dropped->stats.successes, 0);
   // Background (a corner inside the border) differs between a success and a failure cell.
   const Rgb8 a = summary.image.at(ok->rect.x + 4, ok->rect.y + 4), b = summary.image.at(dropped->rect.x + 4, dropped->rect.y + 4);
   EXPECT_NE(a, b);
@@ -283,10 +383,49 @@ TEST(CampaignSummary, CellsAreColouredBySuccess) {
   EXPECT_FALSE(uniform(summary.image, ok->rect));  // the numbers are drawn on it
 }
 
+TEST(CampaignSummary, CellNumbersAreTheResultStatisticsOfTheirTrials) {
+  const std::vector<TrialResult> rs = summaryResults();
+  const CampaignSummary summary = buildCampaignSummary(rs);
+  // Mean epsilon over the successful grasps only: the dropped can's -0.01 does not count.
+  const SummaryCell* half = findCell(summary, "can", 0, 1);
+  ASSERT_TRUE(half);
+  EXPECT_DOUBLE_EQ(half->stats.mean_epsilon, 0.08);
+  EXPECT_DOUBLE_EQ(half->stats.qf, 2.5);  // sqrt(mean f^-2) of the one success, f = 0.4
+  // Totals: per object, per (support, case), and all, each as summarizeResults has them.
+  const SummaryCell* can = findCell(summary, "can", std::nullopt, std::nullopt);
+  const SummaryCell* support1 = findCell(summary, "", 1, 1);
+  const SummaryCell* all = findCell(summary, "", std::nullopt, std::nullopt);
+  ASSERT_TRUE(can && support1 && all);
+  EXPECT_EQ(can->stats.trials, 3);
+  EXPECT_EQ(can->stats.successes, 1);
+  EXPECT_EQ(support1->stats.trials, 2);
+  EXPECT_DOUBLE_EQ(support1->stats.mean_epsilon, 0.05);
+  const ResultStatistics expected = summarizeResults(rs);
+  EXPECT_EQ(all->stats.trials, expected.trials);
+  EXPECT_EQ(all->stats.successes, expected.successes);
+  EXPECT_EQ(all->stats.mean_epsilon, expected.mean_epsilon);
+  EXPECT_EQ(all->stats.qf, expected.qf);
+  EXPECT_EQ(all->stats.qt, expected.qt);
+  EXPECT_EQ(all->stats.outcomes, expected.outcomes);
+  EXPECT_NEAR(all->stats.mean_epsilon, 0.065, 1e-15);
+  // One row per object, in name order, and one cell per (row, column) plus the totals.
+  EXPECT_EQ(summary.cells.size(), (3u + 1) * (2 + 1));
+}
+
+TEST(CampaignSummary, ResultsInAnyOrderGiveTheSamePixels) {
+  // Campaign workers finish in any order; the summary must not depend on it.
+  std::vector<TrialResult> rs = summaryResults();
+  const ImageRGB8 a = composeCampaignSummary(rs, "order");
+  std::reverse(rs.begin(), rs.end());
+  const ImageRGB8 b = composeCampaignSummary(rs, "order");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a.data == b.data);
+}
+
 TEST(CampaignSummary, ParallelSummariesAreSerialisedAndIdentical) {
   // ImGui has one global context: reports from campaign worker threads must queue, not collide.
-  const std::vector<json> results = {{{"object", "can"}, {"support", 0}, {"case", 1}, {"outcome", "success"}},
-                                     {{"object", "ball"}, {"support", 0}, {"case", 1}, {"outcome", "timeout"}}};
+  const std::vector<TrialResult> results = {result("can-0", "can", 0, 1, Outcome::Success),
+                                            result("ball-0", "ball", 0, 1, Outcome::Timeout)};
   ImageRGB8 a, b;
   std::thread t1([&] { a = composeCampaignSummary(results); });
   std::thread t2([&] { b = composeCampaignSummary(results); });
@@ -296,45 +435,32 @@ TEST(CampaignSummary, ParallelSummariesAreSerialisedAndIdentical) {
   EXPECT_TRUE(a.data == b.data) << "the same results must give the same pixels";
 }
 
-TEST(CampaignSummary, ReadsResultsJsonlAndSkipsATruncatedLastLine) {
+TEST(CampaignSummary, EmptyCampaignSaysNoResultsYet) {
+  const CampaignSummary summary = buildCampaignSummary({}, "nothing yet");
+  EXPECT_GE(summary.image.width, 900);
+  ASSERT_EQ(summary.cells.size(), 1u);  // the grand total alone
+  EXPECT_EQ(summary.cells[0].stats.trials, 0);
+  EXPECT_TRUE(std::isnan(summary.cells[0].stats.mean_epsilon));
+}
+
+TEST(CampaignSummaryInput, ResultsFileSkipsATornLastLineAndNamesABadLine) {
+  // What `graspsim report --summary` reads: typed results from results.jsonl.
   const fs::path path = trial().dir / "results.jsonl";
-  std::ofstream(path) << "{\"object\": \"can\", \"outcome\": \"success\"}\n\n{\"object\": \"ball\"}\n{\"object\": ";
-  EXPECT_EQ(readResultsJsonl(path.string()).size(), 2u);
-  std::ofstream(path) << "{\"object\": \"can\"}\nnot json\n";
+  const std::string can = resultToJson(result("can-0", "can", 0, 1, Outcome::Success)).dump();
+  const std::string ball = resultToJson(result("ball-0", "ball", 0, 1, Outcome::Timeout)).dump();
+  std::ofstream(path) << can << "\n\n" << ball << "\n{\"trial\": ";
+  const ResultsFile file = readResultsFile(path.string());
+  ASSERT_EQ(file.results.size(), 2u);
+  EXPECT_EQ(file.results[1].outcome, Outcome::Timeout);
+  EXPECT_FALSE(file.torn_last_line.empty());
+  std::ofstream(path) << can << "\nnot json\n";
   try {
-    readResultsJsonl(path.string());
+    readResultsFile(path.string());
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("results.jsonl:2"), std::string::npos) << e.what();
   }
 }
 
-TEST(ReportColours, MagnitudeMapGetsLighterAndRateMapGoesRedToGreen) {
-  double last = -1;
-  for (int k = 0; k <= 20; ++k) {
-    const Rgb8 c = magnitudeColour(k / 20.0);
-    const double luma = 0.299 * c.r + 0.587 * c.g + 0.114 * c.b;
-    EXPECT_GT(luma, last) << "at " << k / 20.0;
-    last = luma;
-  }
-  EXPECT_EQ(magnitudeColour(-1), magnitudeColour(0));
-  EXPECT_EQ(magnitudeColour(7), magnitudeColour(1));
-  EXPECT_GT(rateColour(0).r, rateColour(0).g);
-  EXPECT_GT(rateColour(1).g, rateColour(1).r);
-}
-
-TEST(ReportAxes, TicksAreRoundNumbers) {
-  EXPECT_DOUBLE_EQ(niceStep(0, 1, 5), 0.2);
-  EXPECT_DOUBLE_EQ(niceStep(0, 73, 5), 20);
-  const auto t = niceTicks(-0.3, 1.05, 5);  // step 0.5 (0.27 rounded up)
-  ASSERT_EQ(t.size(), 3u);
-  EXPECT_NEAR(t.front(), 0.0, 1e-12);
-  EXPECT_NEAR(t.back(), 1.0, 1e-12);
-  EXPECT_DOUBLE_EQ(niceCeil(37, 5), 40);
-  EXPECT_EQ(tickLabel(0.25, 0.25), "0.25");
-  EXPECT_EQ(tickLabel(-1e-17, 0.5), "0.0");
-  EXPECT_EQ(tickLabel(40, 20), "40");
-}
-
 }  // namespace
-}  // namespace graspsim::render::report
+}  // namespace graspsim::report
