@@ -20,8 +20,6 @@ namespace {
 
 constexpr int kCellW = 124, kCellH = 64, kLabelW = 170, kMargin = 16, kHeaderH = 118, kColumnHeadH = 46,
               kLegendH = 84;
-constexpr ImU32 kInk = IM_COL32(26, 28, 33, 255);
-constexpr ImU32 kMuted = IM_COL32(115, 119, 126, 255);
 
 // Sorts "2" before "10" (object names may be numbers), text after numbers.
 struct NaturalLess {
@@ -108,7 +106,7 @@ void drawCell(ImDrawList* draw, const GuiFonts& fonts, const PixelRect& r, const
   draw->AddRectFilled(p0, p1, colourU32(bg));
   draw->AddRect(p0, p1, total ? IM_COL32(60, 62, 66, 255) : IM_COL32(255, 255, 255, 255), 0, 0, total ? 1.5f : 2.0f);
   if (!s.trials) {
-    drawTextCentred(draw, fonts.small, ImVec2(0.5f * (p0.x + p1.x), 0.5f * (p0.y + p1.y)), kMuted, "no trials", true);
+    drawTextCentred(draw, fonts.small, ImVec2(0.5f * (p0.x + p1.x), 0.5f * (p0.y + p1.y)), kMutedInk, "no trials", true);
     return;
   }
   const ImU32 ink = colourU32(contrastingText(bg));
@@ -125,14 +123,14 @@ void drawCell(ImDrawList* draw, const GuiFonts& fonts, const PixelRect& r, const
 void drawSummaryHeader(ImDrawList* draw, const GuiFonts& fonts, const SummaryGrid& g, const std::string& title) {
   const ResultStatistics& all = g.all();
   const std::string heading = title.empty() ? "Campaign summary" : title;
-  draw->AddText(fonts.title, fonts.title->FontSize, ImVec2(kMargin, 12), kInk, heading.c_str());
+  draw->AddText(fonts.title, fonts.title->FontSize, ImVec2(kMargin, 12), kTextInk, heading.c_str());
   std::string line = format("%d trial%s, %d success%s", all.trials, all.trials == 1 ? "" : "s", all.successes,
                             all.successes == 1 ? "" : "es");
   if (all.trials) line += format(" (%.0f%%)", 100 * all.successRate());
   std::string engine_list;
   for (const auto& e : g.engines) engine_list += (engine_list.empty() ? "" : ", ") + e;
   line += "   engine: " + (engine_list.empty() ? std::string("n/a") : engine_list);
-  draw->AddText(fonts.regular, fonts.regular->FontSize, ImVec2(kMargin, 42), kInk, line.c_str());
+  draw->AddText(fonts.regular, fonts.regular->FontSize, ImVec2(kMargin, 42), kTextInk, line.c_str());
   float cx = kMargin;
   for (const auto& [outcome, count] : all.outcomes) {
     const std::string chip = format("%s %d", withSpaces(outcome).c_str(), count);
@@ -152,30 +150,30 @@ void drawTableHeads(ImDrawList* draw, const GuiFonts& fonts, const SummaryGrid& 
       int span = 1;
       while (j + span < g.ncol() && g.cols[j + span].first == g.cols[j].first) ++span;
       const float xa = float(r.x), xb = float(r.x + span * kCellW);
-      drawTextCentred(draw, fonts.bold, ImVec2(0.5f * (xa + xb), head_y), kInk, format("support %d", g.cols[j].first));
+      drawTextCentred(draw, fonts.bold, ImVec2(0.5f * (xa + xb), head_y), kTextInk, format("support %d", g.cols[j].first));
       draw->AddLine(ImVec2(xa + 4, head_y + 20), ImVec2(xb - 4, head_y + 20), IM_COL32(150, 153, 160, 255));
     }
-    drawTextCentred(draw, fonts.regular, ImVec2(r.x + 0.5f * kCellW, head_y + 24), kInk,
+    drawTextCentred(draw, fonts.regular, ImVec2(r.x + 0.5f * kCellW, head_y + 24), kTextInk,
                     format("case %d", g.cols[j].second));
   }
   const PixelRect tr = cellRect(0, g.ncol());
-  drawTextCentred(draw, fonts.bold, ImVec2(tr.x + 0.5f * kCellW, head_y + 12), kInk, "all");
+  drawTextCentred(draw, fonts.bold, ImVec2(tr.x + 0.5f * kCellW, head_y + 12), kTextInk, "all");
   for (int i = 0; i <= g.nrow(); ++i) {
     const PixelRect r = cellRect(i, 0);
     const std::string label = i < g.nrow() ? g.rows[i] : "all objects";
     draw->AddText(i < g.nrow() ? fonts.regular : fonts.bold, fonts.regular->FontSize,
-                  ImVec2(float(kMargin + 4), r.y + 0.5f * kCellH - 0.5f * fonts.regular->FontSize), kInk, label.c_str());
+                  ImVec2(float(kMargin + 4), r.y + 0.5f * kCellH - 0.5f * fonts.regular->FontSize), kTextInk, label.c_str());
   }
 }
 
 // The success colour scale and what the numbers are, under the table.
 void drawSummaryLegend(ImDrawList* draw, const GuiFonts& fonts, const SummaryGrid& g, int width) {
   const float ly = float(cellRect(g.nrow() + 1, 0).y + 16);
-  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly), kInk, "success rate");
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly), kTextInk, "success rate");
   for (int k = 0; k < 200; ++k)
     draw->AddRectFilled(ImVec2(kMargin + 90 + k, ly), ImVec2(kMargin + 91 + k, ly + 14), colourU32(rateColour(k / 199.0)));
-  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 90, ly + 16), kInk, "0%");
-  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 268, ly + 16), kInk, "100%");
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 90, ly + 16), kTextInk, "0%");
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 268, ly + 16), kTextInk, "100%");
   const char* explain = fonts.label(
       "Cells: successes / trials and the success rate; over the successful grasps, after the hold: mean ε "
       "(Ferrari–Canny, L1), QF = √(mean 1/f²) and QT = √(mean 1/t²), lower is better (f, t: force- and "
@@ -183,7 +181,7 @@ void drawSummaryLegend(ImDrawList* draw, const GuiFonts& fonts, const SummaryGri
       "Cells: successes / trials and the success rate; over the successful grasps, after the hold: mean eps "
       "(Ferrari-Canny, L1), QF = sqrt(mean 1/f^2) and QT = sqrt(mean 1/t^2), lower is better (f, t: force- and "
       "torque-space depth; docs/quality.md). Framed cells are totals.");
-  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly + 36), kMuted, explain, nullptr,
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly + 36), kMutedInk, explain, nullptr,
                 float(width - 2 * kMargin));
 }
 
@@ -192,7 +190,7 @@ void drawSummary(const GuiFonts& fonts, const SummaryGrid& g, const std::string&
   ImDrawList* draw = ImGui::GetWindowDrawList();
   drawSummaryHeader(draw, fonts, g, title);
   if (g.all().trials == 0) {
-    drawTextCentred(draw, fonts.bold, ImVec2(0.5f * width, 0.5f * height), kMuted, "no results yet", true);
+    drawTextCentred(draw, fonts.bold, ImVec2(0.5f * width, 0.5f * height), kMutedInk, "no results yet", true);
   } else {
     drawTableHeads(draw, fonts, g);
     for (int i = 0; i <= g.nrow(); ++i)

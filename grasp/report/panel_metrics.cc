@@ -14,9 +14,6 @@ using json = nlohmann::json;
 
 namespace {
 
-constexpr ImU32 kInk = IM_COL32(26, 28, 33, 255);
-constexpr ImU32 kMuted = IM_COL32(115, 119, 126, 255);
-
 // The recording header's meta, where results are missing (e.g. a crashed trial).
 const json& metaOf(const TrialData& d) {
   static const json none;
@@ -65,13 +62,13 @@ void sectionRow(const GuiFonts& fonts, const char* title, const char* values = n
   ImGui::PopFont();
 }
 
-void valueRow(const char* label, const std::string& value, ImU32 colour = kInk) {
+void valueRow(const char* label, const std::string& value, ImU32 colour = kTextInk) {
   ImGui::TableNextRow();
   ImGui::TableSetColumnIndex(0);
   ImGui::TextUnformatted(label);
   ImGui::TableSetColumnIndex(1);
   if (value.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kMuted);
+    ImGui::PushStyleColor(ImGuiCol_Text, kMutedInk);
     ImGui::TextUnformatted("n/a");
   } else {
     ImGui::PushStyleColor(ImGuiCol_Text, colour);
@@ -86,7 +83,7 @@ void textRow(const char* label, const std::string& text) {
   ImGui::TableSetColumnIndex(0);
   ImGui::TextUnformatted(label);
   ImGui::TableSetColumnIndex(1);
-  ImGui::PushStyleColor(ImGuiCol_Text, kMuted);
+  ImGui::PushStyleColor(ImGuiCol_Text, kMutedInk);
   ImGui::TextWrapped("%s", text.c_str());
   ImGui::PopStyleColor();
 }
@@ -194,11 +191,11 @@ void drawHeaderPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialDa
   if (!id.object.empty()) title += "  " + std::string(fonts.label("·", "-")) + "  " + id.object;
   if (!id.support.empty()) title += ", support mode " + id.support;
   if (!id.case_no.empty()) title += ", case " + id.case_no;
-  draw->AddText(fonts.title, fonts.title->FontSize, at + ImVec2(4, 2), kInk, title.c_str());
+  draw->AddText(fonts.title, fonts.title->FontSize, at + ImVec2(4, 2), kTextInk, title.c_str());
 
   const auto known = [](const std::string& s) { return s.empty() ? std::string("n/a") : s; };
   const std::string facts = "engine " + known(id.engine) + "   seed " + known(id.seed) + "   " + data.dir;
-  draw->AddText(fonts.small, fonts.small->FontSize, at + ImVec2(5, fonts.title->FontSize + 6), kMuted, facts.c_str());
+  draw->AddText(fonts.small, fonts.small->FontSize, at + ImVec2(5, fonts.title->FontSize + 6), kMutedInk, facts.c_str());
 
   // Outcome badge at the right end.
   const auto outcome = outcomeOf(data);
@@ -216,7 +213,7 @@ void drawMetricsPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
   beginPanel(fonts, "Metrics", "metrics", rect);
   const json chosen = data.plan.is_object() && data.plan.contains("chosen") ? data.plan["chosen"] : json();
   if (!data.result) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kMuted);
+    ImGui::PushStyleColor(ImGuiCol_Text, kMutedInk);
     ImGui::TextWrapped("result.json not available (%s); values below come from other files.", data.result_note.c_str());
     ImGui::PopStyleColor();
   }

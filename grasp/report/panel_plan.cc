@@ -29,9 +29,6 @@ int fingerOf(const std::string& name) {
 
 namespace {
 
-constexpr ImU32 kInk = IM_COL32(40, 42, 46, 255);
-constexpr ImU32 kMuted = IM_COL32(115, 119, 126, 255);
-
 const json& planPart(const TrialData& d, const char* key) {
   static const json none;
   return d.plan.is_object() && d.plan.contains(key) ? d.plan[key] : none;
@@ -87,7 +84,7 @@ void drawFingers(ImDrawList* draw, const TopMap& map, const json& fingers, bool 
     }
     if (touch) {
       const ImVec2 b = map(touch->first, touch->second);
-      draw->AddCircleFilled(b, chosen ? 5.0f : 3.0f, chosen ? kInk : c, 16);
+      draw->AddCircleFilled(b, chosen ? 5.0f : 3.0f, chosen ? kDrawingInk : c, 16);
       if (chosen && normal) {
         // Outward surface normal, 20 px long whatever the zoom.
         const double n = std::hypot(normal->first, normal->second);
@@ -156,28 +153,28 @@ void drawChosen(ImDrawList* draw, const TopMap& map, const json& chosen) {
   const auto x = jsonNumber(chosen, "x"), y = jsonNumber(chosen, "y");
   if (!x || !y) return;
   const ImVec2 c = map(*x, *y);
-  draw->AddLine(c - ImVec2(7, 0), c + ImVec2(7, 0), kInk, 1.5f);
-  draw->AddLine(c - ImVec2(0, 7), c + ImVec2(0, 7), kInk, 1.5f);
+  draw->AddLine(c - ImVec2(7, 0), c + ImVec2(7, 0), kDrawingInk, 1.5f);
+  draw->AddLine(c - ImVec2(0, 7), c + ImVec2(0, 7), kDrawingInk, 1.5f);
 }
 
 // A round-length scale bar at the bottom left, the x and y axes at the bottom right.
 void drawScaleAndAxes(ImDrawList* draw, const GuiFonts& fonts, const TopMap& map, ImVec2 area0, ImVec2 area1) {
   const double bar = niceStep(0, 0.25 * (area1.x - area0.x) / map.scale, 1);
   const ImVec2 s0 = area0 + ImVec2(14, area1.y - area0.y - 16), s1 = s0 + ImVec2(float(bar * map.scale), 0);
-  draw->AddLine(s0, s1, kInk, 2.0f);
-  draw->AddLine(s0 - ImVec2(0, 4), s0 + ImVec2(0, 4), kInk, 1.5f);
-  draw->AddLine(s1 - ImVec2(0, 4), s1 + ImVec2(0, 4), kInk, 1.5f);
+  draw->AddLine(s0, s1, kDrawingInk, 2.0f);
+  draw->AddLine(s0 - ImVec2(0, 4), s0 + ImVec2(0, 4), kDrawingInk, 1.5f);
+  draw->AddLine(s1 - ImVec2(0, 4), s1 + ImVec2(0, 4), kDrawingInk, 1.5f);
   const std::string bar_label = bar >= 0.01 ? format("%g cm", bar * 100) : format("%g mm", bar * 1000);
   const ImVec2 label_at = (s0 + s1) * 0.5f - ImVec2(0, fonts.small->FontSize + 4);
   const float lw = fonts.small->CalcTextSizeA(fonts.small->FontSize, FLT_MAX, 0, bar_label.c_str()).x;
   draw->AddRectFilled(label_at - ImVec2(0.5f * lw + 3, 0), label_at + ImVec2(0.5f * lw + 3, fonts.small->FontSize),
                       IM_COL32(250, 250, 252, 220));
-  drawTextCentred(draw, fonts.small, label_at, kInk, bar_label);
+  drawTextCentred(draw, fonts.small, label_at, kDrawingInk, bar_label);
   const ImVec2 o = area1 - ImVec2(50, 14);
-  drawArrow(draw, o, o + ImVec2(30, 0), kInk, 1.5f, 7);
-  drawArrow(draw, o, o - ImVec2(0, 30), kInk, 1.5f, 7);
-  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(32, -8), kInk, "x");
-  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(4, -40), kInk, "y");
+  drawArrow(draw, o, o + ImVec2(30, 0), kDrawingInk, 1.5f, 7);
+  drawArrow(draw, o, o - ImVec2(0, 30), kDrawingInk, 1.5f, 7);
+  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(32, -8), kDrawingInk, "x");
+  draw->AddText(fonts.small, fonts.small->FontSize, o + ImVec2(4, -40), kDrawingInk, "y");
 }
 
 // Three lines under the drawing from `at`: what the marks are, the finger colours and the chosen
@@ -189,23 +186,23 @@ void drawTopViewLegend(ImDrawList* draw, const GuiFonts& fonts, ImVec2 at, float
   std::string first = "blue: bounding volume contour";
   if (auto z = jsonNumber(volume, "zmax")) first += format(" (zmax %.1f cm)", *z * 100);
   first += fonts.label(";  ○ open point → touch ●, red: surface normal", ";  o open point -> touch *, red: surface normal");
-  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMuted, first.c_str());
+  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMutedInk, first.c_str());
   ly += fs + 2;
   float lx = at.x;
   for (int f = 0; f < 3; ++f) {
     draw->AddRectFilled(ImVec2(lx, ly + 3), ImVec2(lx + 10, ly + fs - 1), colourU32(fingerColour(f)));
-    draw->AddText(fonts.small, fs, ImVec2(lx + 14, ly), kInk, kFingerNames[f]);
+    draw->AddText(fonts.small, fs, ImVec2(lx + 14, ly), kDrawingInk, kFingerNames[f]);
     lx += 60;
   }
   std::string chosen_text = chosen.is_object() ? "chosen approach" : "no chosen approach";
   if (auto f = jsonNumber(chosen, "f2d")) chosen_text += format(", f2D %.3g", *f);
   chosen_text += ";  + hand centre";
-  draw->AddText(fonts.small, fs, ImVec2(lx + 10, ly), kInk, chosen_text.c_str());
+  draw->AddText(fonts.small, fs, ImVec2(lx + 10, ly), kDrawingInk, chosen_text.c_str());
   ly += fs + 2;
   std::string rej = rejected_lines.empty() ? "best rejected: none recorded" : "grey, best rejected: ";
   for (size_t k = 0; k < rejected_lines.size(); ++k) rej += (k ? ";  " : "") + rejected_lines[k];
   draw->PushClipRect(ImVec2(at.x, ly), ImVec2(at.x + width, ly + fs + 2), true);
-  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMuted, rej.c_str());
+  draw->AddText(fonts.small, fs, ImVec2(at.x, ly), kMutedInk, rej.c_str());
   draw->PopClipRect();
 }
 
@@ -241,7 +238,7 @@ void drawCameraPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialDa
   if (auto a = jsonNumber(blob, "contour_area_m2")) text += format("   contour %.1f cm²", *a * 1e4);
   if (has_outline) text += "   green: extracted outline";
   else text += "   (no outline in plan.json)";
-  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x, p1.y + 4), kMuted, text.c_str());
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x, p1.y + 4), kMutedInk, text.c_str());
   endPanel();
 }
 

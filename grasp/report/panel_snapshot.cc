@@ -36,7 +36,7 @@ void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::
     caption += format("   red: contact forces on the object, 1 cm = %.2g N", newtons_per_metre * 0.01);
   else
     caption += "   no hand-object contact";
-  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x, p1.y + 3), IM_COL32(115, 119, 126, 255), caption.c_str());
+  draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x, p1.y + 3), kMutedInk, caption.c_str());
   endPanel();
 }
 

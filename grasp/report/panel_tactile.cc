@@ -12,13 +12,10 @@
 namespace graspsim::report {
 
 using namespace render::gui;
-using render::Rgb8;
 using json = nlohmann::json;
 
 namespace {
 
-constexpr ImU32 kInk = IM_COL32(40, 42, 46, 255);
-constexpr ImU32 kMuted = IM_COL32(115, 119, 126, 255);
 constexpr float kPadGap = 4, kFingerGap = 12, kInstantGap = 30, kBarWidth = 92;
 constexpr double kMinScaleKPa = 1.0;  // an almost untouched hand should not look saturated
 
@@ -124,7 +121,7 @@ PixelRect drawPad(ImDrawList* draw, const Pad& pad, const RecordedFrame& frame, 
       const ImVec2 p0(x + j * c, y + (pad.rows - 1 - i) * c);
       draw->AddRectFilled(p0, p0 + ImVec2(c, c), has ? colourU32(magnitudeColour(kpa / scale_kpa)) : IM_COL32(210, 210, 210, 255));
     }
-  draw->AddRect(ImVec2(x - 1, y - 1), ImVec2(x + pad.cols * c + 1, y + pad.rows * c + 1), kInk);
+  draw->AddRect(ImVec2(x - 1, y - 1), ImVec2(x + pad.cols * c + 1, y + pad.rows * c + 1), kDrawingInk);
   return PixelRect{int(x), int(y), int(pad.cols * c), int(pad.rows * c)};
 }
 
@@ -140,9 +137,9 @@ float drawFingerStack(ImDrawList* draw, const GuiFonts& fonts, const FingerStack
     if (pad.index < int(frame.tactile_force.size())) force += frame.tactile_force[pad.index];
     y += pad.rows * c + kPadGap;
   }
-  const ImU32 name_colour = s.finger >= 0 ? colourU32(fingerColour(s.finger)) : kInk;
+  const ImU32 name_colour = s.finger >= 0 ? colourU32(fingerColour(s.finger)) : kDrawingInk;
   drawTextCentred(draw, fonts.small, ImVec2(x + 0.5f * sw, grid.foot_y), name_colour, s.label);
-  drawTextCentred(draw, fonts.small, ImVec2(x + 0.5f * sw, grid.foot_y + fonts.small->FontSize + 2), kInk,
+  drawTextCentred(draw, fonts.small, ImVec2(x + 0.5f * sw, grid.foot_y + fonts.small->FontSize + 2), kDrawingInk,
                   format("%.2f N", force));
   return sw;
 }
@@ -178,7 +175,7 @@ void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     layout.tactile_instants.push_back(shown[k]->label);
     layout.tactile_cells.emplace_back(npads);
     float x = grid.x_start + k * (grid.group_w + kInstantGap);
-    drawTextCentred(draw, fonts.regular, ImVec2(x + 0.5f * grid.group_w, at.y), kInk,
+    drawTextCentred(draw, fonts.regular, ImVec2(x + 0.5f * grid.group_w, at.y), kDrawingInk,
                     format("%s  %.2f s", shown[k]->label.c_str(), frame.time));
     for (const auto& s : fingers)
       x += drawFingerStack(draw, fonts, s, frame, x, grid, scale_kpa, layout.tactile_cells.back()) + kFingerGap;
@@ -187,7 +184,7 @@ void drawTactilePanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
   layout.colour_bar = drawColourBar(draw, fonts, ImVec2(bar_x, at.y), ImVec2(16, std::min(avail.y - fs - 6, 240.0f)),
                                     scale_kpa, "pressure [kPa]");
   const char* note = max_pa > 0 ? "one scale for all pads; N = pad forces per finger" : "no pad touched at these instants";
-  draw->AddText(fonts.small, fs, ImVec2(at.x, at.y + avail.y - fs), kMuted, note);
+  draw->AddText(fonts.small, fs, ImVec2(at.x, at.y + avail.y - fs), kMutedInk, note);
   endPanel();
 }
 

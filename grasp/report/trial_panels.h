@@ -19,6 +19,11 @@ namespace graspsim::report {
 
 using render::gui::GuiFonts;
 
+// Inks of the report pictures: text, the lines and marks of drawings, secondary text.
+constexpr ImU32 kTextInk = IM_COL32(26, 28, 33, 255);
+constexpr ImU32 kDrawingInk = IM_COL32(40, 42, 46, 255);
+constexpr ImU32 kMutedInk = IM_COL32(115, 119, 126, 255);
+
 // Title (trial, object, support, case), outcome badge, engine and seed.
 void drawHeaderPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialData& data);
 // The camera image the planner used with the blob's outline (plan.json blob.outline_px).

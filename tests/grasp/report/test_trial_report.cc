@@ -257,6 +257,26 @@ TEST(TrialReport, PlanAndCameraFillTheirPanels) {
   EXPECT_FALSE(uniform(report.image, report.layout.top_view));
 }
 
+// A trial directory whose result.json cannot be read: with strict, an InputError whose message
+// holds each of `words`; without, the report is drawn and its first note quotes the reason.
+void expectStrictErrorOrNote(const fs::path& dir, const std::vector<std::string>& words) {
+  ReportOptions strict;
+  strict.strict = true;
+  strict.snapshots = false;
+  try {
+    buildTrialReport(dir.string(), strict);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    for (const auto& w : words) EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
+  }
+  ReportOptions lenient = strict;
+  lenient.strict = false;
+  const TrialReport report = buildTrialReport(dir.string(), lenient);
+  EXPECT_EQ(report.image.width, kTrialReportWidth);
+  ASSERT_FALSE(report.notes.empty());
+  EXPECT_EQ(report.notes[0].rfind("result.json: ", 0), 0u) << report.notes[0];
+}
+
 TEST(TrialReport, BadDirectoriesAndStrictBadFilesAreInputErrorsNamingThem) {
   EXPECT_THROW(buildTrialReport((trial().dir / "nope").string()), InputError);
   const fs::path empty = trial().dir / "empty";
@@ -265,20 +285,7 @@ TEST(TrialReport, BadDirectoriesAndStrictBadFilesAreInputErrorsNamingThem) {
   const fs::path bad = trial().dir / "bad";
   fs::create_directories(bad);
   std::ofstream(bad / "result.json") << "{ not json";
-  ReportOptions strict;
-  strict.strict = true;
-  strict.snapshots = false;
-  try {
-    buildTrialReport(bad.string(), strict);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("result.json"), std::string::npos) << e.what();
-  }
-  ReportOptions lenient = strict;
-  lenient.strict = false;
-  const TrialReport report = buildTrialReport(bad.string(), lenient);
-  ASSERT_FALSE(report.notes.empty());
-  EXPECT_NE(report.notes[0].find("result.json: "), std::string::npos) << report.notes[0];
+  expectStrictErrorOrNote(bad, {"result.json", "malformed JSON"});
 }
 
 TEST(TrialReport, AResultThatIsNotATrialResultIsANoteOrAStrictError) {
@@ -286,24 +293,7 @@ TEST(TrialReport, AResultThatIsNotATrialResultIsANoteOrAStrictError) {
   const fs::path dir = trial().dir / "unknown_outcome";
   fs::create_directories(dir);
   writeJson(dir / "result.json", {{"trial", "x-1"}, {"object", "can"}, {"outcome", "flew_away"}});
-  ReportOptions strict;
-  strict.strict = true;
-  strict.snapshots = false;
-  try {
-    buildTrialReport(dir.string(), strict);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("result.json"), std::string::npos) << what;
-    EXPECT_NE(what.find("outcome"), std::string::npos) << what;
-  }
-  ReportOptions lenient = strict;
-  lenient.strict = false;
-  const TrialReport report = buildTrialReport(dir.string(), lenient);
-  EXPECT_EQ(report.image.width, kTrialReportWidth);
-  ASSERT_FALSE(report.notes.empty());
-  EXPECT_EQ(report.notes[0].rfind("result.json: ", 0), 0u) << report.notes[0];
-  EXPECT_NE(report.notes[0].find("flew_away"), std::string::npos) << report.notes[0];
+  expectStrictErrorOrNote(dir, {"result.json", "outcome", "flew_away"});
 }
 
 TEST(TrialData, InstantsComeFromTheResultElseFromTheRecording) {
