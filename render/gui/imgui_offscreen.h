@@ -4,7 +4,7 @@
 //
 // ImGui keeps its current context in one process-wide pointer, so only one OffscreenGui exists at
 // a time: the constructor waits on a process-wide mutex, held until destruction. Do slow work
-// (3D renders, file reading) before creating one, so parallel trials queue only for the drawing.
+// (3D renders, file reading) before creating one, so parallel callers queue only for the drawing.
 #pragma once
 
 #include <functional>
