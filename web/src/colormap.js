@@ -1,4 +1,4 @@
-// The reports' magnitude colour map (render/report/colormap.cc, viridis-like, lightness rising),
+// The reports' magnitude colour map (render/gui/colormap.cc, viridis-like, lightness rising),
 // so a pad looks the same in the browser as in report.png. t is clamped to [0, 1]; NaN → 0.
 const STOPS = [
   [68, 1, 84], [72, 40, 120], [62, 74, 137], [49, 104, 142], [38, 130, 142],
