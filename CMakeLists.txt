@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.24)  # 3.24: $<LINK_LIBRARY:WHOLE_ARCHIVE> (core/CMakeLists.txt, engines)
 project(graspsim VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release by default: simulations are long and the tests measure physics, not a debugger's speed.

@@ -1,5 +1,5 @@
 // Group 1, engine overhead: the same resting-box scenes stepped by raw Bullet / raw ODE code
-// (core/physics/raw_boxes.h), and through graspsim's PhysicsEngine interface (same dt, iterations, friction,
+// (bench/baselines/raw_boxes.h), and through graspsim's PhysicsEngine interface (same dt, iterations, friction,
 // contact compliance). Raw and ours alternate in rounds; the ratio is taken per round.
 
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <memory>
 #include <sstream>
 
+#include "bench/baselines/raw_boxes.h"
 #include "bench/bench_common.h"
 #include "core/io/scene_xml.h"
 #include "core/physics/physics_engine.h"
-#include "core/physics/raw_boxes.h"
 #include "core/scene/state.h"
 
 namespace graspsim::bench {

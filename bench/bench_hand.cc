@@ -1,6 +1,6 @@
 // Engine group, grasp scene: the SDH closing on a block (bench/bench_hand.h), stepped through
 // graspsim (Simulator + PdController, as a trial does), by raw Bullet and raw ODE code
-// (core/physics/raw_hand.h) and by MuJoCo (bench/mujoco_reference.cc). Each side runs whole
+// (bench/baselines/raw_hand.h) and by MuJoCo (bench/mujoco_reference.cc). Each side runs whole
 // episodes from a fresh build (the build is not timed); the sides alternate episode by episode and
 // ratios are taken per round, so drifting machine load hits all sides alike.
 #include <cstdio>
@@ -9,11 +9,11 @@
 #include <memory>
 #include <sstream>
 
+#include "bench/baselines/raw_hand.h"
 #include "bench/bench_common.h"
 #include "bench/bench_hand.h"
 #include "core/io/scene_xml.h"
 #include "core/kinematics/forward.h"
-#include "core/physics/raw_hand.h"
 #include "core/sim/simulator.h"
 
 namespace graspsim::bench {

@@ -16,9 +16,9 @@
 #include <sstream>
 #include <thread>
 
+#include "bench/baselines/raw_boxes.h"
 #include "bench/bench_common.h"
 #include "bench/bench_hand.h"
-#include "core/physics/raw_boxes.h"
 
 namespace graspsim::bench {
 namespace {

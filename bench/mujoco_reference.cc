@@ -8,10 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/baselines/raw_hand.h"
 #include "bench/bench_hand.h"
 #include "core/kinematics/forward.h"
 #include "core/physics/articulation.h"
-#include "core/physics/raw_hand.h"
 
 #ifdef GRASPSIM_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -134,8 +134,8 @@ class MjcfWriter {
           for (size_t gb = 0; gb < m_.bodies[b].geometries.size(); ++gb) {
             const RawPairContact& p = table.at(a, static_cast<int>(ga), b, static_cast<int>(gb));
             s_ << "    <pair geom1=\"" << geomName(a, static_cast<int>(ga)) << "\" geom2=\"" << geomName(b, static_cast<int>(gb))
-               << "\" condim=\"3\" friction=\"" << p.friction << " " << p.friction << " 0 0 0\" solref=\"" << -p.stiffness / p.mass
-               << " " << -p.damping / p.mass << "\" solimp=\"0.99 0.99 0.001\" margin=\"0\"/>\n";
+               << "\" condim=\"3\" friction=\"" << p.friction << " " << p.friction << " 0 0 0\" solref=\"" << -p.spring.stiffness / p.spring.mass
+               << " " << -p.spring.damping / p.spring.mass << "\" solimp=\"0.99 0.99 0.001\" margin=\"0\"/>\n";
           }
       }
     s_ << "  </contact>\n";

@@ -1,6 +1,6 @@
 # graspsim_core: scene model, loaders, kinematics, collision, physics interface and sensors.
-# Depends on nothing else of ours. Sources are picked up per sub-folder; engine backends
-# (physics/bullet, physics/ode) are added by their own CMakeLists so their headers stay private.
+# Depends on nothing else of ours. Sources are picked up per sub-folder; the physics engines
+# (physics/bullet, physics/ode) are separate libraries, below, and core builds without any.
 file(GLOB GRASPSIM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cc
@@ -19,19 +19,41 @@ target_link_libraries(graspsim_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE graspsim_warnings pugixml::pugixml assimp::assimp fcl yaml-cpp)
 
-# Physics backends. Their sources are part of graspsim_core, but only they include engine headers;
-# the engine libraries are linked privately. Bullet is Debian's double-precision build.
-pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
-pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
-file(GLOB GRASPSIM_BULLET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/bullet/*.cc)
-file(GLOB GRASPSIM_ODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/ode/*.cc)
-if(GRASPSIM_BULLET_SOURCES)
-  target_sources(graspsim_core PRIVATE ${GRASPSIM_BULLET_SOURCES})
-  target_link_libraries(graspsim_core PRIVATE PkgConfig::BULLET64)
-  target_compile_definitions(graspsim_core PRIVATE GRASPSIM_HAVE_BULLET BT_USE_DOUBLE_PRECISION)
-endif()
-if(GRASPSIM_ODE_SOURCES)
-  target_sources(graspsim_core PRIVATE ${GRASPSIM_ODE_SOURCES})
-  target_link_libraries(graspsim_core PRIVATE PkgConfig::ODE)
-  target_compile_definitions(graspsim_core PRIVATE GRASPSIM_HAVE_ODE)
-endif()
+# Physics engines: one library per engine, in its own folder, linking core and the engine PRIVATE
+# (engine headers never reach its users). Each registers itself with core's registry
+# (physics/engine_registry.h) from a static EngineRegistrar, which nothing references by name; so
+# graspsim_engines links every built engine as a WHOLE_ARCHIVE (a plain static library's unreferenced
+# object would be dropped by the linker, and the engine with it). Static libraries rather than an
+# OBJECT library: an object library's objects reach only the targets that link it directly, while
+# graspsim_engines is linked by graspsim_grasp and must carry the engines up to every executable.
+# Programs that can create an engine link graspsim_engines; it is empty when no engine is built.
+option(GRASPSIM_WITH_BULLET "Build the Bullet physics engine (graspsim_engine_bullet)" ON)
+option(GRASPSIM_WITH_ODE "Build the ODE physics engine (graspsim_engine_ode)" ON)
+add_library(graspsim_engines INTERFACE)
+
+# graspsim_add_engine(<name> <pkg-config module> <Debian package> [compile definitions...]), called
+# from physics/<name>/: builds graspsim_engine_<name> from the folder's *.cc when GRASPSIM_WITH_<NAME>
+# is on and pkg-config finds the engine; a missing engine is a warning, not an error. The engine's
+# imported target PkgConfig::GRASPSIM_<NAME> is global, for the benchmark baselines (bench/).
+function(graspsim_add_engine name module debian_package)
+  string(TOUPPER ${name} upper)
+  if(NOT GRASPSIM_WITH_${upper})
+    message(STATUS "${name} engine: off (GRASPSIM_WITH_${upper}=OFF)")
+    return()
+  endif()
+  pkg_check_modules(GRASPSIM_${upper} IMPORTED_TARGET GLOBAL ${module})
+  if(NOT GRASPSIM_${upper}_FOUND)
+    message(WARNING "${name} engine not built: pkg-config finds no '${module}' (Debian: apt-get install "
+                    "${debian_package}); configure with -DGRASPSIM_WITH_${upper}=OFF to silence this")
+    return()
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  add_library(graspsim_engine_${name} STATIC ${sources})
+  target_link_libraries(graspsim_engine_${name} PRIVATE graspsim_core graspsim_warnings PkgConfig::GRASPSIM_${upper})
+  target_compile_definitions(graspsim_engine_${name} PRIVATE ${ARGN})
+  target_link_libraries(graspsim_engines INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,graspsim_engine_${name}>")
+  set_property(TARGET graspsim_engines APPEND PROPERTY GRASPSIM_ENGINE_NAMES ${name})
+endfunction()
+
+add_subdirectory(physics/bullet)
+add_subdirectory(physics/ode)

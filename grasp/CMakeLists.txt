@@ -6,7 +6,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # vision/: segmentation o
 
 file(GLOB_RECURSE GRASPSIM_GRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(graspsim_grasp STATIC ${GRASPSIM_GRASP_SOURCES})
+# Trials and campaigns create engines by name, so every program on top of grasp gets all built
+# engines (graspsim_engines, core/CMakeLists.txt).
 target_link_libraries(graspsim_grasp
-  PUBLIC graspsim_render graspsim_core
+  PUBLIC graspsim_render graspsim_core graspsim_engines
   PRIVATE graspsim_warnings Qhull::qhull_r opencv_core opencv_imgproc)
 target_include_directories(graspsim_grasp SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

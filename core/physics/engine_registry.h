@@ -1,5 +1,8 @@
-// The engines compiled into this build. Each backend provides a factory function declared here
-// (without any engine header); engine_registry.cc lists those that CMake compiled in.
+// The physics engines linked into this program. Core names none of them: each backend library
+// (core/physics/bullet/, core/physics/ode/) registers its factory under its name from a static
+// EngineRegistrar when it is linked (the graspsim_engines target links every built backend whole,
+// so the registrar's object file is never dropped). availableEngines() and createPhysicsEngine()
+// (physics_engine.h) read this registry; the contract a backend implements is core/physics/README.md.
 #pragma once
 
 #include <memory>
@@ -12,16 +15,21 @@ namespace graspsim {
 
 using EngineFactory = std::unique_ptr<PhysicsEngine> (*)(SceneModelPtr, const PhysicsConfig&);
 
-struct EngineEntry {
-  std::string name;
-  EngineFactory create;
+// Adds `factory` under `name`. A bug (std::logic_error) for an empty name, a null factory or a
+// name already registered. Safe to call during static initialisation and from any thread.
+void registerEngine(const std::string& name, EngineFactory factory);
+
+// The factory registered under `name`, or nullptr.
+EngineFactory findEngine(const std::string& name);
+
+// Registered names in alphabetical order, so the list does not depend on the order in which the
+// linker ran the backends' static initialisers.
+std::vector<std::string> registeredEngines();
+
+// A backend defines one at namespace scope in its engine's source file:
+//   const EngineRegistrar kRegistrar("name", &makeNameEngine);
+struct EngineRegistrar {
+  EngineRegistrar(const char* name, EngineFactory factory) { registerEngine(name, factory); }
 };
-
-const std::vector<EngineEntry>& engineRegistry();
-
-// Backend factories (core/physics/bullet/, core/physics/ode/). The contract they implement:
-// core/physics/README.md (read it before writing a backend).
-std::unique_ptr<PhysicsEngine> makeBulletEngine(SceneModelPtr model, const PhysicsConfig& config);
-std::unique_ptr<PhysicsEngine> makeOdeEngine(SceneModelPtr model, const PhysicsConfig& config);
 
 }  // namespace graspsim

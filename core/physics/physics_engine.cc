@@ -66,16 +66,11 @@ void PhysicsConfig::validate() const {
   positive(failure.max_penetration, "failure.max_penetration");
 }
 
-std::vector<std::string> availableEngines() {
-  std::vector<std::string> names;
-  for (const auto& e : engineRegistry()) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> availableEngines() { return registeredEngines(); }
 
 std::unique_ptr<PhysicsEngine> createPhysicsEngine(SceneModelPtr model, const PhysicsConfig& config) {
   config.validate();
-  for (const auto& e : engineRegistry())
-    if (e.name == config.engine) return e.create(std::move(model), config);
+  if (const EngineFactory create = findEngine(config.engine)) return create(std::move(model), config);
   std::string list;
   for (const auto& n : availableEngines()) list += (list.empty() ? "" : ", ") + n;
   throw InputError(SourceLoc{"--engine", 0}, "unknown physics engine '" + config.engine + "' (available: " + list + ")");

@@ -3,11 +3,12 @@
 // torques, sensors, failure checks) is computed above it, once, by core/sim.
 //
 // Public methods check their arguments and call the private Do...() virtuals (Drake's pattern),
-// so every backend gets the same checks. Backends live in core/physics/<engine>/ and nothing
-// outside those folders includes an engine header.
+// so every backend gets the same checks. Backends are separate libraries in core/physics/<engine>/
+// that register themselves (engine_registry.h); nothing outside those folders includes an engine
+// header (the benchmark baselines in bench/baselines/ aside).
 //
 // BACKEND AUTHORS: core/physics/README.md is the full contract (semantics of bodies, joints,
-// contacts, forces, determinism) that every backend must implement. Read it first.
+// contacts, forces, determinism, registration, build) that every backend must implement.
 #pragma once
 
 #include <memory>
@@ -80,7 +81,8 @@ class PhysicsEngine {
   PhysicsConfig config_;
 };
 
-// Engines compiled into this build, e.g. {"bullet", "ode"}.
+// Engines linked into this program, in alphabetical order, e.g. {"bullet", "ode"}; empty when
+// none is (a build without engines, or a program that does not link graspsim_engines).
 std::vector<std::string> availableEngines();
 // Throws InputError naming the engine and the available ones when `config.engine` is unknown.
 std::unique_ptr<PhysicsEngine> createPhysicsEngine(SceneModelPtr model, const PhysicsConfig& config);

@@ -1,7 +1,7 @@
 # Core tests: one executable per sub-module, discovered by CTest.
 function(graspsim_core_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE graspsim_core graspsim_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE graspsim_core graspsim_engines graspsim_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -16,3 +16,10 @@ foreach(dir ${GRASPSIM_CORE_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# test_core_physics checks that exactly the engines built here registered themselves: an engine whose
+# registrar the linker dropped would otherwise show up only as skipped tests.
+if(TARGET test_core_physics)
+  target_compile_definitions(test_core_physics PRIVATE
+    GRASPSIM_BUILT_ENGINES="$<JOIN:$<TARGET_PROPERTY:graspsim_engines,GRASPSIM_ENGINE_NAMES>,$<COMMA>>")
+endif()

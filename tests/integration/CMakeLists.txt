@@ -36,10 +36,13 @@ add_test(NAME cli.validate_missing_file COMMAND ${EXPECT} 2 "cannot open scene f
 add_test(NAME cli.usage_error COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> validate)
 add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim> --help)
 
-# Trials and campaigns end to end (a few seconds each).
-add_test(NAME cli.campaign_resume_and_jobs.ode
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
-add_test(NAME cli.search_resume.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_resume.sh $<TARGET_FILE:graspsim>)
+# Trials and campaigns end to end (a few seconds each), on the engines this build has
+# (GRASPSIM_BUILT_ENGINES, tests/CMakeLists.txt).
+if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
+  add_test(NAME cli.campaign_resume_and_jobs.ode
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
+  add_test(NAME cli.search_resume.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_resume.sh $<TARGET_FILE:graspsim>)
+endif()
 add_test(NAME cli.run_bad_yaml_campaign
          COMMAND ${EXPECT} 2 "bad_campaign.yaml:4: .*malformed YAML" -- $<TARGET_FILE:graspsim> run
                  ${CMAKE_CURRENT_SOURCE_DIR}/bad_campaign.yaml --out ${CMAKE_BINARY_DIR}/artifacts/bad_campaign)
@@ -47,6 +50,9 @@ add_test(NAME cli.run_campaign_bad_field
          COMMAND ${EXPECT} 2 "control.b1: the weights apply to case 0 only" -- $<TARGET_FILE:graspsim> run
                  ${CMAKE_CURRENT_SOURCE_DIR}/weights_without_case0.yaml --out ${CMAKE_BINARY_DIR}/artifacts/bad_campaign2)
 foreach(engine ode bullet)
+  if(NOT engine IN_LIST GRASPSIM_BUILT_ENGINES)
+    continue()
+  endif()
   foreach(case 1 2)
     add_test(NAME cli.trial_block_succeeds.${engine}.case${case}
              COMMAND ${EXPECT} 0 "success" -- $<TARGET_FILE:graspsim> trial --object block --case ${case} --engine ${engine}
@@ -60,6 +66,9 @@ add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object '
 # Without friction between hand and object the block must not be held, on both engines and in
 # both cases (the table keeps its friction, so the fingers still meet the block where it stands).
 foreach(engine ode bullet)
+  if(NOT engine IN_LIST GRASPSIM_BUILT_ENGINES)
+    continue()
+  endif()
   foreach(case 1 2)
     add_test(NAME cli.trial_block_without_grip_friction_fails.${engine}.case${case}
              COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block
@@ -70,6 +79,8 @@ endforeach()
 # With no friction anywhere (the table too) Bullet drops it as well. ODE in case 1 does not: the
 # first finger pushes the block across the frictionless table into the hand, where it ends up
 # wedged between the links (caged; force closure from the link contacts alone), so it is not tested.
-add_test(NAME cli.trial_block_without_friction_fails.bullet
-         COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block --friction 0
-                 --engine bullet --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_bullet)
+if("bullet" IN_LIST GRASPSIM_BUILT_ENGINES)
+  add_test(NAME cli.trial_block_without_friction_fails.bullet
+           COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block --friction 0
+                   --engine bullet --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_bullet)
+endif()

@@ -2,7 +2,8 @@
 # against analytic answers, and the images `graspsim render` writes. All carry the label "render".
 file(GLOB GRASPSIM_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(test_render ${GRASPSIM_RENDER_TEST_SOURCES})
-target_link_libraries(test_render PRIVATE graspsim_render GTest::gtest_main graspsim_warnings)
+# graspsim_engines: the trial-report test simulates its grasp on a real engine when one is built.
+target_link_libraries(test_render PRIVATE graspsim_render graspsim_engines GTest::gtest_main graspsim_warnings)
 
 # Images the CLI writes are kept under the build folder for people to look at.
 set(GRASPSIM_RENDER_ARTIFACTS ${CMAKE_BINARY_DIR}/artifacts)

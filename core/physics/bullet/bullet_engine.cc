@@ -24,6 +24,7 @@
 #include "core/physics/bullet/bullet_shapes.h"
 #include "core/physics/bullet/bullet_world.h"
 #include "core/physics/engine_registry.h"
+#include "core/physics/principal_frame.h"
 
 namespace graspsim {
 
@@ -44,19 +45,10 @@ struct BodyFrame {
 BodyFrame bodyFrame(const Body& body) {
   BodyFrame f;
   if (body.kind != BodyKind::Rigid) return f;
-  const Mat3& I = body.mass.inertia;
-  Mat3 R = Mat3::Identity();
-  Vec3 moments = I.diagonal();
-  const bool diagonal = I(0, 1) == 0 && I(0, 2) == 0 && I(1, 2) == 0 && I(1, 0) == 0 && I(2, 0) == 0 && I(2, 1) == 0;
-  if (!diagonal) {
-    const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()));
-    R = eig.eigenvectors();
-    if (R.determinant() < 0) R.col(2) = -R.col(2);
-    moments = eig.eigenvalues();
-  }
-  f.X_BC = makePose(body.mass.com, R);
+  const PrincipalFrame pf = principalFrame(body.mass);
+  f.X_BC = pf.X_BC;
   f.X_CB = f.X_BC.inverse();
-  f.principal_inertia = moments.cwiseMax(0.0);
+  f.principal_inertia = pf.moments.cwiseMax(0.0);
   return f;
 }
 
@@ -399,9 +391,16 @@ void BulletEngine::DoGetContacts(ContactList& contacts) const {
 
 // [SECTION] factory ----------------------------------------------------------------------------
 
+namespace {
+
 std::unique_ptr<PhysicsEngine> makeBulletEngine(SceneModelPtr model, const PhysicsConfig& config) {
   config.validate();
   return std::make_unique<BulletEngine>(std::move(model), config);
 }
+
+// Makes "bullet" available to createPhysicsEngine() wherever this library is linked.
+const EngineRegistrar kBulletRegistrar("bullet", &makeBulletEngine);
+
+}  // namespace
 
 }  // namespace graspsim

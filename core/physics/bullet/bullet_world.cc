@@ -1,6 +1,5 @@
 #include "core/physics/bullet/bullet_world.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
@@ -10,6 +9,8 @@
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include "core/physics/contact_spring.h"
 
 namespace graspsim::bullet_detail {
 
@@ -77,15 +78,6 @@ int pointGeometry(const btManifoldPoint& point, int side) {
 
 // [SECTION] contact parameters -----------------------------------------------------------------
 
-ContactSpring contactSpring(const ContactModelConfig& config, double mass_a, double mass_b) {
-  ContactSpring s;
-  s.stiffness = config.stiffness;
-  // The contract's effective mass: the lighter rigid body's (0 stands for fixed or kinematic).
-  const double m_eff = mass_a > 0 && mass_b > 0 ? std::min(mass_a, mass_b) : std::max(mass_a, mass_b);
-  if (m_eff > 0) s.damping = 2 * config.damping_ratio * std::sqrt(config.stiffness * m_eff);
-  return s;
-}
-
 ContactParameters::ContactParameters(const SceneModel& model, const ContactModelConfig& config, double dt)
     : model_(model), config_(config), dt_(dt) {
   mass_.assign(model.bodies.size(), 0.0);
@@ -130,6 +122,7 @@ void ContactParameters::apply(btCollisionDispatcher& dispatcher) const {
       manifold->removeContactPoint(shallowest);
     }
     const int body0 = manifold->getBody0()->getUserIndex(), body1 = manifold->getBody1()->getUserIndex();
+    // k and c of core/physics/contact_spring.h; Bullet turns them into the row's ERP/CFM itself.
     const ContactSpring spring = contactSpring(config_, mass_[body0], mass_[body1]);
     for (int i = 0; i < manifold->getNumContacts(); ++i) {
       btManifoldPoint& cp = manifold->getContactPoint(i);

@@ -42,14 +42,6 @@ const btCollisionShape* shapeAgainst(const btCollisionObject* self, const btColl
 // Geometry index of side 0 (the manifold's body 0) or 1 of a point; -1 if untagged.
 int pointGeometry(const btManifoldPoint& point, int side);
 
-// Spring-damper mapping of a contact (docs in README.md next to this file).
-struct ContactSpring {
-  double stiffness = 0;  // [N/m]
-  double damping = 0;    // [N s/m]
-};
-// mass_a, mass_b: the two bodies' masses, 0 for fixed and kinematic bodies.
-ContactSpring contactSpring(const ContactModelConfig& config, double mass_a, double mass_b);
-
 class ContactParameters {
  public:
   // Collision objects carry their body index as user index.

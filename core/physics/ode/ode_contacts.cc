@@ -1,8 +1,9 @@
 #include "core/physics/ode/ode_contacts.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
+
+#include "core/physics/contact_spring.h"
 
 namespace graspsim {
 
@@ -39,12 +40,6 @@ constexpr double kImpactCfm = 1e-10;
 constexpr double kSlipDirectionSpeed = 1e-9;  // [m/s]
 
 }  // namespace
-
-SoftContact softContact(const ContactModelConfig& contact, double m_eff, double dt) {
-  const double k = contact.stiffness;
-  const double c = 2.0 * contact.damping_ratio * std::sqrt(k * m_eff);
-  return {dt * k / (dt * k + c), 1.0 / (dt * k + c)};
-}
 
 OdeContacts::OdeContacts(const SceneModel& model, const PhysicsConfig& config)
     : contact_(config.contact), dt_(config.dt), nmaterial_(static_cast<int>(model.materials.size())) {
@@ -173,8 +168,8 @@ void OdeContacts::setSurface(Record& r, const ContactProperties& p, const Contac
   // Friction pyramid scaled by the normal force (Approx1), both axes with mu.
   s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
   s.mu = p.friction;
-  const double m_eff = a.rigid ? std::min(a.mass, b.mass) : b.mass;
-  const SoftContact soft = softContact(contact_, m_eff, dt_);
+  // The spring-damper as ODE's per-contact ERP/CFM (core/physics/contact_spring.h); b is rigid.
+  const SoftConstraint soft = softConstraint(contactSpring(contact_, a.rigid ? a.mass : 0.0, b.mass), dt_);
   s.soft_erp = soft.erp;
   s.soft_cfm = soft.cfm;
   // An impact above the threshold bounces as a rigid contact: ODE's bounce sets the separating

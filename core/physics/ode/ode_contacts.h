@@ -32,14 +32,6 @@ struct GeomTag {
   int material = 0;
 };
 
-// Mapping of the contact spring-damper (stiffness k, damping ratio zeta, effective mass m) to ODE's
-// per-contact ERP/CFM for step dt (ODE manual: erp = dt k / (dt k + c), cfm = 1 / (dt k + c),
-// c = 2 zeta sqrt(k m)).
-struct SoftContact {
-  double erp = 0, cfm = 0;
-};
-SoftContact softContact(const ContactModelConfig& contact, double m_eff, double dt);
-
 class OdeContacts {
  public:
   OdeContacts(const SceneModel& model, const PhysicsConfig& config);

@@ -7,7 +7,7 @@
 #include "core/kinematics/forward.h"
 #include "core/physics/engine_registry.h"
 #include "core/physics/ode/ode_runtime.h"
-#include "core/physics/ode/principal_frame.h"
+#include "core/physics/principal_frame.h"
 
 namespace graspsim {
 
@@ -350,8 +350,15 @@ EngineCapabilities OdeEngine::DoCapabilities() const {
   return c;
 }
 
+namespace {
+
 std::unique_ptr<PhysicsEngine> makeOdeEngine(SceneModelPtr model, const PhysicsConfig& config) {
   return std::make_unique<OdeEngine>(std::move(model), config);
 }
+
+// Makes "ode" available to createPhysicsEngine() wherever this library is linked.
+const EngineRegistrar kOdeRegistrar("ode", &makeOdeEngine);
+
+}  // namespace
 
 }  // namespace graspsim

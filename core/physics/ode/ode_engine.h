@@ -1,5 +1,6 @@
 // The ODE backend of PhysicsEngine (contract: core/physics/README.md; mapping: README.md here).
-// Private to this folder: it includes ODE headers; the rest of graspsim sees only makeOdeEngine().
+// Private to this folder: it includes ODE headers; the rest of graspsim reaches the engine only
+// through the registry (engine_registry.h), under the name "ode".
 #pragma once
 
 #include <ode/ode.h>

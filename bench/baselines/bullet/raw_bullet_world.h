@@ -1,6 +1,6 @@
-// Private to core/physics/bullet: the plain Bullet world the raw benchmark baselines
-// (raw_boxes_bullet.cc, raw_hand_bullet.cc) share: stock Bullet classes only, with the solver
-// settings graspsim's backend uses (bullet_engine.cc), so a raw/ours ratio compares the same
+// The plain Bullet world the raw benchmark baselines (raw_boxes_bullet.cc, raw_hand_bullet.cc)
+// share: stock Bullet classes only, with the solver settings graspsim's backend uses
+// (core/physics/bullet/bullet_engine.cc), so a raw/ours ratio compares the same
 // solve: 2 friction rows per contact point, warm starting, no split impulse, every iteration
 // run, 3 perturbation iterations for extra convex contact points.
 #pragma once

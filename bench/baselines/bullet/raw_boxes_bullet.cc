@@ -1,10 +1,10 @@
-// Raw Bullet baseline for the benchmarks (see core/physics/raw_boxes.h).
+// Raw Bullet baseline for the benchmarks (see bench/baselines/raw_boxes.h).
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/physics/bullet/raw_bullet_world.h"
-#include "core/physics/raw_boxes.h"
+#include "bench/baselines/bullet/raw_bullet_world.h"
+#include "bench/baselines/raw_boxes.h"
 
 namespace graspsim {
 namespace {
@@ -22,12 +22,13 @@ class RawBullet : public RawBoxes {
     table->setContactStiffnessAndDamping(1e15, 1e15);  // combined ≈ the box's (harmonic mean)
     btVector3 inertia;
     box_shape_->calculateLocalInertia(boxMass(), inertia);
+    const ContactSpring spring = boxContactSpring();
     for (int i = 0; i < n; ++i) {
       double x, y, z;
       boxPosition(i, n, x, y, z);
       btRigidBody* b = world_.addBody(box_shape_.get(), boxMass(), inertia, btTransform(btQuaternion::getIdentity(), btVector3(x, y, z)));
       b->setFriction(kMu);
-      b->setContactStiffnessAndDamping(kStiffness, contactDamping());
+      b->setContactStiffnessAndDamping(spring.stiffness, spring.damping);
       boxes_.push_back(b);
     }
     poses_.resize(boxes_.size());

@@ -1,7 +1,4 @@
-#include "core/physics/raw_hand.h"
-
-#include <algorithm>
-#include <cmath>
+#include "bench/baselines/raw_hand.h"
 
 namespace graspsim {
 
@@ -19,20 +16,14 @@ RawContactTable::RawContactTable(const SceneModel& model, const PhysicsConfig& c
   }
   ngeom_ = static_cast<int>(geoms.size());
   pairs_.resize(static_cast<size_t>(ngeom_) * ngeom_);
-  const ContactModelConfig& c = config.contact;
   for (int i = 0; i < ngeom_; ++i)
     for (int j = 0; j < ngeom_; ++j) {
       RawPairContact& p = pairs_[static_cast<size_t>(i) * ngeom_ + j];
       const ContactProperties props = model.contact(geoms[i].material, geoms[j].material);
       p.friction = props.friction;
       p.restitution = props.restitution;
-      const double ma = geoms[i].mass, mb = geoms[j].mass;
-      const double m_eff = ma > 0 && mb > 0 ? std::min(ma, mb) : std::max(ma, mb);
-      p.mass = m_eff;
-      p.stiffness = c.stiffness;
-      p.damping = 2 * c.damping_ratio * std::sqrt(c.stiffness * m_eff);
-      p.erp = config.dt * p.stiffness / (config.dt * p.stiffness + p.damping);
-      p.cfm = 1.0 / (config.dt * p.stiffness + p.damping);
+      p.spring = contactSpring(config.contact, geoms[i].mass, geoms[j].mass);
+      p.soft = softConstraint(p.spring, config.dt);
     }
 }
 

@@ -1,4 +1,4 @@
-#include "core/physics/ode/raw_ode_world.h"
+#include "bench/baselines/ode/raw_ode_world.h"
 
 namespace graspsim::raw_ode {
 

@@ -1,17 +1,17 @@
-// Raw Bullet baseline of an articulated scene (see core/physics/raw_hand.h): stock Bullet bodies,
+// Raw Bullet baseline of an articulated scene (see bench/baselines/raw_hand.h): stock Bullet bodies,
 // compound shapes, btHingeConstraints with limits and per-pair contact parameters set through
 // Bullet's own contact-added callback, stepped by btDiscreteDynamicsWorld.
 #include <algorithm>
 #include <memory>
 #include <vector>
 
+#include "bench/baselines/bullet/raw_bullet_world.h"
+#include "bench/baselines/raw_hand.h"
 #include "core/common/error.h"
 #include "core/physics/articulation.h"
-#include "core/physics/bullet/bullet_convert.h"
-#include "core/physics/bullet/raw_bullet_world.h"
-#include "core/physics/ode/principal_frame.h"
+#include "core/physics/bullet/bullet_convert.h"  // header-only Eigen <-> Bullet conversions, exact in double
 #include "core/physics/physics_engine.h"
-#include "core/physics/raw_hand.h"
+#include "core/physics/principal_frame.h"
 
 namespace graspsim {
 namespace {
@@ -40,8 +40,8 @@ bool contactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, 
   cp.m_combinedFriction = p.friction;
   cp.m_combinedRestitution = p.restitution;
   cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
-  cp.m_combinedContactStiffness1 = p.stiffness;
-  cp.m_combinedContactDamping1 = p.damping;
+  cp.m_combinedContactStiffness1 = p.spring.stiffness;
+  cp.m_combinedContactDamping1 = p.spring.damping;
   return true;
 }
 

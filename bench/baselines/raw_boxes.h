@@ -1,11 +1,13 @@
-// Raw-engine baselines for the benchmarks (bench/): a pile of resting boxes built and stepped by
-// plain Bullet or ODE code, so graspsim's engine overhead can be measured against the engine alone
-// in the same run. The implementations live in core/physics/bullet/ and core/physics/ode/, the
-// only folders that may include engine headers; this header has none.
+// Raw-engine baselines for the benchmarks (bench/bench_engine.cc): a pile of resting boxes built
+// and stepped by plain Bullet or ODE code, so graspsim's engine overhead can be measured against
+// the engine alone in the same run. The implementations live in bench/baselines/bullet/ and
+// bench/baselines/ode/, the only bench files that include engine headers; this header has none.
 #pragma once
 
 #include <memory>
 #include <string>
+
+#include "core/physics/contact_spring.h"
 
 namespace graspsim {
 
@@ -38,7 +40,8 @@ constexpr double kMargin = 0.001;
 constexpr int kMaxContacts = 8;
 constexpr double kSpacing = 0.08;
 double boxMass();
-double contactDamping();
+// The contact spring of a box on the table or on another box (k, c; m_eff = one box's mass).
+ContactSpring boxContactSpring();
 void boxPosition(int i, int n, double& x, double& y, double& z);
 }  // namespace raw_boxes
 

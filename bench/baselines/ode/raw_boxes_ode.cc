@@ -1,11 +1,11 @@
-// Raw ODE baseline for the benchmarks (see core/physics/raw_boxes.h).
+// Raw ODE baseline for the benchmarks (see bench/baselines/raw_boxes.h).
 #include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/physics/ode/raw_ode_world.h"
-#include "core/physics/raw_boxes.h"
+#include "bench/baselines/ode/raw_ode_world.h"
+#include "bench/baselines/raw_boxes.h"
 
 namespace graspsim {
 namespace {
@@ -16,9 +16,7 @@ class RawOde : public RawBoxes {
   RawOde(int n, bool hash) : ode_(0, 0, -9.81, kIterations, hash) {
     dGeomID table = dCreateBox(ode_.space(), 2.0, 2.0, 0.1);
     dGeomSetPosition(table, 0, 0, -0.05);
-    const double k = kStiffness, c = contactDamping();
-    erp_ = kDt * k / (kDt * k + c);
-    cfm_ = 1.0 / (kDt * k + c);
+    soft_ = softConstraint(boxContactSpring(), kDt);
     for (int i = 0; i < n; ++i) {
       double x, y, z;
       boxPosition(i, n, x, y, z);
@@ -62,8 +60,8 @@ class RawOde : public RawBoxes {
     for (int i = 0; i < n; ++i) {
       c[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
       c[i].surface.mu = kMu;
-      c[i].surface.soft_erp = self->erp_;
-      c[i].surface.soft_cfm = self->cfm_;
+      c[i].surface.soft_erp = self->soft_.erp;
+      c[i].surface.soft_cfm = self->soft_.cfm;
       dJointID j = dJointCreateContact(self->ode_.world(), self->ode_.contactGroup(), &c[i]);
       dJointAttach(j, ba, bb);
     }
@@ -72,7 +70,7 @@ class RawOde : public RawBoxes {
   raw_ode::RawOdeWorld ode_;
   std::vector<dBodyID> bodies_;
   std::vector<double> poses_;
-  double erp_ = 0, cfm_ = 0;
+  SoftConstraint soft_;  // contact spring as ERP/CFM
   int contacts_ = 0;
 };
 

@@ -4,13 +4,14 @@
 // bodies, geometries (primitives), masses, hinge joints with limits and contact parameters are
 // read as input; everything that steps is the engine's own API. Joint efforts are applied as
 // equal and opposite torques about the hinge axes, as graspsim's Simulator does. The
-// implementations live in core/physics/bullet/ and core/physics/ode/ (the only folders that may
-// include engine headers); this header has none.
+// implementations live in bench/baselines/bullet/ and bench/baselines/ode/, the only bench files
+// that include engine headers; this header has none. They are part of graspsim_bench only.
 #pragma once
 
 #include <memory>
 #include <vector>
 
+#include "core/physics/contact_spring.h"
 #include "core/physics/physics_config.h"
 #include "core/scene/model.h"
 #include "core/scene/state.h"
@@ -31,16 +32,14 @@ class RawArticulatedScene {
   virtual Vec3 comPosition(int body) const = 0;
 };
 
-// The contact parameters of every geometry pair, as graspsim's backends compute them
-// (docs/contact-model.md): the material pair's friction and restitution, and the spring-damper
-// k, c = 2 zeta sqrt(k m_eff) with m_eff the lighter rigid body's mass (the rigid one's against a
-// fixed or kinematic body), also as ODE's erp = dt k / (dt k + c), cfm = 1 / (dt k + c).
-// Precomputed once, so the raw baselines only look them up.
+// The contact parameters of every geometry pair, computed as graspsim's backends compute them
+// (docs/contact-model.md): the material pair's friction and restitution, and the spring-damper of
+// core/physics/contact_spring.h, also as ERP/CFM for config.dt. Precomputed once, so the raw
+// baselines only look them up.
 struct RawPairContact {
   double friction = 0, restitution = 0;
-  double mass = 0;                    // m_eff [kg]
-  double stiffness = 0, damping = 0;  // [N/m], [N s/m]
-  double erp = 0, cfm = 0;
+  ContactSpring spring;  // m_eff, k, c
+  SoftConstraint soft;   // the spring as erp, cfm for config.dt
 };
 class RawContactTable {
  public:

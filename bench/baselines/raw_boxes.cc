@@ -1,11 +1,16 @@
-#include "core/physics/raw_boxes.h"
+#include "bench/baselines/raw_boxes.h"
 
 #include <cmath>
 
 namespace graspsim::raw_boxes {
 
 double boxMass() { return kDensity * kBox * kBox * kBox; }
-double contactDamping() { return 2 * kDampingRatio * std::sqrt(kStiffness * boxMass()); }
+ContactSpring boxContactSpring() {
+  ContactModelConfig contact;
+  contact.stiffness = kStiffness;
+  contact.damping_ratio = kDampingRatio;
+  return contactSpring(contact, boxMass(), boxMass());
+}
 
 // Box i of n on a grid centred on the table, resting (bottom face at z = 0).
 void boxPosition(int i, int n, double& x, double& y, double& z) {

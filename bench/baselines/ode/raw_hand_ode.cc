@@ -1,4 +1,4 @@
-// Raw ODE baseline of an articulated scene (see core/physics/raw_hand.h): stock ODE bodies,
+// Raw ODE baseline of an articulated scene (see bench/baselines/raw_hand.h): stock ODE bodies,
 // primitive geoms, hinge joints with stops, contact joints with the pair's friction and soft
 // ERP/CFM, stepped by dWorldQuickStep.
 #include <algorithm>
@@ -6,13 +6,13 @@
 #include <memory>
 #include <vector>
 
+#include "bench/baselines/ode/raw_ode_world.h"
+#include "bench/baselines/raw_hand.h"
 #include "core/common/error.h"
 #include "core/kinematics/forward.h"
 #include "core/physics/articulation.h"
-#include "core/physics/ode/principal_frame.h"
-#include "core/physics/ode/raw_ode_world.h"
 #include "core/physics/physics_engine.h"
-#include "core/physics/raw_hand.h"
+#include "core/physics/principal_frame.h"
 
 namespace graspsim {
 namespace {
@@ -155,8 +155,8 @@ class RawOdeScene : public RawArticulatedScene {
     for (int i = 0; i < n; ++i) {
       c[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
       c[i].surface.mu = p.friction;
-      c[i].surface.soft_erp = p.erp;
-      c[i].surface.soft_cfm = p.cfm;
+      c[i].surface.soft_erp = p.soft.erp;
+      c[i].surface.soft_cfm = p.soft.cfm;
       if (p.restitution > 0) {
         c[i].surface.mode |= dContactBounce;
         c[i].surface.bounce = p.restitution;

@@ -1,10 +1,10 @@
-#include "core/physics/bullet/raw_bullet_world.h"
+#include "bench/baselines/bullet/raw_bullet_world.h"
 
 namespace graspsim::raw_bullet {
 
 RawBulletWorld::RawBulletWorld(const btVector3& gravity, int iterations)
     : dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
-  // The same solve as graspsim's Bullet backend (bullet_engine.cc, BulletEngine::build). Stock
+  // The same solve as graspsim's Bullet backend (core/physics/bullet/bullet_engine.cc, BulletEngine::build). Stock
   // Bullet would solve one friction row per point (an anisotropic, cheaper problem) and correct
   // penetration by split impulses; neither would compare like with like.
   config_.setConvexConvexMultipointIterations(3, 3);

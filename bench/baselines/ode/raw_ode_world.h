@@ -1,6 +1,6 @@
-// Private to core/physics/ode: the plain ODE world the raw benchmark baselines
-// (raw_boxes_ode.cc, raw_hand_ode.cc) share: stock ODE calls only, with the world settings of
-// graspsim's backend (ode_engine.cc, configureWorld): joints stiff (erp 0.2, cfm 1e-10), no
+// The plain ODE world the raw benchmark baselines (raw_boxes_ode.cc, raw_hand_ode.cc) share:
+// stock ODE calls only, with the world settings of graspsim's backend
+// (core/physics/ode/ode_engine.cc, configureWorld): joints stiff (erp 0.2, cfm 1e-10), no
 // surface layer, no auto-disable, QuickStep with the given iterations.
 #pragma once
 

@@ -1,6 +1,7 @@
-// The frame an ODE body lives in: ODE puts a body's origin at its centre of mass and works best
-// with a diagonal inertia, while graspsim states are poses of the body frame. This file converts
-// between the two; it has no ODE types so the conversion can be tested exactly on its own.
+// The frame an engine simulates a rigid body in: ODE and Bullet put a body's origin at its centre
+// of mass and take a diagonal inertia, while graspsim states are poses of the body frame. This file
+// finds that principal frame and converts states between the two; it has no engine types, so every
+// backend and benchmark baseline shares it and it can be tested exactly on its own.
 #pragma once
 
 #include "core/physics/physics_engine.h"

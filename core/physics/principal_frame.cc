@@ -1,4 +1,4 @@
-#include "core/physics/ode/principal_frame.h"
+#include "core/physics/principal_frame.h"
 
 namespace graspsim {
 
