@@ -4,9 +4,9 @@ namespace graspsim::raw_bullet {
 
 RawBulletWorld::RawBulletWorld(const btVector3& gravity, int iterations)
     : dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
-  // The same solve as graspsim's Bullet backend (core/physics/bullet/bullet_engine.cc, BulletEngine::build). Stock
-  // Bullet would solve one friction row per point (an anisotropic, cheaper problem) and correct
-  // penetration by split impulses; neither would compare like with like.
+  // The same solve as graspsim's Bullet backend (core/physics/bullet/bullet_engine.cc,
+  // BulletEngine::build). Stock Bullet would solve one friction row per point (an anisotropic,
+  // cheaper problem) and correct penetration by split impulses; neither would compare like with like.
   config_.setConvexConvexMultipointIterations(3, 3);
   world_.setGravity(gravity);
   btContactSolverInfo& solver = world_.getSolverInfo();
