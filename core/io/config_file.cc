@@ -100,9 +100,9 @@ json yamlToJson(const std::string& text, const std::string& source) {
   }
 }
 
-json readConfigFile(const std::string& path) {
+json readConfigFile(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open file");
+  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open " + what);
   std::ostringstream text;
   text << in.rdbuf();
   if (text.str().size() > (16u << 20)) throw InputError(SourceLoc{path, 0}, "larger than 16 MiB; not a configuration file");

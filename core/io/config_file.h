@@ -8,8 +8,9 @@
 
 namespace graspsim {
 
-// Throws InputError naming the file (and, for YAML, the line) when it cannot be read or parsed.
-nlohmann::json readConfigFile(const std::string& path);
+// Throws InputError naming the file (and, for YAML, the line) when it cannot be read or parsed;
+// `what` names the kind of file in "cannot open <what>".
+nlohmann::json readConfigFile(const std::string& path, const std::string& what = "file");
 
 // YAML text to JSON: mappings become objects (keys must be scalars), sequences arrays, plain
 // scalars numbers / booleans / null where YAML 1.2's core schema says so, strings otherwise;

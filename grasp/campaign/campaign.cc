@@ -6,14 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
-#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
 
 #include "core/physics/physics_engine.h"
 #include "core/io/config_file.h"
+#include "core/io/strict_json.h"
 #include "grasp/campaign/result_store.h"
 #include "grasp/control/control_json.h"
 #include "grasp/planning/plan_json.h"
@@ -26,97 +25,67 @@ using json = nlohmann::json;
 namespace {
 [[noreturn]] void bad(const std::string& where, const std::string& what) { throw InputError(SourceLoc{where, 0}, what); }
 
-// A list of T. Numbers are checked, not converted: 0.5, true, -1 or 2^40 where an int (or an
-// unsigned seed) is expected are errors naming the entry.
-template <class T>
-std::vector<T> listOf(const json& j, const std::string& where, const char* key) {
-  if (!j.is_array()) bad(where, std::string(key) + ": expected a list");
-  std::vector<T> out;
-  for (size_t i = 0; i < j.size(); ++i) {
-    const std::string at = std::string(key) + "[" + std::to_string(i) + "]";
-    if constexpr (std::is_same_v<T, std::string>) {
-      if (!j[i].is_string()) bad(where, at + ": expected a string");
-      out.push_back(j[i].get<std::string>());
-    } else if constexpr (std::is_unsigned_v<T>) {
-      if (!j[i].is_number_unsigned()) bad(where, at + ": expected a whole number >= 0");
-      out.push_back(j[i].get<T>());
-    } else {
-      if (!j[i].is_number_integer() || j[i].get<std::int64_t>() < std::numeric_limits<T>::min() ||
-          j[i].get<std::int64_t>() > std::numeric_limits<T>::max())
-        bad(where, at + ": expected a whole number");
-      out.push_back(j[i].get<T>());
-    }
-  }
-  return out;
+// The TrialConfig fields a campaign's `trial` object may override (docs/campaign-format.md).
+void readTrialOverrides(const json& j, TrialConfig& c, const FieldPath& where) {
+  FieldReader r(j, where);
+  r.numberFields({{"lift_height", &c.lift_height}, {"lift_speed", &c.lift_speed}, {"hold_time", &c.hold_time},
+                  {"slip_threshold", &c.slip_threshold}, {"approach_speed", &c.approach_speed},
+                  {"control_period", &c.control_period}, {"record_rate", &c.record_rate},
+                  {"wall_timeout", &c.wall_timeout}, {"dt", &c.physics.dt},
+                  {"contact_stiffness", &c.physics.contact.stiffness}});
+  r.finish();
 }
 
-void applyTrialOverrides(const json& j, TrialConfig& c, const std::string& where) {
-  const std::map<std::string, double*> fields = {{"lift_height", &c.lift_height},   {"lift_speed", &c.lift_speed},
-                                                 {"hold_time", &c.hold_time},       {"slip_threshold", &c.slip_threshold},
-                                                 {"approach_speed", &c.approach_speed}, {"control_period", &c.control_period},
-                                                 {"record_rate", &c.record_rate},   {"wall_timeout", &c.wall_timeout},
-                                                 {"dt", &c.physics.dt},             {"contact_stiffness", &c.physics.contact.stiffness}};
-  for (const auto& [key, value] : j.items()) {
-    auto it = fields.find(key);
-    if (it == fields.end()) bad(where, "trial: unknown field '" + key + "'");
-    if (!value.is_number()) bad(where, "trial." + key + ": expected a number");
-    *it->second = value.get<double>();
-  }
+// What every planned trial starts from before the campaign's overrides.
+TrialConfig trialBase() {
+  TrialConfig t;
+  t.planner.threads = 1;  // the campaign's workers use the cores
+  return t;
 }
 }  // namespace
 
-CampaignConfig campaignFromJson(const json& j, const std::string& where) {
-  if (!j.is_object()) bad(where, "a campaign is an object (JSON or YAML mapping)");
-  CampaignConfig c;
-  const std::set<std::string> known = {"name", "objects", "supports", "cases", "seeds", "engine",
-                                       "trial", "planner", "control", "reports"};
-  for (const auto& [key, value] : j.items())
-    if (!known.count(key)) bad(where, "unknown field '" + key + "'");
-  auto text = [&](const char* key, std::string& out) {
-    if (!j.contains(key)) return;
-    if (!j[key].is_string()) bad(where, std::string(key) + ": expected a string");
-    out = j[key].get<std::string>();
-  };
-  auto object = [&](const char* key, json& out) {
-    if (!j.contains(key)) return;
-    if (!j[key].is_object()) bad(where, std::string(key) + ": expected an object (key: value pairs)");
-    out = j[key];
-  };
-  text("name", c.name);
-  text("engine", c.engine);
-  if (j.contains("objects")) c.objects = listOf<std::string>(j["objects"], where, "objects");
-  if (j.contains("supports")) c.supports = listOf<int>(j["supports"], where, "supports");
-  if (j.contains("cases")) c.cases = listOf<int>(j["cases"], where, "cases");
-  if (j.contains("seeds")) c.seeds = listOf<uint64_t>(j["seeds"], where, "seeds");
-  object("trial", c.trial);
-  object("planner", c.planner);
-  object("control", c.control);
-  if (j.contains("reports")) {
-    if (!j["reports"].is_boolean()) bad(where, "reports: expected true or false");
-    c.write_reports = j["reports"].get<bool>();
-  }
-  validateCampaign(c, where);
+CampaignConfig readCampaign(FieldReader& r, CampaignConfig c) {
+  c.name = r.string("name", c.name);
+  c.objects = r.strings("objects", c.objects);
+  c.supports = r.integers("supports", c.supports);
+  c.cases = r.integers("cases", c.cases);
+  c.seeds = r.integers("seeds", c.seeds);
+  c.engine = r.string("engine", c.engine);
+  // Kept as given (the manifest records them); validateCampaign checks them against their readers.
+  for (auto [key, overrides] : {std::pair{"trial", &c.trial}, {"planner", &c.planner}, {"control", &c.control}})
+    if (r.has(key)) *overrides = r.object(key).value();
+  c.write_reports = r.boolean("reports", c.write_reports);
+  r.finish();
+  validateCampaign(c, r.where());
   return c;
 }
 
-void validateCampaign(const CampaignConfig& c, const std::string& where) {
-  if (c.supports.empty() || c.cases.empty() || c.seeds.empty()) bad(where, "supports, cases and seeds must not be empty");
+CampaignConfig campaignFromJson(const json& j, const FieldPath& where) {
+  FieldReader r(j, where);
+  return readCampaign(r, CampaignConfig{});
+}
+
+void validateCampaign(const CampaignConfig& c, const FieldPath& where) {
+  if (c.supports.empty() || c.cases.empty() || c.seeds.empty()) where.fail("supports, cases and seeds must not be empty");
   for (int s : c.supports)
-    if (s < 0 || s > 20) bad(where, "supports: each must be in 0..20");
+    if (s < 0 || s > 20) (where / "supports").fail("each must be in 0..20");
   bool custom = false;
   for (int k : c.cases) {
-    if (k < 0 || k > 2) bad(where, "cases: each must be 1, 2, or 0 (the weights of `control`)");
+    if (k < 0 || k > 2) (where / "cases").fail("each must be 1, 2, or 0 (the weights of `control`)");
     custom = custom || k == 0;
   }
   for (const char* w : {"b1", "b2", "b3"})
     if (c.control.contains(w) && !custom)
-      bad(where, std::string("control.") + w + ": the weights apply to case 0 only (cases 1 and 2 fix them); add 0 to cases");
-  TactileControlParams probe;
-  controlParamsFromJson(c.control, probe, where);
-  probe.validate();
+      (where / "control" / w).fail("the weights apply to case 0 only (cases 1 and 2 fix them); add 0 to cases");
+  // The overrides as planTrials applies them, so a bad one is named here, with the file.
+  TrialConfig probe = trialBase();
+  readTrialOverrides(c.trial, probe, where / "trial");
+  controlParamsFromJson(c.control, probe.control, where / "control");
+  validateAt(where / "control", [&] { probe.control.validate(); });
+  plannerConfigFromJson(c.planner, probe.planner, where / "planner");
 }
 
-CampaignConfig loadCampaign(const std::string& path) { return campaignFromJson(readConfigFile(path), path); }
+CampaignConfig loadCampaign(const std::string& path) { return campaignFromJson(readConfigFile(path, "campaign file"), path); }
 
 json campaignToJson(const CampaignConfig& c) {
   return {{"name", c.name},   {"objects", c.objects}, {"supports", c.supports}, {"cases", c.cases},
@@ -136,17 +105,16 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
     for (int support : c.supports)
       for (int case_id : c.cases)
         for (uint64_t seed : c.seeds) {
-          PlannedTrial t;
+          PlannedTrial t{"", trialBase()};
           t.config.object.name = object;
           t.config.support = support;
           t.config.case_id = case_id;
           t.config.engine = c.engine;
           t.config.seed = seed;
-          t.config.planner.threads = 1;  // the campaign's workers use the cores
-          applyTrialOverrides(c.trial, t.config, "campaign trial");
-          controlParamsFromJson(c.control, t.config.control, "campaign control");
+          readTrialOverrides(c.trial, t.config, FieldPath("campaign", "trial"));
+          controlParamsFromJson(c.control, t.config.control, FieldPath("campaign", "control"));
           t.config.applyCase();
-          if (!c.planner.empty()) plannerConfigFromJson(c.planner, t.config.planner, "campaign planner");
+          plannerConfigFromJson(c.planner, t.config.planner, FieldPath("campaign", "planner"));
           t.config.write_report = c.write_reports;
           t.id = t.config.defaultId();
           t.config.id = t.id;

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/strict_json.h"
 #include "grasp/trial/trial.h"
 
 namespace graspsim {
@@ -30,8 +31,11 @@ struct CampaignConfig {
 // Reads a campaign file (JSON, or YAML for .yaml/.yml; docs/campaign-format.md); unknown keys
 // and bad values are InputErrors naming the file and field.
 CampaignConfig loadCampaign(const std::string& path);
-CampaignConfig campaignFromJson(const nlohmann::json& j, const std::string& where);
-void validateCampaign(const CampaignConfig& c, const std::string& where);
+CampaignConfig campaignFromJson(const nlohmann::json& j, const FieldPath& where);
+// The campaign fields in `r` over `defaults` (e.g. a search file's `campaign` object), validated.
+CampaignConfig readCampaign(FieldReader& r, CampaignConfig defaults);
+// Ranges and combinations, and the trial / planner / control overrides as their readers see them.
+void validateCampaign(const CampaignConfig& c, const FieldPath& where);
 nlohmann::json campaignToJson(const CampaignConfig& c);
 
 struct PlannedTrial {

@@ -1,6 +1,7 @@
 #include "grasp/control/control_json.h"
 
 #include "core/common/error.h"
+#include "core/io/strict_json.h"
 
 namespace graspsim {
 
@@ -48,13 +49,10 @@ nlohmann::json controlParamsToJson(const TactileControlParams& p) {
   return j;
 }
 
-void controlParamsFromJson(const nlohmann::json& j, TactileControlParams& p, const std::string& where) {
-  if (!j.is_object()) throw InputError(SourceLoc{where, 0}, "control parameters must be an object");
-  for (const auto& [key, value] : j.items()) {
-    double& field = controlParam(p, key, where);
-    if (!value.is_number()) throw InputError(SourceLoc{where, 0}, "control." + key + ": expected a number");
-    field = value.get<double>();
-  }
+void controlParamsFromJson(const nlohmann::json& j, TactileControlParams& p, const FieldPath& where) {
+  FieldReader r(j, where);
+  for (const auto& [name, field] : fields()) p.*field = r.number(name, p.*field);
+  r.finish("control parameter");
 }
 
 }  // namespace graspsim

@@ -1,7 +1,5 @@
 #include "grasp/planning/plan_json.h"
 
-#include <set>
-
 namespace graspsim {
 
 using json = nlohmann::json;
@@ -68,67 +66,48 @@ json plannerConfigToJson(const PlannerConfig& c) {
           {"threads", c.threads}};
 }
 
-void plannerConfigFromJson(const json& j, PlannerConfig& c, const std::string& where) {
-  if (!j.is_object()) throw InputError(SourceLoc{where, 0}, "planner config must be a JSON object");
-  const std::set<std::string> known = {"volume", "zmax", "zmin", "h_touch", "weights", "closing", "global_samples",
-                                       "xy_radius", "phi_max", "max_verified", "keep", "refine_iterations",
-                                       "descent_clearance", "descent_step", "closing_steps", "touch_backoff", "arm_home",
-                                       "a1", "a2", "seed", "threads"};
-  for (const auto& [key, value] : j.items())
-    if (!known.count(key)) throw InputError(SourceLoc{where, 0}, "planner: unknown field '" + key + "'");
-  auto num = [&](const char* key, double& out) {
-    if (!j.contains(key)) return;
-    if (!j[key].is_number()) throw InputError(SourceLoc{where, 0}, std::string("planner.") + key + ": expected a number");
-    out = j[key].get<double>();
-  };
-  auto integer = [&](const char* key, auto& out) {
-    if (!j.contains(key)) return;
-    if (!j[key].is_number_integer()) throw InputError(SourceLoc{where, 0}, std::string("planner.") + key + ": expected an integer");
-    out = j[key].get<std::decay_t<decltype(out)>>();
-  };
-  if (j.contains("volume")) {
-    const std::string v = j["volume"].is_string() ? j["volume"].get<std::string>() : "";
-    if (v == "prism") c.volume = BoundingVolumeKind::Prism;
-    else if (v == "view_cone") c.volume = BoundingVolumeKind::ViewCone;
-    else throw InputError(SourceLoc{where, 0}, "planner.volume: expected \"prism\" or \"view_cone\"");
-  }
-  num("zmax", c.zmax);
-  num("zmin", c.zmin);
-  num("h_touch", c.h_touch);
-  if (j.contains("weights")) {
-    const json& w = j["weights"];
-    for (auto [key, ref] : {std::pair<const char*, double*>{"orth", &c.weights.orth}, {"force", &c.weights.force},
-                            {"torque", &c.weights.torque}, {"simultaneous", &c.weights.simultaneous}})
-      if (w.contains(key)) {
-        if (!w[key].is_number()) throw InputError(SourceLoc{where, 0}, std::string("planner.weights.") + key + ": expected a number");
-        *ref = w[key].get<double>();
-      }
-  }
-  if (j.contains("closing")) {
-    const json& w = j["closing"];
-    for (auto [key, ref] : {std::pair<const char*, double*>{"b_open", &c.closing.b_open}, {"distal_ratio", &c.closing.distal_ratio},
-                            {"s_max", &c.closing.s_max}, {"touch_along_pad", &c.closing.touch_along_pad}})
-      if (w.contains(key)) {
-        if (!w[key].is_number()) throw InputError(SourceLoc{where, 0}, std::string("planner.closing.") + key + ": expected a number");
-        *ref = w[key].get<double>();
-      }
-  }
-  integer("global_samples", c.global_samples);
-  num("xy_radius", c.xy_radius);
-  num("phi_max", c.phi_max);
-  integer("max_verified", c.max_verified);
-  integer("keep", c.keep);
-  integer("refine_iterations", c.refine_iterations);
-  num("descent_clearance", c.descent_clearance);
-  num("descent_step", c.descent_step);
-  integer("closing_steps", c.closing_steps);
-  num("touch_backoff", c.touch_backoff);
-  if (j.contains("arm_home")) c.arm_home = j["arm_home"].get<std::vector<double>>();
-  num("a1", c.a1);
-  num("a2", c.a2);
-  integer("seed", c.seed);
-  integer("threads", c.threads);
-  c.validate();
+namespace {
+BoundingVolumeKind volumeKind(const std::string& name) {
+  return name == "view_cone" ? BoundingVolumeKind::ViewCone : BoundingVolumeKind::Prism;
+}
+
+void readWeights(FieldReader r, ObjectiveWeights& w) {
+  r.numberFields({{"orth", &w.orth}, {"force", &w.force}, {"torque", &w.torque}, {"simultaneous", &w.simultaneous}});
+  r.finish();
+}
+
+void readClosing(FieldReader r, ClosingConfig& c) {
+  r.numberFields({{"b_open", &c.b_open}, {"distal_ratio", &c.distal_ratio}, {"s_max", &c.s_max},
+                  {"touch_along_pad", &c.touch_along_pad}});
+  r.finish();
+}
+}  // namespace
+
+void plannerConfigFromJson(const json& j, PlannerConfig& c, const FieldPath& where) {
+  FieldReader r(j, where);
+  c.volume = volumeKind(r.choice("volume", {"prism", "view_cone"}, boundingVolumeKindName(c.volume)));
+  c.zmax = r.number("zmax", c.zmax);
+  c.zmin = r.number("zmin", c.zmin);
+  c.h_touch = r.number("h_touch", c.h_touch);
+  readWeights(r.object("weights"), c.weights);
+  readClosing(r.object("closing"), c.closing);
+  c.global_samples = r.integer("global_samples", c.global_samples);
+  c.xy_radius = r.number("xy_radius", c.xy_radius);
+  c.phi_max = r.number("phi_max", c.phi_max);
+  c.max_verified = r.integer("max_verified", c.max_verified);
+  c.keep = r.integer("keep", c.keep);
+  c.refine_iterations = r.integer("refine_iterations", c.refine_iterations);
+  c.descent_clearance = r.number("descent_clearance", c.descent_clearance);
+  c.descent_step = r.number("descent_step", c.descent_step);
+  c.closing_steps = r.integer("closing_steps", c.closing_steps);
+  c.touch_backoff = r.number("touch_backoff", c.touch_backoff);
+  c.arm_home = r.numbers("arm_home", c.arm_home);
+  c.a1 = r.number("a1", c.a1);
+  c.a2 = r.number("a2", c.a2);
+  c.seed = r.integer("seed", c.seed);
+  c.threads = r.integer("threads", c.threads);
+  r.finish();
+  validateAt(where, [&] { c.validate(); });
 }
 
 json planToJson(const PlanResult& plan, const PlannerConfig& config) {

@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/strict_json.h"
+
 #include "grasp/planning/approach_planner.h"
 
 namespace graspsim {
@@ -11,7 +13,8 @@ nlohmann::json approachToJson(const Approach& a);
 nlohmann::json planToJson(const PlanResult& plan, const PlannerConfig& config);
 nlohmann::json contourToJson(const Contour2D& c);
 nlohmann::json plannerConfigToJson(const PlannerConfig& c);
-// Reads the fields present in `j` over `config` (unknown keys are an InputError naming them).
-void plannerConfigFromJson(const nlohmann::json& j, PlannerConfig& config, const std::string& where);
+// Reads the fields present in `j` (the object at `where`) over `config`, then validates it; unknown
+// keys and wrong types or values are an InputError naming the file and field.
+void plannerConfigFromJson(const nlohmann::json& j, PlannerConfig& config, const FieldPath& where);
 
 }  // namespace graspsim

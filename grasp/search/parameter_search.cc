@@ -7,7 +7,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -16,6 +15,7 @@
 #include "core/common/error.h"
 #include "core/common/math.h"
 #include "core/io/config_file.h"
+#include "core/io/strict_json.h"
 #include "grasp/campaign/result_store.h"
 #include "grasp/control/control_json.h"
 
@@ -145,79 +145,55 @@ void validateSearch(const SearchConfig& s, const std::string& where) {
   if (s.iterations < 0 || s.iterations > 1000) bad(where, "iterations: must be in 0..1000");
   if (!(std::isfinite(s.step) && s.step > 0 && s.step <= 1)) bad(where, "step: must be in (0, 1]");
   if (!(std::isfinite(s.step_decay) && s.step_decay > 0 && s.step_decay <= 1)) bad(where, "step_decay: must be in (0, 1]");
-  validateCampaign(s.campaign, where + " campaign");
+  validateCampaign(s.campaign, FieldPath(where, "campaign"));
 }
 
+namespace {
+// `campaign`: a campaign file's fields over the search's defaults, every evaluation being case 0.
+CampaignConfig readSearchCampaign(FieldReader r, CampaignConfig defaults) {
+  if (r.has("cases")) r.error("cases", "not used by a search (every evaluation is case 0)");
+  defaults.cases = {0};
+  return readCampaign(r, defaults);
+}
+
+std::vector<SearchParameter> readParameters(FieldReader& r) {
+  std::vector<SearchParameter> out;
+  for (FieldReader& p : r.objects("parameters")) {
+    out.push_back({p.string("name"), p.number("lo"), p.number("hi"), p.boolean("log", false)});
+    p.finish();
+  }
+  return out;
+}
+}  // namespace
+
 SearchConfig searchFromJson(const json& j, const std::string& where) {
-  if (!j.is_object()) bad(where, "a search is an object (JSON or YAML mapping)");
-  const std::set<std::string> known = {"name", "campaign", "parameters", "start", "random_starts",
-                                       "iterations", "step", "step_decay", "seed"};
-  for (const auto& [key, value] : j.items())
-    if (!known.count(key)) bad(where, "unknown field '" + key + "'");
+  FieldReader r(j, where);
   SearchConfig s = defaultSearchConfig();
-  if (j.contains("name")) {
-    if (!j["name"].is_string()) bad(where, "name: expected a string");
-    s.name = j["name"].get<std::string>();
-  }
-  if (j.contains("campaign")) {
-    json c = j["campaign"];
-    if (!c.is_object()) bad(where, "campaign: expected an object (a campaign file's fields)");
-    if (c.contains("cases")) bad(where, "campaign.cases: not used by a search (every evaluation is case 0)");
-    if (!c.contains("engine")) c["engine"] = s.campaign.engine;
-    if (!c.contains("reports")) c["reports"] = s.campaign.write_reports;
-    c["cases"] = json::array({0});
-    s.campaign = campaignFromJson(c, where + " campaign");
-  }
-  if (j.contains("parameters")) {
-    const json& ps = j["parameters"];
-    if (!ps.is_array()) bad(where, "parameters: expected a list of {name, lo, hi, log}");
-    s.parameters.clear();
-    for (size_t i = 0; i < ps.size(); ++i) {
-      const std::string at = "parameters[" + std::to_string(i) + "]";
-      const json& p = ps[i];
-      if (!p.is_object() || !p.contains("name") || !p["name"].is_string() || !p.contains("lo") || !p["lo"].is_number() ||
-          !p.contains("hi") || !p["hi"].is_number())
-        bad(where, at + ": expected {name: TEXT, lo: NUMBER, hi: NUMBER, log: BOOL}");
-      for (const auto& [key, value] : p.items())
-        if (key != "name" && key != "lo" && key != "hi" && key != "log") bad(where, at + ": unknown field '" + key + "'");
-      if (p.contains("log") && !p["log"].is_boolean()) bad(where, at + ".log: expected true or false");
-      s.parameters.push_back({p["name"].get<std::string>(), p["lo"].get<double>(), p["hi"].get<double>(), p.value("log", false)});
-    }
-    if (!j.contains("start")) {  // the default start sets only make sense for b1 b2 b3
+  s.name = r.string("name", s.name);
+  if (r.has("campaign")) s.campaign = readSearchCampaign(r.object("campaign"), s.campaign);
+  if (r.has("parameters")) {
+    s.parameters = readParameters(r);
+    if (!r.has("start")) {  // the default start sets only make sense for b1 b2 b3
       s.start.clear();
-      if (!j.contains("random_starts")) s.random_starts = 4;
+      if (!r.has("random_starts")) s.random_starts = 4;
     }
   }
-  if (j.contains("start")) {
-    if (!j["start"].is_array()) bad(where, "start: expected a list of parameter sets");
-    s.start = j["start"].get<std::vector<json>>();
+  // Start sets are kept as given: validateSearch checks them against the parameters.
+  if (r.has("start")) {
+    s.start.clear();
+    for (FieldReader& set : r.objects("start")) s.start.push_back(set.value());
   }
-  auto integer = [&](const char* key, auto& out) {  // checked, not converted (1.5, -1, 2^40 are errors)
-    using T = std::decay_t<decltype(out)>;
-    if (!j.contains(key)) return;
-    const json& v = j[key];
-    const bool ok = std::is_unsigned_v<T> ? v.is_number_unsigned()
-                                          : v.is_number_integer() && v.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
-                                                v.get<std::int64_t>() <= std::numeric_limits<T>::max();
-    if (!ok) bad(where, std::string(key) + (std::is_unsigned_v<T> ? ": expected a whole number >= 0" : ": expected a whole number"));
-    out = v.get<T>();
-  };
-  auto number = [&](const char* key, double& out) {
-    if (!j.contains(key)) return;
-    if (!j[key].is_number()) bad(where, std::string(key) + ": expected a number");
-    out = j[key].get<double>();
-  };
-  integer("random_starts", s.random_starts);
-  integer("iterations", s.iterations);
-  integer("seed", s.seed);
-  number("step", s.step);
-  number("step_decay", s.step_decay);
-  // Start sets may only name searched parameters (checked by validateSearch, after `parameters`).
+  s.random_starts = r.integer("random_starts", s.random_starts);
+  s.iterations = r.integer("iterations", s.iterations);
+  s.seed = r.integer("seed", s.seed);
+  s.step = r.number("step", s.step);
+  s.step_decay = r.number("step_decay", s.step_decay);
+  r.finish();
   validateSearch(s, where);
   return s;
 }
 
-SearchConfig loadSearch(const std::string& path) { return searchFromJson(readConfigFile(path), path); }
+SearchConfig loadSearch(const std::string& path) { return searchFromJson(readConfigFile(path, "search file"), path); }
 
 json Evaluation::toJson() const {
   return {{"evaluation", evalName(index)}, {"index", index},       {"iteration", iteration}, {"set", set},

@@ -5,6 +5,7 @@
 #include "core/io/config_file.h"
 #include "grasp/campaign/campaign.h"
 #include "grasp/control/control_json.h"
+#include "grasp/planning/plan_json.h"
 #include "grasp/search/parameter_search.h"
 
 namespace graspsim {
@@ -119,6 +120,63 @@ TEST(SearchScore, SuccessesThenQtThenQf) {
   EXPECT_FALSE(betterThan(eval(2, 1, 2), eval(2, 1, 2)));  // strictly better only
   EXPECT_TRUE(betterThan(eval(1, 5, 5), eval(1, NAN, NAN)));
   EXPECT_FALSE(betterThan(eval(0, NAN, NAN), eval(0, NAN, NAN)));
+}
+
+// The objects nested in campaign and search files (trial, planner, control overrides; a search's
+// campaign) are read strictly when the file is loaded; their errors name the file and full path.
+std::string campaignError(const json& j) { return errorOf([&] { campaignFromJson(j, "c.yaml"); }); }
+
+TEST(CampaignOverrides, AreCheckedOnLoadNamingTheFile) {
+  EXPECT_EQ(campaignError({{"trial", {{"lift", 0.1}}}}).rfind("c.yaml: trial: unknown field 'lift' (known: lift_height", 0), 0u);
+  EXPECT_EQ(campaignError({{"trial", {{"hold_time", "long"}}}}), "c.yaml: trial.hold_time: expected a number");
+  EXPECT_EQ(campaignError({{"planner", {{"keep", 1.5}}}}), "c.yaml: planner.keep: expected a whole number");
+  EXPECT_EQ(campaignError({{"planner", {{"seed", -1}}}}), "c.yaml: planner.seed: expected a whole number >= 0");
+  EXPECT_EQ(campaignError({{"planner", {{"weights", {{"orth", 1}, {"ortho", 2}}}}}}),
+            "c.yaml: planner.weights: unknown field 'ortho' (known: orth, force, torque, simultaneous)");
+  EXPECT_EQ(campaignError({{"planner", {{"arm_home", {0, "x"}}}}}), "c.yaml: planner.arm_home: expected a list of numbers");
+  EXPECT_EQ(campaignError({{"planner", {{"zmin", 0.5}}}}), "c.yaml: planner: 'zmin' must satisfy 0 < zmin <= zmax");
+  EXPECT_EQ(campaignError({{"control", {{"grip_effort", -1}}}}), "c.yaml: control: 'grip_effort' must be a finite number > 0");
+  EXPECT_EQ(campaignError({{"trial", 5}}), "c.yaml: trial: expected an object (key: value pairs)");
+}
+
+TEST(CampaignOverrides, ReachThePlannedTrials) {
+  const CampaignConfig c = campaignFromJson(
+      json{{"objects", {"block"}}, {"supports", {0}}, {"cases", {1}},
+           {"trial", {{"hold_time", 2.5}, {"dt", 0.0005}}},
+           {"planner", {{"zmax", 0.12}, {"weights", {{"torque", 3}}}, {"volume", "view_cone"}, {"seed", 9}}}},
+      "c.yaml");
+  const auto trials = planTrials(c, GRASPSIM_ASSET_DIR);
+  ASSERT_EQ(trials.size(), 1u);
+  const TrialConfig& t = trials[0].config;
+  EXPECT_EQ(t.hold_time, 2.5);
+  EXPECT_EQ(t.physics.dt, 0.0005);
+  EXPECT_EQ(t.planner.zmax, 0.12);
+  EXPECT_EQ(t.planner.weights.torque, 3.0);
+  EXPECT_EQ(t.planner.weights.orth, PlannerConfig().weights.orth);  // the others keep their defaults
+  EXPECT_EQ(t.planner.volume, BoundingVolumeKind::ViewCone);
+  EXPECT_EQ(t.planner.seed, 9u);
+}
+
+TEST(SearchFile, NestedCampaignErrorsCarryTheFullPath) {
+  auto err = [](const json& j) { return errorOf([&] { searchFromJson(j, "s.yaml"); }); };
+  EXPECT_EQ(err({{"campaign", {{"control", {{"b1", "x"}}}}}}), "s.yaml: campaign.control.b1: expected a number");
+  EXPECT_EQ(err({{"campaign", {{"planner", {{"keep", true}}}}}}), "s.yaml: campaign.planner.keep: expected a whole number");
+  EXPECT_EQ(err({{"parameters", {{{"name", "b1"}, {"lo", 0}}}}}), "s.yaml: parameters[0].hi: required");
+  EXPECT_EQ(err({{"start", {3}}}), "s.yaml: start[0]: expected an object (key: value pairs)");
+}
+
+TEST(PlannerConfigFile, ReadsOverTheGivenConfig) {
+  PlannerConfig p;
+  p.seed = 4;
+  plannerConfigFromJson(json{{"closing", {{"s_max", 1.25}}}, {"arm_home", {0, 0, 0, 0, 0, 0, 0.5}}}, p, "planner.json");
+  EXPECT_EQ(p.closing.s_max, 1.25);
+  EXPECT_EQ(p.arm_home.back(), 0.5);
+  EXPECT_EQ(p.seed, 4u);
+  EXPECT_EQ(plannerConfigToJson(p)["closing"]["s_max"], 1.25);
+  EXPECT_EQ(errorOf([&] { plannerConfigFromJson(json{{"threads", 0}}, p, "planner.json"); }),
+            "planner.json: 'threads' must be in 1..64");
+  EXPECT_EQ(errorOf([&] { plannerConfigFromJson(json{{"volume", 1}}, p, "planner.json"); }),
+            "planner.json: volume: expected \"prism\" or \"view_cone\"");
 }
 
 }  // namespace
