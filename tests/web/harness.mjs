@@ -132,3 +132,23 @@ export function artifactsDir() {
   mkdirSync(dir, { recursive: true });
   return dir;
 }
+
+// Waits for the viewer's own state (window.graspsimViewer, read-only) to satisfy `check`; on a
+// timeout the error shows the state. polling: 'raf' (every animation frame) or an interval [ms]:
+// on a software renderer an animation frame can take a few hundred ms.
+export async function waitForState(page, check, what, arg = null, { timeout = 60000, polling = 'raf' } = {}) {
+  try {
+    await page.waitForFunction(check, arg, { timeout, polling });
+  } catch {
+    const state = await page.evaluate(() => window.graspsimViewer?.state ?? null);
+    throw new Error(`timed out waiting for ${what}; viewer state: ${JSON.stringify(state)}`);
+  }
+}
+
+// The page's JS heap in use [bytes] after a full garbage collection (Chromium's DevTools
+// protocol: HeapProfiler.collectGarbage, Runtime.getHeapUsage).
+export async function heapUsedAfterGc(cdp) {
+  await cdp.send('HeapProfiler.collectGarbage');
+  await cdp.send('HeapProfiler.collectGarbage'); // a second pass frees what the first unlinked
+  return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+}

@@ -3,16 +3,18 @@
 // tactile heatmaps at the grasp, and survive a trial without a recording. Run by CTest
 // (tests/web/CMakeLists.txt) with node's test runner.
 import assert from 'node:assert/strict';
-import { cpSync, rmSync, writeFileSync } from 'node:fs';
+import { cpSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
 import {
-  artifactsDir, buildViewer, launchBrowser, makeTempDir, requirePrerequisites, run, startServer, startServing,
-  watchErrors,
+  artifactsDir, buildViewer, launchBrowser, makeTempDir, repo, requirePrerequisites, run, startServer, startServing,
+  waitForState, watchErrors,
 } from './harness.mjs';
+import { describeCampaignViewer } from './campaign-viewer.mjs';
 import { canvasStats, hueOf, padStats } from './pixels.mjs';
 
-let graspsim, work, webRoot, trialDir, browser;
+let graspsim, work, webRoot, trialDir, browser, campaignFile, campaignDir;
 const servers = [];
 
 before(async () => {
@@ -34,16 +36,6 @@ async function serve(dir) {
   const s = await startServer(graspsim, dir, webRoot);
   servers.push(s);
   return s;
-}
-
-// Waits for the viewer's own state (window.graspsimViewer, read-only) to satisfy `check`.
-async function waitForState(page, check, what, arg = null) {
-  try {
-    await page.waitForFunction(check, arg, { timeout: 60000 });
-  } catch {
-    const state = await page.evaluate(() => window.graspsimViewer?.state ?? null);
-    throw new Error(`timed out waiting for ${what}; viewer state: ${JSON.stringify(state)}`);
-  }
 }
 
 describe('viewer on a recorded trial', () => {
@@ -194,6 +186,33 @@ async function viewAt(page) {
   });
 }
 
+// web/src/results.js, the viewer's only reader of result names, on the fixture's result.json.
+describe('results.js reads result.json', () => {
+  test('every field by name, with the outcome table of docs/campaign-format.md', async () => {
+    const { OUTCOMES, readResult } = await import(pathToFileURL(join(repo, 'web', 'src', 'results.js')).href);
+    const json = JSON.parse(readFileSync(join(trialDir, 'result.json'), 'utf8'));
+    const r = readResult(json);
+    assert.equal(r.trial, json.trial);
+    assert.equal(r.outcome, json.outcome);
+    assert.equal(r.caseId, json.case);
+    assert.deepEqual([r.object, r.support, r.engine, r.seed], [json.object, json.support, json.engine, json.seed]);
+    for (const k of ['f2d', 'slip', 'lift', 'epsilon', 'f', 't', 'volume']) assert.equal(r.metrics[k], json.metrics[k], k);
+    assert.equal(r.metrics.forceClosure, json.metrics.force_closure);
+    assert.equal(r.quality.contacts, json.quality.contacts);
+    assert.equal(r.qualityBeforeLift.epsilon, json.quality_before_lift.epsilon);
+    assert.deepEqual(r.instants, json.instants);
+    assert.deepEqual(r.control, json.control);
+    assert.deepEqual([r.simulatedTime, r.wallSeconds], [json.simulated_time, json.wall_seconds]);
+    // An instant never reached is written as -1: read as null (no marker, "not reached").
+    assert.equal(readResult({ ...json, instants: { ...json.instants, grasp: -1 } }).instants.grasp, null);
+    const doc = readFileSync(join(repo, 'docs', 'campaign-format.md'), 'utf8');
+    const sentence = doc.slice(doc.indexOf('Outcomes:')).split('\n\n')[0].replace(/\([^)]*\)/g, ''); // no asides
+    const listed = [...sentence.matchAll(/`([a-z_]+)`/g)].map((m) => m[1]);
+    assert.ok(listed.length >= 11, `outcomes found in the doc: ${listed}`);
+    assert.deepEqual(Object.keys(OUTCOMES).sort(), [...listed, 'running'].sort());
+  });
+});
+
 describe('viewer on a trial without a recording or plan', () => {
   test('shows the result and says what is missing', async () => {
     const dir = join(work, 'no-recording');
@@ -220,12 +239,11 @@ describe('viewer on a trial without a recording or plan', () => {
 
 describe('viewer on a live campaign (graspsim run --serve)', () => {
   test('follows the running trial as its frames stream in, then lists every result', async () => {
-    // Four short block trials (about 3 s each): the page is up while the first ones run.
-    const file = join(work, 'live.json');
-    writeFileSync(file, JSON.stringify({
-      name: 'web-live', objects: ['block'], supports: [0], cases: [1, 2], seeds: [1, 2], engine: 'ode', reports: false,
-    }));
-    const live = await startServing(graspsim, ['run', file, '--out', join(work, 'live'), '--jobs', '1', '--serve', '--web', webRoot]);
+    // Four short block trials (about 3 s each): the page is up while the first ones run. The
+    // finished campaign is the fixture of the campaign tests below (a directory named
+    // "campaign", as `graspsim run` users often call it).
+    campaignFile = writeCampaignFile();
+    const live = await startServing(graspsim, ['run', campaignFile, '--out', join(work, 'campaign'), '--jobs', '1', '--serve', '--web', webRoot]);
     servers.push(live);
     const page = await browser.newPage();
     const errors = watchErrors(page);
@@ -235,6 +253,7 @@ describe('viewer on a live campaign (graspsim run --serve)', () => {
       return s?.live && s.sceneLoaded && s.frames > 5;
     }, 'a running trial shown with streamed frames');
     assert.equal(await page.locator('#live-badge').isVisible(), true);
+    await expectNamedTrialKept(live.url, page);
     await page.waitForFunction(() => {
       const rows = [...document.querySelectorAll('#trial-list tbody tr .outcome')];
       return rows.length === 4 && rows.every((r) => r.textContent !== 'running');
@@ -254,5 +273,50 @@ describe('viewer on a live campaign (graspsim run --serve)', () => {
     await page.screenshot({ path: join(artifactsDir(), 'web-viewer-live.png') });
     assert.deepEqual(errors, []);
     await page.close();
+    campaignDir = join(work, 'campaign');
   });
 });
+
+// Once a trial of the live campaign has finished, a page whose URL names it at a time keeps
+// showing it there while the next trial runs and streams: "follow live" starts unchecked.
+async function expectNamedTrialKept(url, livePage) {
+  await livePage.waitForFunction(() => [...document.querySelectorAll('#trial-list tbody tr .outcome')]
+    .some((r) => r.textContent !== 'running'), null, { timeout: 60000 });
+  const listed = await (await fetch(`${url}api/trials`)).json();
+  const finished = listed.find((t) => t.outcome !== 'running');
+  if (!listed.some((t) => t.outcome === 'running')) console.log('note: no trial was running when the named trial opened');
+  const page = await browser.newPage();
+  const errors = watchErrors(page);
+  const t = 1.5;
+  await page.goto(`${url}#trial=${finished.id}&t=${t}`);
+  await waitForState(page, (id) => {
+    const s = window.graspsimViewer?.state;
+    return s?.trial === id && s.framesLoaded;
+  }, `trial ${finished.id} named in the URL`, finished.id);
+  assert.equal(await page.locator('#follow-live').isChecked(), false);
+  await page.waitForTimeout(500); // more live frames
+  const s = await page.evaluate(() => window.graspsimViewer.state);
+  assert.deepEqual([s.trial, s.time, s.live], [finished.id, t, false]);
+  assert.deepEqual(errors, []);
+  await page.close();
+}
+
+function writeCampaignFile() {
+  const file = join(work, 'campaign.json');
+  writeFileSync(file, JSON.stringify({
+    name: 'web-live', objects: ['block'], supports: [0], cases: [1, 2], seeds: [1, 2], engine: 'ode', reports: false,
+  }));
+  return file;
+}
+
+// The finished 4-trial campaign of the live test; run here (not served) when that test did not
+// run or did not finish it.
+function finishedCampaign() {
+  if (campaignDir) return campaignDir;
+  const dir = join(work, 'campaign-offline', 'campaign');
+  run(graspsim, ['run', campaignFile ?? writeCampaignFile(), '--out', dir, '--jobs', '1'], 'graspsim run');
+  campaignDir = dir;
+  return dir;
+}
+
+describeCampaignViewer(() => ({ browser, serve, campaignDir: finishedCampaign() }));

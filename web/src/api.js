@@ -8,11 +8,13 @@ export class ApiError extends Error {
   }
 }
 
-async function getJson(path) {
+// signal: an AbortSignal; an aborted request rejects with the browser's AbortError as it is.
+async function getJson(path, signal = undefined) {
   let response;
   try {
-    response = await fetch(path, { headers: { Accept: 'application/json' } });
+    response = await fetch(path, { headers: { Accept: 'application/json' }, signal });
   } catch (e) {
+    if (e.name === 'AbortError') throw e;
     throw new ApiError(0, `server unreachable (${path}): ${e.message}`);
   }
   const text = await response.text();
@@ -37,8 +39,8 @@ export const api = {
   trial: (id) => getJson(trialPath(id)),
   scene: (id) => getJson(`${trialPath(id)}/scene`),
   // from/to in seconds (inclusive), stride ≥ 1; the server answers at most 2000 frames.
-  frames: (id, from, to, stride = 1) =>
-    getJson(`${trialPath(id)}/frames?from=${from}&to=${to}&stride=${stride}`),
+  frames: (id, from, to, stride = 1, signal = undefined) =>
+    getJson(`${trialPath(id)}/frames?from=${from}&to=${to}&stride=${stride}`, signal),
   imageUrl: (id, name) => `${trialPath(id)}/${name}`,
   liveUrl: 'api/live',
 };

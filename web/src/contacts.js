@@ -1,7 +1,10 @@
 // Contact points (small spheres) and contact forces (arrows) of one frame. The arrow is the force
 // on the grasped object, drawn ending at the contact point (pushing into the object) so it stays
 // visible outside the object; contacts between other bodies show the force on body b. Length:
-// 1 cm per `forceScale` newtons. Objects are pooled: a frame only moves and recolours them.
+// 1 cm per `forceScale` newtons. Objects are pooled: a frame only moves and recolours them. The
+// pool's geometries and materials are shared and live as long as the viewer (three of each);
+// reset() drops the pooled meshes when another trial opens, so one trial's many contacts do
+// not stay allocated for the next.
 import * as THREE from 'three';
 
 const POINT_COLOUR = 0xffd21f;
@@ -36,6 +39,17 @@ export class ContactLayer {
 
   clear() {
     for (const o of [...this.points, ...this.arrows]) o.visible = false;
+  }
+
+  reset() {
+    this.group.clear();
+    this.points = [];
+    this.arrows = [];
+  }
+
+  // Meshes in the pool (visible or not).
+  get pooled() {
+    return this.points.length + this.arrows.length;
   }
 
   // contacts: frame.contacts; objectIndex: body index of the object (−1 unknown);
@@ -78,7 +92,7 @@ export class ContactLayer {
 
   arrow(i) {
     if (!this.arrows[i]) {
-      this.arrows[i] = new Arrow(this.shaftGeometry, this.headGeometry);
+      this.arrows[i] = new Arrow(this.shaftGeometry, this.headGeometry, this.arrowMaterial);
       this.group.add(this.arrows[i]);
     }
     this.arrows[i].visible = true;
@@ -89,10 +103,11 @@ export class ContactLayer {
 // A solid arrow (WebGL lines are 1 px wide: too thin to read): unit shaft and head along +y,
 // scaled per use; its tip is placed at the contact point.
 class Arrow extends THREE.Group {
-  constructor(shaftGeometry, headGeometry) {
+  constructor(shaftGeometry, headGeometry, material) {
     super();
-    this.shaft = new THREE.Mesh(shaftGeometry);
-    this.head = new THREE.Mesh(headGeometry);
+    // Given a material: without one, three.js would make a throwaway material per mesh.
+    this.shaft = new THREE.Mesh(shaftGeometry, material);
+    this.head = new THREE.Mesh(headGeometry, material);
     this.add(this.shaft, this.head);
   }
 

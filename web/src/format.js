@@ -1,5 +1,6 @@
 // Number and text formatting shared by the panels. Missing values (null, undefined, NaN) print
 // as an em dash so a table never shows "null" or "NaN".
+import { outcomeClass, outcomeMeaning } from './results.js';
 
 const missing = (v) => v === null || v === undefined || (typeof v === 'number' && !Number.isFinite(v));
 
@@ -22,4 +23,11 @@ export function el(tag, className = '', text = '') {
   if (className) e.className = className;
   if (text !== '') e.textContent = text;
   return e;
+}
+
+// An outcome as a coloured badge, its meaning as the tooltip.
+export function outcomeBadge(outcome) {
+  const badge = el('span', outcomeClass(outcome), outcome ?? '—');
+  badge.title = outcomeMeaning(outcome);
+  return badge;
 }

@@ -52,6 +52,22 @@ function materialOf(color) {
   });
 }
 
+// Frees what three.js holds on the GPU (and in its caches) for everything below `object`: the
+// geometries, materials and their textures, and instanced meshes' per-instance buffers. Removing
+// an object from the scene frees none of this; a viewer that opens trial after trial must.
+export function disposeTree(object) {
+  object.traverse((o) => {
+    if (o.isInstancedMesh) o.dispose(); // instanceMatrix / instanceColor
+    o.geometry?.dispose();
+    for (const material of [o.material ?? []].flat()) disposeMaterial(material);
+  });
+}
+
+function disposeMaterial(material) {
+  for (const value of Object.values(material)) if (value?.isTexture) value.dispose();
+  material.dispose();
+}
+
 // Returns {groups: Group per body (scene order), unknown: names of geoms whose type we don't draw}.
 export function buildBodies(scene) {
   const groups = [];

@@ -1,41 +1,36 @@
 // Boot: read what the server serves (/api/campaign, /api/trials), build the panels, open a trial
-// (the one named in the URL hash, else the running one, else the first), and follow the live
-// stream when the campaign is live. Any uncaught failure ends up as a visible message.
+// (the one named in the URL hash at the time it names, else the running one, else the first
+// success, else the first), and follow the live stream when the campaign is live. Any uncaught
+// failure ends up as a visible message.
 import { api } from './api.js';
+import { showSource } from './header.js';
 import { LiveStream } from './live.js';
 import { Messages } from './messages.js';
 import { Playback } from './playback.js';
+import { readResult, RUNNING, SUCCESS } from './results.js';
 import { SceneView } from './scene-view.js';
 import { TactilePanel } from './tactile.js';
 import { TrialList } from './trial-list.js';
 import { TrialView } from './trial-view.js';
+import { readHash, throttled, writeHash } from './url-state.js';
 
 const $ = (id) => document.getElementById(id);
 const messages = new Messages($('messages'));
 
-function hashState() {
-  const p = new URLSearchParams(location.hash.slice(1));
-  const t = Number(p.get('t'));
-  return { trial: p.get('trial'), t: p.has('t') && Number.isFinite(t) ? t : null };
-}
-
-async function boot() {
-  let sceneView = null;
-  try {
-    sceneView = new SceneView($('view3d'));
-  } catch (e) {
-    // No WebGL (old browser, GPU blocklisted): everything else still works.
-    messages.set('app:webgl', `3D view unavailable: ${e.message}`, 'error');
-    sceneView = nullSceneView();
-  }
+// The panels, wired together; returns {view, list, playback, sceneView}.
+function buildPanels(onSelect) {
+  const sceneView = makeSceneView();
+  let view = null;
+  const rememberTime = throttled(() => view.id && writeHash(view.id, playback.enabled ? playback.t : null));
   const playback = new Playback({
     play: $('play'), slider: $('timeline'), label: $('time-label'), speed: $('speed'), markers: $('markers'),
     onTime: (t) => {
       view.showTime(t);
       rememberTime();
     },
+    onStep: (step) => view.stepFrame(step),
   });
-  const view = new TrialView({
+  view = new TrialView({
     dom: {
       title: $('trial-title'), outcome: $('trial-outcome'), links: $('trial-links'), metrics: $('metrics'),
       planCanvas: $('plan-canvas'), planCaption: $('plan-caption'), framesStatus: $('frames-status'),
@@ -44,86 +39,84 @@ async function boot() {
     },
     sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages,
   });
-  const list = new TrialList({
-    table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'),
-    onSelect: (id) => open(id),
-  });
-  let liveId = null;
+  const list = new TrialList({ table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'), onSelect });
+  return { view, list, playback, sceneView };
+}
 
-  // The URL names the trial and time shown (#trial=…&t=…), so a view can be reloaded or shared;
-  // written at most every half second while playing.
-  let hashTimer = null;
-  const writeHash = () => {
-    hashTimer = null;
-    if (!view.id) return;
-    const t = playback.enabled ? `&t=${playback.t.toFixed(3)}` : '';
-    history.replaceState(null, '', `#trial=${encodeURIComponent(view.id)}${t}`);
-  };
-  function rememberTime() {
-    if (!hashTimer) hashTimer = setTimeout(writeHash, 500);
+function makeSceneView() {
+  try {
+    return new SceneView($('view3d'));
+  } catch (e) {
+    // No WebGL (old browser, GPU blocklisted): everything else still works.
+    messages.set('app:webgl', `3D view unavailable: ${e.message}`, 'error');
+    const noop = () => {};
+    return { setScene: () => [], clear: noop, showFrame: noop, objectOnScreen: () => null, stats: () => null };
   }
+}
 
-  function open(id, time = null) {
-    list.select(id);
-    history.replaceState(null, '', `#trial=${encodeURIComponent(id)}`);
-    return view.open(id, { live: id === liveId, time });
-  }
-
-  // Exposed read-only for tests and the console: what is loaded and where the object is drawn.
+// The test and console hook (read-only, documented in web/README.md): what is loaded, where the
+// object is drawn, and what the renderer holds.
+function exposeHook({ view, playback, sceneView }) {
   window.graspsimViewer = {
     get state() {
-      const { detail, ...state } = view.state;
+      const { detail, result, ...state } = view.state;
       return { ...state, time: playback.t, frameTime: view.currentFrame?.t ?? null, frames: view.frames.length };
     },
     objectOnScreen: () => sceneView.objectOnScreen(),
     objectIndex: () => sceneView.objectIndex ?? -1,
     currentFrame: () => view.currentFrame ?? null,
+    // {geometries, textures, programs, objects, contactPool} of the 3D view (null without WebGL),
+    // frames: frames held, heatmaps: tactile canvases on the page.
+    stats: () => ({
+      ...(sceneView.stats() ?? {}),
+      frames: view.frames.length,
+      heatmaps: document.querySelectorAll('#tactile canvas.pad').length,
+    }),
   };
+}
+
+async function boot() {
+  let liveId = null;
+  const open = (id, time = null) => {
+    panels.list.select(id);
+    writeHash(id, time);
+    return panels.view.open(id, { live: id === liveId, time });
+  };
+  const panels = buildPanels((id) => open(id));
+  exposeHook(panels);
 
   const campaign = await api.campaign().catch((e) => {
     messages.set('app:campaign', `cannot read the served directory: ${e.message}`, 'error');
     return null;
   });
-  showSource(campaign);
-  const trials = await refreshTrials(list);
-  const running = trials.find((t) => t.outcome === 'running');
+  showSource({ sourceName: $('source-name'), liveBadge: $('live-badge'), followBox: $('follow-box'),
+    summaryLine: $('summary-line'), summaryImage: $('summary-image') }, campaign);
+  const trials = (await refreshTrials(panels.list)).map(readResult).filter((t) => t?.trial);
+  const running = trials.find((t) => t.outcome === RUNNING);
+  const wanted = readHash();
+  const named = trials.find((t) => t.trial === wanted.trial);
   if (campaign?.live) {
-    liveId = running?.id ?? null;
-    startLive({ list, view, open, setLiveId: (id) => (liveId = id) });
+    liveId = running?.trial ?? null;
+    // A finished trial named in the URL stays on screen: following the live one would replace it.
+    if (named && named !== running) $('follow-live').checked = false;
+    startLive({ ...panels, open, setLiveId: (id) => (liveId = id) });
   }
-  const wanted = hashState();
-  // Without a trial in the URL: the running one, else the first success (something to watch),
-  // else the first in the list.
-  const first = trials.find((t) => t.id === wanted.trial) ?? running ?? trials.find((t) => t.outcome === 'success') ?? trials[0];
-  if (first) await open(first.id, wanted.t);
+  followHashEdits(panels, open);
+  const first = named ?? running ?? trials.find((t) => t.outcome === SUCCESS) ?? trials[0];
+  if (first) await open(first.trial, first === named ? wanted.t : null);
   else $('trial-title').textContent = 'no trials yet';
 }
 
-function nullSceneView() {
-  const noop = () => {};
-  return { setScene: () => [], clear: noop, showFrame: noop, objectOnScreen: () => null };
-}
-
-function showSource(campaign) {
-  if (!campaign) {
-    $('source-name').textContent = 'no data';
-    return;
-  }
-  $('source-name').textContent = `${campaign.kind ?? 'directory'} ${campaign.name ?? ''}`;
-  $('live-badge').hidden = !campaign.live;
-  $('follow-box').hidden = !campaign.live;
-  // summary.json: {"cases": {"1": {"trials", "successes", "QF", "QT", …}, …}} (grasp/campaign/summary.cc)
-  const cases = campaign.summary?.cases;
-  if (cases && typeof cases === 'object') {
-    $('summary-line').textContent = Object.entries(cases)
-      .map(([c, s]) => {
-        const eps = Number.isFinite(s?.mean_epsilon) ? `, mean ε ${s.mean_epsilon.toFixed(3)}` : '';
-        return `case ${c}: ${s?.successes ?? '?'} of ${s?.trials ?? '?'} successes${eps}`;
-      })
-      .join(' · ');
-  }
-  // The summary image exists once a campaign has ended (summary.json is written with it).
-  $('summary-image').hidden = !(campaign.kind === 'campaign' && cases && typeof cases === 'object');
+// A hash the user types or a link within the page: another trial opens at its time; the same
+// trial moves to the time.
+function followHashEdits({ view, playback }, open) {
+  window.addEventListener('hashchange', (e) => {
+    // The event's own URL: by the time it is handled, writeHash may have replaced location's.
+    const { trial, t } = readHash(new URL(e.newURL).hash);
+    if (!trial) return;
+    if (trial !== view.id) open(trial, t);
+    else if (t !== null && playback.enabled) playback.seek(t);
+  });
 }
 
 async function refreshTrials(list) {
@@ -171,7 +164,7 @@ function startLive({ list, view, open, setLiveId }) {
       if (view.id === current) view.liveFrame(frame, follow.checked);
     },
     onResult: (line) => {
-      const id = line?.trial;
+      const id = readResult(line)?.trial;
       if (id && id === current) {
         current = null;
         setLiveId(null);

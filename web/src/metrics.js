@@ -1,42 +1,44 @@
 // The result panel: outcome and the numbers a user needs to judge the grasp (docs/quality.md,
-// docs/campaign-format.md). Quality values may be null (no contacts, no hull): they print as "—"
+// docs/campaign-format.md). Values may be missing (no contacts, no hull): they print as "—"
 // with the quality note, never as "null".
-import { el, mm, num, seconds, yesNo } from './format.js';
+import { el, mm, num, outcomeBadge, seconds, yesNo } from './format.js';
+import { INSTANTS } from './results.js';
 
-const instant = (t) => (typeof t === 'number' && t < 0 ? 'not reached' : seconds(t));
-import { outcomeClass } from './outcome.js';
+const instant = (t) => (t === null ? 'not reached' : seconds(t));
+const orDash = (v) => v ?? '—';
 
+// result: readResult() of the trial's result.json, or null.
 export function renderMetrics(container, result) {
   if (!result) {
     container.replaceChildren(el('p', 'empty', 'no result.json for this trial (still running, or it never finished)'));
     return;
   }
-  const m = result.metrics ?? {};
-  const q = result.quality ?? {};
-  const inst = result.instants ?? {};
+  const { metrics: m, quality: q, instants: at } = result;
   const rows = [
     ['section', 'Trial'],
-    ['outcome', el('span', outcomeClass(result.outcome), result.outcome ?? '—')],
-    ['detail', result.detail || '—'],
-    ['object / support / case', `${result.object ?? '—'} / ${result.support ?? '—'} / ${result.case ?? '—'}`],
-    ['engine, seed', `${result.engine ?? '—'}, ${result.seed ?? '—'}`],
+    ['outcome', outcomeBadge(result.outcome)],
+    ['detail', orDash(result.detail)],
+    ['object / support / case', `${orDash(result.object)} / ${orDash(result.support)} / ${orDash(result.caseId)}`],
+    ['engine, seed', `${orDash(result.engine)}, ${orDash(result.seed)}`],
     ['section', 'Grasp'],
     ['slip in the hand', mm(m.slip, 2)],
     ['object lifted by', mm(m.lift, 1)],
-    ['force closure', yesNo(m.force_closure)],
+    ['force closure', yesNo(m.forceClosure)],
     ['ε (Ferrari–Canny, L1)', num(m.epsilon, 4)],
     ['f (force-space depth)', num(m.f, 4)],
     ['t (torque-space depth)', num(m.t, 4)],
     ['f2D (planner objective)', num(m.f2d, 6)],
-    ['contacts in the hull', q.contacts ?? '—'],
+    ['contacts in the hull', orDash(q?.contacts)],
+    ...(q?.note ? [['quality note', q.note]] : []),
     ['section', 'Instants'],
-    // result.json writes -1 for an instant the trial never reached (e.g. no approach).
-    ['first touch', instant(inst.first_touch)],
-    ['grasp', instant(inst.grasp)],
-    ['after lift', instant(inst.after_lift)],
-    ['simulated / wall', `${seconds(result.simulated_time)} / ${seconds(result.wall_seconds)}`],
+    ...INSTANTS.map(({ key, label }) => [label, instant(at[key])]),
+    ['simulated / wall', `${seconds(result.simulatedTime)} / ${seconds(result.wallSeconds)}`],
   ];
-  if (q.note) rows.splice(14, 0, ['quality note', q.note]);
+  container.replaceChildren(kvTable(rows));
+}
+
+// [key, value] rows → a two-column table; key 'section' makes a heading row.
+function kvTable(rows) {
   const table = el('table', 'kv');
   for (const [key, value] of rows) {
     const tr = table.insertRow();
@@ -52,5 +54,5 @@ export function renderMetrics(container, result) {
     else td.textContent = String(value);
     tr.append(td);
   }
-  container.replaceChildren(table);
+  return table;
 }

@@ -1,26 +1,40 @@
 // Timeline, play/pause, speed and time label. Owns the current time; calls onTime(t) whenever it
 // changes (slider, playing, a jump to a marker). Playing advances in real time × speed and stops
-// at the end. Markers show the result's instants (first_touch, grasp, after_lift); clicking one
-// jumps there.
+// at the end. Markers show the result's instants (first touch, grasp, after lift); clicking one
+// jumps there. Keys: space plays or pauses; "," or ← and "." or → pause and step one recorded
+// frame back or forward (onStep(−1 | +1): the frames are the trial view's).
 import { el } from './format.js';
+import { INSTANTS } from './results.js';
 
-const MARKER_LABELS = { first_touch: 'first touch', grasp: 'grasp', after_lift: 'after lift' };
+const STEP_KEYS = { Comma: -1, ArrowLeft: -1, Period: 1, ArrowRight: 1 };
 
 export class Playback {
-  constructor({ play, slider, label, speed, markers, onTime }) {
-    Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime });
+  constructor({ play, slider, label, speed, markers, onTime, onStep }) {
+    Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime, onStep });
     this.t = 0;
     this.tEnd = 0;
     this.playing = false;
     slider.addEventListener('input', () => this.seek(Number(slider.value)));
     play.addEventListener('click', () => this.toggle());
-    document.addEventListener('keydown', (e) => {
-      if (e.code === 'Space' && !['INPUT', 'SELECT', 'BUTTON'].includes(e.target.tagName)) {
-        e.preventDefault();
-        this.toggle();
-      }
-    });
+    document.addEventListener('keydown', (e) => this.key(e));
     this.setEnabled(false);
+  }
+
+  key(e) {
+    if (e.altKey || e.ctrlKey || e.metaKey) return; // Alt+← is the browser's back
+    const tag = e.target.tagName;
+    if (e.code === 'Space' && !['INPUT', 'SELECT', 'BUTTON'].includes(tag)) {
+      e.preventDefault();
+      this.toggle();
+      return;
+    }
+    const step = STEP_KEYS[e.code];
+    // Arrows keep their meaning in lists and text fields; on the timeline they step frames.
+    const ownsArrows = tag === 'SELECT' || (tag === 'INPUT' && e.target.type !== 'range' && e.target.type !== 'checkbox');
+    if (!step || !this.enabled || ownsArrows) return;
+    e.preventDefault();
+    this.pause();
+    this.onStep?.(step);
   }
 
   setEnabled(on) {
@@ -43,7 +57,7 @@ export class Playback {
     this.placeMarkers();
   }
 
-  // instants: result.json's {first_touch, grasp, after_lift} [s], any may be null or absent.
+  // instants: readResult(…).instants, {first_touch, grasp, after_lift} [s], null when not reached.
   setMarkers(instants) {
     this.instants = instants ?? {};
     this.placeMarkers();
@@ -52,12 +66,13 @@ export class Playback {
   placeMarkers() {
     this.markerBox.replaceChildren();
     if (!(this.tEnd > 0)) return;
-    for (const [key, t] of Object.entries(this.instants ?? {})) {
+    for (const { key, label } of INSTANTS) {
+      const t = this.instants?.[key];
       if (!Number.isFinite(t)) continue;
-      const m = el('button', 'marker', MARKER_LABELS[key] ?? key);
+      const m = el('button', 'marker', label);
       m.type = 'button';
       m.dataset.instant = key;
-      m.title = `${MARKER_LABELS[key] ?? key}: ${t.toFixed(3)} s`;
+      m.title = `${label}: ${t.toFixed(3)} s`;
       m.style.left = `${(100 * Math.min(t, this.tEnd)) / this.tEnd}%`;
       m.addEventListener('click', () => this.seek(t));
       this.markerBox.append(m);

@@ -1,9 +1,12 @@
 // The 3D view: a three.js scene built once per trial from /scene, then posed from frames. z is up
 // (graspsim's world). Draws on demand (a changed frame, an orbit move, a resize), not in a loop,
-// so an idle viewer costs nothing.
+// so an idle viewer costs nothing. A replaced scene is disposed (geometries, materials, instance
+// buffers), so opening trial after trial does not grow GPU or JS memory: right after the new
+// scene is first drawn, so the shader programs both use are kept instead of being deleted and
+// compiled again (a few hundred ms on a software renderer).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { buildBodies, setWorldPose } from './geometry.js';
+import { buildBodies, disposeTree, setWorldPose } from './geometry.js';
 import { ContactLayer } from './contacts.js';
 import { PadCells } from './pad-cells.js';
 
@@ -33,6 +36,7 @@ export class SceneView {
     this.contacts = new ContactLayer(this.scene);
     this.padCells = null;
     this.objectIndex = -1;
+    this.retired = []; // the last scene's body groups, disposed once the next scene is drawn
 
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
@@ -52,14 +56,13 @@ export class SceneView {
   // Replaces the scene. objectName picks the body the camera looks at and whose contact forces
   // are drawn (the grasped object); returns names of geoms that could not be drawn.
   setScene(scene, objectName) {
-    this.root.clear();
+    this.retireBodies();
     const { groups, unknown } = buildBodies(scene);
     this.bodies = groups;
     for (const g of groups) this.root.add(g);
     this.objectIndex = findObject(scene.bodies ?? [], objectName);
     this.contacts.setObjectColour(scene.bodies?.[this.objectIndex]?.geoms?.[0]?.color);
     this.padCells = new PadCells(scene.pads ?? [], groups);
-    this.contacts.clear();
     this.framed = false;
     this.root.visible = false; // bodies sit at the origin until the first frame poses them
     this.requestRender();
@@ -67,11 +70,35 @@ export class SceneView {
   }
 
   clear() {
+    this.retireBodies();
+    this.disposeRetired();
+    this.requestRender();
+  }
+
+  // Takes the bodies (with their pad cells) out of the scene and drops the contact pool; the
+  // bodies wait in `retired` for disposeRetired(). Bodies retired earlier and never replaced by a
+  // drawn scene are disposed now.
+  retireBodies() {
+    this.disposeRetired();
+    this.retired = [...this.root.children];
     this.root.clear();
     this.bodies = [];
     this.padCells = null;
-    this.contacts.clear();
-    this.requestRender();
+    this.contacts.reset();
+  }
+
+  disposeRetired() {
+    for (const group of this.retired) disposeTree(group);
+    this.retired = [];
+  }
+
+  // What the renderer holds, for the memory check in tests/web (renderer.info.memory counts
+  // geometries and textures uploaded to the GPU and not yet disposed).
+  stats() {
+    const { geometries, textures } = this.renderer.info.memory;
+    let objects = 0;
+    this.scene.traverse(() => ++objects);
+    return { geometries, textures, programs: this.renderer.info.programs?.length ?? 0, objects, contactPool: this.contacts.pooled };
   }
 
   // Poses every body from a frame; the first posed frame also aims the camera at the object.
@@ -119,6 +146,7 @@ export class SceneView {
     requestAnimationFrame(() => {
       this.pending = false;
       this.renderer.render(this.scene, this.camera);
+      if (this.root.visible) this.disposeRetired(); // the new scene holds the programs now
     });
   }
 }

@@ -34,8 +34,8 @@ export class TactilePanel {
 
   // Builds the canvases for a scene's pads; an empty list shows a note instead.
   setPads(pads) {
+    this.releaseCanvases();
     this.pads = pads ?? [];
-    this.canvases = [];
     this.forceLabels = [];
     if (this.pads.length === 0) {
       this.showNote('this scene has no tactile pads');
@@ -68,9 +68,16 @@ export class TactilePanel {
   }
 
   showNote(text) {
-    this.canvases = [];
+    this.releaseCanvases();
     this.container.replaceChildren(el('p', 'empty', text));
     this.timeLabel.textContent = '';
+  }
+
+  // Empties the old heatmap canvases: their pixel buffers are freed now, not at some later
+  // garbage collection.
+  releaseCanvases() {
+    for (const c of this.canvases) if (c) c.width = c.height = 0;
+    this.canvases = [];
   }
 
   // frame: a recorded or live frame (may lack tactile arrays: pads are then drawn empty).

@@ -1,8 +1,8 @@
 // The trial list: one row per trial of /api/trials (id, object, support, case, outcome), a filter
 // by outcome, and selection. Rows are rebuilt from data on every update (a campaign has at most a
 // few hundred trials), keeping the selection and the filter.
-import { el } from './format.js';
-import { outcomeClass } from './outcome.js';
+import { el, outcomeBadge } from './format.js';
+import { readResult } from './results.js';
 
 export class TrialList {
   constructor({ table, filter, count, onSelect }) {
@@ -15,8 +15,9 @@ export class TrialList {
     filter.addEventListener('change', () => this.render());
   }
 
+  // trials: /api/trials (result lines with their id; the running trial by id only).
   setTrials(trials) {
-    this.trials = Array.isArray(trials) ? trials : [];
+    this.trials = (Array.isArray(trials) ? trials : []).map(readResult).filter((t) => t?.trial);
     this.updateFilterOptions();
     this.render();
   }
@@ -27,7 +28,7 @@ export class TrialList {
   }
 
   updateFilterOptions() {
-    const outcomes = [...new Set(this.trials.map((t) => t.outcome))].sort();
+    const outcomes = [...new Set(this.trials.map((t) => t.outcome).filter(Boolean))].sort();
     const keep = this.filter.value;
     this.filter.replaceChildren(new Option('all', ''));
     for (const o of outcomes) {
@@ -53,23 +54,22 @@ export class TrialList {
 
   row(t) {
     const r = el('tr');
-    r.dataset.id = t.id;
-    r.title = t.detail ? `${t.id}: ${t.detail}` : t.id;
-    r.classList.toggle('selected', t.id === this.selected);
-    // A running trial is listed with its id only; the id spells <object>_s<support>_c<case>_….
-    const parsed = /^(.+)_s(\d+)_c(\d+)_/.exec(t.id ?? '') ?? [];
+    r.dataset.id = t.trial;
+    r.title = t.detail ? `${t.trial}: ${t.detail}` : t.trial;
+    r.classList.toggle('selected', t.trial === this.selected);
     const idCell = el('td', 'trial-id');
     // Break opportunities after each "_": long ids wrap instead of being cut.
-    for (const [i, part] of String(t.id).split('_').entries()) {
+    for (const [i, part] of t.trial.split('_').entries()) {
       if (i > 0) idCell.append('_', el('wbr'));
       idCell.append(part);
     }
     r.append(idCell);
-    for (const v of [t.object ?? parsed[1], t.support ?? parsed[2], t.case ?? parsed[3]]) r.append(el('td', '', v ?? '—'));
+    // A running trial is listed by id only: readResult takes object, support and case from it.
+    for (const v of [t.object, t.support, t.caseId]) r.append(el('td', '', v ?? '—'));
     const outcome = el('td');
-    outcome.append(el('span', outcomeClass(t.outcome), t.outcome ?? '—'));
+    outcome.append(outcomeBadge(t.outcome));
     r.append(outcome);
-    r.addEventListener('click', () => this.onSelect(t.id));
+    r.addEventListener('click', () => this.onSelect(t.trial));
     return r;
   }
 }

@@ -5,8 +5,8 @@ import { api } from './api.js';
 import { el } from './format.js';
 import { FrameStore } from './frames.js';
 import { renderMetrics } from './metrics.js';
-import { outcomeClass } from './outcome.js';
 import { renderPlan } from './plan-view.js';
+import { outcomeClass, parseTrialId, readResult, RUNNING } from './results.js';
 
 export class TrialView {
   constructor({ dom, sceneView, playback, tactile, messages }) {
@@ -15,7 +15,7 @@ export class TrialView {
     this.id = null;
     this.state = { trial: null, framesLoaded: false, sceneLoaded: false, live: false };
     for (const box of [dom.showContacts, dom.showForces, dom.showPads, dom.forceScale]) {
-      box.addEventListener('change', () => this.showTime(this.playback.t));
+      box.addEventListener('change', () => this.showTime(this.playback.t, { redraw: true }));
     }
   }
 
@@ -40,7 +40,7 @@ export class TrialView {
     this.lastSceneTry = null;
     this.loadingRecording = null;
     this.currentFrame = null;
-    this.state = { trial: id, framesLoaded: false, sceneLoaded: false, live, detail: null };
+    this.state = { trial: id, framesLoaded: false, sceneLoaded: false, live, detail: null, result: null };
     this.messages.clear((key) => key.startsWith('app:'));
     this.playback.setEnabled(false);
     this.playback.setMarkers({});
@@ -55,7 +55,8 @@ export class TrialView {
     }
     if (this.token !== token) return;
     this.state.detail = detail;
-    const result = detail?.result ?? null;
+    const result = readResult(detail?.result);
+    this.state.result = result;
     const files = detail?.files ?? {};
     this.showHeader(id, result, files, live);
     renderMetrics(this.dom.metrics, result);
@@ -88,13 +89,13 @@ export class TrialView {
     const detail = await api.trial(token.id).catch(() => null);
     if (this.token !== token || !detail) return;
     renderPlan(this.dom.planCanvas, this.dom.planCaption, detail.plan ?? null);
-    this.showHeader(token.id, detail.result ?? null, detail.files ?? {}, this.state.live);
+    this.showHeader(token.id, readResult(detail.result), detail.files ?? {}, this.state.live);
   }
 
   showHeader(id, result, files, live) {
     const d = this.dom;
-    d.outcome.className = outcomeClass(live ? 'running' : result?.outcome);
-    d.outcome.textContent = live ? 'running' : result?.outcome ?? 'no result';
+    d.outcome.className = outcomeClass(live ? RUNNING : result?.outcome);
+    d.outcome.textContent = live ? RUNNING : result?.outcome ?? 'no result';
     const links = [];
     for (const [key, label] of [['report', 'report.png'], ['camera', 'camera.png']]) {
       if (files[key]) {
@@ -130,8 +131,8 @@ export class TrialView {
       return null;
     }
     if (this.token !== token) return null;
-    // A running trial has no result yet: its id starts with the object (<object>_s<k>_c<n>_…).
-    const object = this.state.detail?.result?.object ?? id.match(/^(.+)_s\d+_c\d+_/)?.[1] ?? id;
+    // A running trial has no result yet: its id starts with the object.
+    const object = this.state.result?.object ?? parseTrialId(id)?.object ?? id;
     let unknown;
     try {
       unknown = this.sceneView.setScene(scene, object);
@@ -199,9 +200,18 @@ export class TrialView {
     if (follow) this.playback.seek(frame.t);
   }
 
-  // Shows the frame nearest to t everywhere (3D, contacts, pads, heatmaps).
-  showTime(t) {
+  // Steps `step` recorded frames from the one shown (the frame-stepping keys).
+  stepFrame(step) {
+    const frame = this.frames.neighbour(this.currentFrame?.t ?? this.playback.t, step);
+    if (frame) this.playback.seek(frame.t);
+  }
+
+  // Shows the frame nearest to t everywhere (3D, contacts, pads, heatmaps). The frame already
+  // shown is drawn again only with redraw (the view options changed): while frames load, most
+  // chunks bring no nearer frame, and a 3D render can cost a few hundred ms without a GPU.
+  showTime(t, { redraw = false } = {}) {
     const frame = this.frames.at(t);
+    if (frame === this.currentFrame && !redraw) return;
     this.currentFrame = frame;
     if (!frame) return;
     this.sceneView.showFrame(frame, this.viewOptions());
