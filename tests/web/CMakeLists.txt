@@ -10,8 +10,8 @@ else()
   add_test(NAME web.viewer
            COMMAND sh -c "echo 'web.viewer: node is not installed: apt-get install nodejs npm (scripts/setup.sh does)' >&2; exit 1")
 endif()
-# About 30-60 s alone (a trial, a 4-trial live campaign, three pages); the limit leaves room for
-# a parallel ctest on two cores.
+# About 60-100 s alone (a trial, a 4-trial live campaign, then that campaign served for 50 trial
+# switches and the URL/keys pages); the limit leaves room for a parallel ctest on two cores.
 set_tests_properties(web.viewer PROPERTIES
   ENVIRONMENT "GRASPSIM_BIN=$<TARGET_FILE:graspsim>;GRASPSIM_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts"
   TIMEOUT 300
