@@ -1,5 +1,6 @@
 // summary.md, shaped like the seed's results: per case K of N, QF, QT and mean epsilon; then the
 // outcomes; then each object and support mode per case.
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -53,6 +54,20 @@ void writeObjectTable(const SummaryTables& t, std::ostream& md) {
   }
 }
 
+// Where the campaign's wall-clock time went: each phase summed over the trials.
+void writeTimeTable(const SummaryTables& t, std::ostream& md) {
+  PhaseTimes sum;
+  for (const TrialResult& r : t.results)
+    for (const auto& [name, field] : phaseFields()) sum.*field += r.phase_seconds.*field;
+  const double total = sum.total();
+  md << "\n## Where the time went\n\nWall-clock seconds per phase, summed over the " << t.results.size()
+     << " trials (on all workers).\n\n| phase | seconds | share | per trial |\n| --- | --- | --- | --- |\n";
+  for (const auto& [name, field] : phaseFields())
+    md << "| " << name << " | " << metricText(sum.*field) << " | " << metricText(total > 0 ? 100 * sum.*field / total : NAN, 2)
+       << " % | " << metricText(t.results.empty() ? NAN : sum.*field / t.results.size()) << " |\n";
+  md << "| all | " << metricText(total) << " | 100 % | " << metricText(t.results.empty() ? NAN : total / t.results.size()) << " |\n";
+}
+
 }  // namespace
 
 void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
@@ -62,6 +77,7 @@ void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
   writeCaseTable(t, md);
   writeOutcomeTable(t, md);
   writeObjectTable(t, md);
+  writeTimeTable(t, md);
   writeFileAtomically((std::filesystem::path(dir) / "summary.md").string(), md.str());
 }
 

@@ -19,6 +19,15 @@ json qualityToJson(const std::optional<QualityRecord>& q) {
 
 }  // namespace
 
+const std::vector<std::pair<const char*, double PhaseTimes::*>>& phaseFields() {
+  static const std::vector<std::pair<const char*, double PhaseTimes::*>> fields = {
+      {"setup", &PhaseTimes::setup},       {"perceive", &PhaseTimes::perceive}, {"plan", &PhaseTimes::plan},
+      {"place", &PhaseTimes::place},       {"approach", &PhaseTimes::approach}, {"close", &PhaseTimes::close},
+      {"lift", &PhaseTimes::lift},         {"hold", &PhaseTimes::hold},         {"evaluate", &PhaseTimes::evaluate},
+      {"report", &PhaseTimes::report}};
+  return fields;
+}
+
 json resultToJson(const TrialResult& r) {
   json metrics{{"f2d", r.f2d}, {"slip", r.slip}, {"lift", r.lift}};
   if (r.quality)  // the after-hold quality, repeated among the metrics for tables and plots
@@ -40,6 +49,9 @@ json resultToJson(const TrialResult& r) {
                        {"after_lift", r.instants.after_lift}}},
          {"simulated_time", r.simulated_time},
          {"wall_seconds", r.wall_seconds}};
+  json phases = json::object();
+  for (const auto& [name, field] : phaseFields()) phases[name] = r.phase_seconds.*field;
+  j["phase_seconds"] = phases;
   if (r.friction) j["friction"] = *r.friction;
   if (r.grip_friction) j["grip_friction"] = *r.grip_friction;
   return j;
@@ -169,6 +181,8 @@ TrialResult resultFromJson(const json& j, const std::string& where) {
   }
   s.number("simulated_time", r.simulated_time);
   s.number("wall_seconds", r.wall_seconds);
+  if (const auto p = s.object("phase_seconds"))
+    for (const auto& [name, field] : phaseFields()) p->number(name, r.phase_seconds.*field);
   return r;
 }
 

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "grasp/control/tactile_grasp_controller.h"
 #include "grasp/results/outcome.h"
@@ -31,6 +33,25 @@ struct TrialInstants {
   double after_lift = -1;   // the lift and hold ended
 };
 
+// Wall-clock time of each phase of the trial [s] (docs/method.md "Evaluation"); 0 for a phase the
+// trial did not reach. Where a trial's time goes, and the summary's table of a campaign's.
+struct PhaseTimes {
+  double setup = 0;     // scene with the object, support pose settled in the engine
+  double perceive = 0;  // camera rendering and blob extraction
+  double plan = 0;      // approach planning
+  double place = 0;     // robot to the start of the approach, collision check
+  double approach = 0;  // simulated approach
+  double close = 0;     // simulated closing under tactile control
+  double lift = 0;      // IK waypoints and simulated lift
+  double hold = 0;      // simulated hold
+  double evaluate = 0;  // grasp quality before the lift and after the hold, outcome
+  double report = 0;    // report.png
+  double total() const { return setup + perceive + plan + place + approach + close + lift + hold + evaluate + report; }
+};
+
+// The phases' names as in JSON and tables, with their fields, in protocol order.
+const std::vector<std::pair<const char*, double PhaseTimes::*>>& phaseFields();
+
 struct TrialResult {
   // Which trial: identity as planned.
   std::string trial;      // trial id (folder and file names, URLs)
@@ -54,6 +75,7 @@ struct TrialResult {
   TrialInstants instants;
   double simulated_time = 0;  // [s] simulated time when the trial ended
   double wall_seconds = 0;    // [s] wall-clock time of the whole trial
+  PhaseTimes phase_seconds;   // [s] wall-clock time per phase
 
   bool succeeded() const { return outcome == Outcome::Success; }
 };

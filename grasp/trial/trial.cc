@@ -39,6 +39,21 @@ TrialConfig preparedConfig(const TrialConfig& in) {
   return cfg;
 }
 
+// Wall-clock time between calls: each phase's share of a trial.
+class PhaseClock {
+ public:
+  explicit PhaseClock(double start) : last_(start) {}
+  double lap() {
+    const double now = wallClockNow();
+    const double dt = now - last_;
+    last_ = now;
+    return dt;
+  }
+
+ private:
+  double last_;  // [s] steady clock
+};
+
 // Writes result.json (and the report) once the outcome is known.
 class TrialWriter {
  public:
@@ -48,36 +63,47 @@ class TrialWriter {
   TrialResult finish(TrialResult r, const TrialStop& stop) const {
     r.outcome = stop.outcome;
     r.detail = stop.detail;
-    r.wall_seconds = wallClockNow() - wall_start_;
-    std::ofstream(fs::path(out_dir_) / "result.json") << resultToJson(r).dump(2) << "\n";
-    if (cfg_.write_report) {
-      try {
-        report::writeTrialReport(out_dir_);
-      } catch (const std::exception&) {
-        // A report that cannot be drawn never changes the trial's result.
-      }
+    writeResult(r);
+    if (!cfg_.write_report) return r;
+    PhaseClock clock(wallClockNow());
+    try {
+      report::writeTrialReport(out_dir_);  // it reads result.json
+    } catch (const std::exception&) {
+      // A report that cannot be drawn never changes the trial's result.
     }
+    r.phase_seconds.report = clock.lap();
+    writeResult(r);  // again, with the report's time
     return r;
   }
 
  private:
   const TrialConfig& cfg_;
+  void writeResult(TrialResult& r) const {
+    r.wall_seconds = wallClockNow() - wall_start_;
+    std::ofstream(fs::path(out_dir_) / "result.json") << resultToJson(r).dump(2) << "\n";
+  }
+
   std::string out_dir_;
   double wall_start_;
 };
 
 // Approach, close, lift, hold and evaluate: the part of the trial that runs on the engine.
 TrialStop runDynamicPhases(TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg,
-                           const Placement& place, TrialResult& r) {
-  auto stopped = [&] {
+                           const Placement& place, PhaseClock& clock, TrialResult& r) {
+  PhaseTimes& times = r.phase_seconds;
+  auto stopped = [&](double& phase) {
+    phase += clock.lap();
     r.simulated_time = ts.sim().time();
     return ts.stop();
   };
-  if (!approachPhase(ts, setup, cfg, place.path)) return stopped();
+  if (!approachPhase(ts, setup, cfg, place.path)) return stopped(times.approach);
+  times.approach = clock.lap();
   TactileGraspController controller(setup.hand, ts.tactile(), cfg.control);
-  if (!closePhase(ts, controller, cfg)) return stopped();
+  if (!closePhase(ts, controller, cfg)) return stopped(times.close);
+  times.close = clock.lap();
   r.instants.grasp = ts.sim().time();
   r.quality_before_lift = graspQualityNow(ts, setup);
+  times.evaluate = clock.lap();
   if (!ts.handTouchesObject()) {
     r.simulated_time = ts.sim().time();
     return {Outcome::ObjectMissed,
@@ -85,11 +111,16 @@ TrialStop runDynamicPhases(TrialSimulation& ts, const TrialSetup& setup, const T
   }
   const LiftPath lift = planLift(ts, setup, cfg);
   const ObjectInPalm before_lift = objectInPalm(ts, setup);
-  const bool held = liftPhase(ts, controller, lift) && holdPhase(ts, controller, lift, cfg);
+  const bool lifted = liftPhase(ts, controller, lift);
+  times.lift = clock.lap();
+  const bool held = lifted && holdPhase(ts, controller, lift, cfg);
+  times.hold = clock.lap();
   r.simulated_time = ts.sim().time();
   r.instants.after_lift = r.simulated_time;  // the lift began: its end, or where the run stopped
   if (!held) return ts.stop();
-  return evaluatePhase(ts, setup, cfg, before_lift, lift, r);
+  const TrialStop outcome = evaluatePhase(ts, setup, cfg, before_lift, lift, r);
+  times.evaluate += clock.lap();
+  return outcome;
 }
 
 }  // namespace
@@ -100,20 +131,26 @@ TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, co
   TrialResult r = resultIdentity(cfg);
   fs::create_directories(out_dir);
   const TrialWriter writer(cfg, out_dir, wall_start);
+  PhaseClock clock(wall_start);
+  PhaseTimes& times = r.phase_seconds;
 
   const TrialSetup setup = setupTrial(cfg, asset_dir, out_dir);
   const SimState home = homeState(setup, cfg);
+  times.setup = clock.lap();
   const Perception seen = perceivePhase(setup, home, out_dir);
+  times.perceive = clock.lap();
   if (!seen.blob.found) return writer.finish(r, {Outcome::NoApproach, "no object in the camera image: " + seen.blob.problem});
   const PlanResult plan = planPhase(setup, cfg, seen, out_dir);
+  times.plan = clock.lap();
   if (!plan.found()) return writer.finish(r, noApproachStop(plan));
   r.f2d = plan.chosen().objective.terms.f2d;
   const Placement place = placePhase(setup, cfg, plan, home);
+  times.place = clock.lap();
   if (place.hand_touches_object)
     return writer.finish(r, {Outcome::CollisionInitially, "the hand touches the object at the start of the approach"});
 
   TrialSimulation ts(setup, cfg, place.start, r.trial, out_dir, wall_start);
-  const TrialStop stop = runDynamicPhases(ts, setup, cfg, place, r);
+  const TrialStop stop = runDynamicPhases(ts, setup, cfg, place, clock, r);
   r.instants.first_touch = ts.firstTouch();
   return writer.finish(r, stop);
 }

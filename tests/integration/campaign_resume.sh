@@ -9,7 +9,7 @@ cat > "$work/c.json" <<JSON
  "reports": false}
 JSON
 canon() {  # trial id -> result line without timings, sorted
-  sed -E 's/"wall_seconds":[^,}]*//' "$1/results.jsonl" | sort
+  sed -E 's/"phase_seconds":\{[^}]*\},?//; s/"wall_seconds":[^,}]*//' "$1/results.jsonl" | sort
 }
 "$bin" run "$work/c.json" --out "$work/j1" --jobs 1 --quiet > /dev/null || true
 "$bin" run "$work/c.json" --out "$work/j2" --jobs 2 --quiet > /dev/null || true
