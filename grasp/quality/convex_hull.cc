@@ -47,11 +47,22 @@ void collectFacets(qhT* qh, int dim, ConvexHull& hull) {
     hull.facets.push_back(std::move(f));
   }
   hull.volume = qh->hasAreaVolume ? qh->totvol : 0;
+  hull.joggle = qh->JOGGLEmax < REALmax / 2 ? qh->JOGGLEmax : 0;  // REALmax: no joggle asked for
+}
+
+// Qhull's option string for a precision mode; FA: compute the volume.
+const char* qhullOptions(HullPrecision precision) {
+  switch (precision) {
+    case HullPrecision::PreMerge: return "qhull C-0 FA";
+    case HullPrecision::Joggle: return "qhull QJ FA";  // joggled output is simplicial already
+    case HullPrecision::Default: break;
+  }
+  return "qhull Qt FA";
 }
 
 }  // namespace
 
-ConvexHull convexHull(const MatX& points, double rank_tolerance) {
+ConvexHull convexHull(const MatX& points, double rank_tolerance, HullPrecision precision) {
   ConvexHull hull;
   hull.dim = static_cast<int>(points.rows());
   hull.affine_dim = affineDimension(points, rank_tolerance);
@@ -76,12 +87,11 @@ ConvexHull convexHull(const MatX& points, double rank_tolerance) {
     hull.message = "convexHull: cannot open a message buffer";
     return hull;
   }
-  // Qt: triangulated facets (simplices); FA: compute the volume.
-  char options[] = "qhull Qt FA";
+  std::string options = qhullOptions(precision);  // Qhull wants a mutable string
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, messages);
-  const int exitcode = qh_new_qhull(qh, hull.dim, static_cast<int>(points.cols()), coords.data(), False, options,
+  const int exitcode = qh_new_qhull(qh, hull.dim, static_cast<int>(points.cols()), coords.data(), False, options.data(),
                                     nullptr, messages);
   if (exitcode == 0) {
     collectFacets(qh, hull.dim, hull);

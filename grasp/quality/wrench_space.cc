@@ -2,20 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
-#include "grasp/quality/convex_hull.h"
 #include "grasp/quality/friction_cone.h"
 #include "grasp/quality/min_norm_point.h"
+#include "grasp/quality/wrench_hull.h"
 
 namespace graspsim::grasp {
 
 namespace {
-
-// "Strictly inside" means deeper than this fraction of the wrench set's size: below it, round-off
-// could decide the answer.
-constexpr double kInsideTolerance = 1e-9;
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
@@ -24,30 +19,14 @@ void checkInputs(const std::vector<GraspContact>& contacts, const Vec3& com, con
   if (options.edges < 3 || options.edges > 64) fail("edges must be in 3..64, got " + std::to_string(options.edges));
   if (!(options.rho > 0) || !std::isfinite(options.rho)) fail("rho must be finite and > 0");
   if (!finite(com)) fail("com must be finite");
+  if (!(options.merge_tolerance >= 0 && options.merge_tolerance <= 1e-2))
+    fail("merge_tolerance must be in 0..0.01");
   for (size_t i = 0; i < contacts.size(); ++i) {
     const std::string at = "contacts[" + std::to_string(i) + "]";
     if (!finite(contacts[i].p)) fail(at + ".p must be finite");
     if (!finite(contacts[i].n) || contacts[i].n.norm() < 1e-12) fail(at + ".n must be finite and non-zero");
     if (!(contacts[i].mu >= 0) || !std::isfinite(contacts[i].mu)) fail(at + ".mu must be finite and >= 0");
   }
-}
-
-// Largest ball around the origin inside the hull of `points`' columns: the smallest facet
-// distance when the origin is strictly inside, else 0 (also for flat or failed hulls).
-double insideDepth(const ConvexHull& hull, double scale) {
-  if (!hull.ok()) return 0;
-  double depth = std::numeric_limits<double>::infinity();
-  for (const auto& facet : hull.facets) depth = std::min(depth, -facet.offset);
-  return depth > kInsideTolerance * scale ? depth : 0;
-}
-
-double columnScale(const MatX& points) {
-  return points.cols() ? std::max(points.colwise().norm().maxCoeff(), 1e-300) : 1.0;
-}
-
-// f or t: depth of the origin in the 3D hull of one half of the wrenches.
-double partDepth(const MatX& part) {
-  return insideDepth(convexHull(part), columnScale(part));
 }
 
 }  // namespace
@@ -77,20 +56,20 @@ GraspQuality evaluateGrasp(const std::vector<GraspContact>& contacts, const Vec3
   }
   const MatX W = primitiveWrenches(contacts, com, options);
   q.wrenches = static_cast<int>(W.cols());
-  q.f = partDepth(W.topRows(3));
-  q.t = partDepth(W.bottomRows(3));
+  q.f = wrenchHull(W.topRows(3), options.merge_tolerance).depth;
+  q.t = wrenchHull(W.bottomRows(3), options.merge_tolerance).depth;
 
-  const ConvexHull hull = convexHull(W);
+  const WrenchHull wrench_hull = wrenchHull(W, options.merge_tolerance);
+  const ConvexHull& hull = wrench_hull.hull;
   q.rank = std::max(hull.affine_dim, 0);
-  const double depth = insideDepth(hull, columnScale(W));
   if (hull.ok()) q.volume = hull.volume;
-  if (depth > 0) {
+  if (wrench_hull.depth > 0) {
     q.force_closure = true;
-    q.epsilon = depth;
+    q.epsilon = wrench_hull.depth;
     return q;
   }
   // No interior around the origin: report how far outside it is (0 if on the hull).
-  q.epsilon = -nearestPointToOrigin(W).distance;
+  q.epsilon = -nearestPointToOrigin(wrench_hull.points).distance;
   if (q.epsilon == 0) q.epsilon = 0;  // no "-0" in the JSON
   if (hull.ok())
     q.note = q.epsilon < 0 ? "origin outside the wrench hull" : "origin on the wrench hull's boundary";

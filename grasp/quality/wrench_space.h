@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/common/math.h"
+#include "grasp/quality/wrench_hull.h"
 
 namespace graspsim::grasp {
 
@@ -22,6 +23,9 @@ struct QualityOptions {
   int edges = 8;   // friction cone edges m, 3…64
   double rho = 0;  // torque scale ρ [m], > 0: docs say the object's largest distance from its COM
                    // to its surface (torqueScale() in grasp/quality/torque_scale.h)
+  // Primitive wrenches closer than this × the largest wrench norm count as one (0…0.01); each
+  // measure then moves by at most that distance (docs/quality.md, "Near-duplicates").
+  double merge_tolerance = kDefaultMergeTolerance;
 };
 
 struct GraspQuality {
@@ -43,7 +47,7 @@ MatX primitiveWrenches(const std::vector<GraspContact>& contacts, const Vec3& co
 
 // Everything above for one contact set; com = object centre of mass in the contacts' frame.
 // Throws std::invalid_argument naming the field for non-finite values, a zero normal, mu < 0,
-// edges outside 3…64 or rho <= 0.
+// edges outside 3…64, rho <= 0 or merge_tolerance outside 0…0.01.
 GraspQuality evaluateGrasp(const std::vector<GraspContact>& contacts, const Vec3& com, const QualityOptions& options);
 
 }  // namespace graspsim::grasp
