@@ -1,6 +1,8 @@
 // Grasp quality (docs/quality.md): friction cones, hulls, force closure, ε, f, t, volume, QF/QT.
 // The ε of the sphere grasp is checked against two computations that share nothing with the
-// library: brute-force facet enumeration and the support function minimised over directions.
+// library (tests/grasp/quality/independent_epsilon.h): brute-force facet enumeration and the
+// support function minimised over directions. Contact patches and Qhull's precision modes:
+// test_robust_hull.cc.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 #include <random>
 #include <thread>
 
-#include <Eigen/LU>
 #include <Eigen/QR>
 
 #include "grasp/quality/aggregate.h"
@@ -19,6 +20,7 @@
 #include "grasp/quality/min_norm_point.h"
 #include "grasp/quality/torque_scale.h"
 #include "grasp/quality/wrench_space.h"
+#include "tests/grasp/quality/independent_epsilon.h"
 
 namespace graspsim::grasp {
 namespace {
@@ -60,73 +62,6 @@ Contacts randomClosureGraspFor(std::mt19937& rng) {
     for (int i = 0; i < k; ++i) c.push_back(onSphere(Vec3::Zero(), 0.05, randomUnit(rng), 0.6));
     if (evaluateGrasp(c, Vec3::Zero(), options(0.05)).force_closure) return c;
   }
-}
-
-// [SECTION] independent ε computations --------------------------------------------------------
-
-// Signed distance from the origin to the boundary of conv(W) by enumerating every 6-subset of
-// the points: each affinely independent subset whose hyperplane has all points on one side is a
-// facet plane; ε is the smallest signed distance of the origin to those planes.
-double bruteForceEpsilon(const MatX& W) {
-  const int n = static_cast<int>(W.cols());
-  const double tol = 1e-10;
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<int> idx{0, 1, 2, 3, 4, 5};
-  for (;;) {
-    Eigen::Matrix<double, 5, 6> A;
-    for (int r = 0; r < 5; ++r) A.row(r) = (W.col(idx[r + 1]) - W.col(idx[0])).transpose();
-    Eigen::FullPivLU<Eigen::Matrix<double, 5, 6>> lu(A);
-    lu.setThreshold(1e-10);
-    if (lu.rank() == 5) {
-      VecX a = lu.kernel().col(0).normalized();
-      double b = a.dot(W.col(idx[0]));
-      const VecX s = a.transpose() * W;
-      if ((s.array() <= b + tol).all() || (s.array() >= b - tol).all()) {
-        if ((s.array() >= b - tol).all()) a = -a, b = -b;  // outward: points have a·w <= b
-        best = std::min(best, b);  // distance of the origin from the plane, positive inside
-      }
-    }
-    int k = 5;  // next combination
-    while (k >= 0 && idx[k] == n - 6 + k) --k;
-    if (k < 0) break;
-    ++idx[k];
-    for (int j = k + 1; j < 6; ++j) idx[j] = idx[j - 1] + 1;
-  }
-  return best;
-}
-
-// Support function h(u) = max_k u·w_k; for a hull containing the origin, ε = min over unit u of h.
-double support(const MatX& W, const VecX& u) { return (u.transpose() * W).maxCoeff(); }
-
-// min over unit u of h(u): many random starts, the best refined by random local search with a
-// shrinking step (h is piecewise linear, so random directions still descend along its ridges).
-double supportFunctionEpsilon(const MatX& W, std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  auto randomDir = [&]() {
-    VecX u(6);
-    for (int i = 0; i < 6; ++i) u[i] = g(rng);
-    return VecX(u.normalized());
-  };
-  std::vector<std::pair<double, VecX>> starts;
-  for (int s = 0; s < 20000; ++s) {
-    VecX u = randomDir();
-    starts.emplace_back(support(W, u), u);
-  }
-  std::sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  double best = std::numeric_limits<double>::infinity();
-  for (int s = 0; s < 30; ++s) {
-    VecX u = starts[s].second;
-    double h = starts[s].first;
-    for (double step = 0.2; step > 1e-9; step *= 0.5) {
-      for (int tries = 0; tries < 400; ++tries) {
-        const VecX v = (u + step * randomDir()).normalized();
-        const double hv = support(W, v);
-        if (hv < h) u = v, h = hv, tries = 0;
-      }
-    }
-    best = std::min(best, h);
-  }
-  return best;
 }
 
 // [SECTION] friction cones --------------------------------------------------------------------
