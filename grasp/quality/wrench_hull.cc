@@ -14,7 +14,8 @@ namespace {
 // could decide the answer.
 constexpr double kInsideTolerance = 1e-9;
 
-// Singular values below this fraction of the largest count as zero when measuring the dimension.
+// Singular values below this fraction of the largest count as zero when measuring the dimension
+// (raised to the merge tolerance when that is larger, see wrenchHull).
 constexpr double kRankTolerance = 1e-9;
 
 double columnScale(const MatX& points) {
@@ -70,11 +71,15 @@ WrenchHull wrenchHull(const MatX& points, double merge_tolerance) {
   WrenchHull w;
   w.scale = columnScale(points);
   w.points = mergeNearDuplicates(points, merge_tolerance * w.scale);
+  // Points closer than the merge tolerance are one point, so a set thinner than that (relative to
+  // its extent) is flat: otherwise the merged representatives of a flat set's patches, a tolerance
+  // apart, would give it a sliver of interior.
+  const double rank_tolerance = std::max(kRankTolerance, merge_tolerance);
   // Contacts sharing a normal give coplanar wrenches, which Qhull's default ("Qx" in 6D) refuses:
   // merge coplanar facets as they appear; joggle only when even that fails.
-  w.hull = convexHull(w.points, kRankTolerance, HullPrecision::PreMerge);
+  w.hull = convexHull(w.points, rank_tolerance, HullPrecision::PreMerge);
   if (w.hull.status == ConvexHull::Status::Failed) {
-    ConvexHull joggled = convexHull(w.points, kRankTolerance, HullPrecision::Joggle);
+    ConvexHull joggled = convexHull(w.points, rank_tolerance, HullPrecision::Joggle);
     if (joggled.ok()) w.hull = std::move(joggled);  // else the first refusal's message stays
   }
   w.depth = insideDepth(w.hull, w.scale);

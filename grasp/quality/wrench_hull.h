@@ -31,7 +31,9 @@ struct WrenchHull {
 };
 
 // Hull of the columns of `points` (dim × n) after merging points within
-// merge_tolerance × (largest column norm). Throws std::invalid_argument for a negative tolerance.
+// merge_tolerance × (largest column norm). The set counts as flat (Degenerate, no Qhull) when a
+// singular value of the centred points is below max(1e-9, merge_tolerance) of the largest.
+// Throws std::invalid_argument for a negative tolerance.
 WrenchHull wrenchHull(const MatX& points, double merge_tolerance = kDefaultMergeTolerance);
 
 }  // namespace graspsim::grasp
