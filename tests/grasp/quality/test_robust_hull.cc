@@ -1,13 +1,16 @@
 // Wrench hulls of contact sets as simulations produce them (docs/quality.md, "Near-duplicates and
-// degeneracies"): patches of near-duplicate contacts, contacts sharing a normal, flat sets. Every ε
-// is checked against computations without Qhull (tests/grasp/quality/independent_epsilon.h).
+// degeneracies"): patches of near-duplicate contacts, contacts sharing a normal, flat sets. The ε of
+// the patch sets and of the soda can is checked against computations without Qhull
+// (tests/grasp/quality/independent_epsilon.h); duplicates, order and joggle against the library.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <numeric>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 #include <nlohmann/json.hpp>
