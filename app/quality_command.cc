@@ -19,8 +19,8 @@ Runner addQualityCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   cmd->add_option("CONTACTS", *path, "Contact set as JSON (see docs/quality.md)")->required();
   return [path]() {
-    const grasp::ContactsFile file = grasp::readContactsFile(*path);
-    const grasp::GraspQuality q = grasp::evaluateGrasp(file.contacts, file.com, file.options);
+    const ContactsFile file = readContactsFile(*path);
+    const GraspQuality q = evaluateGrasp(file.contacts, file.com, file.options);
     nlohmann::ordered_json out;
     out["force_closure"] = q.force_closure;
     out["epsilon"] = q.epsilon;

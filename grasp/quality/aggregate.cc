@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 double inverseRms(const std::vector<double>& values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -26,4 +26,4 @@ QualityAggregate aggregateQuality(const std::vector<double>& fs, const std::vect
   return a;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 struct QualityAggregate {
   int k = 0;       // number of grasps aggregated
@@ -19,4 +19,4 @@ double inverseRms(const std::vector<double>& values);
 // fs[i], ts[i] of the i-th successful grasp; sizes must match (std::invalid_argument otherwise).
 QualityAggregate aggregateQuality(const std::vector<double>& fs, const std::vector<double>& ts);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -6,7 +6,7 @@
 #include "core/io/config_file.h"
 #include "core/io/strict_json.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 using json = nlohmann::json;
 
@@ -64,4 +64,4 @@ json contactsToJson(const ContactsFile& file) {
   return {{"contacts", contacts}, {"com", vec3Json(file.com)}, {"rho", file.options.rho}, {"edges", file.options.edges}};
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

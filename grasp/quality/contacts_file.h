@@ -9,7 +9,7 @@
 
 #include "grasp/quality/wrench_space.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 struct ContactsFile {
   std::vector<GraspContact> contacts;  // may be empty
@@ -23,4 +23,4 @@ ContactsFile readContactsFile(const std::string& path);
 ContactsFile contactsFromJson(const nlohmann::json& j, const std::string& where);
 nlohmann::json contactsToJson(const ContactsFile& file);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

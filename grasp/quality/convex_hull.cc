@@ -12,7 +12,7 @@ extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 int affineDimension(const MatX& points, double rel_tol) {
   if (points.cols() == 0) return -1;
@@ -109,4 +109,4 @@ ConvexHull convexHull(const MatX& points, double rank_tolerance, HullPrecision p
   return hull;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

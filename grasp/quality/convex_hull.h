@@ -8,7 +8,7 @@
 
 #include "core/common/math.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 // A hull facet: the hull lies where normal·x + offset <= 0 (normal unit, outward), so a point
 // strictly inside has negative value on every facet and -offset is the origin's distance to the
@@ -62,4 +62,4 @@ int affineDimension(const MatX& points, double rel_tol = 1e-9);
 ConvexHull convexHull(const MatX& points, double rank_tolerance = 1e-9,
                       HullPrecision precision = HullPrecision::Default);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 std::pair<Vec3, Vec3> frictionTangents(const Vec3& n) {
   // The least aligned world axis keeps n × e well away from zero (|n × e| >= sqrt(2/3)).
@@ -27,4 +27,4 @@ std::vector<Vec3> frictionConeEdges(const Vec3& n, double mu, int edges) {
   return out;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

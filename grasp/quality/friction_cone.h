@@ -7,7 +7,7 @@
 
 #include "core/common/math.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 // Tangents (t1, t2) of a unit normal n: t1 = normalise(n × e) with e the world axis of smallest
 // |n_k| (lowest index on ties), t2 = n × t1. (n, t1, t2) is right-handed and orthonormal.
@@ -17,4 +17,4 @@ std::pair<Vec3, Vec3> frictionTangents(const Vec3& n);
 // normal n (pointing into the object). With mu = 0 all edges equal n. Requires m >= 1, mu >= 0.
 std::vector<Vec3> frictionConeEdges(const Vec3& n, double mu, int edges);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

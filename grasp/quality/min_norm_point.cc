@@ -6,7 +6,7 @@
 
 #include <Eigen/QR>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 namespace {
 
@@ -89,4 +89,4 @@ NearestPoint nearestPointToOrigin(const MatX& points) {
   return out;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -5,7 +5,7 @@
 
 #include "core/common/math.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 struct NearestPoint {
   VecX point;             // the point of the hull nearest to the origin
@@ -16,4 +16,4 @@ struct NearestPoint {
 // Nearest point of conv(columns of points) to the origin. Requires at least one column.
 NearestPoint nearestPointToOrigin(const MatX& points);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

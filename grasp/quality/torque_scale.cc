@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 double torqueScale(const std::vector<Vec3>& surface_points, const Vec3& com) {
   double rho = 0;
@@ -14,4 +14,4 @@ double torqueScale(const std::vector<Vec3>& surface_points, const Vec3& com) {
 
 double torqueScale(const TriMesh& mesh, const Vec3& com) { return torqueScale(mesh.vertices, com); }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -7,11 +7,11 @@
 #include "core/common/math.h"
 #include "core/mesh/tri_mesh.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 // max_v |v − com| over the surface's vertices. For a polyhedron the farthest surface point is a
 // vertex, so this is exact. Throws std::invalid_argument for no points or a result of 0.
 double torqueScale(const std::vector<Vec3>& surface_points, const Vec3& com);
 double torqueScale(const TriMesh& mesh, const Vec3& com);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

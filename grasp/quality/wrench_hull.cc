@@ -6,7 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 namespace {
 
@@ -86,4 +86,4 @@ WrenchHull wrenchHull(const MatX& points, double merge_tolerance) {
   return w;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -8,7 +8,7 @@
 #include "core/common/math.h"
 #include "grasp/quality/convex_hull.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 // Default merge tolerance, relative to the largest wrench norm: points closer than this are one
 // point. Five orders of magnitude above the separations at which Qhull starts to fail (~1e-11),
@@ -36,4 +36,4 @@ struct WrenchHull {
 // Throws std::invalid_argument for a negative tolerance.
 WrenchHull wrenchHull(const MatX& points, double merge_tolerance = kDefaultMergeTolerance);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -8,7 +8,7 @@
 #include "grasp/quality/min_norm_point.h"
 #include "grasp/quality/wrench_hull.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 namespace {
 
@@ -80,4 +80,4 @@ GraspQuality evaluateGrasp(const std::vector<GraspContact>& contacts, const Vec3
   return q;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -10,7 +10,7 @@
 #include "core/common/math.h"
 #include "grasp/quality/wrench_hull.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 // One hand–object contact, in any common frame (the world, usually).
 struct GraspContact {
@@ -50,4 +50,4 @@ MatX primitiveWrenches(const std::vector<GraspContact>& contacts, const Vec3& co
 // edges outside 3…64, rho <= 0 or merge_tolerance outside 0…0.01.
 GraspQuality evaluateGrasp(const std::vector<GraspContact>& contacts, const Vec3& com, const QualityOptions& options);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

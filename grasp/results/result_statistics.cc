@@ -27,7 +27,7 @@ ResultStatistics summarizeResults(const std::vector<const TrialResult*>& in) {
     if (!std::isnan(q.t)) ts.push_back(q.t);
     if (!std::isnan(q.epsilon)) eps_sum += q.epsilon, ++eps_n;
   }
-  const auto q = grasp::aggregateQuality(fs, ts);
+  const auto q = aggregateQuality(fs, ts);
   s.qf = q.qf;
   s.qt = q.qt;
   s.f_zero = static_cast<int>(std::count(fs.begin(), fs.end(), 0.0));

@@ -5,7 +5,7 @@
 
 #include "core/common/error.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 namespace {
 
@@ -69,4 +69,4 @@ std::vector<Vec3> bodyHullPoints(const SceneModel& model, int body, int circle_s
   return out;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -8,7 +8,7 @@
 #include "core/common/math.h"
 #include "core/scene/model.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 // Points of one shape in its own geometry frame. Curved surfaces are sampled with points ON them
 // (an inscribed polyhedron), `circle_segments` >= 8 per full circle.
@@ -18,4 +18,4 @@ std::vector<Vec3> shapeHullPoints(const Shape& shape, int circle_segments);
 // body index is out of range or the body has no geometry.
 std::vector<Vec3> bodyHullPoints(const SceneModel& model, int body, int circle_segments = 64);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 namespace {
 
@@ -128,4 +128,4 @@ std::vector<FaceAnalysis> analyseFaces(const std::vector<HullFace>& faces, const
   return out;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -10,7 +10,7 @@
 #include "core/common/math.h"
 #include "grasp/support/hull_faces.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 struct FaceAnalysis {
   double height = 0;       // [m] distance from the COM to the face plane (COM height resting on it)
@@ -32,4 +32,4 @@ std::vector<FaceAnalysis> analyseFaces(const std::vector<HullFace>& faces, const
 // over a fan), positive.
 double solidAngle(const std::vector<Vec3>& polygon, const Vec3& eye);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -8,7 +8,7 @@
 
 #include "grasp/quality/convex_hull.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 namespace {
 
@@ -125,4 +125,4 @@ std::vector<HullFace> hullFaces(const std::vector<Vec3>& points, const HullFaceT
   return faces;
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -8,7 +8,7 @@
 
 #include "core/common/math.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 struct HullFace {
   Vec3 normal = Vec3::UnitZ();  // unit, outward
@@ -28,4 +28,4 @@ struct HullFaceTolerances {
 // 3D (flat, collinear, too few) or Qhull fails on them.
 std::vector<HullFace> hullFaces(const std::vector<Vec3>& points, const HullFaceTolerances& tol = {});
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -11,7 +11,7 @@
 #include "grasp/support/face_probability.h"
 #include "grasp/support/hull_faces.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 namespace {
 
@@ -121,4 +121,4 @@ std::vector<SupportPose> computeSupportPoses(const SceneModel& model, int body, 
   }
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

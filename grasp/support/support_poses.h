@@ -8,7 +8,7 @@
 #include "core/common/math.h"
 #include "core/scene/model.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 struct SupportOptions {
   int circle_segments = 64;         // points per circle on spheres, cylinders, capsules
@@ -43,4 +43,4 @@ std::vector<SupportPose> computeSupportPoses(const SceneModel& model, int body, 
 std::vector<SupportPose> computeSupportPoses(const std::vector<Vec3>& points_B, const Vec3& com_B,
                                              const SupportOptions& options = {});
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -23,13 +23,13 @@ double objectHeight(const SceneModel& model, int body, const Pose& X_WB) {
 
 std::vector<SupportMode> supportModes(const ObjectScene& scene, int count, const std::string& engine, double settle_time) {
   const SceneModel& m = *scene.model;
-  auto poses = grasp::computeSupportPoses(m, scene.object_body);
+  auto poses = computeSupportPoses(m, scene.object_body);
   if (static_cast<int>(poses.size()) < count) {
     // Too few distinct resting modes (a ball has one): take the most probable single faces, so a
     // campaign still gets `count` (equivalent) poses.
-    grasp::SupportOptions faces;
+    SupportOptions faces;
     faces.merge_families = false;
-    poses = grasp::computeSupportPoses(m, scene.object_body, faces);
+    poses = computeSupportPoses(m, scene.object_body, faces);
   }
   std::vector<SupportMode> out;
   for (size_t k = 0; k < poses.size() && static_cast<int>(out.size()) < count; ++k) {

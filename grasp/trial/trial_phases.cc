@@ -244,7 +244,7 @@ QualityRecord graspQualityNow(const TrialSimulation& ts, const TrialSetup& setup
   const SceneModel& m = ts.sim().model();
   const int object = setup.object;
   // Hand-object contacts as grasp contacts, normals into the object.
-  std::vector<grasp::GraspContact> contacts;
+  std::vector<GraspContact> contacts;
   for (const Contact& c : ts.sim().contacts()) {
     if (!isHandObjectContact(c, object, setup.hand_set) || c.normal_force <= 0) continue;
     const bool b_is_object = c.body_b == object;
@@ -252,10 +252,10 @@ QualityRecord graspQualityNow(const TrialSimulation& ts, const TrialSetup& setup
     const int gb = c.body_b >= 0 ? m.bodies[c.body_b].geometries[c.geom_b].material : 0;
     contacts.push_back({c.p_W, b_is_object ? c.n_W : Vec3(-c.n_W), m.contact(ga, gb).friction});
   }
-  grasp::QualityOptions options;
-  options.rho = grasp::torqueScale(grasp::bodyHullPoints(m, object), m.bodies[object].mass.com);
+  QualityOptions options;
+  options.rho = torqueScale(bodyHullPoints(m, object), m.bodies[object].mass.com);
   const Vec3 com_W = ts.sim().bodyStates()[object].X_WB * m.bodies[object].mass.com;
-  const grasp::GraspQuality q = grasp::evaluateGrasp(contacts, com_W, options);
+  const GraspQuality q = evaluateGrasp(contacts, com_W, options);
   return {q.force_closure, q.epsilon, q.f, q.t, q.volume, static_cast<int>(contacts.size()), q.note};
 }
 

@@ -7,7 +7,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 double bruteForceEpsilon(const MatX& W) {
   const int n = static_cast<int>(W.cols());
@@ -107,4 +107,4 @@ double hausdorffDistance(const MatX& A, const MatX& B) {
   return std::max(directed(A, B), directed(B, A));
 }
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

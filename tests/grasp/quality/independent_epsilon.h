@@ -8,7 +8,7 @@
 
 #include "core/common/math.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 
 // Signed distance from the origin to the boundary of conv(W) (6 × n) by enumerating every
 // 6-subset of the points: each affinely independent subset whose hyperplane has all points on one
@@ -28,4 +28,4 @@ double supportFunctionEpsilon(const MatX& W, std::mt19937& rng, int samples = 20
 // the support functions differ by at most that much in every direction.
 double hausdorffDistance(const MatX& A, const MatX& B);
 
-}  // namespace graspsim::grasp
+}  // namespace graspsim

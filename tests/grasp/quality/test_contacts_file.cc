@@ -9,7 +9,7 @@
 #include "core/common/error.h"
 #include "grasp/quality/contacts_file.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 namespace {
 
 using json = nlohmann::json;
@@ -112,4 +112,4 @@ TEST(ContactsFile, YamlReadsLikeJson) {
 }
 
 }  // namespace
-}  // namespace graspsim::grasp
+}  // namespace graspsim

@@ -22,7 +22,7 @@
 #include "grasp/quality/wrench_space.h"
 #include "tests/grasp/quality/independent_epsilon.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 namespace {
 
 using Contacts = std::vector<GraspContact>;
@@ -516,4 +516,4 @@ TEST(TorqueScale, LargestDistanceFromTheCentreOfMass) {
 }
 
 }  // namespace
-}  // namespace graspsim::grasp
+}  // namespace graspsim

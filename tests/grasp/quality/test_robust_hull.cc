@@ -20,7 +20,7 @@
 #include "grasp/quality/wrench_space.h"
 #include "tests/grasp/quality/independent_epsilon.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 namespace {
 
 using Contacts = std::vector<GraspContact>;
@@ -347,4 +347,4 @@ TEST(RobustHull, SodaCanAfterHoldIsForceClosureAsTheSupportFunctionSays) {
 }
 
 }  // namespace
-}  // namespace graspsim::grasp
+}  // namespace graspsim

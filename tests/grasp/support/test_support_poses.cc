@@ -14,7 +14,7 @@
 #include "grasp/support/hull_faces.h"
 #include "grasp/support/support_poses.h"
 
-namespace graspsim::grasp {
+namespace graspsim {
 namespace {
 
 std::vector<Vec3> boxPoints(const Vec3& size, const Vec3& centre = Vec3::Zero()) {
@@ -313,4 +313,4 @@ TEST(SupportPosesDatabase, EveryObjectHasAtLeastThreeStablePoses) {
 }
 
 }  // namespace
-}  // namespace graspsim::grasp
+}  // namespace graspsim
