@@ -121,84 +121,103 @@ void TactileGraspController::update(const SimState& state, double dt, PdControll
   if (finished()) return;
   elapsed_ += dt;
   readTactile(state);
-  const int n = hand_.numFingers();
-  const SceneModel& m = hand_.model();
-  auto lead = [&](double ref, int joint, double max_lead) {
-    return std::min(ref, state.q[joint] + max_lead);  // anti-windup: never far ahead of a blocked joint
-  };
-
-  if (phase_ == GraspPhase::Closing || phase_ == GraspPhase::WaitingForOthers) {
-    int touching = 0;
-    for (int i = 0; i < n; ++i) {
-      if (!touched_[i] && estimate_.force[i] >= p_.touch_force) {
-        touched_[i] = true;  // stop this finger where it is until the others touch
-        q_prox_ref_[i] = state.q[proximal_[i]];
-        q_dist_ref_[i] = state.q[distal_[i]];
-      }
-      if (!touched_[i]) {
-        q_prox_ref_[i] = lead(q_prox_ref_[i] + p_.closing_speed * dt, proximal_[i], p_.squeeze_lead);
-        q_dist_ref_[i] = lead(q_dist_ref_[i] + p_.distal_ratio * p_.closing_speed * dt, distal_[i], p_.squeeze_lead);
-      }
-      touching += touched_[i];
-    }
-    phase_ = touching == n ? GraspPhase::Controlling : touching > 0 ? GraspPhase::WaitingForOthers : GraspPhase::Closing;
-  } else if (phase_ == GraspPhase::Controlling) {
-    // Squeeze on: the proximal references lead the joints (the PD saturates at the effort limit).
-    const bool use_tactile = p_.b1 > 0 || p_.b2 > 0 || p_.b3 > 0;
-    // Projected gradient step on alpha for J = b1 F^2 + b2 T^2 - b3 sum z_i alpha_i.
-    double F = 0, fsum = 0;
-    Vec3 R = Vec3::Zero();
-    for (int i = 0; i < n; ++i) {
-      F += estimate_.force[i] * estimate_.normal[i].z();
-      R += estimate_.force[i] * estimate_.centroid[i];
-      fsum += estimate_.force[i];
-    }
-    if (fsum > 0) R /= fsum;
-    Vec3 T = Vec3::Zero();
-    for (int i = 0; i < n; ++i) T += (estimate_.centroid[i] - R).cross(estimate_.force[i] * estimate_.normal[i]);
-    double J = p_.b1 * F * F + p_.b2 * T.squaredNorm();
-    for (int i = 0; i < n; ++i) J -= p_.b3 * estimate_.centroid[i].z() * estimate_.alpha[i];
-    estimate_.F = F;
-    estimate_.T = T.norm();
-    estimate_.J = J;
-    const std::vector<double> share = balancedShares();
-    for (int i = 0; i < n; ++i) {
-      // Squeeze with the balanced share of the effort: the reference leads the joint by exactly
-      // the angle at which the PD gives that torque when the object blocks the finger.
-      const double kp = std::max(1e-9, pd.gains(proximal_[i]).kp);
-      const double lead_i = share[i] * p_.grip_effort * m.joints[proximal_[i]].limits.effort / kp;
-      q_prox_ref_[i] = state.q[proximal_[i]] + lead_i;
-      if (!use_tactile) {
-        // Case 1: keep the approach motion going: the distal joint squeezes too, with the same
-        // balanced share of its effort.
-        const double kd = std::max(1e-9, pd.gains(distal_[i]).kp);
-        q_dist_ref_[i] = state.q[distal_[i]] + share[i] * p_.grip_effort * m.joints[distal_[i]].limits.effort / kd;
-        continue;
-      }
-      // d n_i / d alpha_i = a_i x n_i (rotation about the distal flexion axis).
-      const Vec3 axis = state.X_WF[hand_.distalFrame(i)].linear() * m.joints[distal_[i]].axis;
-      const Vec3 dn = axis.cross(estimate_.normal[i]);
-      const double dF = estimate_.force[i] * dn.z();
-      const Vec3 dT = (estimate_.centroid[i] - R).cross(estimate_.force[i] * dn);
-      const double grad = 2 * p_.b1 * F * dF + 2 * p_.b2 * T.dot(dT) - p_.b3 * estimate_.centroid[i].z();
-      double alpha_target = std::max(0.0, estimate_.alpha[i] - p_.step_size * grad);
-      const double max_change = p_.max_alpha_rate * dt;
-      alpha_target = std::clamp(alpha_target, estimate_.alpha[i] - max_change, estimate_.alpha[i] + max_change);
-      alpha_target = std::max(0.0, alpha_target);
-      q_dist_ref_[i] = state.q[distal_[i]] + (alpha_target - estimate_.alpha[i]);
-    }
-    // Done when every finger joint has stopped for a while.
-    double fastest = 0;
-    for (int i = 0; i < n; ++i)
-      fastest = std::max({fastest, std::abs(state.qd[proximal_[i]]), std::abs(state.qd[distal_[i]])});
-    stopped_for_ = fastest < p_.stopped_speed ? stopped_for_ + dt : 0.0;
-    if (stopped_for_ >= p_.stopped_time) phase_ = GraspPhase::Done;
-  }
+  if (phase_ == GraspPhase::Closing || phase_ == GraspPhase::WaitingForOthers) updateClosing(state, dt);
+  else if (phase_ == GraspPhase::Controlling) updateControlling(state, dt, pd);
   if (!finished() && elapsed_ > p_.timeout) phase_ = GraspPhase::TimedOut;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < hand_.numFingers(); ++i) {
     pd.setReference(proximal_[i], q_prox_ref_[i]);
     pd.setReference(distal_[i], q_dist_ref_[i]);
   }
+}
+
+void TactileGraspController::updateClosing(const SimState& state, double dt) {
+  const int n = hand_.numFingers();
+  auto lead = [&](double ref, int joint, double max_lead) {
+    return std::min(ref, state.q[joint] + max_lead);  // anti-windup: never far ahead of a blocked joint
+  };
+  int touching = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!touched_[i] && estimate_.force[i] >= p_.touch_force) {
+      touched_[i] = true;  // stop this finger where it is until the others touch
+      q_prox_ref_[i] = state.q[proximal_[i]];
+      q_dist_ref_[i] = state.q[distal_[i]];
+    }
+    if (!touched_[i]) {
+      q_prox_ref_[i] = lead(q_prox_ref_[i] + p_.closing_speed * dt, proximal_[i], p_.squeeze_lead);
+      q_dist_ref_[i] = lead(q_dist_ref_[i] + p_.distal_ratio * p_.closing_speed * dt, distal_[i], p_.squeeze_lead);
+    }
+    touching += touched_[i];
+  }
+  phase_ = touching == n ? GraspPhase::Controlling : touching > 0 ? GraspPhase::WaitingForOthers : GraspPhase::Closing;
+}
+
+Vec3 TactileGraspController::updateObjective() {
+  // J = b1 F^2 + b2 T^2 - b3 sum z_i alpha_i, about the force-weighted contact centre R.
+  const int n = hand_.numFingers();
+  double F = 0, fsum = 0;
+  Vec3 R = Vec3::Zero();
+  for (int i = 0; i < n; ++i) {
+    F += estimate_.force[i] * estimate_.normal[i].z();
+    R += estimate_.force[i] * estimate_.centroid[i];
+    fsum += estimate_.force[i];
+  }
+  if (fsum > 0) R /= fsum;
+  Vec3 T = Vec3::Zero();
+  for (int i = 0; i < n; ++i) T += (estimate_.centroid[i] - R).cross(estimate_.force[i] * estimate_.normal[i]);
+  double J = p_.b1 * F * F + p_.b2 * T.squaredNorm();
+  for (int i = 0; i < n; ++i) J -= p_.b3 * estimate_.centroid[i].z() * estimate_.alpha[i];
+  estimate_.F = F;
+  estimate_.T = T.norm();
+  estimate_.J = J;
+  estimate_torque_ = T;
+  return R;
+}
+
+double TactileGraspController::tiltStep(const SimState& state, int i, const Vec3& R, double dt) const {
+  // d n_i / d alpha_i = a_i x n_i (rotation about the distal flexion axis); a projected gradient
+  // step on alpha_i, rate-limited, alpha_i >= 0. Returns the distal joint's new reference.
+  const SceneModel& m = hand_.model();
+  const double F = estimate_.F;
+  const Vec3& T = estimate_torque_;
+  const Vec3 axis = state.X_WF[hand_.distalFrame(i)].linear() * m.joints[distal_[i]].axis;
+  const Vec3 dn = axis.cross(estimate_.normal[i]);
+  const double dF = estimate_.force[i] * dn.z();
+  const Vec3 dT = (estimate_.centroid[i] - R).cross(estimate_.force[i] * dn);
+  const double grad = 2 * p_.b1 * F * dF + 2 * p_.b2 * T.dot(dT) - p_.b3 * estimate_.centroid[i].z();
+  double alpha_target = std::max(0.0, estimate_.alpha[i] - p_.step_size * grad);
+  const double max_change = p_.max_alpha_rate * dt;
+  alpha_target = std::clamp(alpha_target, estimate_.alpha[i] - max_change, estimate_.alpha[i] + max_change);
+  alpha_target = std::max(0.0, alpha_target);
+  return state.q[distal_[i]] + (alpha_target - estimate_.alpha[i]);
+}
+
+void TactileGraspController::updateControlling(const SimState& state, double dt, const PdController& pd) {
+  // Squeeze on: the proximal references lead the joints (the PD saturates at the effort limit).
+  const int n = hand_.numFingers();
+  const SceneModel& m = hand_.model();
+  const bool use_tactile = p_.b1 > 0 || p_.b2 > 0 || p_.b3 > 0;
+  const Vec3 R = updateObjective();
+  const std::vector<double> share = balancedShares();
+  for (int i = 0; i < n; ++i) {
+    // Squeeze with the balanced share of the effort: the reference leads the joint by exactly
+    // the angle at which the PD gives that torque when the object blocks the finger.
+    const double kp = std::max(1e-9, pd.gains(proximal_[i]).kp);
+    q_prox_ref_[i] = state.q[proximal_[i]] + share[i] * p_.grip_effort * m.joints[proximal_[i]].limits.effort / kp;
+    if (use_tactile) {
+      q_dist_ref_[i] = tiltStep(state, i, R, dt);
+    } else {
+      // Case 1: keep the approach motion going: the distal joint squeezes too, with the same
+      // balanced share of its effort.
+      const double kd = std::max(1e-9, pd.gains(distal_[i]).kp);
+      q_dist_ref_[i] = state.q[distal_[i]] + share[i] * p_.grip_effort * m.joints[distal_[i]].limits.effort / kd;
+    }
+  }
+  // Done when every finger joint has stopped for a while.
+  double fastest = 0;
+  for (int i = 0; i < n; ++i)
+    fastest = std::max({fastest, std::abs(state.qd[proximal_[i]]), std::abs(state.qd[distal_[i]])});
+  stopped_for_ = fastest < p_.stopped_speed ? stopped_for_ + dt : 0.0;
+  if (stopped_for_ >= p_.stopped_time) phase_ = GraspPhase::Done;
 }
 
 }  // namespace graspsim

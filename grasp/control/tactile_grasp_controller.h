@@ -57,6 +57,13 @@ class TactileGraspController {
 
  private:
   void readTactile(const SimState& state);
+  // The two active phases of update(): closing until all fingers touch, then control.
+  void updateClosing(const SimState& state, double dt);
+  void updateControlling(const SimState& state, double dt, const PdController& pd);
+  // F, T and J of the objective into estimate_ (and the torque vector); returns the centre R.
+  Vec3 updateObjective();
+  // Finger i's distal reference after one projected gradient step on its tilt.
+  double tiltStep(const SimState& state, int i, const Vec3& R, double dt) const;
   // Squeeze shares lambda_i in [0, 1] (max 1) that cancel the horizontal net force of the fingers'
   // pad normals as the tactile arrays see them: a parallel grip's thumb pushes twice as hard.
   std::vector<double> balancedShares() const;
@@ -72,6 +79,7 @@ class TactileGraspController {
   std::vector<double> q_prox_ref_, q_dist_ref_;
   double elapsed_ = 0, stopped_for_ = 0;
   Estimate estimate_;
+  Vec3 estimate_torque_ = Vec3::Zero();  // [N m] the net tactile torque vector T of the last objective
 };
 
 }  // namespace graspsim

@@ -93,6 +93,102 @@ struct CheckWorld {
 };
 }  // namespace
 
+namespace {
+
+// One candidate's verification: the planner's parts it needs and the candidate being checked.
+// Each check returns false (with the candidate's status and detail set) when it rejects.
+struct Verification {
+  const SceneModel& m;
+  const HandModel& hand;
+  const PlannerConfig& config;
+  CheckWorld& check;
+  Approach& a;
+  SimState s;
+  Pose X_grasp;
+  double z_top;  // [m] palm height where the descent starts
+
+  bool reject(CandidateStatus status, std::string detail) {
+    a.status = status;
+    a.detail = std::move(detail);
+    return false;
+  }
+
+  // Closing parameters at touch, from each finger's 2D travel.
+  bool closingAtTouch() {
+    const int nf = hand.numFingers();
+    a.closing.assign(nf, 0.0);
+    for (int i = 0; i < nf; ++i) {
+      a.closing[i] = hand.closingForTravel(s, X_grasp, a.phi, i, a.objective.touches[i].travel);
+      if (!std::isfinite(a.closing[i]))
+        return reject(CandidateStatus::MissedBoundary, "finger " + std::to_string(i + 1) + " cannot close far enough to touch");
+    }
+    return true;
+  }
+
+  // Descent in the pre-shape from above zmax to grasp height.
+  bool descentIsFree() {
+    hand.setHandJoints(s, a.phi, std::vector<double>(hand.numFingers(), 0.0));
+    for (double z = z_top;; z -= config.descent_step) {
+      z = std::max(z, a.z);
+      hand.placeHand(s, HandModel::handDownPose(a.x, a.y, z, a.theta));
+      check.world.update(s);
+      if (check.world.inCollision(check.hand, check.obstacles))
+        return reject(CandidateStatus::Collision, "hand collides during the descent at palm height " + std::to_string(z) + " m");
+      if (z <= a.z) return true;
+    }
+  }
+
+  // Closing until just before touch: nothing but the distal links (whose pads make the touch) may
+  // meet the volume, and nothing at all the table.
+  bool closingIsFree() {
+    const int nf = hand.numFingers();
+    for (int k = 1; k <= config.closing_steps; ++k) {
+      std::vector<double> c(nf);
+      for (int i = 0; i < nf; ++i) {
+        const double travel = a.objective.touches[i].travel * k / config.closing_steps;
+        const double target = std::max(0.0, travel - config.touch_backoff);
+        c[i] = hand.closingForTravel(s, X_grasp, a.phi, i, target);
+        if (!std::isfinite(c[i])) c[i] = a.closing[i];
+      }
+      hand.setHandJoints(s, a.phi, c);
+      hand.placeHand(s, X_grasp);
+      check.world.update(s);
+      if (check.world.inCollision(check.hand_but_tips, check.obstacles) || check.world.inCollision(check.tips, check.table))
+        return reject(CandidateStatus::Collision, "the hand collides while closing (step " + std::to_string(k) + " of " +
+                                                      std::to_string(config.closing_steps) + ")");
+    }
+    return true;
+  }
+
+  // The arm must reach the grasp pose and the start of the descent within limits, and stay clear
+  // of the table and the volume at the grasp pose.
+  bool armReachesFreely() {
+    const int arm = m.device(config.arm_device);
+    const int flange = m.frame(config.arm_flange);
+    SimState arm_state = makeInitialState(m);
+    const Pose X_flange_palm = arm_state.X_WF[flange].inverse() * arm_state.X_WF[hand.palmFrame()];
+    VecX home = Eigen::Map<const VecX>(config.arm_home.data(), static_cast<Eigen::Index>(config.arm_home.size()));
+    IkOptions ik;
+    ik.seed = config.seed;
+    ik.restarts = 8;
+    setDeviceDofs(m, arm_state, arm, home);
+    const IkResult top = solveIk(m, arm_state, arm, flange, HandModel::handDownPose(a.x, a.y, z_top, a.theta) * X_flange_palm.inverse(), home, ik);
+    if (!top.success) return reject(CandidateStatus::Unreachable, "arm cannot reach the descent start: " + top.failure);
+    const IkResult bottom = solveIk(m, arm_state, arm, flange, X_grasp * X_flange_palm.inverse(), top.q, ik);
+    if (!bottom.success) return reject(CandidateStatus::Unreachable, "arm cannot reach the grasp pose: " + bottom.failure);
+    setDeviceDofs(m, arm_state, arm, bottom.q);
+    hand.setHandJoints(arm_state, a.phi, std::vector<double>(hand.numFingers(), 0.0));
+    forwardKinematics(m, arm_state);
+    check.world.update(arm_state);
+    if (check.world.inCollision(check.arm, check.obstacles))
+      return reject(CandidateStatus::Collision, "the arm collides with the table or the object's volume at the grasp pose");
+    a.arm_q.assign(bottom.q.data(), bottom.q.data() + bottom.q.size());
+    return true;
+  }
+};
+
+}  // namespace
+
 void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
   CheckWorld check(model_, model_->devices[hand_.device()].name, config_.arm_device, volume);
   const SceneModel& m = *model_;
@@ -102,89 +198,10 @@ void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
     check.tips.addBody(tip);
     check.hand_but_tips.removeBody(tip);
   }
-  SimState s = makeInitialState(m);
-  const int nf = hand_.numFingers();
-  const double z_grasp = a.z;
-  // Closing parameters at touch, from each finger's 2D travel.
-  a.closing.assign(nf, 0.0);
-  const Pose X_grasp = HandModel::handDownPose(a.x, a.y, z_grasp, a.theta);
-  for (int i = 0; i < nf; ++i) {
-    a.closing[i] = hand_.closingForTravel(s, X_grasp, a.phi, i, a.objective.touches[i].travel);
-    if (!std::isfinite(a.closing[i])) {
-      a.status = CandidateStatus::MissedBoundary;
-      a.detail = "finger " + std::to_string(i + 1) + " cannot close far enough to touch";
-      return;
-    }
-  }
-  // Descent in the pre-shape from above zmax to grasp height.
-  const std::vector<double> open(nf, 0.0);
-  hand_.setHandJoints(s, a.phi, open);
-  const double tip_below_palm = z_grasp - config_.h_touch;  // roughly the hand's reach below the palm
-  const double z_top = config_.zmax + config_.descent_clearance + tip_below_palm;
-  for (double z = z_top;; z -= config_.descent_step) {
-    z = std::max(z, z_grasp);
-    hand_.placeHand(s, HandModel::handDownPose(a.x, a.y, z, a.theta));
-    check.world.update(s);
-    if (check.world.inCollision(check.hand, check.obstacles)) {
-      a.status = CandidateStatus::Collision;
-      a.detail = "hand collides during the descent at palm height " + std::to_string(z) + " m";
-      return;
-    }
-    if (z <= z_grasp) break;
-  }
-  // Closing until just before touch: nothing but the distal links (whose pads make the touch) may
-  // meet the volume, and nothing at all the table.
-  for (int k = 1; k <= config_.closing_steps; ++k) {
-    std::vector<double> c(nf);
-    for (int i = 0; i < nf; ++i) {
-      const double travel = a.objective.touches[i].travel * k / config_.closing_steps;
-      const double target = std::max(0.0, travel - config_.touch_backoff);
-      c[i] = hand_.closingForTravel(s, X_grasp, a.phi, i, target);
-      if (!std::isfinite(c[i])) c[i] = a.closing[i];
-    }
-    hand_.setHandJoints(s, a.phi, c);
-    hand_.placeHand(s, X_grasp);
-    check.world.update(s);
-    if (check.world.inCollision(check.hand_but_tips, check.obstacles) || check.world.inCollision(check.tips, check.table)) {
-      a.status = CandidateStatus::Collision;
-      a.detail = "the hand collides while closing (step " + std::to_string(k) + " of " +
-                 std::to_string(config_.closing_steps) + ")";
-      return;
-    }
-  }
-  // The arm must reach the grasp pose and the start of the descent, within limits.
-  const int arm = m.device(config_.arm_device);
-  const int flange = m.frame(config_.arm_flange);
-  SimState arm_state = makeInitialState(m);
-  const Pose X_flange_palm = arm_state.X_WF[flange].inverse() * arm_state.X_WF[hand_.palmFrame()];
-  VecX home = Eigen::Map<const VecX>(config_.arm_home.data(), static_cast<Eigen::Index>(config_.arm_home.size()));
-  IkOptions ik;
-  ik.seed = config_.seed;
-  ik.restarts = 8;
-  setDeviceDofs(m, arm_state, arm, home);
-  const IkResult top = solveIk(m, arm_state, arm, flange, HandModel::handDownPose(a.x, a.y, z_top, a.theta) * X_flange_palm.inverse(), home, ik);
-  if (!top.success) {
-    a.status = CandidateStatus::Unreachable;
-    a.detail = "arm cannot reach the descent start: " + top.failure;
-    return;
-  }
-  const IkResult bottom = solveIk(m, arm_state, arm, flange, X_grasp * X_flange_palm.inverse(), top.q, ik);
-  if (!bottom.success) {
-    a.status = CandidateStatus::Unreachable;
-    a.detail = "arm cannot reach the grasp pose: " + bottom.failure;
-    return;
-  }
-  // The arm itself, at the grasp pose, must stay clear of the table and the volume.
-  setDeviceDofs(m, arm_state, arm, bottom.q);
-  hand_.setHandJoints(arm_state, a.phi, open);
-  forwardKinematics(m, arm_state);
-  check.world.update(arm_state);
-  if (check.world.inCollision(check.arm, check.obstacles)) {
-    a.status = CandidateStatus::Collision;
-    a.detail = "the arm collides with the table or the object's volume at the grasp pose";
-    return;
-  }
-  a.arm_q.assign(bottom.q.data(), bottom.q.data() + bottom.q.size());
+  const double tip_below_palm = a.z - config_.h_touch;  // roughly the hand's reach below the palm
+  Verification v{m, hand_, config_, check, a, makeInitialState(m), HandModel::handDownPose(a.x, a.y, a.z, a.theta),
+                 config_.zmax + config_.descent_clearance + tip_below_palm};
+  if (!v.closingAtTouch() || !v.descentIsFree() || !v.closingIsFree() || !v.armReachesFreely()) return;
   a.status = CandidateStatus::Accepted;
   a.detail.clear();
 }
@@ -215,18 +232,8 @@ std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a) con
   return path;
 }
 
-PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera_W) const {
-  const auto t0 = std::chrono::steady_clock::now();
-  PlanResult result;
-  result.volume.kind = config_.volume;
-  result.volume.contour = contour_in;
-  result.volume.contour.makeCounterClockwise();
-  result.volume.zmax = config_.zmax;
-  result.volume.camera_W = camera_W;
-  const Contour2D section = result.volume.crossSection(config_.h_touch);
+std::vector<Approach> ApproachPlanner::sampleCandidates(const Contour2D& section) const {
   const Vec2 c = section.centroid();
-
-  // Global stage: sample, evaluate f2D, sort (index breaks ties, so the order is deterministic).
   std::mt19937_64 rng(config_.seed);
   auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   std::vector<Approach> candidates;
@@ -239,16 +246,20 @@ PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera
     const double phi = u < 1.0 / 6 ? 0.0 : u < 1.0 / 3 ? std::min(kPi / 3, config_.phi_max) : config_.phi_max * uniform();
     candidates.push_back(evaluate(c.x() + r * std::cos(a), c.y() + r * std::sin(a), theta, phi, section));
   }
-  result.evaluated = static_cast<int>(candidates.size());
+  return candidates;
+}
+
+void ApproachPlanner::verifyInScoreOrder(std::vector<Approach>& candidates, PlanResult& result,
+                                         std::vector<Approach>& accepted, std::vector<Approach>& rejected) const {
+  // Score order; the index breaks ties, so the order is deterministic.
   std::vector<int> order;
   for (int k = 0; k < static_cast<int>(candidates.size()); ++k) {
     if (candidates[k].status == CandidateStatus::MissedBoundary) ++result.missed_boundary;
     else order.push_back(k);
   }
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return candidates[i].score < candidates[j].score; });
-
-  // Verify in score order, in batches spread over the workers; batches are consumed in order so
-  // the outcome does not depend on the number of threads.
+  // Batches spread over the workers, consumed in order, so the outcome does not depend on the
+  // number of threads.
   auto verifyBatch = [&](std::vector<Approach*>& batch) {
     const int workers = std::min<int>(config_.threads, static_cast<int>(batch.size()));
     std::vector<std::thread> pool;
@@ -258,7 +269,6 @@ PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera
       });
     for (auto& t : pool) t.join();
   };
-  std::vector<Approach> accepted, rejected;
   const int batch_size = std::max(2, 2 * config_.threads);
   for (size_t next = 0; next < order.size() && result.verified < config_.max_verified &&
                         static_cast<int>(accepted.size()) < config_.keep;) {
@@ -275,37 +285,54 @@ PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera
       }
     }
   }
+}
 
-  // Local refinement of the best accepted approach: coordinate steps that shrink when no
-  // neighbour improves; every improvement is verified.
-  if (!accepted.empty() && config_.refine_iterations > 0) {
-    Approach best = accepted.front();
-    double step[4] = {0.004, 0.004, 0.08, 0.06};
-    for (int it = 0; it < config_.refine_iterations; ++it) {
-      bool improved = false;
-      for (int d = 0; d < 4 && !improved; ++d) {
-        for (double sign : {1.0, -1.0}) {
-          double p[4] = {best.x, best.y, best.theta, best.phi};
-          p[d] += sign * step[d];
-          p[3] = std::clamp(p[3], 0.0, config_.phi_max);
-          Approach trial = evaluate(p[0], p[1], p[2], p[3], section);
-          if (trial.status == CandidateStatus::MissedBoundary || trial.score >= best.score) continue;
-          verify(trial, result.volume);
-          ++result.verified;
-          if (trial.status != CandidateStatus::Accepted) {
-            (trial.status == CandidateStatus::Collision ? result.rejected_collision : result.rejected_unreachable)++;
-            continue;
-          }
-          best = trial;
-          improved = true;
-          break;
+Approach ApproachPlanner::refine(Approach best, const Contour2D& section, PlanResult& result) const {
+  // Coordinate steps in (x, y, theta, phi) that shrink when no neighbour improves; every
+  // improvement is verified.
+  double step[4] = {0.004, 0.004, 0.08, 0.06};
+  for (int it = 0; it < config_.refine_iterations; ++it) {
+    bool improved = false;
+    for (int d = 0; d < 4 && !improved; ++d) {
+      for (double sign : {1.0, -1.0}) {
+        double p[4] = {best.x, best.y, best.theta, best.phi};
+        p[d] += sign * step[d];
+        p[3] = std::clamp(p[3], 0.0, config_.phi_max);
+        Approach trial = evaluate(p[0], p[1], p[2], p[3], section);
+        if (trial.status == CandidateStatus::MissedBoundary || trial.score >= best.score) continue;
+        verify(trial, result.volume);
+        ++result.verified;
+        if (trial.status != CandidateStatus::Accepted) {
+          (trial.status == CandidateStatus::Collision ? result.rejected_collision : result.rejected_unreachable)++;
+          continue;
         }
+        best = trial;
+        improved = true;
+        break;
       }
-      if (!improved)
-        for (double& s : step) s *= 0.5;
     }
-    accepted.push_back(best);
+    if (!improved)
+      for (double& s : step) s *= 0.5;
   }
+  return best;
+}
+
+PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera_W) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  result.volume.kind = config_.volume;
+  result.volume.contour = contour_in;
+  result.volume.contour.makeCounterClockwise();
+  result.volume.zmax = config_.zmax;
+  result.volume.camera_W = camera_W;
+  const Contour2D section = result.volume.crossSection(config_.h_touch);
+
+  // Global stage: sample and evaluate f2D; verify in score order; refine the best accepted one.
+  std::vector<Approach> candidates = sampleCandidates(section);
+  result.evaluated = static_cast<int>(candidates.size());
+  std::vector<Approach> accepted, rejected;
+  verifyInScoreOrder(candidates, result, accepted, rejected);
+  if (!accepted.empty() && config_.refine_iterations > 0) accepted.push_back(refine(accepted.front(), section, result));
   std::stable_sort(accepted.begin(), accepted.end(), [](const Approach& a, const Approach& b) { return a.score < b.score; });
   result.ranked = accepted;
   result.best_rejected = rejected;

@@ -83,6 +83,12 @@ class ApproachPlanner {
  private:
   Approach evaluate(double x, double y, double theta, double phi, const Contour2D& section) const;
   std::vector<std::vector<double>> armPath(const Approach& a) const;
+  // The plan's stages: f2D on random samples; verification in score order (accepted and the first
+  // rejected ones collected, counts in `result`); local refinement of the best accepted approach.
+  std::vector<Approach> sampleCandidates(const Contour2D& section) const;
+  void verifyInScoreOrder(std::vector<Approach>& candidates, PlanResult& result, std::vector<Approach>& accepted,
+                          std::vector<Approach>& rejected) const;
+  Approach refine(Approach best, const Contour2D& section, PlanResult& result) const;
 
   SceneModelPtr model_;
   PlannerConfig config_;
