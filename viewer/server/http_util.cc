@@ -49,8 +49,4 @@ bool queryNumber(const httplib::Request& req, const char* key, double fallback, 
   return !v.empty() && end == v.c_str() + v.size() && std::isfinite(out);
 }
 
-bool isLoopback(const std::string& host) {
-  return host.rfind("127.", 0) == 0 || host == "localhost" || host == "::1" || host == "[::1]";
-}
-
 }  // namespace graspsim::viewer

@@ -1,5 +1,5 @@
 // Small HTTP helpers of the viewer server: JSON and error answers, media types, file reading,
-// query numbers and loopback names. Internal to viewer/server (it includes cpp-httplib).
+// query numbers. Internal to viewer/server (it includes cpp-httplib).
 #pragma once
 
 #include <filesystem>
@@ -28,7 +28,5 @@ std::string contentType(const std::filesystem::path& p);
 bool readFile(const std::string& path, std::string& out);
 // A query parameter as a finite number (or `fallback` when absent); false when malformed.
 bool queryNumber(const httplib::Request& req, const char* key, double fallback, double& out);
-// Loopback: 127.0.0.0/8, ::1, localhost (the names a browser uses for this machine's own server).
-bool isLoopback(const std::string& host);
 
 }  // namespace graspsim::viewer

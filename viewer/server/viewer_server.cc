@@ -10,11 +10,15 @@
 
 #include "core/common/error.h"
 #include "grasp/results/result_json.h"
+#include "viewer/server/connection_front.h"
+#include "viewer/server/loopback.h"
+#include "viewer/server/request_policy.h"
 #include "viewer/server/scene_json.h"
 #include "viewer/server/tactile_png.h"
 #include "viewer/server/trial_cache.h"
 // Last: httplib pulls in <resolv.h>, whose `_res` macro clashes with Eigen's parameter names.
 #include "viewer/server/http_util.h"
+#include "viewer/server/routed_server.h"
 
 namespace graspsim::viewer {
 
@@ -24,7 +28,7 @@ using json = nlohmann::json;
 namespace {
 
 constexpr size_t kMaxFramesPerAnswer = 2000;
-constexpr size_t kMaxHeaders = 64;
+constexpr int kWorkersKeptFromStreams = 4;  // live streams never take the last workers
 
 // A trial in /api/trials: its identity, outcome and metrics (docs/http-api.md).
 json trialListEntry(const TrialResult& r) {
@@ -42,7 +46,8 @@ struct ViewerServer::Impl {
   LiveChannel own_live;  // used when no live source is given: clients then only see idle comments
   LiveChannel* live;
   bool live_source;
-  httplib::Server server;
+  RoutedServer server;
+  std::unique_ptr<ConnectionFront> front;
   std::thread thread;
   std::map<std::string, std::string> static_files;  // URL path -> file, listed once at start-up
   std::atomic<int> stream_clients{0};
@@ -63,37 +68,6 @@ struct ViewerServer::Impl {
       if (!fs::is_regular_file(fs::symlink_status(it->path()))) continue;  // symlinks are not served
       static_files["/" + fs::relative(it->path(), root).generic_string()] = it->path().string();
     }
-  }
-
-  // Before any route: only GET/HEAD without a body, bounded headers, loopback Host names.
-  httplib::Server::HandlerResponse guardRequest(const httplib::Request& req, httplib::Response& res) {
-    if (req.method != "GET" && req.method != "HEAD") {
-      res.set_header("Allow", "GET, HEAD");
-      sendError(res, 405, "only GET and HEAD are served");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (req.has_header("Transfer-Encoding") || (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0")) {
-      sendError(res, 413, "requests carry no body here");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (req.headers.size() > kMaxHeaders) {
-      sendError(res, 431, "too many header fields");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    // Bound to loopback, only loopback names are valid hosts: a page elsewhere cannot reach the
-    // server through DNS rebinding.
-    if (isLoopback(options.host)) {
-      std::string host = req.get_header_value("Host");
-      host = host.substr(0, host.rfind(':') == std::string::npos || host.back() == ']' ? host.size() : host.rfind(':'));
-      if (!host.empty() && !isLoopback(host)) {
-        sendError(res, 403, "this server answers only to 127.0.0.1 / localhost");
-        return httplib::Server::HandlerResponse::Handled;
-      }
-    }
-    res.set_header("X-Content-Type-Options", "nosniff");
-    res.set_header("Cross-Origin-Resource-Policy", "same-origin");  // other sites' pages cannot embed or probe our files
-    res.set_header("Cache-Control", "no-store");
-    return httplib::Server::HandlerResponse::Unhandled;
   }
 
   void addErrorHandlers() {
@@ -249,7 +223,7 @@ struct ViewerServer::Impl {
 
   void addLiveRoute() {
     server.Get("/api/live", [this](const httplib::Request&, httplib::Response& res) {
-      if (stream_clients.fetch_add(1) >= options.max_stream_clients) {
+      if (stream_clients.fetch_add(1) >= maxStreamClients()) {
         --stream_clients;
         return sendError(res, 503, "too many live viewers");
       }
@@ -291,9 +265,38 @@ struct ViewerServer::Impl {
     });
   }
 
+  FrontLimits frontLimits() const {
+    FrontLimits l;
+    l.workers = workers();
+    l.max_queued = options.max_queued_requests;
+    l.max_connections = options.max_connections;
+    l.max_per_client = options.max_connections_per_client;
+    l.head_timeout_s = options.head_timeout_s;
+    return l;
+  }
+
+  ConnectionFront::Admit admission() const {
+    return [loopback_only = isLoopbackAddress(options.host)](RequestHead& head) { return admitRequest(head, loopback_only); };
+  }
+
+  // The live stream lasts as long as its client stays; every other answer is written within 30 s.
+  ConnectionFront::Serve serving() {
+    return [this](int fd, const RequestHead& head, bool last) {
+      WriteLimits limits;
+      if (head.target.substr(0, head.target.find('?')) == "/api/live") limits.total_s = 0;
+      return server.serve(fd, head.serialize(), last, limits);
+    };
+  }
+
+  int workers() const { return std::max(kWorkersKeptFromStreams, options.threads); }
+  int maxStreamClients() const { return std::min(options.max_stream_clients, workers() - kWorkersKeptFromStreams); }
+
+  // Every request reaches the routes through the front, which checked its head (request_policy.h).
   void routes() {
-    server.set_pre_routing_handler(
-        [this](const httplib::Request& req, httplib::Response& res) { return guardRequest(req, res); });
+    server.set_default_headers(httplib::Headers(securityHeaders().begin(), securityHeaders().end()));
+    const FrontLimits limits = frontLimits();  // what the answers' Keep-Alive header says
+    server.set_keep_alive_max_count(static_cast<size_t>(limits.max_requests_per_connection));
+    server.set_keep_alive_timeout(static_cast<time_t>(std::ceil(limits.head_timeout_s)));
     addErrorHandlers();
     addCampaignRoutes();
     addTrialRoutes();
@@ -312,32 +315,21 @@ void ViewerServer::start() {
   if (s.options.port < 0 || s.options.port > 65535) throw InputError(SourceLoc{"--port", 0}, "must be in 0..65535");
   s.listStaticFiles();
   s.routes();
-  const int threads = std::max(4, s.options.threads);
-  s.server.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
-  s.server.set_read_timeout(5, 0);
-  s.server.set_write_timeout(5, 0);
-  s.server.set_keep_alive_max_count(50);
-  s.server.set_keep_alive_timeout(5);
-  s.server.set_payload_max_length(1024);
-  // Headers and body go out in separate writes: without TCP_NODELAY, Nagle's algorithm and the
-  // client's delayed ACK hold every small answer back by ~40 ms (measured: 23 vs 1000+ requests/s).
-  s.server.set_tcp_nodelay(true);
-  port_ = s.options.port == 0 ? s.server.bind_to_any_port(s.options.host) : (s.server.bind_to_port(s.options.host, s.options.port) ? s.options.port : -1);
+  port_ = s.server.bindListener(s.options.host, s.options.port);
   if (port_ <= 0)
     throw InputError(SourceLoc{s.options.host + ":" + std::to_string(s.options.port), 0},
                      "cannot listen there (port in use, or not an address of this machine)");
-  s.thread = std::thread([&s] { s.server.listen_after_bind(); });
-  // httplib's stop() does nothing until the accept loop runs, so a stop() right after start()
-  // would leave the thread listening forever: return only once it is up.
-  for (int i = 0; i < 5000 && !s.server.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  s.front = std::make_unique<ConnectionFront>(s.server.listener(), s.frontLimits(), s.admission(), s.serving());
+  s.thread = std::thread([&s] { s.front->run(); });
 }
 
 void ViewerServer::stop() {
   if (!impl_ || !impl_->thread.joinable()) return;
-  impl_->live->close();
+  impl_->live->close();  // live streams end, so their workers finish
   impl_->own_live.close();
-  impl_->server.stop();
+  impl_->front->stop();
   impl_->thread.join();
+  impl_->server.closeListener();
 }
 
 std::string ViewerServer::url() const {

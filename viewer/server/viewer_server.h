@@ -4,17 +4,12 @@
 // each trial's known files looked up by trial id.
 #pragma once
 
-#include <map>
+#include <cstddef>
 #include <memory>
-#include <mutex>
 #include <string>
 
 #include "viewer/server/live_channel.h"
 #include "viewer/server/result_directory.h"
-
-namespace httplib {
-class Server;
-}
 
 namespace graspsim::viewer {
 
@@ -22,8 +17,13 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 8080;  // 0: any free port (see ViewerServer::port())
   std::string web_root;  // the built viewer (web/dist); empty or missing: API only, / says so
-  int max_stream_clients = 16;
-  int threads = 24;  // request workers; each open SSE stream holds one
+  int max_stream_clients = 16;  // at most threads - 4, so that streams never take every worker
+  int threads = 24;  // request workers (at least 4); each open SSE stream holds one
+  // Connections and their requests (viewer/server/connection_front.h, docs/http-api.md).
+  std::size_t max_connections = 128;
+  std::size_t max_connections_per_client = 32;  // per remote address
+  std::size_t max_queued_requests = 64;  // waiting for a worker; 503 beyond
+  double head_timeout_s = 5;  // [s] for a whole request head; an idle kept-alive connection closes then too
 };
 
 class ViewerServer {

@@ -1,0 +1,28 @@
+// graspsim's rules for a request head before anything serves it (docs/http-api.md): GET and HEAD
+// only, no body, one Host that names loopback when the server is bound there, at most one byte
+// range. Refused requests are answered here and their connection closed: a body left unread on a
+// kept-alive connection would otherwise be read as the next request.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "viewer/server/request_head.h"
+
+namespace graspsim::viewer {
+
+// Checks `head` and rewrites it for the router: drops fields the router must not trust or act on
+// (Content-Length: 0, Expect, REMOTE_ADDR-style names the router sets itself) and a Range header
+// that is not exactly one byte range (the full answer is sent instead, once). nullopt: serve it.
+std::optional<HeadError> admitRequest(RequestHead& head, bool loopback_only);
+
+// Headers on every answer: no sniffing, no embedding by other sites, no caching.
+const std::vector<std::pair<std::string, std::string>>& securityHeaders();
+
+// A whole HTTP/1.1 answer refusing a request: status, `Connection: close`, the security headers
+// (and `Allow` for 405), body {"error": message}.
+std::string refusalAnswer(const HeadError& refusal);
+
+}  // namespace graspsim::viewer
