@@ -70,14 +70,16 @@ void ConnectionFront::run() {
   while (!stopping_) loopOnce();
   for (auto it = connections_.begin(); it != connections_.end();) {
     if (it->second.state == State::Busy) {
+      // Its worker's next write fails at once: a client reading slowly cannot hold up the stop.
+      ::shutdown(it->first, SHUT_RDWR);
       ++it;
       continue;
     }
     ::close(it->first);
     it = connections_.erase(it);
   }
-  pool_.reset();   // joins: the requests being served finish (the live stream ends when its channel closes)
-  finishServed();  // stopping: closes them
+  pool_.reset();   // joins the workers
+  finishServed();  // stopping: closes what they served
   open_ = connections_.size();
 }
 

@@ -33,10 +33,16 @@ bool isPort(const std::string& s) {
   return std::stoi(s) <= 65535;
 }
 
+// An IPv6 socket bound to ::ffff:127.x.y.z listens on IPv4 loopback.
+bool isMappedIpv4Loopback(const std::string& name) {
+  in6_addr a{};
+  return inet_pton(AF_INET6, name.c_str(), &a) == 1 && IN6_IS_ADDR_V4MAPPED(&a) && a.s6_addr[12] == 127;
+}
+
 }  // namespace
 
 bool isLoopbackAddress(const std::string& name) {
-  return isLocalhostName(name) || isIpv4Loopback(name) || isIpv6Loopback(name);
+  return isLocalhostName(name) || isIpv4Loopback(name) || isIpv6Loopback(name) || isMappedIpv4Loopback(name);
 }
 
 bool isLoopbackHost(const std::string& host) {

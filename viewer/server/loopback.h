@@ -7,7 +7,8 @@
 namespace graspsim::viewer {
 
 // "localhost" (any case), an IPv4 address in 127.0.0.0/8 written as a dotted quad that parses as
-// one (no "127.1", no octal or hex parts), or the IPv6 loopback "::1". Nothing else.
+// one (no "127.1", no octal or hex parts), the IPv6 loopback "::1", or IPv4 loopback mapped into
+// IPv6 (::ffff:127.0.0.1). Nothing else. For the address the server binds.
 bool isLoopbackAddress(const std::string& name);
 // A Host header value naming this machine's loopback: localhost, a 127.0.0.0/8 dotted quad or
 // [::1] (in brackets), each with or without ":port" (1 to 5 digits, at most 65535).

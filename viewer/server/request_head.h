@@ -14,9 +14,10 @@
 namespace graspsim::viewer {
 
 struct HeadLimits {
-  std::size_t max_request_line = 8192;  // [bytes] with its CRLF; 414 beyond (cpp-httplib's own limit)
+  // cpp-httplib's compiled-in limits for the request line and a field line are 8192 bytes too.
+  std::size_t max_request_line = 8192;  // [bytes] with its CRLF; 414 beyond
   std::size_t max_field_line = 8192;    // [bytes] one header field line; 431 beyond
-  std::size_t max_head = 16384;         // [bytes] request line + fields + blank line; 431 beyond
+  std::size_t max_head = 32768;         // [bytes] request line + fields + blank line (room for big localhost cookies); 431 beyond
   std::size_t max_fields = 64;          // header fields; 431 beyond
 };
 
