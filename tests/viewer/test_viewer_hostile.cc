@@ -170,25 +170,42 @@ TEST_F(HostileClientsTest, ConnectionsAreBoundedInAllAcrossClients) {
   EXPECT_GE(closedCount(attack), 80 - 24);
 }
 
-TEST_F(HostileClientsTest, WhenEveryConnectionIsBusyANewOneGets503AndIsClosed) {
+// Live streams each hold a worker for as long as their client stays.
+std::vector<std::unique_ptr<RawConnection>> openStreams(int port, int count) {
+  std::vector<std::unique_ptr<RawConnection>> streams;
+  for (int i = 0; i < count; ++i) {
+    streams.push_back(std::make_unique<RawConnection>(port));
+    EXPECT_TRUE(streams.back()->send(get("/api/live")));
+    EXPECT_TRUE(streams.back()->readable(2)) << "stream " << i << " answered";
+  }
+  return streams;
+}
+
+TEST_F(HostileClientsTest, LiveStreamsAreLimitedAndLeaveWorkersForOtherRequests) {
   ServerOptions o;
   o.threads = 8;  // live streams: at most 8 - 4
+  start(o);
+  const auto streams = openStreams(port(), 4);
+  RawConnection fifth(port());
+  ASSERT_TRUE(fifth.send(get("/api/live")));
+  EXPECT_EQ(statusOf(fifth.readAnswers(1, 2)), 503) << "refused, not queued";
+  const auto [status, seconds] = normalRequest();
+  EXPECT_EQ(status, 200);
+  EXPECT_LT(seconds, 1.0);
+}
+
+TEST_F(HostileClientsTest, WhenEveryConnectionIsBusyANewOneGets503AndIsClosed) {
+  ServerOptions o;
+  o.threads = 8;
   o.max_connections = 4;
   start(o);
-  std::vector<std::unique_ptr<RawConnection>> streams;
-  for (int i = 0; i < 4; ++i) {
-    streams.push_back(std::make_unique<RawConnection>(port()));
-    ASSERT_TRUE(streams.back()->send(get("/api/live")));
-    ASSERT_TRUE(streams.back()->readable(2)) << "stream " << i << " answered";
-  }
+  const auto streams = openStreams(port(), 4);  // nothing waiting that could make room
   RawConnection late(port());
   bool closed = false;
   const std::string answer = late.readUntilClosed(2, &closed);
   EXPECT_EQ(statusOf(answer), 503);
   EXPECT_EQ(headerOf(answer, "Connection"), "close");
   EXPECT_TRUE(closed);
-  // A fifth stream is refused by the stream limit, not queued.
-  streams.pop_back();
 }
 
 TEST_F(HostileClientsTest, ARequestHeadMustArriveWholeWithinItsDeadline) {
