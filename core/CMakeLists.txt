@@ -1,6 +1,6 @@
 # graspsim_core: scene model, loaders, kinematics, collision, physics interface and sensors.
 # Depends on nothing else of ours. Sources are picked up per sub-folder; the physics engines
-# (physics/bullet, physics/ode) are separate libraries, below, and core builds without any.
+# (physics/bullet, physics/ode, physics/mujoco) are separate libraries, below, and core builds without any.
 file(GLOB GRASPSIM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cc
@@ -29,31 +29,72 @@ target_link_libraries(graspsim_core
 # Programs that can create an engine link graspsim_engines; it is empty when no engine is built.
 option(GRASPSIM_WITH_BULLET "Build the Bullet physics engine (graspsim_engine_bullet)" ON)
 option(GRASPSIM_WITH_ODE "Build the ODE physics engine (graspsim_engine_ode)" ON)
+option(GRASPSIM_WITH_MUJOCO "Build the MuJoCo physics engine (graspsim_engine_mujoco)" ON)
 add_library(graspsim_engines INTERFACE)
+
+# An engine's library from the calling folder's *.cc, linking core and `link_target` PRIVATE, added
+# whole to graspsim_engines (so its registrar is kept) and to the list of built engine names.
+function(_graspsim_engine_library name link_target)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  add_library(graspsim_engine_${name} STATIC ${sources})
+  target_link_libraries(graspsim_engine_${name} PRIVATE graspsim_core graspsim_warnings ${link_target})
+  target_compile_definitions(graspsim_engine_${name} PRIVATE ${ARGN})
+  target_link_libraries(graspsim_engines INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,graspsim_engine_${name}>")
+  set_property(TARGET graspsim_engines APPEND PROPERTY GRASPSIM_ENGINE_NAMES ${name})
+endfunction()
+
+# Sets <out> to whether GRASPSIM_WITH_<NAME> asks for the engine, saying so when it does not.
+function(_graspsim_engine_wanted name out)
+  string(TOUPPER ${name} upper)
+  set(${out} ${GRASPSIM_WITH_${upper}} PARENT_SCOPE)
+  if(NOT GRASPSIM_WITH_${upper})
+    message(STATUS "${name} engine: off (GRASPSIM_WITH_${upper}=OFF)")
+  endif()
+endfunction()
 
 # graspsim_add_engine(<name> <pkg-config module> <Debian package> [compile definitions...]), called
 # from physics/<name>/: builds graspsim_engine_<name> from the folder's *.cc when GRASPSIM_WITH_<NAME>
 # is on and pkg-config finds the engine; a missing engine is a warning, not an error. The engine's
 # imported target PkgConfig::GRASPSIM_<NAME> is global, for the benchmark baselines (bench/).
 function(graspsim_add_engine name module debian_package)
-  string(TOUPPER ${name} upper)
-  if(NOT GRASPSIM_WITH_${upper})
-    message(STATUS "${name} engine: off (GRASPSIM_WITH_${upper}=OFF)")
+  _graspsim_engine_wanted(${name} wanted)
+  if(NOT wanted)
     return()
   endif()
+  string(TOUPPER ${name} upper)
   pkg_check_modules(GRASPSIM_${upper} IMPORTED_TARGET GLOBAL ${module})
   if(NOT GRASPSIM_${upper}_FOUND)
     message(WARNING "${name} engine not built: pkg-config finds no '${module}' (Debian: apt-get install "
                     "${debian_package}); configure with -DGRASPSIM_WITH_${upper}=OFF to silence this")
     return()
   endif()
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-  add_library(graspsim_engine_${name} STATIC ${sources})
-  target_link_libraries(graspsim_engine_${name} PRIVATE graspsim_core graspsim_warnings PkgConfig::GRASPSIM_${upper})
-  target_compile_definitions(graspsim_engine_${name} PRIVATE ${ARGN})
-  target_link_libraries(graspsim_engines INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,graspsim_engine_${name}>")
-  set_property(TARGET graspsim_engines APPEND PROPERTY GRASPSIM_ENGINE_NAMES ${name})
+  _graspsim_engine_library(${name} PkgConfig::GRASPSIM_${upper} ${ARGN})
+endfunction()
+
+# graspsim_add_engine_by_files(<name> <header> <library> <Debian package> [compile definitions...]):
+# the same for an engine without a pkg-config module (MuJoCo), found with find_path(<header>) and
+# find_library(<library>); its imported target GRASPSIM_<NAME>::engine (includes SYSTEM, as for every
+# imported target) is global like the others.
+function(graspsim_add_engine_by_files name header library debian_package)
+  _graspsim_engine_wanted(${name} wanted)
+  if(NOT wanted)
+    return()
+  endif()
+  string(TOUPPER ${name} upper)
+  find_path(GRASPSIM_${upper}_INCLUDE_DIR ${header})
+  find_library(GRASPSIM_${upper}_LIBRARY ${library})
+  if(NOT (GRASPSIM_${upper}_INCLUDE_DIR AND GRASPSIM_${upper}_LIBRARY))
+    message(WARNING "${name} engine not built: no ${header} or lib${library} found (Debian: apt-get install "
+                    "${debian_package}); configure with -DGRASPSIM_WITH_${upper}=OFF to silence this")
+    return()
+  endif()
+  message(STATUS "${name} engine: ${GRASPSIM_${upper}_LIBRARY}")
+  add_library(GRASPSIM_${upper}::engine UNKNOWN IMPORTED GLOBAL)
+  set_target_properties(GRASPSIM_${upper}::engine PROPERTIES IMPORTED_LOCATION ${GRASPSIM_${upper}_LIBRARY}
+                        INTERFACE_INCLUDE_DIRECTORIES ${GRASPSIM_${upper}_INCLUDE_DIR})
+  _graspsim_engine_library(${name} GRASPSIM_${upper}::engine ${ARGN})
 endfunction()
 
 add_subdirectory(physics/bullet)
 add_subdirectory(physics/ode)
+add_subdirectory(physics/mujoco)

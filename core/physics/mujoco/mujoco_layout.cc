@@ -1,0 +1,118 @@
+#include "core/physics/mujoco/mujoco_layout.h"
+
+#include <cmath>
+
+#include "core/kinematics/forward.h"
+#include "core/physics/principal_frame.h"
+
+namespace graspsim {
+
+namespace {
+
+// Body poses with every joint at q = 0 (not clamped into limits): the configuration in which the
+// MJCF places nested bodies, so that MuJoCo's joint position 0 is graspsim's.
+std::vector<Pose> zeroConfigurationPoses(const SceneModel& model) {
+  SimState s = makeInitialState(model);
+  s.q.setZero();
+  forwardKinematics(model, s);
+  std::vector<Pose> X(model.bodies.size());
+  for (size_t b = 0; b < model.bodies.size(); ++b) X[b] = s.X_WF[model.bodies[b].frame];
+  return X;
+}
+
+void checkRigidMass(const Body& body, const PrincipalFrame& pf) {
+  const bool mass_ok = std::isfinite(body.mass.mass) && body.mass.mass > 0;
+  if (!mass_ok) throw InputError(body.loc, "rigid body '" + body.name + "' needs a mass > 0 for the MuJoCo engine");
+  if (!pf.moments.allFinite() || pf.moments.minCoeff() <= 0 || !pf.X_BC.matrix().allFinite())
+    throw InputError(body.loc, "rigid body '" + body.name + "' has an inertia that is not positive definite (MuJoCo engine)");
+}
+
+// Mount, parent and attachment of every body, from describeArticulation().
+void assignMounts(const SceneModel& model, MjLayout& layout) {
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    MjBodyPlan& p = layout.bodies[b];
+    p.mount = model.bodies[b].kind == BodyKind::Fixed ? MjMount::Static : MjMount::Free;
+  }
+  const Articulation& art = layout.articulation;
+  for (size_t i = 0; i < art.joints.size(); ++i) {
+    MjBodyPlan& p = layout.bodies[art.joints[i].child_body];
+    p.mount = MjMount::Joint;
+    p.parent = art.joints[i].parent_body;
+    p.attachment = static_cast<int>(i);
+  }
+  for (const WeldAttachment& w : art.welds) {
+    layout.bodies[w.child_body].mount = MjMount::Welded;
+    layout.bodies[w.child_body].parent = w.parent_body;
+  }
+}
+
+// X_PC of every body: C in its MuJoCo parent's frame at the zero configuration.
+void placeBodies(const SceneModel& model, MjLayout& layout) {
+  const Articulation& art = layout.articulation;
+  std::vector<Pose> X_P_child(model.bodies.size(), Pose::Identity());  // child body frame in parent body frame
+  for (const JointAttachment& a : art.joints) X_P_child[a.child_body] = a.X_PJ;
+  for (const WeldAttachment& w : art.welds) X_P_child[w.child_body] = w.X_PC;
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    MjBodyPlan& p = layout.bodies[b];
+    const bool nested = p.mount == MjMount::Joint || p.mount == MjMount::Welded;
+    const Pose X_WorP_B = nested ? X_P_child[b] : layout.X_WB_zero[b];
+    const Pose X_C_parent = p.parent < 0 ? Pose::Identity() : layout.bodies[p.parent].X_BC.inverse();
+    p.X_PC = (nested ? X_C_parent : Pose::Identity()) * X_WorP_B * p.X_BC;
+  }
+}
+
+void addPairs(const SceneModel& model, const PhysicsConfig& config, MjLayout& layout) {
+  const int n = static_cast<int>(model.bodies.size());
+  auto massOf = [&](int b) { return model.bodies[b].kind == BodyKind::Rigid ? model.bodies[b].mass.mass : 0.0; };
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      const Body &A = model.bodies[a], &B = model.bodies[b];
+      if (A.kind != BodyKind::Rigid && B.kind != BodyKind::Rigid) continue;
+      if (model.parentBody(a) == b || model.parentBody(b) == a) continue;
+      const ContactSpring spring = contactSpring(config.contact, massOf(a), massOf(b));
+      for (size_t ga = 0; ga < A.geometries.size(); ++ga)
+        for (size_t gb = 0; gb < B.geometries.size(); ++gb) {
+          const double mu = model.contact(A.geometries[ga].material, B.geometries[gb].material).friction;
+          layout.pairs.push_back({a, static_cast<int>(ga), b, static_cast<int>(gb), mu, spring});
+        }
+    }
+}
+
+}  // namespace
+
+MjLayout planMujocoLayout(const SceneModel& model, const PhysicsConfig& config) {
+  MjLayout layout;
+  layout.articulation = describeArticulation(model);
+  layout.bodies.resize(model.bodies.size());
+  layout.X_WB_zero = zeroConfigurationPoses(model);
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    if (body.kind != BodyKind::Rigid) continue;
+    const PrincipalFrame pf = principalFrame(body.mass);
+    checkRigidMass(body, pf);
+    layout.bodies[b].X_BC = pf.X_BC;
+    layout.bodies[b].moments = pf.moments;
+  }
+  assignMounts(model, layout);
+  placeBodies(model, layout);
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    const int parent = layout.bodies[b].parent;
+    (parent < 0 ? layout.roots : layout.bodies[parent].children).push_back(static_cast<int>(b));
+  }
+  addPairs(model, config, layout);
+  return layout;
+}
+
+std::vector<int> treeOrder(const MjLayout& layout) {
+  std::vector<int> order, stack(layout.roots.rbegin(), layout.roots.rend());
+  while (!stack.empty()) {
+    const int b = stack.back();
+    stack.pop_back();
+    order.push_back(b);
+    const std::vector<int>& c = layout.bodies[b].children;
+    stack.insert(stack.end(), c.rbegin(), c.rend());
+  }
+  return order;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,255 @@
+#include "core/physics/mujoco/mujoco_mjcf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <locale>
+#include <regex>
+#include <sstream>
+
+namespace graspsim {
+
+namespace {
+
+// A revolute limit at +-pi or beyond is no stop on that side (as in the other backends); MuJoCo's
+// hinge angle is unbounded, so that side's bound moves out of reach.
+constexpr double kNoStop = 1e6;  // [rad]
+
+// Joint limits: as stiff as MuJoCo's integrator safety allows (time constant 2 dt, critically
+// damped), and like the contacts nearly rigid (impedance 0.99).
+constexpr double kLimitImpedance = 0.99;
+// Contacts: impedance d of MuJoCo's soft constraints (flat over the penetration); README.md says
+// what it does to the spring.
+constexpr double kContactImpedance = 0.99;
+
+std::string geomLabel(const Body& body, int k) { return "geometry " + std::to_string(k) + " of body '" + body.name + "'"; }
+
+bool finitePositive(double v) { return std::isfinite(v) && v > 0; }
+
+// MuJoCo's size attribute of a primitive (half extents, radius, half length), after checking it.
+std::string primitiveSize(const Body& body, int k, const Shape& shape) {
+  std::ostringstream s;
+  s.precision(17);
+  s.imbue(std::locale::classic());
+  bool ok = true;
+  if (const auto* box = std::get_if<BoxShape>(&shape)) {
+    ok = box->size.allFinite() && box->size.minCoeff() > 0;
+    s << 0.5 * box->size.x() << " " << 0.5 * box->size.y() << " " << 0.5 * box->size.z();
+  } else if (const auto* sphere = std::get_if<SphereShape>(&shape)) {
+    ok = finitePositive(sphere->radius);
+    s << sphere->radius;
+  } else if (const auto* cyl = std::get_if<CylinderShape>(&shape)) {
+    ok = finitePositive(cyl->radius) && finitePositive(cyl->length);
+    s << cyl->radius << " " << 0.5 * cyl->length;
+  } else if (const auto* cap = std::get_if<CapsuleShape>(&shape)) {
+    ok = finitePositive(cap->radius) && std::isfinite(cap->length) && cap->length >= 0;
+    s << cap->radius << " " << 0.5 * cap->length;
+  }
+  if (!ok) throw InputError(body.geometries[k].loc, geomLabel(body, k) + ": the " + std::string(shapeName(shape)) +
+                                                        " needs finite sizes > 0 for the MuJoCo engine");
+  return s.str();
+}
+
+// Binary STL (little-endian floats): MuJoCo reads it from the virtual file system and collides
+// the mesh as its convex hull.
+std::string stlBytes(const TriMesh& mesh) {
+  std::string out(80, '\0');
+  auto put = [&](const void* p, size_t n) { out.append(static_cast<const char*>(p), n); };
+  const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
+  put(&count, 4);
+  for (const auto& t : mesh.triangles) {
+    float f[12] = {0, 0, 0};  // normal left 0: MuJoCo computes its own
+    for (int v = 0; v < 3; ++v)
+      for (int c = 0; c < 3; ++c) f[3 + 3 * v + c] = static_cast<float>(mesh.vertices[t[v]][c]);
+    put(f, sizeof f);
+    const std::uint16_t attribute = 0;
+    put(&attribute, 2);
+  }
+  return out;
+}
+
+class MjcfWriter {
+ public:
+  MjcfWriter(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout)
+      : model_(model), config_(config), layout_(layout) {
+    out_.precision(17);
+    out_.imbue(std::locale::classic());
+  }
+
+  Mjcf write() {
+    header();
+    assets();
+    out_ << "<worldbody>\n";
+    for (int b : layout_.roots) body(b);
+    out_ << "</worldbody>\n";
+    pairs();
+    out_ << "</mujoco>\n";
+    result_.xml = out_.str();
+    return std::move(result_);
+  }
+
+ private:
+  void header() {
+    const double dt = config_.dt;
+    // Contacts alive at once: a generous budget per rigid body; beyond it MuJoCo drops contacts
+    // and warns (the engine passes the warning on). Pyramid rows: 4 per contact, 1 per limit.
+    const long rigid = std::count_if(model_.bodies.begin(), model_.bodies.end(),
+                                     [](const Body& b) { return b.kind == BodyKind::Rigid; });
+    const long ncon = std::clamp<long>(16 * rigid, 100, 1000);
+    const long njmax = 4 * ncon + static_cast<long>(model_.joints.size());
+    out_ << "<mujoco model=\"graspsim\">\n"
+         << "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n"
+         << "<option timestep=\"" << dt << "\" iterations=\"" << config_.solver_iterations << "\" gravity=\""
+         << vec(model_.gravity) << "\" integrator=\"Euler\" solver=\"Newton\" cone=\"pyramidal\" impratio=\"1\">\n"
+         << "<flag multiccd=\"enable\"/>\n</option>\n"
+         << "<size nconmax=\"" << ncon << "\" njmax=\"" << njmax << "\"/>\n";
+  }
+
+  void assets() {
+    out_ << "<asset>\n";
+    for (size_t b = 0; b < model_.bodies.size(); ++b)
+      for (size_t k = 0; k < model_.bodies[b].geometries.size(); ++k) {
+        const Geometry& g = model_.bodies[b].geometries[k];
+        const auto* mesh = std::get_if<MeshShape>(&g.shape);
+        if (!mesh) continue;
+        const Body& body = model_.bodies[b];
+        if (!mesh->mesh || mesh->mesh->triangles.size() < 4)
+          throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": the mesh needs at least 4 triangles for the MuJoCo engine");
+        const std::string defect = findMeshDefect(*mesh->mesh);
+        if (!defect.empty()) throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": " + defect);
+        const std::string name = "m" + std::to_string(b) + "_" + std::to_string(k);
+        out_ << "<mesh name=\"" << name << "\" file=\"" << name << ".stl\"/>\n";
+        result_.meshes.push_back({name + ".stl", stlBytes(*mesh->mesh)});
+      }
+    out_ << "</asset>\n";
+  }
+
+  void body(int b) {
+    const MjBodyPlan& p = layout_.bodies[b];
+    out_ << "<body name=\"" << mjBodyName(b) << "\" " << placement(p.X_PC) << ">\n";
+    if (p.mount == MjMount::Free) out_ << "<freejoint name=\"f" << b << "\"/>\n";
+    if (p.mount == MjMount::Joint) joint(b);
+    inertial(b);
+    for (size_t k = 0; k < model_.bodies[b].geometries.size(); ++k) geom(b, static_cast<int>(k));
+    for (int child : p.children) body(child);
+    out_ << "</body>\n";
+  }
+
+  // The joint at the child's body origin (the joint frame at q = 0), axis_J, both in C.
+  void joint(int b) {
+    const MjBodyPlan& p = layout_.bodies[b];
+    const JointAttachment& a = layout_.articulation.joints[p.attachment];
+    const Joint& j = model_.joints[a.joint];
+    const Pose X_CB = p.X_BC.inverse();
+    const bool revolute = j.type == JointType::Revolute;
+    out_ << "<joint name=\"" << mjJointName(a.joint) << "\" type=\"" << (revolute ? "hinge" : "slide") << "\" pos=\""
+         << vec(X_CB.translation()) << "\" axis=\"" << vec(X_CB.linear() * a.axis_J) << "\"";
+    if (!std::isfinite(j.limits.lower) || !std::isfinite(j.limits.upper) || j.limits.lower > j.limits.upper)
+      throw InputError(j.loc, "joint '" + j.name + "' needs finite limits lower <= upper for the MuJoCo engine");
+    const bool free_below = revolute && j.limits.lower <= -kPi, free_above = revolute && j.limits.upper >= kPi;
+    if (free_below && free_above) {
+      out_ << " limited=\"false\"/>\n";
+      return;
+    }
+    out_ << " limited=\"true\" range=\"" << (free_below ? -kNoStop : j.limits.lower) << " "
+         << (free_above ? kNoStop : j.limits.upper) << "\" solref=\"" << 2 * config_.dt << " 1\" solimp=\""
+         << kLimitImpedance << " " << kLimitImpedance << " 0.001\"/>\n";
+  }
+
+  void inertial(int b) {
+    const Body& body = model_.bodies[b];
+    if (body.kind == BodyKind::Fixed) return;  // static: no mass needed
+    const bool rigid = body.kind == BodyKind::Rigid;
+    const Vec3 moments = rigid ? layout_.bodies[b].moments : Vec3::Constant(kKinematicInertia);
+    out_ << "<inertial pos=\"0 0 0\" mass=\"" << (rigid ? body.mass.mass : kKinematicMass) << "\" diaginertia=\""
+         << vec(moments) << "\"/>\n";
+  }
+
+  void geom(int b, int k) {
+    const Body& body = model_.bodies[b];
+    const Geometry& g = body.geometries[k];
+    if (!g.X_BG.matrix().allFinite())
+      throw InputError(g.loc, geomLabel(body, k) + " has a non-finite pose");
+    const Pose X_CG = layout_.bodies[b].X_BC.inverse() * g.X_BG;
+    out_ << "<geom name=\"" << mjGeomName(b, k) << "\" " << placement(X_CG) << " contype=\"0\" conaffinity=\"0\" ";
+    if (std::holds_alternative<MeshShape>(g.shape)) {
+      out_ << "type=\"mesh\" mesh=\"m" << b << "_" << k << "\"/>\n";
+      return;
+    }
+    out_ << "type=\"" << shapeName(g.shape) << "\" size=\"" << primitiveSize(body, k, g.shape) << "\"/>\n";
+  }
+
+  // Every pair graspsim lets collide, with its friction and the contact spring per unit effective
+  // mass as MuJoCo's direct reference (solref = -k/m_eff, -c/m_eff). margin = gap: points are
+  // made within the margin but are no constraint (and carry no force) until the bodies touch.
+  void pairs() {
+    out_ << "<contact>\n";
+    for (const MjPairPlan& p : layout_.pairs) {
+      const double m = p.spring.mass;
+      out_ << "<pair geom1=\"" << mjGeomName(p.body_a, p.geom_a) << "\" geom2=\"" << mjGeomName(p.body_b, p.geom_b)
+           << "\" condim=\"3\" friction=\"" << p.friction << " " << p.friction << " 0 0 0\" solref=\""
+           << -p.spring.stiffness / m << " " << -p.spring.damping / m << "\" solimp=\"" << kContactImpedance << " "
+           << kContactImpedance << " 0.001\" margin=\"" << config_.contact.margin << "\" gap=\"" << config_.contact.margin
+           << "\"/>\n";
+    }
+    out_ << "</contact>\n";
+  }
+
+  std::string vec(const Vec3& v) const {
+    std::ostringstream s;
+    s.precision(17);
+    s.imbue(std::locale::classic());
+    s << v.x() << " " << v.y() << " " << v.z();
+    return s.str();
+  }
+
+  std::string placement(const Pose& X) const {
+    const Quat q(X.linear());
+    std::ostringstream s;
+    s.precision(17);
+    s.imbue(std::locale::classic());
+    s << "pos=\"" << vec(X.translation()) << "\" quat=\"" << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << "\"";
+    return s.str();
+  }
+
+  const SceneModel& model_;
+  const PhysicsConfig& config_;
+  const MjLayout& layout_;
+  std::ostringstream out_;
+  Mjcf result_;
+};
+
+}  // namespace
+
+std::string mjBodyName(int body) { return "b" + std::to_string(body); }
+std::string mjGeomName(int body, int geom) { return "g" + std::to_string(body) + "_" + std::to_string(geom); }
+std::string mjJointName(int joint) { return "j" + std::to_string(joint); }
+
+Mjcf writeMjcf(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout) {
+  return MjcfWriter(model, config, layout).write();
+}
+
+std::string explainMjNames(const SceneModel& model, const std::string& text) {
+  static const std::regex name(R"(\b([bgmjf])(\d+)(?:_(\d+))?\b)");
+  std::string out;
+  auto last = text.cbegin();
+  for (std::sregex_iterator it(text.begin(), text.end(), name), end; it != end; ++it) {
+    const std::smatch& m = *it;
+    out.append(last, m[0].first);
+    out += m.str();
+    const char kind = m.str(1)[0];
+    const size_t i = std::stoul(m.str(2));
+    const bool sub = m[3].matched;
+    if ((kind == 'g' || kind == 'm') && sub && i < model.bodies.size() && std::stoul(m.str(3)) < model.bodies[i].geometries.size())
+      out += " (" + geomLabel(model.bodies[i], std::stoi(m.str(3))) + ")";
+    else if ((kind == 'b' || kind == 'f') && !sub && i < model.bodies.size())
+      out += " (body '" + model.bodies[i].name + "')";
+    else if (kind == 'j' && !sub && i < model.joints.size())
+      out += " (joint '" + model.joints[i].name + "')";
+    last = m[0].second;
+  }
+  out.append(last, text.cend());
+  return out;
+}
+
+}  // namespace graspsim
