@@ -152,7 +152,7 @@ class MjcfWriter {
       return;
     }
     out_ << " limited=\"true\" range=\"" << (free_below ? -kNoStop : j.limits.lower) << " "
-         << (free_above ? kNoStop : j.limits.upper) << "\" solref=\"" << 2 * config_.dt << " 1\" solimp=\""
+         << (free_above ? kNoStop : j.limits.upper) << "\" solreflimit=\"" << 2 * config_.dt << " 1\" solimplimit=\""
          << kLimitImpedance << " " << kLimitImpedance << " 0.001\"/>\n";
   }
 
