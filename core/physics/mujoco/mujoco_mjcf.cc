@@ -18,11 +18,21 @@ constexpr double kNoStop = 1e6;  // [rad]
 // Joint limits: as stiff as MuJoCo's integrator safety allows (time constant 2 dt, critically
 // damped), and like the contacts nearly rigid (impedance 0.99).
 constexpr double kLimitImpedance = 0.99;
-// Contacts: impedance d of MuJoCo's soft constraints (flat over the penetration); README.md says
-// what it does to the spring.
-constexpr double kContactImpedance = 0.99;
+// Contacts: MuJoCo's soft-constraint impedance d as a function of the penetration. Nearly rigid
+// (0.99) at the surface, where the constraint tracks the spring's reference dynamics and friction
+// sticks; softening to 0.3 at 1 mm and deeper, so that a deep overlap (a hand placed into an
+// object) is pushed out with bounded forces instead of the near-rigid solve's wedge forces.
+constexpr double kSurfaceImpedance = 0.99, kDeepImpedance = 0.3;
+constexpr double kImpedanceWidth = 0.001;  // [m]
+// Elliptic (circular) friction cones: MuJoCo's pyramid is the inscribed one, μN along its two
+// tangent axes but μN/√2 along the diagonals (README.md: a block on a diagonal slope slid at
+// tan θ = μ − 0.05 with it).
+constexpr const char* kFrictionCone = "elliptic";
 
-std::string geomLabel(const Body& body, int k) { return "geometry " + std::to_string(k) + " of body '" + body.name + "'"; }
+std::string geomLabel(const Body& body, int k) {
+  const std::string& name = body.geometries[k].name;
+  return "geometry " + (name.empty() ? std::to_string(k) : "'" + name + "'") + " of body '" + body.name + "'";
+}
 
 bool finitePositive(double v) { return std::isfinite(v) && v > 0; }
 
@@ -100,7 +110,7 @@ class MjcfWriter {
     out_ << "<mujoco model=\"graspsim\">\n"
          << "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n"
          << "<option timestep=\"" << dt << "\" iterations=\"" << config_.solver_iterations << "\" gravity=\""
-         << vec(model_.gravity) << "\" integrator=\"Euler\" solver=\"Newton\" cone=\"pyramidal\" impratio=\"1\">\n"
+         << vec(model_.gravity) << "\" integrator=\"Euler\" solver=\"Newton\" cone=\"" << kFrictionCone << "\" impratio=\"1\">\n"
          << "<flag multiccd=\"enable\"/>\n</option>\n"
          << "<size nconmax=\"" << ncon << "\" njmax=\"" << njmax << "\"/>\n";
   }
@@ -185,12 +195,15 @@ class MjcfWriter {
   void pairs() {
     out_ << "<contact>\n";
     for (const MjPairPlan& p : layout_.pairs) {
-      const double m = p.spring.mass;
+      // MuJoCo divides the direct stiffness by dmax^2 and the damping by dmax (dmax = solimp[1],
+      // here the deep value) and multiplies by the impedance d: these factors make the reference
+      // at the surface, where d = kSurfaceImpedance, exactly -k/m_eff r - c/m_eff v.
+      const double m = p.spring.mass, scale = kDeepImpedance / kSurfaceImpedance;
       out_ << "<pair geom1=\"" << mjGeomName(p.body_a, p.geom_a) << "\" geom2=\"" << mjGeomName(p.body_b, p.geom_b)
            << "\" condim=\"3\" friction=\"" << p.friction << " " << p.friction << " 0 0 0\" solref=\""
-           << -p.spring.stiffness / m << " " << -p.spring.damping / m << "\" solimp=\"" << kContactImpedance << " "
-           << kContactImpedance << " 0.001\" margin=\"" << config_.contact.margin << "\" gap=\"" << config_.contact.margin
-           << "\"/>\n";
+           << -p.spring.stiffness / m * scale * scale << " " << -p.spring.damping / m * scale << "\" solimp=\""
+           << kSurfaceImpedance << " " << kDeepImpedance << " " << kImpedanceWidth << "\" margin=\"" << config_.contact.margin
+           << "\" gap=\"" << config_.contact.margin << "\"/>\n";
     }
     out_ << "</contact>\n";
   }
