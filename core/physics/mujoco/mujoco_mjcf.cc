@@ -20,9 +20,9 @@ constexpr double kNoStop = 1e6;  // [rad]
 constexpr double kLimitImpedance = 0.99;
 // Contacts: MuJoCo's soft-constraint impedance d as a function of the penetration. Nearly rigid
 // (0.99) at the surface, where the constraint tracks the spring's reference dynamics and friction
-// sticks; softening to 0.3 at 1 mm and deeper, so that a deep overlap (a hand placed into an
+// sticks; softening to 0.5 at 1 mm and deeper, so that a deep overlap (a hand placed into an
 // object) is pushed out with bounded forces instead of the near-rigid solve's wedge forces.
-constexpr double kSurfaceImpedance = 0.99, kDeepImpedance = 0.3;
+constexpr double kSurfaceImpedance = 0.99, kDeepImpedance = 0.5;
 constexpr double kImpedanceWidth = 0.001;  // [m]
 // Elliptic (circular) friction cones: MuJoCo's pyramid is the inscribed one, μN along its two
 // tangent axes but μN/√2 along the diagonals (README.md: a block on a diagonal slope slid at
