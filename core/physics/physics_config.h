@@ -23,7 +23,7 @@ struct FailureBounds {
 };
 
 struct PhysicsConfig {
-  std::string engine = "bullet";  // "bullet" or "ode"
+  std::string engine = "bullet";  // a registered engine: "bullet", "mujoco" or "ode" (availableEngines())
   double dt = 0.0005;              // [s] physics step
   int solver_iterations = 50;
   ContactModelConfig contact;
