@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/kinematics/forward.h"
+
 namespace graspsim {
 
 namespace {
@@ -42,6 +44,15 @@ Articulation describeArticulation(const SceneModel& model) {
     }
   }
   return art;
+}
+
+std::vector<Pose> zeroConfigurationPoses(const SceneModel& model) {
+  SimState s = makeInitialState(model);
+  s.q.setZero();
+  forwardKinematics(model, s);
+  std::vector<Pose> X_WB(model.bodies.size());
+  for (size_t b = 0; b < model.bodies.size(); ++b) X_WB[b] = s.X_WF[model.bodies[b].frame];
+  return X_WB;
 }
 
 double jointPositionFromPoses(const SceneModel& model, const JointAttachment& a, const Pose& X_WP, const Pose& X_WC) {

@@ -34,6 +34,11 @@ struct Articulation {
 
 Articulation describeArticulation(const SceneModel& model);
 
+// Every body's pose with all joints at q = 0 (not clamped into their limits) and floating frames
+// at their declared poses: the configuration at which JointAttachment::X_PJ holds exactly, in
+// which engines place jointed bodies so that their joint position 0 is ours.
+std::vector<Pose> zeroConfigurationPoses(const SceneModel& model);
+
 // Joint position and velocity from the two bodies' world states (the inverse of forward
 // kinematics for one joint). Revolute angles are in (-pi, pi] relative to the zero position.
 double jointPositionFromPoses(const SceneModel& model, const JointAttachment& a, const Pose& X_WP, const Pose& X_WC);

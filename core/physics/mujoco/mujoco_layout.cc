@@ -2,23 +2,11 @@
 
 #include <cmath>
 
-#include "core/kinematics/forward.h"
 #include "core/physics/principal_frame.h"
 
 namespace graspsim {
 
 namespace {
-
-// Body poses with every joint at q = 0 (not clamped into limits): the configuration in which the
-// MJCF places nested bodies, so that MuJoCo's joint position 0 is graspsim's.
-std::vector<Pose> zeroConfigurationPoses(const SceneModel& model) {
-  SimState s = makeInitialState(model);
-  s.q.setZero();
-  forwardKinematics(model, s);
-  std::vector<Pose> X(model.bodies.size());
-  for (size_t b = 0; b < model.bodies.size(); ++b) X[b] = s.X_WF[model.bodies[b].frame];
-  return X;
-}
 
 void checkRigidMass(const Body& body, const PrincipalFrame& pf) {
   const bool mass_ok = std::isfinite(body.mass.mass) && body.mass.mass > 0;

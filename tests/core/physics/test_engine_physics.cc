@@ -44,6 +44,27 @@ TEST_P(EnginePhysics, RestingBoxStaysPut) {
   EXPECT_NEAR(normal, weight, 0.02 * weight);
 }
 
+TEST_P(EnginePhysics, ContactNormalsPointFromAToBAndTheForcesOnABallCarryItsWeight) {
+  EngineRig h(GetParam(), scene(std::string(kTable) + R"(
+    <body name="ball" kind="rigid" material="wood" density="700" pos="0 0 0.03"><geom type="sphere" radius="0.03"/></body>)"));
+  h.run(0.5);
+  const ContactList contacts = h.contacts();
+  ASSERT_FALSE(contacts.empty());
+  const int ball = h.body("ball");
+  Vec3 force_on_ball = Vec3::Zero();
+  for (const Contact& c : contacts) {
+    const Vec3 p_a = c.body_a == ball ? h.state("ball").X_WB.translation() : Vec3(0, 0, -0.05);
+    const Vec3 p_b = c.body_b == ball ? h.state("ball").X_WB.translation() : Vec3(0, 0, -0.05);
+    EXPECT_GT(c.n_W.dot(p_b - p_a), 0) << "normal must point from a to b";
+    EXPECT_NEAR(c.n_W.norm(), 1.0, 1e-12);
+    EXPECT_GE(c.depth, 0);
+    EXPECT_NEAR(c.friction_W.dot(c.n_W), 0, 1e-9);
+    force_on_ball += (c.body_b == ball ? 1.0 : -1.0) * c.force_on_b();
+  }
+  EXPECT_NEAR(force_on_ball.z(), h.weight("ball"), 0.01 * h.weight("ball"));
+  EXPECT_LT(force_on_ball.head<2>().norm(), 1e-6);
+}
+
 TEST_P(EnginePhysics, FreeFallMatchesBallisticWithFirstOrderErrorThatHalvesWithDt) {
   auto fallError = [&](double dt) {
     EngineRig h(GetParam(), scene(R"(<body name="ball" kind="rigid" density="1000" pos="0 0 1">

@@ -30,26 +30,6 @@ class MujocoBackend : public ::testing::Test {
   void SetUp() override { GRASPSIM_SKIP_UNLESS_ENGINE("mujoco"); }
 };
 
-TEST_F(MujocoBackend, ContactNormalsPointFromAToBAndForcesCarryTheWeight) {
-  Mujoco mj(scene(std::string(kTable) + R"(
-    <body name="ball" kind="rigid" material="wood" density="700" pos="0 0 0.03"><geom type="sphere" radius="0.03"/></body>)"));
-  mj.run(0.5);
-  const ContactList contacts = mj.contacts();
-  ASSERT_FALSE(contacts.empty());
-  Vec3 force_on_ball = Vec3::Zero();
-  for (const Contact& c : contacts) {
-    const Vec3 p_a = c.body_a == mj.body("ball") ? mj.state("ball").X_WB.translation() : Vec3(0, 0, -0.05);
-    const Vec3 p_b = c.body_b == mj.body("ball") ? mj.state("ball").X_WB.translation() : Vec3(0, 0, -0.05);
-    EXPECT_GT(c.n_W.dot(p_b - p_a), 0) << "normal must point from a to b";
-    EXPECT_NEAR(c.n_W.norm(), 1.0, 1e-12);
-    EXPECT_GE(c.depth, 0);
-    EXPECT_NEAR(c.friction_W.dot(c.n_W), 0, 1e-9);
-    force_on_ball += (c.body_b == mj.body("ball") ? 1.0 : -1.0) * c.force_on_b();
-  }
-  EXPECT_NEAR(force_on_ball.z(), mj.weight("ball"), 0.01 * mj.weight("ball"));
-  EXPECT_LT(force_on_ball.head<2>().norm(), 1e-6);
-}
-
 TEST_F(MujocoBackend, PointsWithinTheMarginCarryNoForce) {
   // Resting 0.5 mm above the table (within the 1 mm margin) in zero gravity: a point, no force.
   Mujoco mj(scene(std::string(test::kNoGravity) + kTable + R"(
