@@ -3,6 +3,7 @@
 // (bench/baselines/raw_hand.h) and by MuJoCo (bench/mujoco_reference.cc). Each side runs whole
 // episodes from a fresh build (the build is not timed); the sides alternate episode by episode and
 // ratios are taken per round, so drifting machine load hits all sides alike.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -185,6 +186,10 @@ void runHandRows(const Options& o, std::vector<Row>& rows) {
   } else {
     std::fprintf(stderr, "  %s\n", why.c_str());
   }
+  // graspsim's own MuJoCo backend against that raw MuJoCo, when both are there.
+  const std::vector<std::string> engines = availableEngines();
+  if (sides.size() == 5 && std::count(engines.begin(), engines.end(), "mujoco"))
+    sides.push_back({"graspsim mujoco", [&scene] { return std::make_unique<OursSide>(scene, "mujoco"); }, {}, {}});
   runRounds(o, scene, sides);
 
   const std::string what = ", SDH closing on a block";
@@ -196,7 +201,7 @@ void runHandRows(const Options& o, std::vector<Row>& rows) {
     std::fprintf(stderr, "  %-8s SDH grasp: raw %.1f us, ours %.1f us, ratio %.2f\n", e == 0 ? "bullet" : "ode",
                  rows[rows.size() - 2].value.median, rows.back().value.median, rows.back().ratio.median);
   }
-  if (sides.size() == 5) {
+  if (sides.size() >= 5) {
     const Side& mj = sides[4];
     for (int e = 0; e < 2; ++e) {
       const Side& ours = sides[2 * e + 1];
@@ -205,6 +210,13 @@ void runHandRows(const Options& o, std::vector<Row>& rows) {
       else rows.push_back({"engine", "graspsim ode vs MuJoCo" + what, "us/step", Stats::of(ours.us), "graspsim ode/MuJoCo", Stats::of(ratios(ours, mj)), note});
       std::fprintf(stderr, "  MuJoCo SDH grasp: %.1f us; %s/MuJoCo %.2f\n", Stats::of(mj.us).median, ours.name.c_str(), rows.back().ratio.median);
     }
+  }
+  if (sides.size() == 6) {
+    const Side &mj = sides[4], &ours = sides[5];
+    rows.push_back({"engine", ours.name + what, "us/step", Stats::of(ours.us), "ours/raw MuJoCo", Stats::of(ratios(ours, mj)),
+                    endNote(scene, mj) + "; " + endNote(scene, ours)});
+    std::fprintf(stderr, "  mujoco   SDH grasp: raw %.1f us, ours %.1f us, ratio %.2f\n", Stats::of(mj.us).median,
+                 rows.back().value.median, rows.back().ratio.median);
   }
 }
 
