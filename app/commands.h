@@ -4,8 +4,11 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "core/io/scene_xml.h"
 
 namespace graspsim {
 struct ObjectSource;
@@ -18,8 +21,14 @@ using Runner = std::function<int()>;
 // Where the bundled assets are (GRASPSIM_ASSETS overrides the build-time path).
 std::string assetDir();
 
-// --object NAME | --mesh FILE [--scale --density --material], shared by plan, trial and run.
+// --object NAME | --mesh FILE [--scale --density --material --allow-path], shared by plan and trial.
 void addObjectOptions(CLI::App* cmd, ObjectSource& object);
+
+// --allow-path DIR (repeatable): a directory that scene files may also include from and take
+// meshes from, beyond the top-level scene's own directory and the bundled assets.
+void addAllowPathOption(CLI::App* cmd, std::vector<std::string>& dirs);
+// How commands load the scene files named on their command line: `allowed` and assetDir() may be read.
+SceneLoadOptions sceneLoadOptions(const std::vector<std::string>& allowed);
 
 Runner addValidateCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);

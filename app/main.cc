@@ -13,6 +13,20 @@ std::string assetDir() {
   return GRASPSIM_ASSET_DIR;
 }
 
+void addAllowPathOption(CLI::App* cmd, std::vector<std::string>& dirs) {
+  cmd->add_option("--allow-path", dirs,
+                  "Directory that scene files may also include and take meshes from, beyond the scene's own "
+                  "directory and the bundled assets (repeatable; symlinks are resolved before the check)")
+      ->check(CLI::ExistingDirectory);
+}
+
+SceneLoadOptions sceneLoadOptions(const std::vector<std::string>& allowed) {
+  SceneLoadOptions options;
+  options.allowed_dirs.push_back(assetDir());
+  options.allowed_dirs.insert(options.allowed_dirs.end(), allowed.begin(), allowed.end());
+  return options;
+}
+
 }  // namespace graspsim::cli
 
 int main(int argc, char** argv) {

@@ -106,6 +106,7 @@ void addObjectOptions(CLI::App* cmd, ObjectSource& object) {
   cmd->add_option("--friction", object.friction, "Override the object's friction with everything (e.g. 0)");
   cmd->add_option("--grip-friction", object.grip_friction,
                   "Override the object's friction with the robot only (hand and arm; the table keeps its own)");
+  addAllowPathOption(cmd, object.allowed_dirs);
 }
 
 Runner addPlanCommand(CLI::App& app) {

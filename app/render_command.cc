@@ -18,6 +18,7 @@ namespace {
 
 struct RenderArgs {
   std::string scene, camera, out, depth, preset = "plain";
+  std::vector<std::string> allowed_dirs;
   int width = 0, height = 0;
 };
 
@@ -43,7 +44,7 @@ int runRender(const RenderArgs& a) {
   const render::RenderPreset preset = render::parseRenderPreset(a.preset);
   checkOutputFolder(a.out, "--out");
   if (!a.depth.empty()) checkOutputFolder(a.depth, "--depth");
-  SceneModelPtr model = loadScene(a.scene);
+  SceneModelPtr model = loadScene(a.scene, sceneLoadOptions(a.allowed_dirs));
   const SimState state = makeInitialState(*model);
   const render::CameraView view =
       render::cameraViewFromSensor(*model, state, chooseCamera(*model, a.camera), a.width, a.height);
@@ -82,6 +83,7 @@ Runner addRenderCommand(CLI::App& app) {
                                          "or report (shadows, anti-aliasing)")
       ->check(CLI::IsMember({"plain", "report"}))
       ->capture_default_str();
+  addAllowPathOption(cmd, a->allowed_dirs);
   return [a]() { return runRender(*a); };
 }
 

@@ -27,7 +27,7 @@ namespace {
 struct SimOptions {
   std::string scene, out, engine = "bullet";
   double duration = 1.0, dt = 0.0005, record_rate = 100, control_period = 0.001;
-  std::vector<std::string> set, move;
+  std::vector<std::string> set, move, allowed_dirs;
 };
 
 // "joint=value" pairs; errors name the option and the text.
@@ -90,7 +90,7 @@ JointRamp rampFor(const SceneModel& m, const SimState& initial, const std::map<i
 int runSim(const SimOptions& o) {
   namespace fs = std::filesystem;
   validateSimOptions(o);
-  SceneModelPtr model = loadScene(o.scene);
+  SceneModelPtr model = loadScene(o.scene, sceneLoadOptions(o.allowed_dirs));
   const SceneModel& m = *model;
 
   SimState initial = makeInitialState(m);
@@ -167,6 +167,7 @@ Runner addSimCommand(CLI::App& app) {
   cmd->add_option("--record-rate", o->record_rate, "Recorded frames per simulated second")->capture_default_str();
   cmd->add_option("--set", o->set, "Initial joint position JOINT=VALUE (repeatable)");
   cmd->add_option("--move", o->move, "Ramp joint to JOINT=VALUE during the run (repeatable; all arrive together)");
+  addAllowPathOption(cmd, o->allowed_dirs);
   return [o]() { return runSim(*o); };
 }
 

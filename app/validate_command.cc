@@ -44,9 +44,11 @@ Runner addValidateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "Load and check a scene file; print a summary, or every error as "
                                              "file:line: message (exit 2).");
   auto scene = std::make_shared<std::string>();
+  auto allowed = std::make_shared<std::vector<std::string>>();
   cmd->add_option("SCENE", *scene, "Scene XML file (see docs/scene-format.md)")->required();
-  return [scene]() {
-    SceneModelPtr model = loadScene(*scene);
+  addAllowPathOption(cmd, *allowed);
+  return [scene, allowed]() {
+    SceneModelPtr model = loadScene(*scene, sceneLoadOptions(*allowed));
     printSummary(*model, std::cout);
     return 0;
   };

@@ -17,7 +17,24 @@ add_library(graspsim_core STATIC ${GRASPSIM_CORE_SOURCES})
 target_include_directories(graspsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspsim_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE graspsim_warnings pugixml::pugixml assimp::assimp fcl yaml-cpp)
+  PRIVATE graspsim_warnings pugixml::pugixml fcl yaml-cpp)
+
+# graspsim_mesh_import: the only program that runs assimp, as a process of its own under limits
+# (io/mesh_import.h says why). Built beside the graspsim executable (bin/), where importMesh looks
+# first; programs elsewhere (the tests) find it at the path compiled into io/mesh_import.cc. It
+# shares only the pipe format (io/mesh_wire.cc) with core, and every target linking core gets it
+# built first.
+file(GLOB GRASPSIM_MESH_IMPORTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_importer/*.cc)
+add_executable(graspsim_mesh_import ${GRASPSIM_MESH_IMPORTER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_wire.cc)
+set_target_properties(graspsim_mesh_import PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_include_directories(graspsim_mesh_import PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(graspsim_mesh_import PRIVATE graspsim_warnings assimp::assimp pugixml::pugixml)
+add_dependencies(graspsim_core graspsim_mesh_import)
+set_property(SOURCE io/mesh_import.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             GRASPSIM_MESH_IMPORTER="$<TARGET_FILE:graspsim_mesh_import>")
+# The bundled assets are a directory scene files may always read from (io/scene_xml.h).
+set_property(SOURCE io/allowed_dirs.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
 
 # Physics engines: one library per engine, in its own folder, linking core and the engine PRIVATE
 # (engine headers never reach its users). Each registers itself with core's registry

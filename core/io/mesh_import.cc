@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <csignal>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
+#include "core/io/child_process.h"
+#include "core/io/mesh_wire.h"
 
 namespace graspsim {
 
@@ -16,6 +17,13 @@ namespace fs = std::filesystem;
 
 namespace {
 const std::array<const char*, 5> kAllowed = {".stl", ".obj", ".ply", ".off", ".dae"};
+constexpr uint32_t kMaxMessageBytes = 64u << 10;
+// The helper's exit status when memory ran out even for its message (mesh_importer/main.cc).
+constexpr int kHelperOutOfMemory = 3;
+
+// The wire's arrays land directly in TriMesh's.
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+static_assert(sizeof(std::array<int, 3>) == 3 * sizeof(int32_t), "a triangle must be three packed int32");
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
@@ -23,23 +31,10 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriMesh& out) {
-  const aiMatrix4x4 X = parent * node->mTransformation;
-  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
-    const int offset = static_cast<int>(out.vertices.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = X * mesh->mVertices[v];
-      out.vertices.emplace_back(p.x, p.y, p.z);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
-                               offset + static_cast<int>(face.mIndices[2])});
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], X, out);
+std::string seconds(double s) {
+  std::ostringstream out;
+  out << s << " s";
+  return out.str();
 }
 
 // Merge vertices with bit-identical coordinates; keeps first-seen order.
@@ -57,7 +52,83 @@ void weldIdenticalVertices(TriMesh& mesh) {
     for (int& k : t) k = (k >= 0 && k < static_cast<int>(remap.size())) ? remap[k] : k;
   mesh.vertices = std::move(unique);
 }
+
+// What the helper wrote: a mesh, or the problem it reported. `complete` is false when its output
+// ended early (it then died; its exit says how).
+struct Received {
+  TriMesh mesh;
+  std::string problem;
+  bool complete = false;
+};
+
+Received receive(ChildProcess& child, const MeshImportLimits& limits) {
+  Received r;
+  mesh_wire::Header h;
+  if (!child.read(&h, sizeof h)) return r;
+  r.complete = true;
+  if (h.magic != mesh_wire::kMagic) {
+    r.problem = "the mesh import helper sent something unreadable (a graspsim_mesh_import from another build?)";
+  } else if (h.status == static_cast<uint32_t>(mesh_wire::Status::Error)) {
+    r.problem.resize(std::min(h.message_bytes, kMaxMessageBytes));
+    r.complete = child.read(r.problem.data(), r.problem.size());
+  } else if (h.vertices > limits.max_vertices || h.triangles > limits.max_triangles) {
+    r.problem = "has " + std::to_string(h.triangles) + " triangles and " + std::to_string(h.vertices) +
+                " vertices, more than the limits " + std::to_string(limits.max_triangles) + " and " +
+                std::to_string(limits.max_vertices);
+  } else {
+    r.mesh.vertices.resize(h.vertices);
+    r.mesh.triangles.resize(h.triangles);
+    r.complete = child.read(r.mesh.vertices.data(), h.vertices * sizeof(Vec3)) &&
+                 child.read(r.mesh.triangles.data(), h.triangles * sizeof(r.mesh.triangles[0]));
+  }
+  return r;
+}
+
+// How the helper ended, when that is the problem; "" for a normal exit.
+std::string exitProblem(const ChildExit& e, const std::string& stderr_text, const MeshImportLimits& limits) {
+  std::string detail = stderr_text.substr(0, stderr_text.find('\n'));
+  if (!detail.empty()) detail = ": " + detail;
+  switch (e.how) {
+    case ChildExit::How::TimedOut:
+      return "mesh import took longer than " + seconds(limits.timeout_seconds) + " (stopped)";
+    case ChildExit::How::Signaled:
+      if (e.code == SIGXCPU) return "mesh import used more than " + seconds(limits.max_cpu_seconds) + " of CPU time (stopped)";
+      return "mesh import crashed (" + signalName(e.code) + ")" + detail;
+    case ChildExit::How::Exited:
+      if (e.code == kHelperOutOfMemory)
+        return "mesh import ran out of memory (limit " + std::to_string(limits.max_memory_mib) + " MiB)";
+      if (e.code != 0) return "mesh import failed (exit status " + std::to_string(e.code) + ")" + detail;
+  }
+  return {};
+}
+
+// The mesh as the helper process reads it; throws InputError through `fail`.
+template <class Fail>
+TriMesh importInHelper(const std::string& path, const MeshImportLimits& limits, Fail fail) {
+  ChildProcess child(meshImporterPath(),
+                     {path, std::to_string(limits.max_memory_mib), std::to_string(limits.max_cpu_seconds),
+                      std::to_string(limits.max_triangles), std::to_string(limits.max_vertices)},
+                     limits.timeout_seconds);
+  Received r = receive(child, limits);
+  const ChildExit end = child.wait();
+  if (auto problem = exitProblem(end, child.errorOutput(), limits); !problem.empty()) fail(problem);
+  if (!r.complete) fail("mesh import ended without a result");
+  if (!r.problem.empty()) fail(r.problem);
+  return std::move(r.mesh);
+}
+
 }  // namespace
+
+std::string meshImporterPath() {
+  static const std::string path = [] {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    const fs::path beside = self.parent_path() / "graspsim_mesh_import";
+    if (!ec && fs::is_regular_file(beside, ec)) return beside.string();
+    return std::string(GRASPSIM_MESH_IMPORTER);
+  }();
+  return path;
+}
 
 bool isAllowedMeshExtension(const std::string& path) {
   const std::string ext = lowerExtension(path);
@@ -71,27 +142,18 @@ std::string allowedMeshExtensions() {
 }
 
 TriMesh importMesh(const std::string& path, const SourceLoc& where, const MeshImportLimits& limits) {
-  auto fail = [&](const std::string& what) -> TriMesh { throw InputError(where, "mesh '" + path + "': " + what); };
+  auto fail = [&](const std::string& what) { throw InputError(where, "mesh '" + path + "': " + what); };
   if (!isAllowedMeshExtension(path))
-    return fail("unsupported format '" + lowerExtension(path) + "' (allowed: " + allowedMeshExtensions() + ")");
+    fail("unsupported format '" + lowerExtension(path) + "' (allowed: " + allowedMeshExtensions() + ")");
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return fail("no such file");
+  if (!fs::is_regular_file(path, ec)) fail("no such file");
   const auto size = fs::file_size(path, ec);
-  if (ec) return fail("cannot read file size");
-  if (size == 0) return fail("file is empty");
-  if (size > limits.max_file_bytes) return fail("file is larger than " + std::to_string(limits.max_file_bytes >> 20) + " MiB");
+  if (ec) fail("cannot read file size");
+  if (size == 0) fail("file is empty");
+  if (size > limits.max_file_bytes) fail("file is larger than " + std::to_string(limits.max_file_bytes >> 20) + " MiB");
 
-  Assimp::Importer importer;
-  // Triangulate polygons; keep everything else as written so our own checks see the real data.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
-  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    return fail(std::string("cannot be read: ") + importer.GetErrorString());
-  TriMesh mesh;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), mesh);
-  if (mesh.triangles.size() > limits.max_triangles)
-    return fail("has " + std::to_string(mesh.triangles.size()) + " triangles, more than the limit " +
-                std::to_string(limits.max_triangles));
-  if (auto defect = findMeshDefect(mesh); !defect.empty()) return fail(defect);
+  TriMesh mesh = importInHelper(path, limits, fail);
+  if (auto defect = findMeshDefect(mesh); !defect.empty()) fail(defect);
   weldIdenticalVertices(mesh);
   return mesh;
 }

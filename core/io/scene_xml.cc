@@ -1,5 +1,6 @@
 #include "core/io/scene_xml.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -7,6 +8,8 @@
 #include <sstream>
 
 #include "core/io/mesh_import.h"
+#include "core/io/utf8.h"
+#include "core/io/xml_document_checks.h"
 #include "core/io/xml_element.h"
 #include "core/scene/compile.h"
 
@@ -27,48 +30,49 @@ struct IncludeContext {
 struct OpenFile {
   std::string path;  // as shown in messages
   fs::path dir;
+  int base_depth = 0;  // depth of the <include> that brought it in (0: the top-level file)
   std::unique_ptr<LineIndex> lines;
   pugi::xml_document doc;
 };
 
+std::string mib(size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+// "invalid UTF-8 (byte 0xE9 at column 19)" for the first bad byte at `offset`.
+std::string invalidUtf8Message(const std::string& text, size_t offset) {
+  const size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos + 1 == 0
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[offset]));
+  return std::string(text[offset] == '\0' ? "a NUL byte" : std::string("invalid UTF-8 (byte ") + byte + ")") +
+         " at column " + std::to_string(offset - line_start + 1) + "; scene files must be UTF-8 text";
+}
+
 class SceneXmlReader {
  public:
-  SceneXmlReader(const SceneLoadOptions& options, SceneSpec& spec) : options_(options), spec_(spec) {}
+  // `top_dir`: the directory of the top-level file (or a string's base_dir), always readable.
+  SceneXmlReader(const SceneLoadOptions& options, SceneSpec& spec, const std::string& top_dir)
+      : options_(options), spec_(spec) {
+    dirs_.add(top_dir);
+    for (const auto& d : options.allowed_dirs) dirs_.add(d);
+  }
 
-  void readFile(const std::string& path, const SourceLoc& from, const IncludeContext& ctx) {
+  void readTopFile(const std::string& path) {
     std::error_code ec;
     fs::path canonical = fs::weakly_canonical(path, ec);
     if (ec) canonical = path;
-    for (const auto& open : stack_)
-      if (open == canonical.string()) {
-        diag_.error(from, "include cycle: '" + path + "' is already being read");
-        return;
-      }
-    if (static_cast<int>(stack_.size()) >= options_.max_include_depth) {
-      diag_.error(from, "includes nested deeper than " + std::to_string(options_.max_include_depth));
-      return;
-    }
-    if (!fs::is_regular_file(path, ec)) {
-      diag_.error(from, "cannot open scene file '" + path + "'");
-      return;
-    }
-    const auto size = fs::file_size(path, ec);
-    if (ec || size > options_.max_file_bytes) {
-      diag_.error(from, "scene file '" + path + "' is too large (limit " + std::to_string(options_.max_file_bytes >> 20) + " MiB)");
-      return;
-    }
-    std::ifstream in(path, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    stack_.push_back(canonical.string());
-    readText(text, path, fs::path(path).parent_path(), ctx);
-    stack_.pop_back();
+    readFile(path, canonical.string(), SourceLoc{path, 0}, {}, 0);
   }
 
-  void readText(const std::string& text, const std::string& name, const fs::path& dir, const IncludeContext& ctx) {
+  void readText(const std::string& text, const std::string& name, const fs::path& dir, const IncludeContext& ctx,
+                int base_depth) {
     auto file = std::make_unique<OpenFile>();
     file->path = name;
     file->dir = dir;
+    file->base_depth = base_depth;
     file->lines = std::make_unique<LineIndex>(text);
+    if (const size_t bad = findInvalidUtf8(text); bad != std::string::npos) {
+      diag_.error({name, file->lines->lineOf(static_cast<ptrdiff_t>(bad))}, invalidUtf8Message(text, bad));
+      return;
+    }
     // parse_doctype keeps a DOCTYPE as a node so we can refuse it; pugixml never expands custom
     // entities or fetches external ones, and we reject the document outright anyway.
     const unsigned flags = (pugi::parse_default | pugi::parse_doctype) & ~pugi::parse_pi;
@@ -84,6 +88,7 @@ class SceneXmlReader {
       }
     }
     pugi::xml_node root = file->doc.document_element();
+    if (!checkDocumentShape(root, base_depth, options_.max_element_depth, name, *file->lines, diag_)) return;
     files_.push_back(std::move(file));
     OpenFile& f = *files_.back();
     XmlElement el = element(f, root);
@@ -98,6 +103,49 @@ class SceneXmlReader {
   }
 
  private:
+  // `path` names the file in messages and anchors its relative paths; `source` is where it is
+  // read from: its canonical path (for includes checked against the allowed directories).
+  void readFile(const std::string& path, const std::string& source, const SourceLoc& from, const IncludeContext& ctx,
+                int base_depth) {
+    for (const auto& open : stack_)
+      if (open == source) {
+        diag_.error(from, "include cycle: '" + path + "' is already being read");
+        return;
+      }
+    if (static_cast<int>(stack_.size()) >= options_.max_include_depth) {
+      diag_.error(from, "includes nested deeper than " + std::to_string(options_.max_include_depth));
+      return;
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(source, ec)) {
+      diag_.error(from, "cannot open scene file '" + path + "'");
+      return;
+    }
+    const auto size = fs::file_size(source, ec);
+    if (ec || size > options_.max_file_bytes) {
+      diag_.error(from, "scene file '" + path + "' is too large (limit " + mib(options_.max_file_bytes) + ")");
+      return;
+    }
+    if ((total_bytes_ += size) > options_.max_total_bytes) {
+      diag_.error(from, "reading '" + path + "' takes the scene files of this load past " +
+                            mib(options_.max_total_bytes) + " in total (the limit); nothing more is included");
+      stopped_ = true;
+      return;
+    }
+    std::ifstream in(source, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    stack_.push_back(source);
+    readText(text, path, fs::path(path).parent_path(), ctx, base_depth);
+    stack_.pop_back();
+  }
+
+  // "include 'x' resolves to '/y', outside ...": why a path is refused.
+  std::string outsideMessage(const char* what, const std::string& path, const std::string& canonical) const {
+    return std::string(what) + " '" + path + "' resolves to '" + canonical +
+           "', outside the directories this scene may read from (" + dirs_.list() +
+           "); allow another with --allow-path DIR";
+  }
+
   XmlElement element(OpenFile& f, pugi::xml_node n) { return XmlElement(n, f.path, *f.lines, diag_); }
 
   // Children of <graspsim> or <device>.
@@ -150,8 +198,18 @@ class SceneXmlReader {
       inner.X = ctx.X * X;
     }
     el.finish();
-    if (file.empty()) return;
-    readFile((f.dir / file).lexically_normal().string(), el.loc(), inner);
+    if (file.empty() || stopped_) return;
+    const std::string path = (f.dir / file).lexically_normal().string();
+    if (++includes_ > options_.max_includes) {
+      el.error("including '" + path + "' goes past the " + std::to_string(options_.max_includes) +
+               " includes one scene load may follow (the limit); nothing more is included");
+      stopped_ = true;
+      return;
+    }
+    const AllowedDirs::Resolved resolved = dirs_.resolve(path);
+    if (resolved.verdict == AllowedDirs::Verdict::Missing) el.error("cannot open scene file '" + path + "'");
+    else if (resolved.verdict == AllowedDirs::Verdict::Outside) el.error(outsideMessage("include", path, resolved.canonical));
+    else readFile(path, resolved.canonical, el.loc(), inner, f.base_depth + depthInDocument(n));
   }
 
   void readDevice(OpenFile& f, pugi::xml_node n, const IncludeContext& ctx) {
@@ -343,11 +401,18 @@ class SceneXmlReader {
   }
 
   std::shared_ptr<const TriMesh> loadMesh(const std::string& path, const Vec3& scale, const SourceLoc& where) {
+    const AllowedDirs::Resolved resolved = dirs_.resolve(path);
+    if (resolved.verdict == AllowedDirs::Verdict::Outside) {
+      diag_.error(where, outsideMessage("mesh", path, resolved.canonical));
+      return nullptr;
+    }
+    // The file checked is the file read; a missing one goes on to importMesh, which says so.
+    const std::string& source = resolved.verdict == AllowedDirs::Verdict::Inside ? resolved.canonical : path;
     std::ostringstream key;
-    key << path << '|' << scale.x() << ' ' << scale.y() << ' ' << scale.z();
+    key << source << '|' << scale.x() << ' ' << scale.y() << ' ' << scale.z();
     if (auto it = mesh_cache_.find(key.str()); it != mesh_cache_.end()) return it->second;
     try {
-      TriMesh mesh = importMesh(path, where);
+      TriMesh mesh = importMesh(source, where, options_.mesh);
       mesh.scale(scale);
       auto shared = std::make_shared<const TriMesh>(std::move(mesh));
       mesh_cache_[key.str()] = shared;
@@ -468,6 +533,10 @@ class SceneXmlReader {
  private:
   const SceneLoadOptions& options_;
   SceneSpec& spec_;
+  AllowedDirs dirs_;
+  int includes_ = 0;        // <include> elements followed so far
+  size_t total_bytes_ = 0;  // XML bytes read so far
+  bool stopped_ = false;    // a load-wide limit was crossed: follow no more includes
   std::vector<std::string> stack_;  // canonical paths being read, for cycle detection
   std::vector<std::unique_ptr<OpenFile>> files_;
   std::map<std::string, std::shared_ptr<const TriMesh>> mesh_cache_;
@@ -479,8 +548,8 @@ SceneSpec loadSceneSpecFile(const std::string& path, const SceneLoadOptions& opt
   SceneSpec spec;
   addDefaultMaterials(spec);
   spec.source = path;
-  SceneXmlReader reader(options, spec);
-  reader.readFile(path, SourceLoc{path, 0}, {});
+  SceneXmlReader reader(options, spec, fs::path(path).parent_path().string());
+  reader.readTopFile(path);
   reader.diag_.throwIfAny();
   if (spec.name.empty()) spec.name = fs::path(path).stem().string();
   return spec;
@@ -491,8 +560,8 @@ SceneSpec loadSceneSpecString(const std::string& xml, const std::string& name, c
   SceneSpec spec;
   addDefaultMaterials(spec);
   spec.source = name;
-  SceneXmlReader reader(options, spec);
-  reader.readText(xml, name, base_dir, {});
+  SceneXmlReader reader(options, spec, base_dir);
+  reader.readText(xml, name, base_dir, {}, 0);
   reader.diag_.throwIfAny();
   if (spec.name.empty()) spec.name = name;
   return spec;

@@ -3,15 +3,27 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "core/io/allowed_dirs.h"
+#include "core/io/mesh_import.h"
 #include "core/scene/model.h"
 #include "core/scene/spec.h"
 
 namespace graspsim {
 
+// Bounds of one load, so that no scene file, however hostile, can crash graspsim or make it use
+// unbounded time and memory (docs/scene-format.md, "Limits").
 struct SceneLoadOptions {
   int max_include_depth = 32;
-  size_t max_file_bytes = 64u << 20;  // XML files larger than this are refused
+  int max_element_depth = 64;          // elements nested deeper, counted through includes, are refused
+  int max_includes = 1000;             // <include> elements followed in one load, all files together
+  size_t max_file_bytes = 64u << 20;   // one XML file larger than this is refused
+  size_t max_total_bytes = 64u << 20;  // nor may all XML files of one load together exceed this
+  // Where includes and meshes may resolve to (symlinks followed), besides the directory of the
+  // top-level file (of a string: its base_dir), which is always allowed.
+  std::vector<std::string> allowed_dirs = {bundledAssetDir()};
+  MeshImportLimits mesh;
 };
 
 // Parse only (names unresolved); the built-in materials are included.

@@ -66,7 +66,9 @@ void addObject(SceneSpec& spec, const json& meta, const std::vector<std::string>
   const std::string assets = !asset_dir.empty() ? asset_dir : fs::path(scene_file).parent_path().parent_path().string();
   const std::string file = (fs::path(assets) / "objects" / (name + ".xml")).string();
   if (!fs::exists(file)) return;  // the snapshots then show the scene without the object
-  const SceneSpec object_spec = loadSceneSpecFile(file);
+  SceneLoadOptions options;
+  options.allowed_dirs.push_back(assets);
+  const SceneSpec object_spec = loadSceneSpecFile(file, options);
   for (const auto& b : object_spec.bodies) spec.bodies.push_back(b);
 }
 
@@ -83,7 +85,9 @@ RecordedScene::RecordedScene(const json& header, const std::string& trial_dir, c
   std::vector<std::string> recorded;
   for (const auto& b : header.value("bodies", json::array())) recorded.push_back(b.value("name", std::string()));
 
-  SceneSpec spec = loadSceneSpecFile(file);
+  SceneLoadOptions options;  // the trial's scene includes the robot cell from the assets it ran with
+  if (!asset_dir.empty()) options.allowed_dirs.push_back(asset_dir);
+  SceneSpec spec = loadSceneSpecFile(file, options);
   addObject(spec, meta, recorded, file, asset_dir, trial_dir);
   model_ = compileScene(spec);
   render_model_ = std::make_unique<render::RenderModel>(*model_);

@@ -79,11 +79,19 @@ void overrideObjectFriction(SceneSpec& spec, const std::string& body_name, const
   for (auto& g : object.geometries) g.material.clear();
 }
 
+SceneLoadOptions objectSceneOptions(const std::string& asset_dir, const ObjectSource& source) {
+  SceneLoadOptions options;
+  options.allowed_dirs.push_back(asset_dir);
+  options.allowed_dirs.insert(options.allowed_dirs.end(), source.allowed_dirs.begin(), source.allowed_dirs.end());
+  return options;
+}
+
 }  // namespace
 
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
   Vec3 mesh_shift_out = Vec3::Zero();
-  SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml");
+  const SceneLoadOptions options = objectSceneOptions(asset_dir, source);
+  SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml", options);
   std::string body_name;
   if (source.mesh.empty()) {
     const auto names = databaseObjects(asset_dir);
@@ -92,7 +100,7 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
       for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
       throw InputError(SourceLoc{"--object", 0}, "no database object '" + source.name + "' (objects: " + list + ")");
     }
-    const SceneSpec object = loadSceneSpecFile(asset_dir + "/objects/" + source.name + ".xml");
+    const SceneSpec object = loadSceneSpecFile(asset_dir + "/objects/" + source.name + ".xml", options);
     for (const auto& b : object.bodies) spec.bodies.push_back(b);
     body_name = source.name;
   } else {
@@ -134,6 +142,18 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
 
 namespace graspsim {
 
+namespace {
+
+// The mesh file copied beside the scene file at `scene_path`; returns the copy's file name.
+std::string copyMeshBeside(const std::string& mesh, const std::string& scene_path) {
+  const fs::path copy = fs::path(scene_path).parent_path() / ("object_mesh" + fs::path(mesh).extension().string());
+  std::error_code ec;
+  if (!fs::equivalent(mesh, copy, ec)) fs::copy_file(mesh, copy, fs::copy_options::overwrite_existing);
+  return copy.filename().string();
+}
+
+}  // namespace
+
 void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path) {
   const std::string cell = fs::absolute(asset_dir + "/scenes/robot_cell.xml").string();
   std::ofstream out(path);
@@ -147,7 +167,7 @@ void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir
     const Vec3& t = scene.mesh_shift;
     out.precision(17);
     out << "  <body name=\"object\" kind=\"rigid\" material=\"" << s.material << "\" density=\"" << s.density
-        << "\">\n    <geom name=\"shell\" type=\"mesh\" file=\"" << fs::absolute(s.mesh).string() << "\" scale=\""
+        << "\">\n    <geom name=\"shell\" type=\"mesh\" file=\"" << copyMeshBeside(s.mesh, path) << "\" scale=\""
         << s.scale << "\" pos=\"" << t.x() << " " << t.y() << " " << t.z() << "\" color=\"0.95 0.35 0.05\"/>\n  </body>\n";
   }
   if (!std::isnan(s.friction) || !std::isnan(s.grip_friction))

@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/scene/model.h"
 
@@ -21,6 +22,9 @@ struct ObjectSource {
   // robot when `grip_friction` is given).
   double friction = std::numeric_limits<double>::quiet_NaN();
   double grip_friction = std::numeric_limits<double>::quiet_NaN();
+  // Directories the scene files (robot cell, object) may also read from, beyond the asset
+  // directory (--allow-path; SceneLoadOptions::allowed_dirs).
+  std::vector<std::string> allowed_dirs;
   std::string label() const;       // what to call it in messages and file names
 };
 
@@ -32,7 +36,9 @@ struct ObjectScene {
 };
 
 // A scene XML equivalent to the object scene (includes the robot cell and the object), so tools
-// that only read scene files (the report) can rebuild it.
+// that only read scene files (the report, the viewer) can rebuild it. A --mesh object's file is
+// copied beside it (object_mesh.EXT): the scene then reads only from its own directory and the
+// assets, which every scene load may.
 void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path);
 
 // Robot cell (assets/scenes/robot_cell.xml) + the object as a floating rigid body at the origin.

@@ -219,9 +219,10 @@ TEST(SceneXml, OpenMeshCannotGiveInertia) {
   // A single triangle: fine as fixed geometry, not as a rigid body's volume.
   const fs::path p = fs::temp_directory_path() / ("graspsim_open_" + std::to_string(::getpid()) + ".obj");
   std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  EXPECT_EQ(loadError(wrap("<body name='a' kind='fixed'><geom type='mesh' file='" + p.string() + "'/></body>")), "");
+  const std::string dir = p.parent_path().string();  // the scene may read there
+  EXPECT_EQ(loadError(wrap("<body name='a' kind='fixed'><geom type='mesh' file='" + p.string() + "'/></body>"), dir), "");
   const std::string err =
-      loadError(wrap("<body name='a' kind='rigid' density='10'>\n<geom type='mesh' file='" + p.string() + "'/></body>"));
+      loadError(wrap("<body name='a' kind='rigid' density='10'>\n<geom type='mesh' file='" + p.string() + "'/></body>"), dir);
   EXPECT_NE(err.find("is not closed"), std::string::npos) << err;
   fs::remove(p);
 }

@@ -1,0 +1,55 @@
+// A helper program run as a process of its own, so that whatever it does (crash, run out of
+// memory, hang) cannot take graspsim down. Started with posix_spawn, which is safe in a
+// multithreaded process (fork without exec is not: the child may only call async-signal-safe
+// functions, and a lock held by another thread at the fork stays locked in it forever). Its
+// stdout is read through a pipe against a wall-clock deadline; its stderr is kept (the first few
+// KB) for messages.
+#pragma once
+
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace graspsim {
+
+struct ChildExit {
+  enum class How { Exited, Signaled, TimedOut };
+  How how = How::Exited;
+  int code = 0;  // Exited: the exit status; Signaled: the signal number
+};
+
+// "SIGSEGV" for SIGSEGV, "signal 77" for a number without a name.
+std::string signalName(int signal);
+
+class ChildProcess {
+ public:
+  // Starts `exe` with `args` as argv[1..], stdin from /dev/null. The deadline starts now.
+  // Throws std::runtime_error when the program cannot be started.
+  ChildProcess(const std::string& exe, const std::vector<std::string>& args, double timeout_seconds);
+  ~ChildProcess();  // a child still running is killed and reaped
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  // Reads exactly `n` bytes of the child's stdout; false at the end of its output or past the
+  // deadline.
+  bool read(void* data, size_t n);
+  // Waits for the child to end, killing it once the deadline has passed, and says how it ended.
+  ChildExit wait();
+  // The start of what the child wrote to stderr.
+  const std::string& errorOutput() const { return stderr_; }
+
+ private:
+  // Waits up to the deadline for either pipe; drains stderr. False past the deadline.
+  bool waitForOutput();
+  void drainStderr();
+  int remainingMs() const;
+
+  pid_t pid_ = -1;
+  int out_ = -1, err_ = -1;  // read ends of the child's stdout and stderr
+  double deadline_ = 0;      // [s] on the steady clock
+  bool timed_out_ = false;
+  bool reaped_ = false;
+  std::string stderr_;
+};
+
+}  // namespace graspsim

@@ -1,0 +1,40 @@
+#include "core/io/mesh_wire.h"
+
+#include <cerrno>
+#include <unistd.h>
+
+namespace graspsim::mesh_wire {
+
+namespace {
+
+bool writeAll(int fd, const void* data, size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::write(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<size_t>(k);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool writeMesh(int fd, const FlatMesh& mesh) {
+  Header h;
+  h.status = static_cast<uint32_t>(Status::Mesh);
+  h.vertices = mesh.xyz.size() / 3;
+  h.triangles = mesh.triangles.size() / 3;
+  return writeAll(fd, &h, sizeof h) && writeAll(fd, mesh.xyz.data(), mesh.xyz.size() * sizeof(double)) &&
+         writeAll(fd, mesh.triangles.data(), mesh.triangles.size() * sizeof(int32_t));
+}
+
+bool writeError(int fd, const std::string& message) {
+  Header h;
+  h.status = static_cast<uint32_t>(Status::Error);
+  h.message_bytes = static_cast<uint32_t>(message.size());
+  return writeAll(fd, &h, sizeof h) && writeAll(fd, message.data(), message.size());
+}
+
+}  // namespace graspsim::mesh_wire
