@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
@@ -33,6 +34,16 @@ void makePipe(int fds[2]) {
   if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
 }
 
+// environ plus those of `extra` whose name is not set yet.
+std::vector<char*> environmentWith(const std::vector<std::string>& extra) {
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) env.push_back(*e);
+  for (const auto& kv : extra)
+    if (!std::getenv(kv.substr(0, kv.find('=')).c_str())) env.push_back(const_cast<char*>(kv.c_str()));
+  env.push_back(nullptr);
+  return env;
+}
+
 }  // namespace
 
 std::string signalName(int signal) {
@@ -40,7 +51,8 @@ std::string signalName(int signal) {
   return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(signal);
 }
 
-ChildProcess::ChildProcess(const std::string& exe, const std::vector<std::string>& args, double timeout_seconds)
+ChildProcess::ChildProcess(const std::string& exe, const std::vector<std::string>& args, double timeout_seconds,
+                           const std::vector<std::string>& extra_env)
     : deadline_(steadyNow() + timeout_seconds) {
   int out[2], err[2];
   makePipe(out);
@@ -58,7 +70,19 @@ ChildProcess::ChildProcess(const std::string& exe, const std::vector<std::string
   std::vector<char*> argv{const_cast<char*>(exe.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  const int rc = ::posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  // Every signal at its default action and none blocked, whatever this process set: the child's
+  // limits rely on SIGXCPU and SIGSEGV ending it.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none, all;
+  sigemptyset(&none);
+  sigfillset(&all);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setsigdefault(&attr, &all);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  std::vector<char*> env = environmentWith(extra_env);
+  const int rc = ::posix_spawn(&pid_, exe.c_str(), &actions, &attr, argv.data(), env.data());
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&actions);
   ::close(out[1]), ::close(err[1]);
   out_ = out[0], err_ = err[0];

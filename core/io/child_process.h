@@ -23,9 +23,11 @@ std::string signalName(int signal);
 
 class ChildProcess {
  public:
-  // Starts `exe` with `args` as argv[1..], stdin from /dev/null. The deadline starts now.
+  // Starts `exe` with `args` as argv[1..], stdin from /dev/null, this process's environment plus
+  // `extra_env` ("NAME=value"; a NAME already set keeps its value). The deadline starts now.
   // Throws std::runtime_error when the program cannot be started.
-  ChildProcess(const std::string& exe, const std::vector<std::string>& args, double timeout_seconds);
+  ChildProcess(const std::string& exe, const std::vector<std::string>& args, double timeout_seconds,
+               const std::vector<std::string>& extra_env = {});
   ~ChildProcess();  // a child still running is killed and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

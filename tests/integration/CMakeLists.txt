@@ -32,6 +32,30 @@ add_test(NAME cli.validate_rejects.include_cycle
 bad_scene(doctype_entity 2 "DOCTYPE")
 bad_scene(broken_mesh 3 "broken_mesh.stl.*not finite")
 
+# Hostile input: refused with exit 2 and one message naming file and line (docs/scene-format.md,
+# "Limits"), where graspsim crashed, hung or read outside the scene's directories before.
+bad_scene(duplicate_attribute 2 "<body> gives attribute 'density' more than once")
+bad_scene(invalid_utf8 3 "invalid UTF-8 \\(byte 0xE9\\) at column 18")
+bad_scene(deep_nesting 65 "nested 65 elements deep .*more than the limit 64")
+bad_scene(include_outside 2 "include '/etc/passwd' resolves to '/etc/passwd', outside the directories")
+bad_scene(mesh_outside 3 "mesh '.*wedge_mm.stl' resolves to '.*', outside the directories .*--allow-path")
+add_test(NAME cli.validate_rejects.include_bomb
+         COMMAND ${EXPECT} 2 "include_bomb/l[0-9].xml:[0-9]+: including '.*' goes past the 1000 includes" --
+                 $<TARGET_FILE:graspsim> validate ${BAD}/include_bomb/l0.xml)
+set_tests_properties(cli.validate_rejects.include_bomb PROPERTIES TIMEOUT 60)
+set(MESHES ${CMAKE_CURRENT_SOURCE_DIR}/meshes)
+add_test(NAME cli.validate_allow_path
+         COMMAND ${EXPECT} 0 "OK" -- $<TARGET_FILE:graspsim> validate ${BAD}/mesh_outside.xml --allow-path ${MESHES})
+add_test(NAME cli.validate_rejects.mesh_off_overclaim
+         COMMAND ${EXPECT} 2 "mesh_off_overclaim.xml:3: mesh '.*off_overclaim.off': OFF header declares 8 vertices and 12 faces" --
+                 $<TARGET_FILE:graspsim> validate ${BAD}/mesh_off_overclaim.xml --allow-path ${MESHES})
+add_test(NAME cli.validate_rejects.mesh_collada_cycle
+         COMMAND ${EXPECT} 2 "mesh_collada_cycle.xml:3: mesh '.*': Collada node 'self' instances itself" --
+                 $<TARGET_FILE:graspsim> validate ${BAD}/mesh_collada_cycle.xml --allow-path ${MESHES})
+add_test(NAME cli.plan_rejects_hostile_mesh
+         COMMAND ${EXPECT} 2 "--mesh: mesh '.*off_overclaim.off': OFF header declares" -- $<TARGET_FILE:graspsim> plan
+                 --mesh ${MESHES}/off_overclaim.off --out ${CMAKE_BINARY_DIR}/artifacts/plan_overclaim.json)
+
 add_test(NAME cli.validate_missing_file COMMAND ${EXPECT} 2 "cannot open scene file" -- $<TARGET_FILE:graspsim> validate /nonexistent/scene.xml)
 add_test(NAME cli.usage_error COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> validate)
 add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim> --help)

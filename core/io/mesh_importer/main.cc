@@ -26,6 +26,7 @@ using namespace graspsim;
 
 constexpr int kOutOfMemory = 3;
 constexpr int kUsage = 2;
+constexpr rlim_t kStackBytes = 8u << 20;
 
 struct Args {
   std::string file;
@@ -39,14 +40,17 @@ bool parseCount(const char* text, uint64_t& out) {
 }
 
 // Address space (so allocation fails cleanly instead of the machine swapping), CPU time (SIGXCPU
-// ends a loop) and no core files from a crash.
+// ends a loop), a stack of the usual 8 MiB whatever graspsim runs with (so runaway recursion in
+// assimp ends the same way everywhere), and no core files from a crash.
 void limitThisProcess(const Args& a) {
   const rlim_t bytes = static_cast<rlim_t>(a.max_memory_mib) << 20;
   const rlimit memory{bytes, bytes};
   const rlimit cpu{static_cast<rlim_t>(a.max_cpu_seconds), static_cast<rlim_t>(a.max_cpu_seconds + 1)};
+  const rlimit stack{kStackBytes, kStackBytes};
   const rlimit core{0, 0};
   setrlimit(RLIMIT_AS, &memory);
   setrlimit(RLIMIT_CPU, &cpu);
+  setrlimit(RLIMIT_STACK, &stack);
   setrlimit(RLIMIT_CORE, &core);
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/io/scene_xml.h"
 #include "core/scene/state.h"
+#include "tests/core/io/temp_dir.h"
 
 namespace graspsim {
 namespace {
@@ -117,23 +118,7 @@ TEST(SceneXml, ReportsAllErrorsOfAFileAtOnce) {
   EXPECT_NE(err.find("test.xml:4:"), std::string::npos) << err;
 }
 
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("graspsim_xml_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
-};
-
+using test::TempDir;
 using SceneXmlFiles = TempDir;
 
 TEST_F(SceneXmlFiles, IncludeAttachesAndOffsets) {

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
 
 #include "core/common/error.h"
+#include "core/io/scene_xml.h"
 #include "grasp/trial/object_scene.h"
 
 namespace graspsim {
@@ -80,6 +83,29 @@ TEST(ObjectScene, UnknownObjectListsTheDatabase) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("block"), std::string::npos) << e.what();
   }
+}
+
+TEST(ObjectScene, AMeshTrialsSceneFileReadsOnlyBesideItselfAndFromTheAssets) {
+  // A --mesh file may be anywhere; the scene file written for the trial (read back by the report
+  // and the viewer with the default allowed directories) must not point there.
+  namespace fs = std::filesystem;
+  const fs::path elsewhere = fs::temp_directory_path() / ("graspsim_mesh_src_" + std::to_string(::getpid()));
+  const fs::path trial_dir = fs::temp_directory_path() / ("graspsim_mesh_trial_" + std::to_string(::getpid()));
+  fs::create_directories(elsewhere);
+  fs::create_directories(trial_dir);
+  fs::copy_file(fs::path(GRASPSIM_ASSET_DIR) / "objects/block.obj", elsewhere / "block.obj",
+                fs::copy_options::overwrite_existing);
+  ObjectSource mesh;
+  mesh.mesh = (elsewhere / "block.obj").string();
+  const ObjectScene built = buildObjectScene(GRASPSIM_ASSET_DIR, mesh);
+  writeObjectSceneFile(built, GRASPSIM_ASSET_DIR, (trial_dir / "scene.xml").string());
+  EXPECT_TRUE(fs::is_regular_file(trial_dir / "object_mesh.obj"));
+  const SceneModelPtr reread = loadScene((trial_dir / "scene.xml").string());
+  const Body& a = built.model->bodies[built.object_body];
+  const Body& b = reread->bodies[reread->body("object")];
+  EXPECT_NEAR(b.mass.mass, a.mass.mass, 1e-12 * a.mass.mass);
+  fs::remove_all(elsewhere);
+  fs::remove_all(trial_dir);
 }
 
 }  // namespace

@@ -1,0 +1,10 @@
+<graspsim>
+  <include file="l1.xml"/>
+  <include file="l1.xml"/>
+  <include file="l1.xml"/>
+  <include file="l1.xml"/>
+  <include file="l1.xml"/>
+  <include file="l1.xml"/>
+  <include file="l1.xml"/>
+  <include file="l1.xml"/>
+</graspsim>

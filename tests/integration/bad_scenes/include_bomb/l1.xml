@@ -1,0 +1,10 @@
+<graspsim>
+  <include file="l2.xml"/>
+  <include file="l2.xml"/>
+  <include file="l2.xml"/>
+  <include file="l2.xml"/>
+  <include file="l2.xml"/>
+  <include file="l2.xml"/>
+  <include file="l2.xml"/>
+  <include file="l2.xml"/>
+</graspsim>

@@ -1,0 +1,10 @@
+<graspsim>
+  <include file="l3.xml"/>
+  <include file="l3.xml"/>
+  <include file="l3.xml"/>
+  <include file="l3.xml"/>
+  <include file="l3.xml"/>
+  <include file="l3.xml"/>
+  <include file="l3.xml"/>
+  <include file="l3.xml"/>
+</graspsim>

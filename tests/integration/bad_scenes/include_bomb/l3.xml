@@ -1,0 +1,10 @@
+<graspsim>
+  <include file="l4.xml"/>
+  <include file="l4.xml"/>
+  <include file="l4.xml"/>
+  <include file="l4.xml"/>
+  <include file="l4.xml"/>
+  <include file="l4.xml"/>
+  <include file="l4.xml"/>
+  <include file="l4.xml"/>
+</graspsim>

@@ -1,0 +1,10 @@
+<graspsim>
+  <include file="l5.xml"/>
+  <include file="l5.xml"/>
+  <include file="l5.xml"/>
+  <include file="l5.xml"/>
+  <include file="l5.xml"/>
+  <include file="l5.xml"/>
+  <include file="l5.xml"/>
+  <include file="l5.xml"/>
+</graspsim>

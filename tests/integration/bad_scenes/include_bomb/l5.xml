@@ -1,0 +1,10 @@
+<graspsim>
+  <include file="l6.xml"/>
+  <include file="l6.xml"/>
+  <include file="l6.xml"/>
+  <include file="l6.xml"/>
+  <include file="l6.xml"/>
+  <include file="l6.xml"/>
+  <include file="l6.xml"/>
+  <include file="l6.xml"/>
+</graspsim>

@@ -1,0 +1,10 @@
+<graspsim>
+  <include file="l7.xml"/>
+  <include file="l7.xml"/>
+  <include file="l7.xml"/>
+  <include file="l7.xml"/>
+  <include file="l7.xml"/>
+  <include file="l7.xml"/>
+  <include file="l7.xml"/>
+  <include file="l7.xml"/>
+</graspsim>

@@ -1,0 +1,3 @@
+<graspsim>
+  <include file="/etc/passwd"/>
+</graspsim>
