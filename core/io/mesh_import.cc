@@ -96,6 +96,8 @@ std::string exitProblem(const ChildExit& e, const std::string& stderr_text, cons
     case ChildExit::How::TimedOut:
       return "mesh import took longer than " + seconds(limits.timeout_seconds) + " (stopped)";
     case ChildExit::How::Signaled:
+      // graspsim stopped reading on purpose (the result was complete, or already refused).
+      if (e.code == SIGPIPE) return {};
       if (e.code == SIGXCPU) return "mesh import used more than " + seconds(limits.max_cpu_seconds) + " of CPU time (stopped)";
       return "mesh import crashed (" + signalName(e.code) + ")" + detail;
     case ChildExit::How::Exited:
