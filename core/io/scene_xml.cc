@@ -1,6 +1,5 @@
 #include "core/io/scene_xml.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -35,15 +34,9 @@ struct OpenFile {
   pugi::xml_document doc;
 };
 
-std::string mib(size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
-
-// "invalid UTF-8 (byte 0xE9 at column 19)" for the first bad byte at `offset`.
-std::string invalidUtf8Message(const std::string& text, size_t offset) {
-  const size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos + 1 == 0
-  char byte[8];
-  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[offset]));
-  return std::string(text[offset] == '\0' ? "a NUL byte" : std::string("invalid UTF-8 (byte ") + byte + ")") +
-         " at column " + std::to_string(offset - line_start + 1) + "; scene files must be UTF-8 text";
+// "64 MiB", or "1000 bytes" for a limit that is no whole number of MiB.
+std::string mib(size_t bytes) {
+  return bytes % (1u << 20) == 0 ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
 }
 
 class SceneXmlReader {
@@ -70,7 +63,7 @@ class SceneXmlReader {
     file->base_depth = base_depth;
     file->lines = std::make_unique<LineIndex>(text);
     if (const size_t bad = findInvalidUtf8(text); bad != std::string::npos) {
-      diag_.error({name, file->lines->lineOf(static_cast<ptrdiff_t>(bad))}, invalidUtf8Message(text, bad));
+      diag_.error({name, file->lines->lineOf(static_cast<ptrdiff_t>(bad))}, describeInvalidUtf8(text, bad));
       return;
     }
     // parse_doctype keeps a DOCTYPE as a node so we can refuse it; pugixml never expands custom

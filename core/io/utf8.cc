@@ -1,5 +1,7 @@
 #include "core/io/utf8.h"
 
+#include <cstdio>
+
 namespace graspsim {
 
 namespace {
@@ -33,6 +35,14 @@ size_t findInvalidUtf8(std::string_view text) {
     i += n;
   }
   return std::string_view::npos;
+}
+
+std::string describeInvalidUtf8(std::string_view text, size_t offset) {
+  const size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos + 1 == 0
+  const auto byte = static_cast<unsigned char>(text[offset]);
+  char what[32];
+  std::snprintf(what, sizeof what, byte == 0 ? "a NUL byte" : "invalid UTF-8 (byte 0x%02X)", byte);
+  return std::string(what) + " at column " + std::to_string(offset - line_start + 1) + "; scene files must be UTF-8 text";
 }
 
 }  // namespace graspsim
