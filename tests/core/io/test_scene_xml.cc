@@ -6,6 +6,7 @@
 
 #include "core/io/scene_xml.h"
 #include "core/scene/state.h"
+#include "tests/core/io/temp_dir.h"
 
 namespace graspsim {
 namespace {
@@ -117,23 +118,7 @@ TEST(SceneXml, ReportsAllErrorsOfAFileAtOnce) {
   EXPECT_NE(err.find("test.xml:4:"), std::string::npos) << err;
 }
 
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("graspsim_xml_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
-};
-
+using test::TempDir;
 using SceneXmlFiles = TempDir;
 
 TEST_F(SceneXmlFiles, IncludeAttachesAndOffsets) {
@@ -219,9 +204,10 @@ TEST(SceneXml, OpenMeshCannotGiveInertia) {
   // A single triangle: fine as fixed geometry, not as a rigid body's volume.
   const fs::path p = fs::temp_directory_path() / ("graspsim_open_" + std::to_string(::getpid()) + ".obj");
   std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  EXPECT_EQ(loadError(wrap("<body name='a' kind='fixed'><geom type='mesh' file='" + p.string() + "'/></body>")), "");
+  const std::string dir = p.parent_path().string();  // the scene may read there
+  EXPECT_EQ(loadError(wrap("<body name='a' kind='fixed'><geom type='mesh' file='" + p.string() + "'/></body>"), dir), "");
   const std::string err =
-      loadError(wrap("<body name='a' kind='rigid' density='10'>\n<geom type='mesh' file='" + p.string() + "'/></body>"));
+      loadError(wrap("<body name='a' kind='rigid' density='10'>\n<geom type='mesh' file='" + p.string() + "'/></body>"), dir);
   EXPECT_NE(err.find("is not closed"), std::string::npos) << err;
   fs::remove(p);
 }
