@@ -19,6 +19,9 @@ ENGINES = {  # backend folder -> the engine library's include prefixes
     "mujoco": ("mujoco/",),
 }
 SOURCE_SUFFIXES = {".h", ".hpp", ".cc", ".cpp"}
+# The fixture tree's files end in .fixture (e.g. uses_grasp.cc.fixture), so tools that scan the
+# real sources for forbidden includes do not trip over its planted violations.
+FIXTURE_SUFFIX = ".fixture"
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 
 
@@ -44,13 +47,18 @@ def violations(root, rel, included):
             yield f"includes backend file {included}: engines are leaves, reached through the engine registry"
 
 
+def is_source(p):
+    name = p.name[: -len(FIXTURE_SUFFIX)] if p.name.endswith(FIXTURE_SUFFIX) else p.name
+    return pathlib.Path(name).suffix in SOURCE_SUFFIXES
+
+
 def source_files(root):
     fixture = root / "tests" / "layering" / "fixture"  # this checker's own test tree, full of violations
     for top in LAYERS + ["bench", "tests", "python"]:
         base = root / top
         if base.is_dir():
             for p in sorted(base.rglob("*")):
-                if p.suffix in SOURCE_SUFFIXES and p.is_file() and fixture not in p.parents:
+                if is_source(p) and p.is_file() and fixture not in p.parents:
                     yield p
 
 
