@@ -55,17 +55,6 @@ BodyState nanState() {
   return s;
 }
 
-// Poses of every body at q = 0 (not clamped into limits) with floating frames at their declared
-// poses: the configuration joints are created in.
-std::vector<Pose> zeroConfiguration(const SceneModel& model) {
-  SimState s = makeInitialState(model);
-  s.q.setZero();
-  forwardKinematics(model, s);
-  std::vector<Pose> X(model.bodies.size());
-  for (size_t b = 0; b < model.bodies.size(); ++b) X[b] = s.X_WF[model.bodies[b].frame];
-  return X;
-}
-
 // Category bits: rigid geoms collide with everything, the others only with rigid geoms.
 constexpr unsigned long kRigidBit = 1, kStaticBit = 2;
 
@@ -101,7 +90,7 @@ OdeEngine::OdeEngine(SceneModelPtr model, const PhysicsConfig& config)
 void OdeEngine::build() {
   ode_.create();
   configureWorld();
-  const std::vector<Pose> X_WB_zero = zeroConfiguration(model());
+  const std::vector<Pose> X_WB_zero = zeroConfigurationPoses(model());
   createBodies(X_WB_zero);
   std::vector<dBodyID> ids;
   for (const OdeBody& b : bodies_) ids.push_back(b.id);
