@@ -30,8 +30,9 @@ const std::vector<std::pair<const char*, double PhaseTimes::*>>& phaseFields() {
 
 json resultToJson(const TrialResult& r) {
   json metrics{{"f2d", r.f2d}, {"slip", r.slip}, {"lift", r.lift}};
+  const json quality = qualityToJson(r.quality);
   if (r.quality)  // the after-hold quality, repeated among the metrics for tables and plots
-    for (const char* k : {"force_closure", "epsilon", "f", "t", "volume"}) metrics[k] = qualityToJson(r.quality)[k];
+    for (const char* k : {"force_closure", "epsilon", "f", "t", "volume"}) metrics[k] = quality[k];
   json j{{"format_version", kResultFormatVersion},
          {"trial", r.trial},
          {"object", r.object},
@@ -44,7 +45,7 @@ json resultToJson(const TrialResult& r) {
          {"detail", r.detail},
          {"metrics", metrics},
          {"quality_before_lift", qualityToJson(r.quality_before_lift)},
-         {"quality", qualityToJson(r.quality)},
+         {"quality", quality},
          {"instants", {{"first_touch", r.instants.first_touch}, {"grasp", r.instants.grasp},
                        {"after_lift", r.instants.after_lift}}},
          {"simulated_time", r.simulated_time},

@@ -57,7 +57,8 @@ TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, cons
   const BodySet hand_set = BodySet::ofDevice(m, hand.device());
   const int object = scene.object_body;
   const int arm = m.device(cfg.planner.arm_device);
-  return TrialSetup{std::move(scene), modes[cfg.support], object, arm, std::move(hand), hand_set};
+  const double rho = torqueScale(bodyHullPoints(m, object), m.bodies[object].mass.com);
+  return TrialSetup{std::move(scene), modes[cfg.support], object, arm, std::move(hand), hand_set, rho};
 }
 
 SimState homeState(const TrialSetup& setup, const TrialConfig& cfg) {
@@ -253,7 +254,7 @@ QualityRecord graspQualityNow(const TrialSimulation& ts, const TrialSetup& setup
     contacts.push_back({c.p_W, b_is_object ? c.n_W : Vec3(-c.n_W), m.contact(ga, gb).friction});
   }
   QualityOptions options;
-  options.rho = torqueScale(bodyHullPoints(m, object), m.bodies[object].mass.com);
+  options.rho = setup.rho;
   const Vec3 com_W = ts.sim().bodyStates()[object].X_WB * m.bodies[object].mass.com;
   const GraspQuality q = evaluateGrasp(contacts, com_W, options);
   return {q.force_closure, q.epsilon, q.f, q.t, q.volume, static_cast<int>(contacts.size()), q.note};

@@ -32,6 +32,7 @@ struct TrialSetup {
   int arm = -1;       // the arm's device
   HandModel hand;
   BodySet hand_set;   // the hand's bodies (contacts with them are grasp contacts)
+  double rho = 0;     // [m] torque scale of the grasp quality: the object's largest COM-to-surface distance
 };
 
 // The scene for cfg.object, with scene.xml written into out_dir, and the chosen support mode.
