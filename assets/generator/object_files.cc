@@ -85,6 +85,7 @@ std::string catalogJson(const std::vector<ObjectRecipe>& objects) {
     out += "    {\n";
     out += "      \"name\": " + jsonString(o.name) + ",\n";
     out += "      \"description\": " + jsonString(o.description) + ",\n";
+    out += "      \"set\": " + jsonString(o.set) + ",\n";
     out += "      \"files\": {\"xml\": " + jsonString(o.name + ".xml") + ", \"meshes\": [";
     for (size_t k = 0; k < o.meshes.size(); ++k) {
       out += std::string(k ? ", " : "") + "{\"geom\": " + jsonString(o.meshes[k].geom) +

@@ -1,6 +1,7 @@
-// The ten object recipes. Dimensions are in metres and follow real objects closely enough that
-// a grasp which works here would be worth trying on the real thing; all fit the SDH's span
-// (narrowest horizontal extent 4-12 cm) and weigh 50-500 g.
+// The object recipes. Dimensions are in metres and follow real objects closely enough that a
+// grasp which works here would be worth trying on the real thing; all fit the SDH's span
+// (narrowest horizontal extent 4-12 cm) and weigh 50-500 g. The paper set is squashed to 10 cm
+// tall (see kMaxObjectHeight); the full-size set keeps everyday heights (18-25 cm).
 #include "assets/generator/objects.h"
 
 #include <algorithm>
@@ -206,6 +207,48 @@ TriMesh tube() {
   return sweep(spec);
 }
 
+// --- full-size recipes ------------------------------------------------------------------------
+
+// 1 litre PET water bottle: 72 mm across, 250 mm tall, grip waist, shoulder into a 27 mm neck
+// and a 31 mm screw cap (typical of 1 l still-water bottles).
+TriMesh bottleTall() {
+  Profile p(0, 0.003);
+  p.to(0.031, 0)
+      .arc(0.031, 0.005, 0.005, 270, 360, 5)
+      .to(0.036, 0.095)                            // body, 72 mm across
+      .ease(0.0325, 0.110, 4)                      // grip waist
+      .ease(0.036, 0.125, 4)
+      .to(0.036, 0.160)
+      .ease(0.0135, 0.222, 14)                     // shoulder into the neck
+      .to(0.0135, 0.227)
+      .to(0.0175, 0.2275)                          // support ring below the cap
+      .to(0.0175, 0.2295)
+      .to(0.0135, 0.230)
+      .to(0.0135, 0.232)
+      .to(0.0155, 0.232)                           // screw cap
+      .to(0.0155, 0.249)
+      .arc(0.0145, 0.249, 0.001, 0, 90, 3)
+      .to(0, 0.250);
+  return lathe(p, kAround);
+}
+
+// Family-size cereal box standing upright: 19 x 7 x 25 cm (a 375 g box).
+TriMesh cerealBoxTall() { return box({0.190, 0.070, 0.250}); }
+
+// Crisps tube (as Pringles): 75 mm across, 230 mm tall, rolled rim at the lid.
+TriMesh snackCan() {
+  Profile p(0, 0);
+  p.to(0.0355, 0)
+      .arc(0.0355, 0.002, 0.002, 270, 360, 3)
+      .to(0.0375, 0.226)
+      .arc(0.0365, 0.226, 0.001, 0, 90, 2)         // lid rim
+      .to(0.0355, 0.227)
+      .to(0.0355, 0.229)
+      .arc(0.0345, 0.229, 0.001, 0, 90, 2)
+      .to(0, 0.230);
+  return lathe(p, kAround);
+}
+
 // --- placement --------------------------------------------------------------------------------
 
 // The database's frame convention: base at z = 0 and the centroid on the z axis. Then snap to the
@@ -281,10 +324,25 @@ std::vector<ObjectRecipe> makeObjectDatabase() {
       {"tube", "travel toothpaste tube standing on its flip-top cap, flattening to a crimped seam (10 cm)", "plastic", 1200,
        {0.51, 0.92, 0.09}, {shell("tube", tube())}},
   };
-  for (ObjectRecipe& object : db) {
-    fitHeight(object, kMaxObjectHeight);
-    placeOnTable(object);
-  }
+  for (ObjectRecipe& object : db) fitHeight(object, kMaxObjectHeight);
+  // Full-size objects: everyday heights, not squashed. Each keeps the colour of its paper
+  // counterpart (the camera sees one object at a time; colours differ within a set).
+  const std::vector<ObjectRecipe> full_size = {
+      {"bottle_tall", "1 l PET water bottle, half full, 7.2 cm across and 25 cm tall", "plastic", 530,
+       {0.09, 0.92, 0.23}, {shell("bottle_tall", bottleTall())}, "full_size"},
+      {"cereal_box_tall", "family-size cereal box, 19 x 7 x 25 cm, 375 g of cereal", "cardboard", 130,
+       {0.92, 0.51, 0.09}, {shell("cereal_box_tall", cerealBoxTall())}, "full_size"},
+      {"spray_bottle_tall", "500 ml trigger spray bottle, half full, 21.4 cm; the head overhangs forward (+x)",
+       "plastic", 600, {0.09, 0.92, 0.85},
+       {{"body", "spray_bottle_tall.obj", sprayBottleBody()}, {"head", "spray_bottle_tall_head.obj", sprayBottleHead()}},
+       "full_size"},
+      {"tube_tall", "large (125 ml) toothpaste tube standing on its flip-top cap, 18 cm, flattening to a crimped seam",
+       "plastic", 1200, {0.51, 0.92, 0.09}, {shell("tube_tall", tube())}, "full_size"},
+      {"snack_can", "crisps tube, 7.5 cm across and 23 cm tall, 165 g of crisps in a card can", "cardboard", 190,
+       {0.92, 0.09, 0.09}, {shell("snack_can", snackCan())}, "full_size"},
+  };
+  db.insert(db.end(), full_size.begin(), full_size.end());
+  for (ObjectRecipe& object : db) placeOnTable(object);
   return db;
 }
 

@@ -1,4 +1,6 @@
-// The bundled object database: ten everyday objects sized for the Schunk SDH hand, as data.
+// The bundled object database: everyday objects for the Schunk SDH hand, as data, in two sets:
+// "paper" (ten objects capped at 10 cm, the reproduction database) and "full_size" (everyday
+// sizes up to 25 cm, for the depth-height planner mode).
 // Writing them to disk is object_files.h's job; this file only says what the objects are.
 #pragma once
 
@@ -24,9 +26,10 @@ struct ObjectRecipe {
   double density = 0;       // [kg/m^3] effective: the object is simulated as a solid
   Vec3 color = Vec3::Zero();  // RGB in [0, 1]; saturated so the camera can segment it from the table
   std::vector<ObjectMesh> meshes;
+  std::string set = "paper";  // "paper" or "full_size": the database the blind planner's heights come from
 };
 
-// All ten objects, in a fixed order. Deterministic: same build, same bytes.
+// All objects (the paper set, then the full-size set), in a fixed order. Deterministic: same build, same bytes.
 std::vector<ObjectRecipe> makeObjectDatabase();
 
 // Derived quantities, computed the way the simulator will: each mesh as a solid of the body's

@@ -64,7 +64,10 @@ TEST(ObjectGenerator, CommittedFilesAreExactlyWhatTheGeneratorWrites) {
   const fs::path dir = fs::path(::testing::TempDir()) / "graspsim_objectgen_test";
   fs::remove_all(dir);
   const std::vector<std::string> names = writeObjectDatabase(dir.string());
-  ASSERT_EQ(names.size(), 10u + 2u + 10u + 1u) << "10 meshes + mug handle + spray head, 10 XML, objects.json";
+  size_t meshes = 0;
+  for (const ObjectRecipe& object : database()) meshes += object.meshes.size();
+  ASSERT_EQ(names.size(), meshes + database().size() + 1u) << "every mesh, one XML per object, objects.json";
+  ASSERT_EQ(meshes, 15u + 1u + 2u) << "15 objects, the mug's handle and the two sprayers' heads";
   for (const std::string& name : names) {
     ASSERT_TRUE(fs::exists(kObjectDir / name)) << name << " is not committed; " << kRegenerate;
     EXPECT_TRUE(readFile(dir / name) == readFile(kObjectDir / name))
@@ -134,8 +137,26 @@ TEST(ObjectGenerator, ObjectsStandOnTheTableCentredOnZ) {
   }
 }
 
+// The objects of one set ("paper" or "full_size"), in database order.
+std::vector<ObjectRecipe> objectsOfSet(const std::string& set) {
+  std::vector<ObjectRecipe> out;
+  for (const ObjectRecipe& object : database())
+    if (object.set == set) out.push_back(object);
+  return out;
+}
+
+TEST(ObjectGenerator, PaperSetIsCappedAtTenCentimetresFullSizeSetIsTall) {
+  ASSERT_EQ(objectsOfSet("paper").size(), 10u);
+  ASSERT_EQ(objectsOfSet("full_size").size(), 5u);
+  ASSERT_EQ(database().size(), 15u) << "no object outside the two sets";
+  for (const ObjectRecipe& object : objectsOfSet("paper")) EXPECT_LE(summarize(object).bounds.sizes().z(), 0.10 + 1e-9);
+  for (const ObjectRecipe& object : objectsOfSet("full_size")) {
+    SCOPED_TRACE(object.name);
+    EXPECT_GE(summarize(object).bounds.sizes().z(), 0.18) << "everyday height";
+  }
+}
+
 TEST(ObjectGenerator, SizesAndMassesSuitTheHand) {
-  ASSERT_EQ(database().size(), 10u);
   for (const ObjectRecipe& object : database()) {
     SCOPED_TRACE(object.name);
     const ObjectSummary s = summarize(object);
@@ -167,8 +188,7 @@ Hsv toHsv(const Vec3& c) {
   return {hue, hi > 0 ? d / hi : 0, hi};
 }
 
-TEST(ObjectGenerator, ColoursAreSaturatedAndDistinct) {
-  const auto& db = database();
+void expectSaturatedDistinctColours(const std::vector<ObjectRecipe>& db) {
   for (const ObjectRecipe& object : db) {
     SCOPED_TRACE(object.name);
     EXPECT_GE(object.color.minCoeff(), 0.0);
@@ -183,6 +203,13 @@ TEST(ObjectGenerator, ColoursAreSaturatedAndDistinct) {
       EXPECT_GE(std::min(d, 360 - d), 28.0) << db[i].name << " vs " << db[j].name;
     }
   }
+}
+
+// Distinct within each set: a full-size object keeps its paper counterpart's colour (the camera
+// sees one object at a time, so colours only need to differ from the table and within a set).
+TEST(ObjectGenerator, ColoursAreSaturatedAndDistinct) {
+  expectSaturatedDistinctColours(objectsOfSet("paper"));
+  expectSaturatedDistinctColours(objectsOfSet("full_size"));
 }
 
 TEST(ObjectGenerator, SceneFilesDescribeEachBody) {
@@ -220,6 +247,7 @@ TEST(ObjectGenerator, CatalogueListsEveryObject) {
     const ObjectRecipe& object = database()[i];
     const ObjectSummary s = summarize(object);
     EXPECT_EQ(objects[i].at("name"), object.name);
+    EXPECT_EQ(objects[i].at("set"), object.set);
     EXPECT_EQ(objects[i].at("material"), object.material);
     EXPECT_NEAR(objects[i].at("mass").get<double>(), s.mass, 1e-4);
     EXPECT_NEAR(objects[i].at("volume").get<double>(), s.volume, 1e-9);
