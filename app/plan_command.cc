@@ -12,6 +12,7 @@
 #include "grasp/report/plan_report.h"
 #include "grasp/trial/object_scene.h"
 #include "grasp/trial/perception.h"
+#include "grasp/trial/database_heights.h"
 #include "grasp/trial/support_modes.h"
 #include "render/png_io.h"
 #include "app/commands.h"
@@ -23,7 +24,7 @@ namespace {
 struct PlanOptions {
   ObjectSource object;
   int support = 0;
-  std::string out, report, config_file, volume = "prism";
+  std::string out, report, config_file, volume = "prism", height_source;
   uint64_t seed = 1;
   int threads = 2;
 };
@@ -54,6 +55,9 @@ int runPlan(const PlanOptions& o) {
     }
     plannerConfigFromJson(j, config, o.config_file);
   }
+  if (!o.height_source.empty()) config.height_source = o.height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
+  if (config.height_source == HeightSource::Blind)
+    resolveDatabaseHeights(config, assetDir(), heightSetFor(assetDir(), o.object.name, !o.object.mesh.empty()));
 
   render::Renderer renderer;
   const render::RenderModel render_model(m);
@@ -63,7 +67,7 @@ int runPlan(const PlanOptions& o) {
     return 1;
   }
   const ApproachPlanner planner(scene.model, config);
-  const PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation());
+  const PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation(), &seen.heights);
 
   nlohmann::json j = planToJson(plan, config);
   j["object"] = o.object.label();
@@ -89,7 +93,7 @@ int runPlan(const PlanOptions& o) {
     return 1;
   }
   const Approach& a = plan.chosen();
-  std::cout << "chosen: x " << a.x << " y " << a.y << " theta " << a.theta << " phi " << a.phi << " f2D "
+  std::cout << "chosen: x " << a.x << " y " << a.y << " theta " << a.theta << " phi " << a.phi << " h " << a.h << " f2D "
             << a.objective.terms.f2d << "\nwrote " << o.out << (o.report.empty() ? "" : " and " + o.report) << "\n";
   return 0;
 }
@@ -118,6 +122,8 @@ Runner addPlanCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output JSON file")->required();
   cmd->add_option("--report", o->report, "Report PNG (camera image, contour, bounding volume, candidates)");
   cmd->add_option("--config", o->config_file, "Planner parameters as JSON (docs/approach-objective.md)");
+  cmd->add_option("--height-source", o->height_source, "Object heights: blind (database limits) or depth (camera depth image); overrides the config")
+      ->check(CLI::IsMember({"blind", "depth"}));
   cmd->add_option("--volume", o->volume, "Bounding volume: prism or view_cone")
       ->check(CLI::IsMember({"prism", "view_cone"}))
       ->capture_default_str();

@@ -18,6 +18,7 @@ struct TrialOptions {
   std::optional<double> b1, b2, b3;
   bool no_report = false;
   ServeFlags serve;
+  std::string height_source;  // "", "blind" or "depth"
 };
 }  // namespace
 
@@ -43,6 +44,8 @@ Runner addTrialCommand(CLI::App& app) {
   cmd->add_option("--engine", o->config.engine, "Physics engine: " + engineList())->capture_default_str();
   cmd->add_option("--seed", o->config.seed, "Seed (planner search, engine)")->capture_default_str();
   cmd->add_option("--threads", o->config.planner.threads, "Planner verification threads")->capture_default_str();
+  cmd->add_option("--height-source", o->height_source, "Object heights for the planner: blind (database limits, the default) or depth (camera depth image)")
+      ->check(CLI::IsMember({"blind", "depth"}));
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
   cmd->add_flag("--no-report", o->no_report, "Skip the report PNG");
   addServeOptions(cmd, o->serve, true);
@@ -57,6 +60,8 @@ Runner addTrialCommand(CLI::App& app) {
       c.control.b2 = o->b2.value_or(0);
       c.control.b3 = o->b3.value_or(0);
     }
+    if (!o->height_source.empty())
+      c.planner.height_source = o->height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
     c.write_report = !o->no_report;
     const std::string id = c.id.empty() ? c.defaultId() : c.id;
     auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Trial, id);

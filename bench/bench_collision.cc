@@ -125,6 +125,7 @@ void runCollisionGroup(const Options& o, std::vector<Row>& rows) {
   // ---- approach candidates verified per second
   const SceneModelPtr cell = loadScene(std::string(GRASPSIM_ASSET_DIR) + "/scenes/robot_cell.xml");
   PlannerConfig config;
+  config.zmin = 0.036, config.zmax = 0.10;  // the paper set's blind limits, fixed so runs compare
   const ApproachPlanner planner(cell, config);
   BoundingVolume box;
   box.contour = rectangle(0.0, 0.0, 0.06, 0.06, 0.3);

@@ -22,6 +22,8 @@ const char* candidateStatusName(CandidateStatus s) {
   return "?";
 }
 
+const char* heightSourceName(HeightSource s) { return s == HeightSource::Depth ? "depth" : "blind"; }
+
 void PlannerConfig::validate() const {
   auto bad = [](const std::string& field, const std::string& what) {
     throw InputError(SourceLoc{"planner config", 0}, "'" + field + "' " + what);
@@ -29,12 +31,21 @@ void PlannerConfig::validate() const {
   auto finite = [&](double v, const char* f) {
     if (!std::isfinite(v)) bad(f, "must be finite");
   };
-  for (auto [v, f] : {std::pair{zmax, "zmax"}, {zmin, "zmin"}, {h_touch, "h_touch"}, {xy_radius, "xy_radius"},
-                      {phi_max, "phi_max"}, {descent_clearance, "descent_clearance"}, {descent_step, "descent_step"},
-                      {touch_backoff, "touch_backoff"}, {a1, "a1"}, {a2, "a2"}})
+  for (auto [v, f] : {std::pair{h_touch, "h_touch"}, {xy_radius, "xy_radius"}, {phi_max, "phi_max"},
+                      {descent_clearance, "descent_clearance"}, {descent_step, "descent_step"},
+                      {touch_backoff, "touch_backoff"}, {a1, "a1"}, {a2, "a2"}, {top_clearance, "top_clearance"},
+                      {touch_below_top, "touch_below_top"}, {touch_band_depth, "touch_band_depth"}})
     finite(v, f);
-  if (!(zmin > 0 && zmin <= zmax)) bad("zmin", "must satisfy 0 < zmin <= zmax");
-  if (!(h_touch > 0 && h_touch < zmin)) bad("h_touch", "must satisfy 0 < h_touch < zmin");
+  // zmin and zmax may still be NaN here ("database"): resolveBlindHeights() fills them in.
+  for (auto [v, f] : {std::pair{zmax, "zmax"}, {zmin, "zmin"}})
+    if (std::isinf(v)) bad(f, "must be finite");
+  if (!std::isnan(zmin) && !(zmin > 0)) bad("zmin", "must satisfy 0 < zmin <= zmax");
+  if (!std::isnan(zmin) && !std::isnan(zmax) && !(zmin <= zmax)) bad("zmin", "must satisfy 0 < zmin <= zmax");
+  if (!(h_touch > 0)) bad("h_touch", "must satisfy 0 < h_touch < zmin");
+  if (!std::isnan(zmin) && !(h_touch < zmin)) bad("h_touch", "must satisfy 0 < h_touch < zmin");
+  if (!(top_clearance >= 0)) bad("top_clearance", "must be >= 0");
+  if (!(touch_below_top >= 0)) bad("touch_below_top", "must be >= 0");
+  if (!(touch_band_depth >= touch_below_top)) bad("touch_band_depth", "must be >= touch_below_top");
   if (global_samples < 1 || global_samples > 10'000'000) bad("global_samples", "must be in 1..1e7");
   if (max_verified < 1) bad("max_verified", "must be >= 1");
   if (keep < 1) bad("keep", "must be >= 1");
@@ -46,26 +57,54 @@ void PlannerConfig::validate() const {
   if (arm_home.size() != 7) bad("arm_home", "needs one value per arm joint");
 }
 
+void resolveBlindHeights(PlannerConfig& config, double database_zmin, double database_zmax) {
+  if (std::isnan(config.zmin)) config.zmin = database_zmin;
+  if (std::isnan(config.zmax)) config.zmax = database_zmax;
+  config.validate();
+}
+
 ApproachPlanner::ApproachPlanner(SceneModelPtr robot, PlannerConfig config, HandNames names)
     : model_(robot), config_(config), hand_(robot, std::move(names), config.closing) {
   config_.validate();
+  if (config_.height_source == HeightSource::Blind && (std::isnan(config_.zmin) || std::isnan(config_.zmax)))
+    throw InputError(SourceLoc{"planner config", 0},
+                     "'zmin' and 'zmax' are not set: blind planning takes them from the object database "
+                     "(resolveBlindHeights) or the config");
   const Device& arm = model_->devices[model_->device(config_.arm_device)];
   if (arm.dofs.size() != config_.arm_home.size())
     throw InputError(SourceLoc{"planner config", 0}, "'arm_home' has " + std::to_string(config_.arm_home.size()) +
                                                          " values for " + std::to_string(arm.dofs.size()) + " arm joints");
 }
 
-Approach ApproachPlanner::evaluate(double x, double y, double theta, double phi, const Contour2D& section) const {
+PlanHeights ApproachPlanner::planHeights(const MeasuredHeights* measured) const {
+  PlanHeights h;
+  h.source = config_.height_source;
+  if (h.source == HeightSource::Blind) {
+    h.zmax = config_.zmax;
+    h.touch_low = h.touch_high = config_.h_touch;
+    return h;
+  }
+  if (!measured || !(measured->pixels > 0) || !std::isfinite(measured->top) || measured->top <= 0)
+    throw InputError(SourceLoc{"planner config", 0}, "'height_source' is depth but the depth image shows no object height");
+  h.measured_top = measured->top;
+  h.zmax = measured->top + config_.top_clearance;
+  // The band never reaches below the blind touch height (the fingertips stay clear of the table).
+  h.touch_high = std::max(config_.h_touch, measured->top - config_.touch_below_top);
+  h.touch_low = std::min(h.touch_high, std::max(config_.h_touch, measured->top - config_.touch_band_depth));
+  return h;
+}
+
+Approach ApproachPlanner::evaluate(double x, double y, double theta, double phi, double h, const BoundingVolume& volume) const {
   Approach a;
-  a.x = x, a.y = y, a.theta = theta, a.phi = phi;
-  a.objective = evaluateApproach(section, hand_.fingerPaths(x, y, theta, phi), config_.weights);
+  a.x = x, a.y = y, a.theta = theta, a.phi = phi, a.h = h;
+  a.objective = evaluateApproach(volume.crossSection(h), hand_.fingerPaths(x, y, theta, phi), config_.weights);
   if (!a.objective.valid) {
     a.status = CandidateStatus::MissedBoundary;
     a.detail = a.objective.invalid_reason;
     return a;
   }
-  a.z = hand_.palmHeightForTouch(config_.h_touch);
-  a.score = config_.a1 * (config_.h_touch - config_.zmax) + config_.a2 * a.objective.terms.f2d;
+  a.z = hand_.palmHeightForTouch(h);
+  a.score = config_.a1 * (h - volume.zmax) + config_.a2 * a.objective.terms.f2d;
   a.status = CandidateStatus::Accepted;  // pending verification
   return a;
 }
@@ -198,15 +237,15 @@ void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
     check.tips.addBody(tip);
     check.hand_but_tips.removeBody(tip);
   }
-  const double tip_below_palm = a.z - config_.h_touch;  // roughly the hand's reach below the palm
+  const double tip_below_palm = a.z - a.h;  // roughly the hand's reach below the palm
   Verification v{m, hand_, config_, check, a, makeInitialState(m), HandModel::handDownPose(a.x, a.y, a.z, a.theta),
-                 config_.zmax + config_.descent_clearance + tip_below_palm};
+                 volume.zmax + config_.descent_clearance + tip_below_palm};
   if (!v.closingAtTouch() || !v.descentIsFree() || !v.closingIsFree() || !v.armReachesFreely()) return;
   a.status = CandidateStatus::Accepted;
   a.detail.clear();
 }
 
-std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a) const {
+std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a, double zmax) const {
   // Home, then the descent start, then every 2 cm down to the grasp height, each by IK from the
   // previous solution so the path is continuous and the hand stays vertical.
   const SceneModel& m = *model_;
@@ -217,7 +256,7 @@ std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a) con
   setDeviceDofs(m, s, arm, q);
   const Pose X_flange_palm = s.X_WF[flange].inverse() * s.X_WF[hand_.palmFrame()];
   std::vector<std::vector<double>> path{config_.arm_home};
-  const double z_top = config_.zmax + config_.descent_clearance + (a.z - config_.h_touch);
+  const double z_top = zmax + config_.descent_clearance + (a.z - a.h);
   IkOptions ik;
   ik.seed = config_.seed;
   ik.restarts = 8;
@@ -232,19 +271,24 @@ std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a) con
   return path;
 }
 
-std::vector<Approach> ApproachPlanner::sampleCandidates(const Contour2D& section) const {
-  const Vec2 c = section.centroid();
+std::vector<Approach> ApproachPlanner::sampleCandidates(const PlanResult& plan) const {
+  const PlanHeights& heights = plan.heights;
+  const Vec2 c = plan.volume.crossSection(heights.touch_low).centroid();
   std::mt19937_64 rng(config_.seed);
   auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   std::vector<Approach> candidates;
   candidates.reserve(config_.global_samples);
+  const double band = heights.touch_high - heights.touch_low;
   for (int k = 0; k < config_.global_samples; ++k) {
     const double r = config_.xy_radius * std::sqrt(uniform()), a = 2 * kPi * uniform();
     const double theta = 2 * kPi * uniform();
     // A third of the samples on the two named grips, the rest anywhere in [0, phi_max].
     const double u = uniform();
     const double phi = u < 1.0 / 6 ? 0.0 : u < 1.0 / 3 ? std::min(kPi / 3, config_.phi_max) : config_.phi_max * uniform();
-    candidates.push_back(evaluate(c.x() + r * std::cos(a), c.y() + r * std::sin(a), theta, phi, section));
+    // A touch height in the band; a blind band is one height, and draws nothing (same samples as
+    // before heights were searched).
+    const double h = band > 0 ? heights.touch_low + band * uniform() : heights.touch_low;
+    candidates.push_back(evaluate(c.x() + r * std::cos(a), c.y() + r * std::sin(a), theta, phi, h, plan.volume));
   }
   return candidates;
 }
@@ -287,18 +331,21 @@ void ApproachPlanner::verifyInScoreOrder(std::vector<Approach>& candidates, Plan
   }
 }
 
-Approach ApproachPlanner::refine(Approach best, const Contour2D& section, PlanResult& result) const {
-  // Coordinate steps in (x, y, theta, phi) that shrink when no neighbour improves; every
-  // improvement is verified.
-  double step[4] = {0.004, 0.004, 0.08, 0.06};
+Approach ApproachPlanner::refine(Approach best, PlanResult& result) const {
+  // Coordinate steps in (x, y, theta, phi, h) that shrink when no neighbour improves; every
+  // improvement is verified. The touch height is a coordinate only when the band has a width.
+  const PlanHeights& heights = result.heights;
+  const int dims = heights.touch_high > heights.touch_low ? 5 : 4;
+  double step[5] = {0.004, 0.004, 0.08, 0.06, 0.005};
   for (int it = 0; it < config_.refine_iterations; ++it) {
     bool improved = false;
-    for (int d = 0; d < 4 && !improved; ++d) {
+    for (int d = 0; d < dims && !improved; ++d) {
       for (double sign : {1.0, -1.0}) {
-        double p[4] = {best.x, best.y, best.theta, best.phi};
+        double p[5] = {best.x, best.y, best.theta, best.phi, best.h};
         p[d] += sign * step[d];
         p[3] = std::clamp(p[3], 0.0, config_.phi_max);
-        Approach trial = evaluate(p[0], p[1], p[2], p[3], section);
+        p[4] = std::clamp(p[4], heights.touch_low, heights.touch_high);
+        Approach trial = evaluate(p[0], p[1], p[2], p[3], p[4], result.volume);
         if (trial.status == CandidateStatus::MissedBoundary || trial.score >= best.score) continue;
         verify(trial, result.volume);
         ++result.verified;
@@ -317,26 +364,26 @@ Approach ApproachPlanner::refine(Approach best, const Contour2D& section, PlanRe
   return best;
 }
 
-PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera_W) const {
+PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera_W, const MeasuredHeights* measured) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
+  result.heights = planHeights(measured);
   result.volume.kind = config_.volume;
   result.volume.contour = contour_in;
   result.volume.contour.makeCounterClockwise();
-  result.volume.zmax = config_.zmax;
+  result.volume.zmax = result.heights.zmax;
   result.volume.camera_W = camera_W;
-  const Contour2D section = result.volume.crossSection(config_.h_touch);
 
   // Global stage: sample and evaluate f2D; verify in score order; refine the best accepted one.
-  std::vector<Approach> candidates = sampleCandidates(section);
+  std::vector<Approach> candidates = sampleCandidates(result);
   result.evaluated = static_cast<int>(candidates.size());
   std::vector<Approach> accepted, rejected;
   verifyInScoreOrder(candidates, result, accepted, rejected);
-  if (!accepted.empty() && config_.refine_iterations > 0) accepted.push_back(refine(accepted.front(), section, result));
+  if (!accepted.empty() && config_.refine_iterations > 0) accepted.push_back(refine(accepted.front(), result));
   std::stable_sort(accepted.begin(), accepted.end(), [](const Approach& a, const Approach& b) { return a.score < b.score; });
   result.ranked = accepted;
   result.best_rejected = rejected;
-  if (result.found()) result.arm_path = armPath(result.chosen());
+  if (result.found()) result.arm_path = armPath(result.chosen(), result.volume.zmax);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,33 @@
 
 namespace graspsim {
 
+// Where the planner's object heights come from (docs/approach-objective.md, "Heights"):
+// blind, the paper's protocol: the object is somewhere in [zmin, zmax], the database's extreme
+// heights, and the fingers touch at h_touch below zmin; depth: the overhead camera's depth image
+// gives the object's top, the volume ends just above it and the fingers touch in a band below it.
+enum class HeightSource { Blind, Depth };
+const char* heightSourceName(HeightSource s);
+
+// The object's height as the depth image shows it (grasp/vision/depth_heights.h measures it).
+struct MeasuredHeights {
+  double top = 0;  // [m] highest visible point of the object above the table
+  int pixels = 0;  // object pixels with a depth
+};
+
 struct PlannerConfig {
   BoundingVolumeKind volume = BoundingVolumeKind::Prism;
-  double zmax = 0.10;     // [m] upper height limit: the tallest database object in any support mode
-  double zmin = 0.036;    // [m] lower height limit: the lowest (the banana lying, 36.8 mm)
-  double h_touch = 0.032;  // [m] fingertip touch height, < zmin
+  HeightSource height_source = HeightSource::Blind;
+  // [m] blind height limits. NaN (the default, "database" in JSON): the database's tallest and
+  // lowest object heights over their support modes, filled in by resolveBlindHeights().
+  double zmax = std::numeric_limits<double>::quiet_NaN();
+  double zmin = std::numeric_limits<double>::quiet_NaN();
+  double h_touch = 0.032;  // [m] blind fingertip touch height, < zmin; in depth mode the band's floor
+  // Depth mode: the volume's top is the measured top + top_clearance; the fingers touch in the band
+  // [max(h_touch, top - touch_band_depth), top - touch_below_top].
+  double top_clearance = 0.005;     // [m]
+  double touch_below_top = 0.012;   // [m] keeps the pad's touch point on the object, below its top edge
+  double touch_band_depth = 0.07;   // [m] about the SDH's reach below the volume's top (the proximal
+                                    //     links must stay clear of it while closing)
   ObjectiveWeights weights;
   ClosingConfig closing;
   // Global stage: random samples of (x, y) within `xy_radius` of the contour centroid, all yaw,
@@ -38,7 +61,8 @@ struct PlannerConfig {
   std::string arm_flange = "lwa3_flange";
   // [rad] folded back behind the pedestal, out of the overhead camera's view
   std::vector<double> arm_home = {0.0, -0.6, 0.0, -1.6, 0.0, -0.8, 0.0};
-  // Combined objective a1 (z - zmax) + a2 f2D (paper eq. 1) over touch heights; off: a1 = 0.
+  // Combined objective a1 (h - zmax) + a2 f2D (paper eq. 1), h the approach's touch height; off:
+  // a1 = 0. In blind mode h is always h_touch, so a1 only shifts every score equally.
   double a1 = 0.0, a2 = 1.0;
   uint64_t seed = 1;
   int threads = 1;  // verification workers; results do not depend on it
@@ -46,11 +70,24 @@ struct PlannerConfig {
   void validate() const;  // InputError naming the field
 };
 
+// The blind heights the planner uses: zmin/zmax as configured, or, where they are NaN, the
+// database's (`database_zmin`, `database_zmax`). InputError when they end up inconsistent.
+void resolveBlindHeights(PlannerConfig& config, double database_zmin, double database_zmax);
+
+// The heights one plan works with: the volume's top and the band the fingertips touch in.
+struct PlanHeights {
+  HeightSource source = HeightSource::Blind;
+  double zmax = 0;                   // [m] top of the bounding volume
+  double touch_low = 0, touch_high = 0;  // [m] touch band (equal in blind mode: h_touch)
+  double measured_top = std::numeric_limits<double>::quiet_NaN();  // [m] depth mode only
+};
+
 enum class CandidateStatus { Accepted, MissedBoundary, Collision, Unreachable };
 const char* candidateStatusName(CandidateStatus s);
 
 struct Approach {
   double x = 0, y = 0, theta = 0, phi = 0;
+  double h = 0;              // touch height of the fingertips [m]
   double z = 0;              // palm height at grasp [m]
   ObjectiveResult objective;
   std::vector<double> closing;  // per finger, the closing parameter at touch [rad]
@@ -62,6 +99,7 @@ struct Approach {
 
 struct PlanResult {
   BoundingVolume volume;
+  PlanHeights heights;
   std::vector<Approach> ranked;          // accepted, best first
   std::vector<Approach> best_rejected;   // the best few rejected ones, for the report
   int evaluated = 0, missed_boundary = 0, rejected_collision = 0, rejected_unreachable = 0, verified = 0;
@@ -75,20 +113,24 @@ class ApproachPlanner {
  public:
   // `robot` is the scene the planner may know: robot cell without the object.
   ApproachPlanner(SceneModelPtr robot, PlannerConfig config, HandNames names = {});
-  PlanResult plan(const Contour2D& contour, const Vec3& camera_W) const;
+  // `measured` (the depth image's heights) is required in depth mode and ignored when blind.
+  PlanResult plan(const Contour2D& contour, const Vec3& camera_W, const MeasuredHeights* measured = nullptr) const;
+  // The heights a plan uses for this config (and measurement, in depth mode).
+  PlanHeights planHeights(const MeasuredHeights* measured) const;
   // Verify one candidate (exposed for tests): fills status, detail, z, closing and arm_q.
   void verify(Approach& a, const BoundingVolume& volume) const;
   const HandModel& hand() const { return hand_; }
 
  private:
-  Approach evaluate(double x, double y, double theta, double phi, const Contour2D& section) const;
-  std::vector<std::vector<double>> armPath(const Approach& a) const;
+  // f2D on the volume's cross-section at the touch height h, and the eq. 1 score.
+  Approach evaluate(double x, double y, double theta, double phi, double h, const BoundingVolume& volume) const;
+  std::vector<std::vector<double>> armPath(const Approach& a, double zmax) const;
   // The plan's stages: f2D on random samples; verification in score order (accepted and the first
   // rejected ones collected, counts in `result`); local refinement of the best accepted approach.
-  std::vector<Approach> sampleCandidates(const Contour2D& section) const;
+  std::vector<Approach> sampleCandidates(const PlanResult& plan) const;
   void verifyInScoreOrder(std::vector<Approach>& candidates, PlanResult& result, std::vector<Approach>& accepted,
                           std::vector<Approach>& rejected) const;
-  Approach refine(Approach best, const Contour2D& section, PlanResult& result) const;
+  Approach refine(Approach best, PlanResult& result) const;
 
   SceneModelPtr model_;
   PlannerConfig config_;

@@ -1,5 +1,8 @@
 #include "grasp/planning/plan_json.h"
 
+#include <cmath>
+#include <limits>
+
 namespace graspsim {
 
 using json = nlohmann::json;
@@ -20,6 +23,7 @@ json approachToJson(const Approach& a) {
   j["y"] = a.y;
   j["theta"] = a.theta;
   j["phi"] = a.phi;
+  j["h"] = a.h;
   j["z"] = a.z;
   j["score"] = a.score;
   j["status"] = candidateStatusName(a.status);
@@ -40,11 +44,28 @@ json approachToJson(const Approach& a) {
   return j;
 }
 
+namespace {
+// A blind height limit: a number, or "database" while it is still to come from the database.
+json heightOrDatabase(double z) { return std::isnan(z) ? json("database") : json(z); }
+
+double readHeightOrDatabase(FieldReader& r, const std::string& key, double fallback) {
+  if (r.value().is_object() && r.value().contains(key) && r.value().at(key).is_string()) {
+    r.choice(key, {"database"}, "database");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return r.number(key, fallback);
+}
+}  // namespace
+
 json plannerConfigToJson(const PlannerConfig& c) {
   return {{"volume", boundingVolumeKindName(c.volume)},
-          {"zmax", c.zmax},
-          {"zmin", c.zmin},
+          {"height_source", heightSourceName(c.height_source)},
+          {"zmax", heightOrDatabase(c.zmax)},
+          {"zmin", heightOrDatabase(c.zmin)},
           {"h_touch", c.h_touch},
+          {"top_clearance", c.top_clearance},
+          {"touch_below_top", c.touch_below_top},
+          {"touch_band_depth", c.touch_band_depth},
           {"weights", {{"orth", c.weights.orth}, {"force", c.weights.force}, {"torque", c.weights.torque},
                        {"simultaneous", c.weights.simultaneous}}},
           {"closing", {{"b_open", c.closing.b_open}, {"distal_ratio", c.closing.distal_ratio}, {"s_max", c.closing.s_max},
@@ -86,9 +107,15 @@ void readClosing(FieldReader r, ClosingConfig& c) {
 void plannerConfigFromJson(const json& j, PlannerConfig& c, const FieldPath& where) {
   FieldReader r(j, where);
   c.volume = volumeKind(r.choice("volume", {"prism", "view_cone"}, boundingVolumeKindName(c.volume)));
-  c.zmax = r.number("zmax", c.zmax);
-  c.zmin = r.number("zmin", c.zmin);
+  c.height_source = r.choice("height_source", {"blind", "depth"}, heightSourceName(c.height_source)) == "depth"
+                        ? HeightSource::Depth
+                        : HeightSource::Blind;
+  c.zmax = readHeightOrDatabase(r, "zmax", c.zmax);
+  c.zmin = readHeightOrDatabase(r, "zmin", c.zmin);
   c.h_touch = r.number("h_touch", c.h_touch);
+  c.top_clearance = r.number("top_clearance", c.top_clearance);
+  c.touch_below_top = r.number("touch_below_top", c.touch_below_top);
+  c.touch_band_depth = r.number("touch_band_depth", c.touch_band_depth);
   readWeights(r.object("weights"), c.weights);
   readClosing(r.object("closing"), c.closing);
   c.global_samples = r.integer("global_samples", c.global_samples);
@@ -117,6 +144,9 @@ json planToJson(const PlanResult& plan, const PlannerConfig& config) {
                           {"zmax", plan.volume.zmax},
                           {"contour", contourToJson(plan.volume.contour)},
                           {"camera", {plan.volume.camera_W.x(), plan.volume.camera_W.y(), plan.volume.camera_W.z()}}};
+  const PlanHeights& h = plan.heights;
+  j["heights"] = {{"source", heightSourceName(h.source)}, {"zmax", h.zmax}, {"touch_band", {h.touch_low, h.touch_high}}};
+  if (!std::isnan(h.measured_top)) j["heights"]["measured_top"] = h.measured_top;
   j["counts"] = {{"evaluated", plan.evaluated},
                  {"missed_boundary", plan.missed_boundary},
                  {"verified", plan.verified},

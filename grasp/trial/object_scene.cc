@@ -20,7 +20,12 @@ std::string ObjectSource::label() const {
   return name;
 }
 
-std::vector<std::string> databaseObjects(const std::string& asset_dir) {
+namespace {
+struct DatabaseEntry {
+  std::string name, set;
+};
+
+std::vector<DatabaseEntry> databaseEntries(const std::string& asset_dir) {
   const std::string path = asset_dir + "/objects/objects.json";
   std::ifstream in(path);
   if (!in) throw InputError(SourceLoc{path, 0}, "cannot open the object database index");
@@ -30,9 +35,29 @@ std::vector<std::string> databaseObjects(const std::string& asset_dir) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(SourceLoc{path, 0}, std::string("malformed JSON: ") + e.what());
   }
+  std::vector<DatabaseEntry> entries;
+  for (const auto& o : j.at("objects")) entries.push_back({o.at("name").get<std::string>(), o.value("set", "paper")});
+  return entries;
+}
+}  // namespace
+
+std::vector<std::string> databaseObjects(const std::string& asset_dir) {
   std::vector<std::string> names;
-  for (const auto& o : j.at("objects")) names.push_back(o.at("name").get<std::string>());
+  for (const DatabaseEntry& e : databaseEntries(asset_dir)) names.push_back(e.name);
   return names;
+}
+
+std::vector<std::string> databaseObjects(const std::string& asset_dir, const std::string& set) {
+  std::vector<std::string> names;
+  for (const DatabaseEntry& e : databaseEntries(asset_dir))
+    if (e.set == set) names.push_back(e.name);
+  return names;
+}
+
+std::string databaseObjectSet(const std::string& asset_dir, const std::string& name) {
+  for (const DatabaseEntry& e : databaseEntries(asset_dir))
+    if (e.name == name) return e.set;
+  throw InputError(SourceLoc{"--object", 0}, "no database object '" + name + "'");
 }
 
 namespace {

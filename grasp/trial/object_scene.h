@@ -47,5 +47,9 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
 
 // The names of the database objects (assets/objects/objects.json order).
 std::vector<std::string> databaseObjects(const std::string& asset_dir);
+// Those of one set ("paper": the ten 10 cm objects of the reproduction; "full_size": everyday sizes).
+std::vector<std::string> databaseObjects(const std::string& asset_dir, const std::string& set);
+// The set a database object belongs to (InputError for an unknown name).
+std::string databaseObjectSet(const std::string& asset_dir, const std::string& name);
 
 }  // namespace graspsim

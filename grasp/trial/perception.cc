@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "grasp/vision/depth_heights.h"
+
 namespace graspsim {
 
 Perception perceive(render::Renderer& renderer, const render::RenderModel& render_model, const SceneModel& model,
@@ -13,9 +15,12 @@ Perception perceive(render::Renderer& renderer, const render::RenderModel& rende
   without.drawables.erase(std::remove_if(without.drawables.begin(), without.drawables.end(),
                                          [&](const render::Drawable& d) { return d.body == object_body; }),
                           without.drawables.end());
-  p.image = renderer.render(with, p.camera).rgb;
+  render::RenderedImages seen = renderer.render(with, p.camera);
+  p.image = std::move(seen.rgb);
+  p.depth = std::move(seen.depth);
   p.background = renderer.render(without, p.camera).rgb;
   p.blob = extractObjectBlob(p.image, p.background, p.camera, options);
+  p.heights = measureObjectHeights(p.depth, p.blob, p.camera, options.table_height);
   return p;
 }
 

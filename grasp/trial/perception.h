@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "grasp/planning/approach_planner.h"
 #include "grasp/vision/object_blob.h"
 #include "render/render_scene.h"
 #include "render/renderer.h"
@@ -14,7 +15,9 @@ namespace graspsim {
 struct Perception {
   render::CameraView camera;
   render::ImageRGB8 image, background;
+  render::ImageDepth depth;  // camera z [m] of `image` (the depth planner mode reads it)
   ObjectBlob blob;
+  MeasuredHeights heights;   // the object's top from `depth` over the blob
 };
 
 // Renders camera `camera_name` in `state` with and without `object_body` and extracts the blob.

@@ -13,6 +13,7 @@
 #include "grasp/quality/torque_scale.h"
 #include "grasp/quality/wrench_space.h"
 #include "grasp/support/body_points.h"
+#include "grasp/trial/database_heights.h"
 #include "render/png_io.h"
 
 namespace graspsim {
@@ -58,7 +59,10 @@ TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, cons
   const int object = scene.object_body;
   const int arm = m.device(cfg.planner.arm_device);
   const double rho = torqueScale(bodyHullPoints(m, object), m.bodies[object].mass.com);
-  return TrialSetup{std::move(scene), modes[cfg.support], object, arm, std::move(hand), hand_set, rho};
+  PlannerConfig planner = cfg.planner;
+  if (planner.height_source == HeightSource::Blind)
+    resolveDatabaseHeights(planner, asset_dir, heightSetFor(asset_dir, cfg.object.name, !cfg.object.mesh.empty()));
+  return TrialSetup{std::move(scene), modes[cfg.support], object, arm, std::move(hand), hand_set, rho, planner};
 }
 
 SimState homeState(const TrialSetup& setup, const TrialConfig& cfg) {
@@ -79,10 +83,10 @@ Perception perceivePhase(const TrialSetup& setup, const SimState& home, const st
   return seen;
 }
 
-PlanResult planPhase(const TrialSetup& setup, const TrialConfig& cfg, const Perception& seen, const std::string& out_dir) {
-  const ApproachPlanner planner(setup.scene.model, cfg.planner);
-  PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation());
-  json pj = planToJson(plan, cfg.planner);
+PlanResult planPhase(const TrialSetup& setup, const TrialConfig& /*cfg*/, const Perception& seen, const std::string& out_dir) {
+  const ApproachPlanner planner(setup.scene.model, setup.planner);
+  PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation(), &seen.heights);
+  json pj = planToJson(plan, setup.planner);
   json outline = json::array();
   for (const auto& p : seen.blob.outline_px) outline.push_back({p.x(), p.y()});
   pj["blob"] = {{"area_px", seen.blob.area_px}, {"outline_px", outline}};

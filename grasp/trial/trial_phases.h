@@ -33,6 +33,7 @@ struct TrialSetup {
   HandModel hand;
   BodySet hand_set;   // the hand's bodies (contacts with them are grasp contacts)
   double rho = 0;     // [m] torque scale of the grasp quality: the object's largest COM-to-surface distance
+  PlannerConfig planner;  // the trial's planner config, blind heights resolved from the database
 };
 
 // The scene for cfg.object, with scene.xml written into out_dir, and the chosen support mode.

@@ -83,6 +83,17 @@ foreach(engine ode bullet)
                      --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_${engine}_c${case})
   endforeach()
 endforeach()
+# Height from depth (docs/approach-objective.md, "Heights"): the 23 cm snack can standing up
+# (support 1) is grasped when the planner measures its top in the depth image; blind, with the
+# full-size set's zmax = 25 cm, no approach is free of the volume.
+if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
+  add_test(NAME cli.trial_tall_object_depth_succeeds.ode
+           COMMAND ${EXPECT} 0 "success" -- $<TARGET_FILE:graspsim> trial --object snack_can --support 1 --engine ode
+                   --height-source depth --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_snack_can_depth)
+  add_test(NAME cli.trial_tall_object_blind_no_approach.ode
+           COMMAND ${EXPECT} 1 "no_approach" -- $<TARGET_FILE:graspsim> trial --object snack_can --support 1 --engine ode
+                   --height-source blind --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_snack_can_blind)
+endif()
 add_test(NAME cli.plan_any_mesh
          COMMAND ${EXPECT} 0 "chosen" -- $<TARGET_FILE:graspsim> plan --mesh ${CMAKE_CURRENT_SOURCE_DIR}/meshes/wedge_mm.stl
                  --scale 0.001 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wedge.json)
@@ -113,7 +124,8 @@ endif()
 foreach(engine ode bullet)
   foreach(name trial_block_succeeds.${engine}.case1 trial_block_succeeds.${engine}.case2
                trial_block_without_grip_friction_fails.${engine}.case1 trial_block_without_grip_friction_fails.${engine}.case2
-               trial_block_without_friction_fails.${engine})
+               trial_block_without_friction_fails.${engine} trial_tall_object_depth_succeeds.${engine}
+               trial_tall_object_blind_no_approach.${engine})
     if(TEST cli.${name})
       set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP cli_trial_results)
     endif()

@@ -3,6 +3,7 @@
 
 #include "core/io/scene_xml.h"
 #include "grasp/planning/approach_planner.h"
+#include "grasp/trial/database_heights.h"
 
 namespace graspsim {
 namespace {
@@ -27,6 +28,13 @@ Contour2D circle(double cx, double cy, double r, int n = 64) {
 }
 
 const Vec3 kCamera(0, 0, 1.0);
+
+// The blind planner as trials run it: zmin and zmax from the paper set of the database.
+PlannerConfig paperConfig() {
+  PlannerConfig config;
+  resolveDatabaseHeights(config, GRASPSIM_ASSET_DIR, "paper");
+  return config;
+}
 
 TEST(Contour, AreaCentroidAndRayHits) {
   const Contour2D r = rectangle(0.1, -0.05, 0.06, 0.04);
@@ -56,7 +64,7 @@ TEST(ApproachObjective, ZeroForThreeFingersPushingAlongTheInwardNormalsThroughTh
 }
 
 TEST(ApproachPlanner, BoxIsGraspedWithFingersNormalToItsFaces) {
-  PlannerConfig config;
+  PlannerConfig config = paperConfig();
   config.global_samples = 1500;
   const ApproachPlanner planner(robotCell(), config);
   const PlanResult plan = planner.plan(rectangle(0.0, 0.0, 0.06, 0.06, 0.3), kCamera);
@@ -74,7 +82,7 @@ TEST(ApproachPlanner, BoxIsGraspedWithFingersNormalToItsFaces) {
 }
 
 TEST(ApproachPlanner, CylinderGetsCentricGripOrBalancedParallelGrip) {
-  PlannerConfig config;
+  PlannerConfig config = paperConfig();
   config.global_samples = 1500;
   const ApproachPlanner planner(robotCell(), config);
   const PlanResult plan = planner.plan(circle(0.02, -0.01, 0.033), kCamera);
@@ -87,7 +95,7 @@ TEST(ApproachPlanner, CylinderGetsCentricGripOrBalancedParallelGrip) {
 }
 
 TEST(ApproachPlanner, RejectsDescentIntoTheVolumeAndUnreachableApproaches) {
-  PlannerConfig config;
+  PlannerConfig config = paperConfig();
   const ApproachPlanner planner(robotCell(), config);
   // A small block right under finger 1's proximal link (between its base and its open fingertip):
   // its touch point is outside the block, but the link comes down onto the block's volume.
@@ -125,7 +133,7 @@ TEST(ApproachPlanner, RejectsDescentIntoTheVolumeAndUnreachableApproaches) {
 }
 
 TEST(ApproachPlanner, SameSeedSameResultForAnyThreadCount) {
-  PlannerConfig one;
+  PlannerConfig one = paperConfig();
   one.global_samples = 600;
   PlannerConfig two = one;
   two.threads = 2;

@@ -134,7 +134,10 @@ TEST(CampaignOverrides, AreCheckedOnLoadNamingTheFile) {
   EXPECT_EQ(campaignError({{"planner", {{"weights", {{"orth", 1}, {"ortho", 2}}}}}}),
             "c.yaml: planner.weights: unknown field 'ortho' (known: orth, force, torque, simultaneous)");
   EXPECT_EQ(campaignError({{"planner", {{"arm_home", {0, "x"}}}}}), "c.yaml: planner.arm_home: expected a list of numbers");
-  EXPECT_EQ(campaignError({{"planner", {{"zmin", 0.5}}}}), "c.yaml: planner: 'zmin' must satisfy 0 < zmin <= zmax");
+  // zmin alone is checked against zmax when the database gives it; against a given zmax at once.
+  EXPECT_EQ(campaignError({{"planner", {{"zmin", 0.5}, {"zmax", 0.10}}}}), "c.yaml: planner: 'zmin' must satisfy 0 < zmin <= zmax");
+  EXPECT_EQ(campaignError({{"planner", {{"zmin", -0.1}}}}), "c.yaml: planner: 'zmin' must satisfy 0 < zmin <= zmax");
+  EXPECT_EQ(campaignError({{"planner", {{"height_source", "sonar"}}}}).rfind("c.yaml: planner.height_source:", 0), 0u);
   EXPECT_EQ(campaignError({{"control", {{"grip_effort", -1}}}}), "c.yaml: control: 'grip_effort' must be a finite number > 0");
   EXPECT_EQ(campaignError({{"trial", 5}}), "c.yaml: trial: expected an object (key: value pairs)");
 }

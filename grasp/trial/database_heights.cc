@@ -1,0 +1,58 @@
+#include "grasp/trial/database_heights.h"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "grasp/trial/object_scene.h"
+#include "grasp/trial/support_modes.h"
+
+namespace graspsim {
+
+namespace {
+
+DatabaseHeights computeDatabaseHeights(const std::string& asset_dir, const std::string& set) {
+  const std::vector<std::string> names = databaseObjects(asset_dir, set);
+  if (names.empty()) throw InputError(SourceLoc{asset_dir + "/objects/objects.json", 0}, "no object in the set '" + set + "'");
+  DatabaseHeights h;
+  h.zmin = std::numeric_limits<double>::infinity();
+  h.zmax = -std::numeric_limits<double>::infinity();
+  for (const std::string& name : names) {
+    ObjectSource source;
+    source.name = name;
+    const ObjectScene scene = buildObjectScene(asset_dir, source);
+    for (const SupportMode& mode : supportModes(scene, kDatabaseSupportModes)) {
+      const std::string where = name + " (support " + std::to_string(mode.rank) + ")";
+      // To the micrometre the database's mesh files are written in: the loader's single-precision
+      // vertices add ~1e-9 m of noise that is no height.
+      const double height = std::round(mode.height * 1e6) / 1e6;
+      if (height < h.zmin) h.zmin = height, h.lowest = where;
+      if (height > h.zmax) h.zmax = height, h.highest = where;
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+DatabaseHeights databaseHeights(const std::string& asset_dir, const std::string& set) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::string>, DatabaseHeights> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_pair(asset_dir, set);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, computeDatabaseHeights(asset_dir, set)).first;
+  return it->second;
+}
+
+std::string heightSetFor(const std::string& asset_dir, const std::string& object_name, bool is_mesh) {
+  return is_mesh ? "paper" : databaseObjectSet(asset_dir, object_name);
+}
+
+void resolveDatabaseHeights(PlannerConfig& config, const std::string& asset_dir, const std::string& set) {
+  if (!std::isnan(config.zmin) && !std::isnan(config.zmax)) return;  // both given: nothing to compute
+  const DatabaseHeights h = databaseHeights(asset_dir, set);
+  resolveBlindHeights(config, h.zmin, h.zmax);
+}
+
+}  // namespace graspsim
