@@ -42,26 +42,40 @@ TriMesh sodaCan() {
   return lathe(p, kAround);
 }
 
-TriMesh bottle() {
+// A PET bottle: a base standing on its rim, a body with a grip waist, a shoulder easing into the
+// neck, a support ring and a screw cap 27 mm tall above the neck.
+struct BottleSpec {
+  double radius;                                   // body [m]
+  double waist_depth;                              // [m] how much narrower the grip waist is
+  double waist_start, waist_middle, waist_end;     // [m] heights
+  double shoulder_start, neck;                     // [m] heights: body top, neck bottom
+  int shoulder_steps;
+};
+
+TriMesh bottleOf(const BottleSpec& b) {
+  const double r = b.radius, neck_r = 0.0135;
   Profile p(0, 0.003);  // base pushed in slightly so it stands on its rim
-  p.to(0.0275, 0)
-      .arc(0.0275, 0.005, 0.005, 270, 360, 5)
-      .to(0.0325, 0.085)                           // body, 65 mm across
-      .ease(0.0295, 0.095, 4)                      // grip waist
-      .ease(0.0325, 0.105, 4)
-      .to(0.0325, 0.125)
-      .ease(0.0135, 0.172, 12)                     // shoulder into the neck
-      .to(0.0135, 0.176)
-      .to(0.0175, 0.1765)                          // support ring below the cap
-      .to(0.0175, 0.1785)
-      .to(0.0135, 0.179)
-      .to(0.0135, 0.181)
-      .to(0.0155, 0.181)                           // screw cap
-      .to(0.0155, 0.198)
-      .arc(0.0145, 0.198, 0.001, 0, 90, 3)
-      .to(0, 0.199);
+  p.to(r - 0.005, 0)
+      .arc(r - 0.005, 0.005, 0.005, 270, 360, 5)
+      .to(r, b.waist_start)
+      .ease(r - b.waist_depth, b.waist_middle, 4)  // grip waist
+      .ease(r, b.waist_end, 4)
+      .to(r, b.shoulder_start)
+      .ease(neck_r, b.neck, b.shoulder_steps)      // shoulder into the neck
+      .to(neck_r, b.neck + 0.004)
+      .to(0.0175, b.neck + 0.0045)                 // support ring below the cap
+      .to(0.0175, b.neck + 0.0065)
+      .to(neck_r, b.neck + 0.007)
+      .to(neck_r, b.neck + 0.009)
+      .to(0.0155, b.neck + 0.009)                  // screw cap
+      .to(0.0155, b.neck + 0.026)
+      .arc(0.0145, b.neck + 0.026, 0.001, 0, 90, 3)
+      .to(0, b.neck + 0.027);
   return lathe(p, kAround);
 }
+
+// Half-litre water bottle, 65 mm across, 199 mm tall.
+TriMesh bottle() { return bottleOf({0.0325, 0.003, 0.085, 0.095, 0.105, 0.125, 0.172, 12}); }
 
 // A tapered drinking vessel with a cavity: the profile runs out along the base, up the outer
 // wall, over a rounded lip, down the inner wall and in along the floor.
@@ -209,28 +223,8 @@ TriMesh tube() {
 
 // --- full-size recipes ------------------------------------------------------------------------
 
-// 1 litre PET water bottle: 72 mm across, 250 mm tall, grip waist, shoulder into a 27 mm neck
-// and a 31 mm screw cap (typical of 1 l still-water bottles).
-TriMesh bottleTall() {
-  Profile p(0, 0.003);
-  p.to(0.031, 0)
-      .arc(0.031, 0.005, 0.005, 270, 360, 5)
-      .to(0.036, 0.095)                            // body, 72 mm across
-      .ease(0.0325, 0.110, 4)                      // grip waist
-      .ease(0.036, 0.125, 4)
-      .to(0.036, 0.160)
-      .ease(0.0135, 0.222, 14)                     // shoulder into the neck
-      .to(0.0135, 0.227)
-      .to(0.0175, 0.2275)                          // support ring below the cap
-      .to(0.0175, 0.2295)
-      .to(0.0135, 0.230)
-      .to(0.0135, 0.232)
-      .to(0.0155, 0.232)                           // screw cap
-      .to(0.0155, 0.249)
-      .arc(0.0145, 0.249, 0.001, 0, 90, 3)
-      .to(0, 0.250);
-  return lathe(p, kAround);
-}
+// 1 litre PET water bottle: 72 mm across, 250 mm tall (typical of 1 l still-water bottles).
+TriMesh bottleTall() { return bottleOf({0.036, 0.0035, 0.095, 0.110, 0.125, 0.160, 0.223, 14}); }
 
 // Family-size cereal box standing upright: 19 x 7 x 25 cm (a 375 g box).
 TriMesh cerealBoxTall() { return box({0.190, 0.070, 0.250}); }
