@@ -29,17 +29,8 @@ struct PlanOptions {
   int threads = 2;
 };
 
-int runPlan(const PlanOptions& o) {
-  const ObjectScene scene = buildObjectScene(assetDir(), o.object);
-  const SceneModel& m = *scene.model;
-  if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
-  const auto modes = supportModes(scene, o.support + 1);
-  if (o.support >= static_cast<int>(modes.size()))
-    throw InputError(SourceLoc{"--support", 0}, "object '" + o.object.label() + "' has only " + std::to_string(modes.size()) +
-                                                    " stable support modes (0.." + std::to_string(modes.size() - 1) + ")");
-  SimState state = makeInitialState(m);
-  setFloatingPose(m, state, m.bodies[scene.object_body].frame, modes[o.support].X_WB);
-
+// The planner config of `plan`: defaults, --config, the options, blind heights from the database.
+PlannerConfig plannerConfigFor(const PlanOptions& o) {
   PlannerConfig config;
   config.seed = o.seed;
   config.threads = o.threads;
@@ -58,6 +49,21 @@ int runPlan(const PlanOptions& o) {
   if (!o.height_source.empty()) config.height_source = o.height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
   if (config.height_source == HeightSource::Blind)
     resolveDatabaseHeights(config, assetDir(), heightSetFor(assetDir(), o.object.name, !o.object.mesh.empty()));
+  return config;
+}
+
+int runPlan(const PlanOptions& o) {
+  const ObjectScene scene = buildObjectScene(assetDir(), o.object);
+  const SceneModel& m = *scene.model;
+  if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
+  const auto modes = supportModes(scene, o.support + 1);
+  if (o.support >= static_cast<int>(modes.size()))
+    throw InputError(SourceLoc{"--support", 0}, "object '" + o.object.label() + "' has only " + std::to_string(modes.size()) +
+                                                    " stable support modes (0.." + std::to_string(modes.size() - 1) + ")");
+  SimState state = makeInitialState(m);
+  setFloatingPose(m, state, m.bodies[scene.object_body].frame, modes[o.support].X_WB);
+
+  const PlannerConfig config = plannerConfigFor(o);
 
   render::Renderer renderer;
   const render::RenderModel render_model(m);
