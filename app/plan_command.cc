@@ -12,6 +12,7 @@
 #include "grasp/report/plan_report.h"
 #include "grasp/trial/object_scene.h"
 #include "grasp/trial/perception.h"
+#include "grasp/trial/database_heights.h"
 #include "grasp/trial/support_modes.h"
 #include "render/png_io.h"
 #include "app/commands.h"
@@ -23,22 +24,13 @@ namespace {
 struct PlanOptions {
   ObjectSource object;
   int support = 0;
-  std::string out, report, config_file, volume = "prism";
+  std::string out, report, config_file, volume = "prism", height_source;
   uint64_t seed = 1;
   int threads = 2;
 };
 
-int runPlan(const PlanOptions& o) {
-  const ObjectScene scene = buildObjectScene(assetDir(), o.object);
-  const SceneModel& m = *scene.model;
-  if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
-  const auto modes = supportModes(scene, o.support + 1);
-  if (o.support >= static_cast<int>(modes.size()))
-    throw InputError(SourceLoc{"--support", 0}, "object '" + o.object.label() + "' has only " + std::to_string(modes.size()) +
-                                                    " stable support modes (0.." + std::to_string(modes.size() - 1) + ")");
-  SimState state = makeInitialState(m);
-  setFloatingPose(m, state, m.bodies[scene.object_body].frame, modes[o.support].X_WB);
-
+// The planner config of `plan`: defaults, --config, the options, blind heights from the database.
+PlannerConfig plannerConfigFor(const PlanOptions& o) {
   PlannerConfig config;
   config.seed = o.seed;
   config.threads = o.threads;
@@ -54,6 +46,24 @@ int runPlan(const PlanOptions& o) {
     }
     plannerConfigFromJson(j, config, o.config_file);
   }
+  if (!o.height_source.empty()) config.height_source = o.height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
+  if (config.height_source == HeightSource::Blind)
+    resolveDatabaseHeights(config, assetDir(), heightSetFor(assetDir(), o.object.name, !o.object.mesh.empty()));
+  return config;
+}
+
+int runPlan(const PlanOptions& o) {
+  const ObjectScene scene = buildObjectScene(assetDir(), o.object);
+  const SceneModel& m = *scene.model;
+  if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
+  const auto modes = supportModes(scene, o.support + 1);
+  if (o.support >= static_cast<int>(modes.size()))
+    throw InputError(SourceLoc{"--support", 0}, "object '" + o.object.label() + "' has only " + std::to_string(modes.size()) +
+                                                    " stable support modes (0.." + std::to_string(modes.size() - 1) + ")");
+  SimState state = makeInitialState(m);
+  setFloatingPose(m, state, m.bodies[scene.object_body].frame, modes[o.support].X_WB);
+
+  const PlannerConfig config = plannerConfigFor(o);
 
   render::Renderer renderer;
   const render::RenderModel render_model(m);
@@ -63,7 +73,7 @@ int runPlan(const PlanOptions& o) {
     return 1;
   }
   const ApproachPlanner planner(scene.model, config);
-  const PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation());
+  const PlanResult plan = planner.plan(seen.blob.contour, seen.camera.X_WC.translation(), &seen.heights);
 
   nlohmann::json j = planToJson(plan, config);
   j["object"] = o.object.label();
@@ -89,7 +99,7 @@ int runPlan(const PlanOptions& o) {
     return 1;
   }
   const Approach& a = plan.chosen();
-  std::cout << "chosen: x " << a.x << " y " << a.y << " theta " << a.theta << " phi " << a.phi << " f2D "
+  std::cout << "chosen: x " << a.x << " y " << a.y << " theta " << a.theta << " phi " << a.phi << " h " << a.h << " f2D "
             << a.objective.terms.f2d << "\nwrote " << o.out << (o.report.empty() ? "" : " and " + o.report) << "\n";
   return 0;
 }
@@ -118,6 +128,8 @@ Runner addPlanCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output JSON file")->required();
   cmd->add_option("--report", o->report, "Report PNG (camera image, contour, bounding volume, candidates)");
   cmd->add_option("--config", o->config_file, "Planner parameters as JSON (docs/approach-objective.md)");
+  cmd->add_option("--height-source", o->height_source, "Object heights: blind (database limits) or depth (camera depth image); overrides the config")
+      ->check(CLI::IsMember({"blind", "depth"}));
   cmd->add_option("--volume", o->volume, "Bounding volume: prism or view_cone")
       ->check(CLI::IsMember({"prism", "view_cone"}))
       ->capture_default_str();

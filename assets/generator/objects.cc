@@ -1,6 +1,7 @@
-// The ten object recipes. Dimensions are in metres and follow real objects closely enough that
-// a grasp which works here would be worth trying on the real thing; all fit the SDH's span
-// (narrowest horizontal extent 4-12 cm) and weigh 50-500 g.
+// The object recipes. Dimensions are in metres and follow real objects closely enough that a
+// grasp which works here would be worth trying on the real thing; all fit the SDH's span
+// (narrowest horizontal extent 4-12 cm) and weigh 50-500 g. The paper set is squashed to 10 cm
+// tall (see kMaxObjectHeight); the full-size set keeps everyday heights (18-25 cm).
 #include "assets/generator/objects.h"
 
 #include <algorithm>
@@ -41,26 +42,40 @@ TriMesh sodaCan() {
   return lathe(p, kAround);
 }
 
-TriMesh bottle() {
+// A PET bottle: a base standing on its rim, a body with a grip waist, a shoulder easing into the
+// neck, a support ring and a screw cap 27 mm tall above the neck.
+struct BottleSpec {
+  double radius;                                   // body [m]
+  double waist_depth;                              // [m] how much narrower the grip waist is
+  double waist_start, waist_middle, waist_end;     // [m] heights
+  double shoulder_start, neck;                     // [m] heights: body top, neck bottom
+  int shoulder_steps;
+};
+
+TriMesh bottleOf(const BottleSpec& b) {
+  const double r = b.radius, neck_r = 0.0135;
   Profile p(0, 0.003);  // base pushed in slightly so it stands on its rim
-  p.to(0.0275, 0)
-      .arc(0.0275, 0.005, 0.005, 270, 360, 5)
-      .to(0.0325, 0.085)                           // body, 65 mm across
-      .ease(0.0295, 0.095, 4)                      // grip waist
-      .ease(0.0325, 0.105, 4)
-      .to(0.0325, 0.125)
-      .ease(0.0135, 0.172, 12)                     // shoulder into the neck
-      .to(0.0135, 0.176)
-      .to(0.0175, 0.1765)                          // support ring below the cap
-      .to(0.0175, 0.1785)
-      .to(0.0135, 0.179)
-      .to(0.0135, 0.181)
-      .to(0.0155, 0.181)                           // screw cap
-      .to(0.0155, 0.198)
-      .arc(0.0145, 0.198, 0.001, 0, 90, 3)
-      .to(0, 0.199);
+  p.to(r - 0.005, 0)
+      .arc(r - 0.005, 0.005, 0.005, 270, 360, 5)
+      .to(r, b.waist_start)
+      .ease(r - b.waist_depth, b.waist_middle, 4)  // grip waist
+      .ease(r, b.waist_end, 4)
+      .to(r, b.shoulder_start)
+      .ease(neck_r, b.neck, b.shoulder_steps)      // shoulder into the neck
+      .to(neck_r, b.neck + 0.004)
+      .to(0.0175, b.neck + 0.0045)                 // support ring below the cap
+      .to(0.0175, b.neck + 0.0065)
+      .to(neck_r, b.neck + 0.007)
+      .to(neck_r, b.neck + 0.009)
+      .to(0.0155, b.neck + 0.009)                  // screw cap
+      .to(0.0155, b.neck + 0.026)
+      .arc(0.0145, b.neck + 0.026, 0.001, 0, 90, 3)
+      .to(0, b.neck + 0.027);
   return lathe(p, kAround);
 }
+
+// Half-litre water bottle, 65 mm across, 199 mm tall.
+TriMesh bottle() { return bottleOf({0.0325, 0.003, 0.085, 0.095, 0.105, 0.125, 0.172, 12}); }
 
 // A tapered drinking vessel with a cavity: the profile runs out along the base, up the outer
 // wall, over a rounded lip, down the inner wall and in along the floor.
@@ -206,6 +221,28 @@ TriMesh tube() {
   return sweep(spec);
 }
 
+// --- full-size recipes ------------------------------------------------------------------------
+
+// 1 litre PET water bottle: 72 mm across, 250 mm tall (typical of 1 l still-water bottles).
+TriMesh bottleTall() { return bottleOf({0.036, 0.0035, 0.095, 0.110, 0.125, 0.160, 0.223, 14}); }
+
+// Family-size cereal box standing upright: 19 x 7 x 25 cm (a 375 g box).
+TriMesh cerealBoxTall() { return box({0.190, 0.070, 0.250}); }
+
+// Crisps tube (as Pringles): 75 mm across, 230 mm tall, rolled rim at the lid.
+TriMesh snackCan() {
+  Profile p(0, 0);
+  p.to(0.0355, 0)
+      .arc(0.0355, 0.002, 0.002, 270, 360, 3)
+      .to(0.0375, 0.226)
+      .arc(0.0365, 0.226, 0.001, 0, 90, 2)         // lid rim
+      .to(0.0355, 0.227)
+      .to(0.0355, 0.229)
+      .arc(0.0345, 0.229, 0.001, 0, 90, 2)
+      .to(0, 0.230);
+  return lathe(p, kAround);
+}
+
 // --- placement --------------------------------------------------------------------------------
 
 // The database's frame convention: base at z = 0 and the centroid on the z axis. Then snap to the
@@ -281,10 +318,25 @@ std::vector<ObjectRecipe> makeObjectDatabase() {
       {"tube", "travel toothpaste tube standing on its flip-top cap, flattening to a crimped seam (10 cm)", "plastic", 1200,
        {0.51, 0.92, 0.09}, {shell("tube", tube())}},
   };
-  for (ObjectRecipe& object : db) {
-    fitHeight(object, kMaxObjectHeight);
-    placeOnTable(object);
-  }
+  for (ObjectRecipe& object : db) fitHeight(object, kMaxObjectHeight);
+  // Full-size objects: everyday heights, not squashed. Each keeps the colour of its paper
+  // counterpart (the camera sees one object at a time; colours differ within a set).
+  const std::vector<ObjectRecipe> full_size = {
+      {"bottle_tall", "1 l PET water bottle, half full, 7.2 cm across and 25 cm tall", "plastic", 530,
+       {0.09, 0.92, 0.23}, {shell("bottle_tall", bottleTall())}, "full_size"},
+      {"cereal_box_tall", "family-size cereal box, 19 x 7 x 25 cm, 375 g of cereal", "cardboard", 130,
+       {0.92, 0.51, 0.09}, {shell("cereal_box_tall", cerealBoxTall())}, "full_size"},
+      {"spray_bottle_tall", "500 ml trigger spray bottle, half full, 21.4 cm; the head overhangs forward (+x)",
+       "plastic", 600, {0.09, 0.92, 0.85},
+       {{"body", "spray_bottle_tall.obj", sprayBottleBody()}, {"head", "spray_bottle_tall_head.obj", sprayBottleHead()}},
+       "full_size"},
+      {"tube_tall", "large (125 ml) toothpaste tube standing on its flip-top cap, 18 cm, flattening to a crimped seam",
+       "plastic", 1200, {0.51, 0.92, 0.09}, {shell("tube_tall", tube())}, "full_size"},
+      {"snack_can", "crisps tube, 7.5 cm across and 23 cm tall, 165 g of crisps in a card can", "cardboard", 190,
+       {0.92, 0.09, 0.09}, {shell("snack_can", snackCan())}, "full_size"},
+  };
+  db.insert(db.end(), full_size.begin(), full_size.end());
+  for (ObjectRecipe& object : db) placeOnTable(object);
   return db;
 }
 
