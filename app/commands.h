@@ -40,6 +40,8 @@ Runner addRunCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
 Runner addSearchCommand(CLI::App& app);
 Runner addServeCommand(CLI::App& app);
+Runner addExportCommand(CLI::App& app);
+Runner addImportCommand(CLI::App& app);
 // "bullet, ode": the engines compiled in, for --help texts.
 std::string engineList();
 

@@ -53,6 +53,8 @@ int main(int argc, char** argv) {
   add(cli::addSearchCommand);
   add(cli::addServeCommand);
   add(cli::addReportCommand);
+  add(cli::addExportCommand);
+  add(cli::addImportCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

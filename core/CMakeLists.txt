@@ -15,9 +15,11 @@ file(GLOB GRASPSIM_CORE_SOURCES CONFIGURE_DEPENDS
 
 add_library(graspsim_core STATIC ${GRASPSIM_CORE_SOURCES})
 target_include_directories(graspsim_core PUBLIC ${PROJECT_SOURCE_DIR})
+# urdfdom (Debian's liburdfdom-dev) parses URDF robots for the scene reader (io/urdf_import.cc).
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 target_link_libraries(graspsim_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE graspsim_warnings pugixml::pugixml fcl yaml-cpp)
+  PRIVATE graspsim_warnings pugixml::pugixml fcl yaml-cpp PkgConfig::URDFDOM)
 
 # graspsim_mesh_import: the only program that runs assimp, as a process of its own under limits
 # (io/mesh_import.h says why). Built beside the graspsim executable (bin/), where importMesh looks

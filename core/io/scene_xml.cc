@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/io/mesh_import.h"
+#include "core/io/urdf_import.h"
 #include "core/io/utf8.h"
 #include "core/io/xml_document_checks.h"
 #include "core/io/xml_element.h"
@@ -127,9 +128,25 @@ class SceneXmlReader {
     }
     std::ifstream in(source, std::ios::binary);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string name = path;
+    if (isUrdfPath(path) && !convertUrdf(text, path, name)) return;
     stack_.push_back(source);
-    readText(text, path, fs::path(path).parent_path(), ctx, base_depth);
+    readText(text, name, fs::path(path).parent_path(), ctx, base_depth);
     stack_.pop_back();
+  }
+
+  // A URDF robot (urdf_import.h) is read as the scene XML it converts to, under the same limits
+  // and allowed directories; messages about the converted text name it as such. False (the
+  // errors recorded) when the URDF is bad.
+  bool convertUrdf(std::string& text, const std::string& path, std::string& name) {
+    try {
+      text = urdfToSceneXml(text, path);
+    } catch (const InputError& e) {
+      for (const Diagnostic& d : e.diagnostics()) diag_.error(d.where, d.message);
+      return false;
+    }
+    name = path + " (converted from URDF)";
+    return true;
   }
 
   // "include 'x' resolves to '/y', outside ...": why a path is refused.

@@ -23,3 +23,9 @@ if(TARGET test_core_physics)
   target_compile_definitions(test_core_physics PRIVATE
     GRASPSIM_BUILT_ENGINES="$<JOIN:$<TARGET_PROPERTY:graspsim_engines,GRASPSIM_ENGINE_NAMES>,$<COMMA>>")
 endif()
+
+# The MJCF export round trip (physics/test_mjcf_export.cc) reads the exported file with plain MuJoCo
+# when the mujoco backend is built (its library brings MuJoCo's).
+if(TARGET test_core_physics AND TARGET graspsim_engine_mujoco)
+  target_compile_definitions(test_core_physics PRIVATE GRASPSIM_TEST_MUJOCO_FILES)
+endif()

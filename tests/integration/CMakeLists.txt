@@ -119,3 +119,41 @@ foreach(engine ode bullet)
     endif()
   endforeach()
 endforeach()
+
+# Export and import (docs/export-import.md): the MJCF and URDF writers and the URDF reader from
+# the command line; bad input exits 2 naming the file (and line).
+set(EXPORTS ${CMAKE_BINARY_DIR}/artifacts/export)
+file(MAKE_DIRECTORY ${EXPORTS})
+add_test(NAME cli.export_mjcf
+         COMMAND ${EXPECT} 0 "wrote .*default.xml \\(MJCF, [0-9]+ bodies, [1-9][0-9]* mesh files beside it\\)" --
+                 $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/scenes/default.xml --mjcf ${EXPORTS}/default.xml)
+add_test(NAME cli.export_rejects.unknown_scene
+         COMMAND ${EXPECT} 2 "cannot open scene file" -- $<TARGET_FILE:graspsim> export /nonexistent/scene.xml --mjcf ${EXPORTS}/x.xml)
+add_test(NAME cli.export_rejects.unwritable_out
+         COMMAND ${EXPECT} 2 "/nonexistent/dir/x.xml: cannot write the export" --
+                 $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/robots/sdh.xml --mjcf /nonexistent/dir/x.xml)
+add_test(NAME cli.export_rejects.urdf_of_many_trees
+         COMMAND ${EXPECT} 2 "a URDF robot is one tree of bodies, but the scene has [0-9]+ bodies on the world" --
+                 $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/scenes/default.xml --urdf ${EXPORTS}/default.urdf)
+add_test(NAME cli.export_rejects.no_format
+         COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/robots/sdh.xml)
+foreach(robot sdh lwa3)
+  add_test(NAME cli.import_urdf.${robot}
+           COMMAND ${EXPECT} 0 "wrote .*${robot}.xml \\(scene XML of robot '${robot}'" --
+                   $<TARGET_FILE:graspsim> import ${GRASPSIM_ASSET_DIR}/robots/urdf/${robot}.urdf --out ${EXPORTS}/${robot}.xml)
+endforeach()
+set(BAD_URDF ${CMAKE_CURRENT_SOURCE_DIR}/bad_urdf)
+function(bad_urdf name line regex)
+  add_test(NAME cli.import_rejects.${name}
+           COMMAND ${EXPECT} 2 "${name}.urdf:${line}: .*${regex}" --
+                   $<TARGET_FILE:graspsim> import ${BAD_URDF}/${name}.urdf --out ${EXPORTS}/${name}.xml)
+endfunction()
+bad_urdf(missing_parent 4 "joint 'shoulder': parent link 'bsae' is not a link of this robot")
+bad_urdf(joint_cycle 3 "joint cycle: a -> b -> a")
+bad_urdf(negative_mass 4 "link 'base': mass must be > 0")
+bad_urdf(nan_number 5 "attribute 'xyz': 'nan' is not a finite number")
+bad_urdf(package_mesh 2 "names a ROS package")
+# The same checks when a scene includes the URDF.
+add_test(NAME cli.validate_rejects.urdf_include
+         COMMAND ${EXPECT} 2 "negative_mass.urdf:4: link 'base': mass must be > 0" --
+                 $<TARGET_FILE:graspsim> validate ${BAD}/includes_bad_urdf.xml --allow-path ${BAD_URDF})

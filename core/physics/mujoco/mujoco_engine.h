@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "core/physics/mujoco/mujoco_layout.h"
+#include "core/physics/mjcf_layout.h"
 #include "core/physics/mujoco/mujoco_runtime.h"
 #include "core/physics/physics_engine.h"
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "core/physics/mujoco/mujoco_mjcf.h"
+#include "core/physics/mjcf_writer.h"
 
 namespace graspsim {
 

@@ -1,11 +1,12 @@
-#include "core/physics/mujoco/mujoco_mjcf.h"
+#include "core/physics/mjcf_writer.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <locale>
 #include <regex>
 #include <sstream>
+
+#include "core/io/export_files.h"
 
 namespace graspsim {
 
@@ -60,28 +61,10 @@ std::string primitiveSize(const Body& body, int k, const Shape& shape) {
   return s.str();
 }
 
-// Binary STL (little-endian floats): MuJoCo reads it from the virtual file system and collides
-// the mesh as its convex hull.
-std::string stlBytes(const TriMesh& mesh) {
-  std::string out(80, '\0');
-  auto put = [&](const void* p, size_t n) { out.append(static_cast<const char*>(p), n); };
-  const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
-  put(&count, 4);
-  for (const auto& t : mesh.triangles) {
-    float f[12] = {0, 0, 0};  // normal left 0: MuJoCo computes its own
-    for (int v = 0; v < 3; ++v)
-      for (int c = 0; c < 3; ++c) f[3 + 3 * v + c] = static_cast<float>(mesh.vertices[t[v]][c]);
-    put(f, sizeof f);
-    const std::uint16_t attribute = 0;
-    put(&attribute, 2);
-  }
-  return out;
-}
-
 class MjcfWriter {
  public:
-  MjcfWriter(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout)
-      : model_(model), config_(config), layout_(layout) {
+  MjcfWriter(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout, MjcfTarget target)
+      : model_(model), config_(config), layout_(layout), target_(target) {
     out_.precision(17);
     out_.imbue(std::locale::classic());
   }
@@ -129,15 +112,15 @@ class MjcfWriter {
         if (!defect.empty()) throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": " + defect);
         const std::string name = "m" + std::to_string(b) + "_" + std::to_string(k);
         out_ << "<mesh name=\"" << name << "\" file=\"" << name << ".stl\"/>\n";
-        result_.meshes.push_back({name + ".stl", stlBytes(*mesh->mesh)});
+        result_.meshes.push_back({name + ".stl", binaryStl(*mesh->mesh)});
       }
     out_ << "</asset>\n";
   }
 
   void body(int b) {
     const MjBodyPlan& p = layout_.bodies[b];
-    out_ << "<body name=\"" << mjBodyName(b) << "\" " << placement(p.X_PC) << ">\n";
-    if (p.mount == MjMount::Free) out_ << "<freejoint name=\"f" << b << "\"/>\n";
+    out_ << "<body name=\"" << mjBodyName(b) << "\" " << placement(p.X_PC) << (mocap(b) ? " mocap=\"true\"" : "") << ">\n";
+    if (p.mount == MjMount::Free && !mocap(b)) out_ << "<freejoint name=\"f" << b << "\"/>\n";
     if (p.mount == MjMount::Joint) joint(b);
     inertial(b);
     for (size_t k = 0; k < model_.bodies[b].geometries.size(); ++k) geom(b, static_cast<int>(k));
@@ -166,9 +149,12 @@ class MjcfWriter {
          << kLimitImpedance << " " << kLimitImpedance << " 0.001\"/>\n";
   }
 
+  // A kinematic body of a file for plain MuJoCo (MjcfTarget).
+  bool mocap(int b) const { return target_ == MjcfTarget::File && model_.bodies[b].kind == BodyKind::Kinematic; }
+
   void inertial(int b) {
     const Body& body = model_.bodies[b];
-    if (body.kind == BodyKind::Fixed) return;  // static: no mass needed
+    if (body.kind == BodyKind::Fixed || mocap(b)) return;  // static or mocap: no mass needed
     const bool rigid = body.kind == BodyKind::Rigid;
     const Vec3 moments = rigid ? layout_.bodies[b].moments : Vec3::Constant(kKinematicInertia);
     out_ << "<inertial pos=\"0 0 0\" mass=\"" << (rigid ? body.mass.mass : kKinematicMass) << "\" diaginertia=\""
@@ -228,6 +214,7 @@ class MjcfWriter {
   const SceneModel& model_;
   const PhysicsConfig& config_;
   const MjLayout& layout_;
+  const MjcfTarget target_;
   std::ostringstream out_;
   Mjcf result_;
 };
@@ -238,9 +225,15 @@ std::string mjBodyName(int body) { return "b" + std::to_string(body); }
 std::string mjGeomName(int body, int geom) { return "g" + std::to_string(body) + "_" + std::to_string(geom); }
 std::string mjJointName(int joint) { return "j" + std::to_string(joint); }
 
-Mjcf writeMjcf(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout) {
-  return MjcfWriter(model, config, layout).write();
+Mjcf writeMjcf(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout, MjcfTarget target) {
+  return MjcfWriter(model, config, layout, target).write();
 }
+
+Mjcf exportMjcf(const SceneModel& model, const PhysicsConfig& config) {
+  return writeMjcf(model, config, planMujocoLayout(model, config), MjcfTarget::File);
+}
+
+void writeMjcfFiles(const Mjcf& mjcf, const std::string& xml_path) { writeExportFiles(xml_path, mjcf.xml, mjcf.meshes); }
 
 std::string explainMjNames(const SceneModel& model, const std::string& text) {
   static const std::regex name(R"(\b([bgmjf])(\d+)(?:_(\d+))?\b)");

@@ -1,4 +1,4 @@
-#include "core/physics/mujoco/mujoco_layout.h"
+#include "core/physics/mjcf_layout.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // How a SceneModel maps onto MuJoCo's kinematic tree, computed without MuJoCo types: which body
 // is nested in which, through which joint, in which frame, and which geometry pairs may collide
-// with which friction and contact spring. The MJCF writer (mujoco_mjcf.h) and the engine's state
-// conversions (mujoco_engine.cc) both read this one plan, so they cannot disagree.
+// with which friction and contact spring. The MJCF writer (mjcf_writer.h) and the engine's state
+// conversions (core/physics/mujoco/mujoco_engine.cc) both read this one plan, so they cannot disagree.
 #pragma once
 
 #include <vector>

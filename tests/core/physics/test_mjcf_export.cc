@@ -1,0 +1,161 @@
+// The MJCF export round trip (core/physics/mjcf_writer.h, `graspsim export --mjcf`): the file
+// written to disk, loaded by plain MuJoCo (mj_loadXML, meshes read from beside it), holds the
+// scene's masses, inertias and joint limits, and a short simulation in plain MuJoCo (fingers of
+// the SDH swinging under gravity into their stops, a box and a mesh object falling onto the
+// table) agrees with graspsim's mujoco engine on the same scene.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include <Eigen/Eigenvalues>
+
+#include "core/physics/mjcf_writer.h"
+#include "tests/core/io/temp_dir.h"
+#include "tests/core/physics/engine_rig.h"
+
+#ifdef GRASPSIM_TEST_MUJOCO_FILES
+#include "core/physics/mujoco/mujoco_runtime.h"  // plain MuJoCo for the reading side
+#endif
+
+namespace graspsim {
+namespace {
+
+using test::EngineRig;
+
+// The SDH on its side (fingers horizontal, so gravity swings them), a box and a mesh banana
+// above the table.
+std::string exportScene() {
+  const std::string assets = GRASPSIM_ASSET_DIR;
+  return test::scene(std::string(test::kTable) + R"(
+    <frame name="mount" pos="0.3 0 0.3" rpy_deg="90 0 0"/>
+    <include file=")" + assets + R"(/robots/sdh.xml" parent="mount"/>
+    <body name="box" kind="rigid" material="wood" pos="-0.3 0 0.2" rpy="0.3 0.2 0.1">
+      <geom type="box" size="0.05 0.06 0.07"/>
+    </body>
+    <include file=")" + assets + R"(/objects/banana.xml" pos="0 0.3 0.1"/>)");
+}
+
+class MjcfExport : public test::TempDir {
+ protected:
+  void SetUp() override {
+    test::TempDir::SetUp();
+    model_ = loadSceneString(exportScene(), "<test>", test::kObjects);
+    path_ = (dir_ / "out" / "scene.xml").string();
+    std::filesystem::create_directories(dir_ / "out");
+    writeMjcfFiles(exportMjcf(*model_, PhysicsConfig{}), path_);
+  }
+  SceneModelPtr model_;
+  std::string path_;
+};
+
+TEST_F(MjcfExport, MeshesAreWrittenBesideTheModelAndNamedRelatively) {
+  const Mjcf mjcf = exportMjcf(*model_, PhysicsConfig{});
+  ASSERT_FALSE(mjcf.meshes.empty());
+  for (const MjcfFile& f : mjcf.meshes) {
+    EXPECT_EQ(f.name.find('/'), std::string::npos) << f.name;
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f.name)) << f.name;
+    EXPECT_NE(mjcf.xml.find("file=\"" + f.name + "\""), std::string::npos) << f.name;
+  }
+}
+
+TEST_F(MjcfExport, UnwritableDestinationIsAnInputErrorNamingTheFile) {
+  const std::string bad = (dir_ / "missing_dir" / "scene.xml").string();
+  try {
+    writeMjcfFiles(exportMjcf(*model_, PhysicsConfig{}), bad);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing_dir"), std::string::npos) << e.what();
+  }
+}
+
+#ifdef GRASPSIM_TEST_MUJOCO_FILES
+
+MjModelPtr loadFromDisk(const std::string& path) {
+  char error[1000] = "";
+  const MujocoErrorScope errors;
+  MjModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+  EXPECT_TRUE(m) << error;
+  return m;
+}
+
+int bodyId(const mjModel* m, int b) { return mj_name2id(m, mjOBJ_BODY, mjBodyName(b).c_str()); }
+
+TEST_F(MjcfExport, PlainMujocoHoldsTheMassesInertiasAndLimits) {
+  const MjModelPtr m = loadFromDisk(path_);
+  ASSERT_TRUE(m);
+  int rigid = 0, kinematic = 0;
+  for (size_t b = 0; b < model_->bodies.size(); ++b) {
+    const Body& body = model_->bodies[b];
+    const int id = bodyId(m.get(), static_cast<int>(b));
+    ASSERT_GE(id, 0) << body.name;
+    if (body.kind == BodyKind::Kinematic) {
+      EXPECT_GE(m->body_mocapid[id], 0) << body.name << " should be a mocap body";
+      ++kinematic;
+    }
+    if (body.kind != BodyKind::Rigid) continue;
+    ++rigid;
+    EXPECT_NEAR(m->body_mass[id], body.mass.mass, 1e-12 * body.mass.mass) << body.name;
+    // MuJoCo holds principal moments; graspsim the full inertia about the COM in body axes.
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(body.mass.inertia);
+    std::vector<double> ours(eig.eigenvalues().data(), eig.eigenvalues().data() + 3);
+    std::vector<double> theirs(m->body_inertia + 3 * id, m->body_inertia + 3 * id + 3);
+    std::sort(ours.begin(), ours.end());
+    std::sort(theirs.begin(), theirs.end());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(theirs[k], ours[k], 1e-9 * ours[2]) << body.name;
+  }
+  EXPECT_EQ(rigid, 10);     // 6 finger links, 2 rotating finger bases, the box and the banana
+  EXPECT_EQ(kinematic, 2);  // the palm and the thumb base
+  int limited = 0;
+  for (size_t j = 0; j < model_->joints.size(); ++j) {
+    const int id = mj_name2id(m.get(), mjOBJ_JOINT, mjJointName(static_cast<int>(j)).c_str());
+    ASSERT_GE(id, 0) << model_->joints[j].name;
+    ASSERT_TRUE(m->jnt_limited[id]) << model_->joints[j].name;
+    EXPECT_DOUBLE_EQ(m->jnt_range[2 * id], model_->joints[j].limits.lower) << model_->joints[j].name;
+    EXPECT_DOUBLE_EQ(m->jnt_range[2 * id + 1], model_->joints[j].limits.upper) << model_->joints[j].name;
+    ++limited;
+  }
+  EXPECT_EQ(limited, 8);
+}
+
+TEST_F(MjcfExport, PlainMujocoSimulatesWhatTheMujocoEngineSimulates) {
+  GRASPSIM_SKIP_UNLESS_ENGINE("mujoco");
+  const MjModelPtr m = loadFromDisk(path_);
+  ASSERT_TRUE(m);
+  const MujocoErrorScope errors;
+  std::unique_ptr<mjData, MjDataDeleter> d(mj_makeData(m.get()));
+  EngineRig rig("mujoco", model_, PhysicsConfig{});
+  const int steps = 400;  // 0.2 s
+  for (int i = 0; i < steps; ++i) mj_step(m.get(), d.get());
+  rig.step(steps);
+  double max_com = 0, max_angle = 0, swing = 0;
+  for (size_t b = 0; b < model_->bodies.size(); ++b) {
+    const Body& body = model_->bodies[b];
+    if (body.kind != BodyKind::Rigid) continue;
+    const int id = bodyId(m.get(), static_cast<int>(b));
+    const Vec3 ours = rig.bodies()[b].X_WB * body.mass.com;
+    const Vec3 theirs(d->xipos[3 * id], d->xipos[3 * id + 1], d->xipos[3 * id + 2]);
+    max_com = std::max(max_com, (ours - theirs).norm());
+  }
+  for (size_t j = 0; j < model_->joints.size(); ++j) {
+    const int id = mj_name2id(m.get(), mjOBJ_JOINT, mjJointName(static_cast<int>(j)).c_str());
+    const double theirs = d->qpos[m->jnt_qposadr[id]];
+    max_angle = std::max(max_angle, std::abs(rig.jointPosition(model_->joints[j].name) - theirs));
+    swing = std::max(swing, std::abs(theirs));
+  }
+  EXPECT_GT(swing, 0.05) << "the fingers should have swung under gravity";
+  const double fallen = 0.2 - d->xipos[3 * bodyId(m.get(), model_->body("box")) + 2];
+  EXPECT_GT(fallen, 0.1) << "the box should have fallen";
+  EXPECT_LT(max_com, 1e-6) << "[m] largest COM difference";
+  EXPECT_LT(max_angle, 1e-5) << "[rad] largest joint angle difference";
+  RecordProperty("max_com_difference_m", ::testing::PrintToString(max_com));
+  RecordProperty("max_joint_difference_rad", ::testing::PrintToString(max_angle));
+  std::printf("round trip after %d steps: COM within %.3g m, joints within %.3g rad (largest swing %.3f rad)\n", steps,
+              max_com, max_angle, swing);
+}
+
+#endif
+
+}  // namespace
+}  // namespace graspsim

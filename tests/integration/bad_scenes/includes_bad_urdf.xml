@@ -1,0 +1,3 @@
+<graspsim>
+  <include file="../bad_urdf/negative_mass.urdf"/>
+</graspsim>
