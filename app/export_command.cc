@@ -22,6 +22,7 @@ struct ExportOptions {
 };
 
 int runExport(const ExportOptions& o) {
+  if (o.mjcf.empty() && o.urdf.empty()) throw InputError(SourceLoc{"export", 0}, "give --mjcf OUT.xml or --urdf OUT.urdf");
   if (!(std::isfinite(o.dt) && o.dt > 0)) throw InputError(SourceLoc{"--dt", 0}, "needs a finite time step > 0 [s]");
   const SceneModelPtr model = loadScene(o.scene, sceneLoadOptions(o.allowed_dirs));
   PhysicsConfig config;
@@ -48,10 +49,8 @@ Runner addExportCommand(CLI::App& app) {
                                            "--urdf OUT.urdf (docs/export-import.md).");
   auto o = std::make_shared<ExportOptions>();
   cmd->add_option("SCENE", o->scene, "Scene XML file (see docs/scene-format.md)")->required();
-  auto* mjcf = cmd->add_option("--mjcf", o->mjcf, "MJCF file to write (MuJoCo); binary STL meshes are written beside it");
-  auto* urdf = cmd->add_option("--urdf", o->urdf, "URDF file to write (a scene of one robot tree); meshes beside it");
-  cmd->require_option(1, 2);
-  (void)mjcf, (void)urdf;
+  cmd->add_option("--mjcf", o->mjcf, "MJCF file to write (MuJoCo); binary STL meshes are written beside it");
+  cmd->add_option("--urdf", o->urdf, "URDF file to write (a scene of one robot tree); meshes beside it");
   cmd->add_option("--dt", o->dt, "MuJoCo's time step in the file [s]")->capture_default_str();
   addAllowPathOption(cmd, o->allowed_dirs);
   return [o]() { return runExport(*o); };

@@ -2,11 +2,25 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <locale>
+#include <sstream>
 
 #include "core/common/error.h"
 #include "core/io/durable_files.h"
 
 namespace graspsim {
+
+std::string exactNumbers(std::initializer_list<double> values) {
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  s.precision(17);
+  bool first = true;
+  for (double v : values) {
+    s << (first ? "" : " ") << (v == 0 ? 0.0 : v);
+    first = false;
+  }
+  return s.str();
+}
 
 std::string binaryStl(const TriMesh& mesh) {
   std::string out(80, '\0');

@@ -2,6 +2,7 @@
 // it names by relative paths, written side by side. Shared by every exporter.
 #pragma once
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ struct ExportFile {
   std::string name;   // file name, relative to the main file's directory
   std::string bytes;  // its contents
 };
+
+// Numbers separated by spaces, each with the 17 significant digits that read back as the same
+// double, in the classic locale, and -0 written as 0: how writers of XML formats give numbers.
+std::string exactNumbers(std::initializer_list<double> values);
 
 // Binary STL (little-endian floats, normals left 0 for the reader to compute) of a mesh.
 std::string binaryStl(const TriMesh& mesh);

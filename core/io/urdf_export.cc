@@ -12,17 +12,7 @@ namespace graspsim {
 
 namespace {
 
-std::string nums(std::initializer_list<double> values) {
-  std::ostringstream s;
-  s.imbue(std::locale::classic());
-  s.precision(17);
-  bool first = true;
-  for (double v : values) {
-    s << (first ? "" : " ") << (v == 0 ? 0.0 : v);  // no "-0"
-    first = false;
-  }
-  return s.str();
-}
+std::string nums(std::initializer_list<double> values) { return exactNumbers(values); }
 
 // The shortest text that reads back as the same float (colours are floats).
 std::string floatText(float v) {

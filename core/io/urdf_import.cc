@@ -15,6 +15,7 @@
 
 #include "core/common/error.h"
 #include "core/common/math.h"
+#include "core/io/export_files.h"
 #include "core/io/urdf_check.h"
 #include "core/io/utf8.h"
 
@@ -24,19 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Numbers as the scene reader reads them back bit for bit.
-std::string num(double v) {
-  std::ostringstream s;
-  s.imbue(std::locale::classic());
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-std::string nums(std::initializer_list<double> values) {
-  std::string out;
-  for (double v : values) out += (out.empty() ? "" : " ") + num(v);
-  return out;
-}
+std::string nums(std::initializer_list<double> values) { return exactNumbers(values); }
+std::string num(double v) { return exactNumbers({v}); }
 
 // urdfdom's messages (console_bridge), collected instead of printed while it parses.
 class CollectMessages : public console_bridge::OutputHandler {

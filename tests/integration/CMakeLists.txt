@@ -136,7 +136,7 @@ add_test(NAME cli.export_rejects.urdf_of_many_trees
          COMMAND ${EXPECT} 2 "a URDF robot is one tree of bodies, but the scene has [0-9]+ bodies on the world" --
                  $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/scenes/default.xml --urdf ${EXPORTS}/default.urdf)
 add_test(NAME cli.export_rejects.no_format
-         COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/robots/sdh.xml)
+         COMMAND ${EXPECT} 2 "give --mjcf OUT.xml or --urdf OUT.urdf" -- $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/robots/sdh.xml)
 foreach(robot sdh lwa3)
   add_test(NAME cli.import_urdf.${robot}
            COMMAND ${EXPECT} 0 "wrote .*${robot}.xml \\(scene XML of robot '${robot}'" --
