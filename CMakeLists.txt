@@ -19,6 +19,9 @@ if(GRASPSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${GRASPSIM_CCACHE})
 endif()
 
+# Sanitizer and fuzzing builds (GRASPSIM_SANITIZE, GRASPSIM_FUZZ): before any target is defined.
+include(cmake/sanitizers.cmake)
+
 # Warnings apply to our targets only (graspsim_warnings), never to system headers.
 add_library(graspsim_warnings INTERFACE)
 target_compile_options(graspsim_warnings INTERFACE -Wall -Wextra)

@@ -1,5 +1,6 @@
 #include "core/sim/recording.h"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -30,6 +31,22 @@ std::vector<T> unpack(const json& j, const std::string& file, const char* field)
   std::vector<T> out(b.size() / sizeof(T));
   std::memcpy(out.data(), b.data(), b.size());
   return out;
+}
+
+// A contact's body or geometry index as stored (a double): a whole number in int's range, or the
+// recording is corrupt (a plain cast of NaN or 1e300 to int is undefined behaviour).
+int storedIndex(double value, const std::string& file) {
+  if (!(value >= -1 && value <= 1e9) || value != std::floor(value))
+    throw InputError(SourceLoc{file, 0}, "recording contact has a bad body or geometry index");
+  return static_cast<int>(value);
+}
+
+// Cells of a tactile pad as the header declares it (rows x cols, each 1..1024).
+int padCells(const json& pad, const std::string& file) {
+  const int rows = pad.at("rows").get<int>(), cols = pad.at("cols").get<int>();
+  if (rows < 1 || rows > 1024 || cols < 1 || cols > 1024)
+    throw InputError(SourceLoc{file, 0}, "recording header declares a tactile pad of bad size");
+  return rows * cols;
 }
 
 json headerJson(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
@@ -127,7 +144,8 @@ void RecordingWriter::write(const RecordedFrame& f) {
   ++frames_;
 }
 
-Recording readRecording(const std::string& path) {
+namespace {
+Recording readItems(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLoc{path, 0}, "cannot open recording");
   std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -155,7 +173,7 @@ Recording readRecording(const std::string& path) {
     pos += n;
     if (first) {
       if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
-      for (const auto& pad : j["tactile"]) pad_cells.push_back(pad["rows"].get<int>() * pad["cols"].get<int>());
+      for (const auto& pad : j.at("tactile")) pad_cells.push_back(padCells(pad, path));
       rec.header = std::make_shared<json>(std::move(j));
       first = false;
       continue;
@@ -177,7 +195,8 @@ Recording readRecording(const std::string& path) {
     const auto c = unpack<double>(j.at("contacts"), path, "contacts");
     for (size_t k = 0; k + kContactFields <= c.size(); k += kContactFields) {
       Contact ct;
-      ct.body_a = int(c[k]), ct.body_b = int(c[k + 1]), ct.geom_a = int(c[k + 2]), ct.geom_b = int(c[k + 3]);
+      ct.body_a = storedIndex(c[k], path), ct.body_b = storedIndex(c[k + 1], path);
+      ct.geom_a = storedIndex(c[k + 2], path), ct.geom_b = storedIndex(c[k + 3], path);
       ct.p_W = Vec3(c[k + 4], c[k + 5], c[k + 6]);
       ct.n_W = Vec3(c[k + 7], c[k + 8], c[k + 9]);
       ct.depth = c[k + 10];
@@ -197,6 +216,15 @@ Recording readRecording(const std::string& path) {
   }
   if (!rec.header) throw InputError(SourceLoc{path, 0}, "recording has no header");
   return rec;
+}
+}  // namespace
+
+Recording readRecording(const std::string& path) {
+  try {
+    return readItems(path);
+  } catch (const json::exception& e) {  // a field missing or of the wrong type
+    throw InputError(SourceLoc{path, 0}, std::string("corrupt recording: ") + e.what());
+  }
 }
 
 }  // namespace graspsim

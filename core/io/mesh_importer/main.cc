@@ -28,6 +28,22 @@ constexpr int kOutOfMemory = 3;
 constexpr int kUsage = 2;
 constexpr rlim_t kStackBytes = 8u << 20;
 
+// ASan and TSan reserve terabytes of address space for their shadow memory at start, so an
+// address-space limit would make every later allocation fail; in a sanitized build
+// (GRASPSIM_SANITIZE, GRASPSIM_FUZZ) the import runs without it (CPU, stack and wall-clock
+// limits still hold).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 struct Args {
   std::string file;
   uint64_t max_memory_mib = 0, max_cpu_seconds = 0, max_triangles = 0, max_vertices = 0;
@@ -48,7 +64,7 @@ void limitThisProcess(const Args& a) {
   const rlimit cpu{static_cast<rlim_t>(a.max_cpu_seconds), static_cast<rlim_t>(a.max_cpu_seconds + 1)};
   const rlimit stack{kStackBytes, kStackBytes};
   const rlimit core{0, 0};
-  setrlimit(RLIMIT_AS, &memory);
+  if (!kSanitized) setrlimit(RLIMIT_AS, &memory);
   setrlimit(RLIMIT_CPU, &cpu);
   setrlimit(RLIMIT_STACK, &stack);
   setrlimit(RLIMIT_CORE, &core);

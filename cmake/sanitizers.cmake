@@ -1,0 +1,35 @@
+# Sanitized and fuzzing builds (docs/testing.md, "Sanitizers and fuzzing"). Each is a build
+# directory of its own, configured by scripts/sanitize.sh or scripts/fuzz.sh; every target of the
+# project, the mesh import helper included, is then compiled and linked with the sanitizer.
+#
+# GRASPSIM_SANITIZE: "address,undefined" (ASan + UBSan, the first report ends the program: no
+# recovery, so a test cannot pass over one) or "thread" (TSan, for the campaign workers and the
+# viewer server's threads). Empty: an ordinary build.
+set(GRASPSIM_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined | thread | empty")
+# GRASPSIM_FUZZ: clang only; libFuzzer targets (tests/fuzz/) with ASan + UBSan on all code. Without
+# it the same targets are small programs that run their corpus once, as ordinary tests.
+option(GRASPSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, ASan + UBSan)" OFF)
+
+set(_graspsim_sanitizers "${GRASPSIM_SANITIZE}")
+if(GRASPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASPSIM_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  set(_graspsim_sanitizers "address,undefined")
+  # Instrument everything for coverage; only the fuzz targets link libFuzzer's main (tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+if(_graspsim_sanitizers)
+  if(NOT _graspsim_sanitizers MATCHES "^(address,undefined|undefined,address|address|undefined|thread)$")
+    message(FATAL_ERROR "GRASPSIM_SANITIZE: '${_graspsim_sanitizers}' is none of address,undefined | thread")
+  endif()
+  # Frame pointers and line tables make the reports readable; -O1 beside Release's -O2 would
+  # change nothing the sanitizers need, so the build type stays.
+  add_compile_options(-fsanitize=${_graspsim_sanitizers} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${_graspsim_sanitizers})
+  if(NOT _graspsim_sanitizers STREQUAL "thread")
+    add_compile_options(-fno-sanitize-recover=all)
+  endif()
+  message(STATUS "Sanitizers: ${_graspsim_sanitizers}")
+endif()
