@@ -9,6 +9,7 @@
 # timeout or sanitizer report stops that target and is kept in build-fuzz/findings/TARGET/; once
 # fixed, copy it to tests/fuzz/regression/TARGET/, where the test fuzz.TARGET replays it.
 # Executions per target are printed at the end (and in build-fuzz/logs/TARGET.log).
+# GRASPSIM_FUZZ_NO_BUILD=1 runs the targets build-fuzz/ already has, without configuring or building.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ALL=(scene_xml mesh_import mesh_checks campaign contacts recording viewer_request)
@@ -17,10 +18,14 @@ seconds=${2:-60}
 if [[ $what == list ]]; then printf '%s\n' "${ALL[@]}"; exit 0; fi
 if [[ $what == all ]]; then targets=("${ALL[@]}"); else targets=("$what"); fi
 B=build-fuzz
+# Inputs go to files (most readers take a path): in memory where the machine has /dev/shm.
+[[ -d /dev/shm && -w /dev/shm ]] && export TMPDIR=/dev/shm
 
-CC=clang CXX=clang++ cmake -S . -B $B -DCMAKE_BUILD_TYPE=Release -DGRASPSIM_FUZZ=ON \
-  -DGRASPSIM_WITH_BULLET=OFF -DGRASPSIM_WITH_ODE=OFF -DGRASPSIM_WITH_MUJOCO=OFF >/dev/null
-nice cmake --build $B -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}")
+if [[ ${GRASPSIM_FUZZ_NO_BUILD:-0} != 1 ]]; then  # 1: run what build-fuzz/ has (a build runs elsewhere)
+  CC=clang CXX=clang++ cmake -S . -B $B -DCMAKE_BUILD_TYPE=Release -DGRASPSIM_FUZZ=ON \
+    -DGRASPSIM_WITH_BULLET=OFF -DGRASPSIM_WITH_ODE=OFF -DGRASPSIM_WITH_MUJOCO=OFF >/dev/null
+  nice cmake --build $B -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}")
+fi
 
 # A seed file whose extension is one of the manifest's choices gets the choice's index as its
 # first byte (as corpus_main.cc does); files under raw: directories are copied as they are.

@@ -15,7 +15,12 @@ const std::string& inputDir() {
     std::filesystem::path d = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
                               ("graspsim-fuzz-" + std::to_string(getpid()));
     std::filesystem::create_directories(d);
-    return d.string();
+    static const std::string made = d.string();
+    std::atexit([] {
+      std::error_code ignored;
+      std::filesystem::remove_all(made, ignored);
+    });
+    return made;
   }();
   return dir;
 }

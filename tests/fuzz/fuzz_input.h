@@ -1,5 +1,6 @@
-// Helpers shared by the fuzz targets (docs/testing.md, "Fuzzing"): most readers take a path, so a fuzz
-// input is written to a file of this process first, with the extension the reader dispatches on.
+// Helpers shared by the fuzz targets (docs/testing.md, "Fuzzing"): most readers take a path, so
+// a fuzz input is written to a file of this process first, with the extension the reader
+// dispatches on.
 #pragma once
 
 #include <cstddef>
@@ -10,7 +11,7 @@
 namespace graspsim::fuzz {
 
 // Writes `size` bytes to a file named input<ext> in a directory of this process (made on first
-// use, under $TMPDIR or /tmp) and returns its path; the same path is reused by every input.
+// use under $TMPDIR or /tmp, removed at exit) and returns its path; every input reuses it.
 std::string writeInputFile(const uint8_t* data, size_t size, const std::string& ext);
 
 // The first byte of an input picks one of `choices` (an extension, a mode); the rest is the
