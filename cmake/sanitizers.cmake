@@ -24,9 +24,14 @@ if(_graspsim_sanitizers)
   if(NOT _graspsim_sanitizers MATCHES "^(address,undefined|undefined,address|address|undefined|thread)$")
     message(FATAL_ERROR "GRASPSIM_SANITIZE: '${_graspsim_sanitizers}' is none of address,undefined | thread")
   endif()
-  # Frame pointers and line tables make the reports readable; -O1 beside Release's -O2 would
-  # change nothing the sanitizers need, so the build type stays.
+  # Frame pointers and line tables make the reports readable.
   add_compile_options(-fsanitize=${_graspsim_sanitizers} -fno-omit-frame-pointer -g)
+  if(GRASPSIM_SANITIZE AND NOT GRASPSIM_FUZZ)
+    # -O1 after the build type's -O3: what the sanitizers' authors advise, and with ASan's
+    # instrumentation -O3 takes several times as long to compile (minutes for one file on CI's
+    # two cores) for tests that run only a little faster. NDEBUG stays, as in Release.
+    add_compile_options(-O1)
+  endif()
   add_link_options(-fsanitize=${_graspsim_sanitizers})
   if(NOT _graspsim_sanitizers STREQUAL "thread")
     add_compile_options(-fno-sanitize-recover=all)

@@ -19,7 +19,7 @@ constexpr int kContactFields = 15;  // a b geom_a geom_b p(3) n(3) depth normal_
 template <class T>
 json::binary_t pack(const T* data, size_t n) {
   std::vector<std::uint8_t> bytes(n * sizeof(T));
-  std::memcpy(bytes.data(), data, bytes.size());
+  if (n > 0) std::memcpy(bytes.data(), data, bytes.size());  // memcpy from an empty vector's null: UB
   return json::binary_t(std::move(bytes));
 }
 
@@ -29,7 +29,7 @@ std::vector<T> unpack(const json& j, const std::string& file, const char* field)
   const auto& b = j.get_binary();
   if (b.size() % sizeof(T)) throw InputError(SourceLoc{file, 0}, std::string("recording field '") + field + "' has a bad size");
   std::vector<T> out(b.size() / sizeof(T));
-  std::memcpy(out.data(), b.data(), b.size());
+  if (!out.empty()) std::memcpy(out.data(), b.data(), b.size());
   return out;
 }
 
