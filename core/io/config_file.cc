@@ -89,7 +89,21 @@ json convert(const YAML::Node& node, const std::string& source, int depth, size_
 
 }  // namespace
 
+// YAML allows no C0 control byte but tab, line feed and carriage return (YAML 1.2, 5.1); yaml-cpp
+// 0.7 does not check, and a 151-byte file with NUL and SOH bytes in a flow sequence keeps it
+// parsing for minutes (found by tests/fuzz/fuzz_contacts). Refused here, with the line.
+static void refuseControlBytes(const std::string& text, const std::string& source) {
+  const auto bad = std::find_if(text.begin(), text.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return (u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f;
+  });
+  if (bad == text.end()) return;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), bad, '\n'));
+  throw InputError(SourceLoc{source, line}, "malformed YAML: a control character (not allowed in YAML)");
+}
+
 json yamlToJson(const std::string& text, const std::string& source) {
+  refuseControlBytes(text, source);
   try {
     const std::vector<YAML::Node> docs = YAML::LoadAll(text);
     if (docs.size() > 1) throw InputError(SourceLoc{source, 0}, "expected one YAML document, found " + std::to_string(docs.size()));
