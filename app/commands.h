@@ -35,6 +35,7 @@ Runner addRenderCommand(CLI::App& app);
 Runner addSimCommand(CLI::App& app);
 Runner addQualityCommand(CLI::App& app);
 Runner addPlanCommand(CLI::App& app);
+Runner addSupportCommand(CLI::App& app);
 Runner addTrialCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   add(cli::addSimCommand);
   add(cli::addQualityCommand);
   add(cli::addPlanCommand);
+  add(cli::addSupportCommand);
   add(cli::addTrialCommand);
   add(cli::addRunCommand);
   add(cli::addSearchCommand);

@@ -32,12 +32,9 @@ int runPlan(const PlanOptions& o) {
   const ObjectScene scene = buildObjectScene(assetDir(), o.object);
   const SceneModel& m = *scene.model;
   if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
-  const auto modes = supportModes(scene, o.support + 1);
-  if (o.support >= static_cast<int>(modes.size()))
-    throw InputError(SourceLoc{"--support", 0}, "object '" + o.object.label() + "' has only " + std::to_string(modes.size()) +
-                                                    " stable support modes (0.." + std::to_string(modes.size() - 1) + ")");
+  const SupportMode mode = supportModeOrThrow(scene, assetDir(), o.support, "--support");
   SimState state = makeInitialState(m);
-  setFloatingPose(m, state, m.bodies[scene.object_body].frame, modes[o.support].X_WB);
+  setFloatingPose(m, state, m.bodies[scene.object_body].frame, mode.X_WB);
 
   PlannerConfig config;
   config.seed = o.seed;
@@ -67,7 +64,7 @@ int runPlan(const PlanOptions& o) {
 
   nlohmann::json j = planToJson(plan, config);
   j["object"] = o.object.label();
-  j["support"] = {{"index", o.support}, {"probability", modes[o.support].probability}, {"height", modes[o.support].height}};
+  j["support"] = {{"index", o.support}, {"probability", mode.probability}, {"height", mode.height}};
   nlohmann::json outline = nlohmann::json::array();
   for (const auto& p : seen.blob.outline_px) outline.push_back({p.x(), p.y()});
   j["blob"] = {{"area_px", seen.blob.area_px},

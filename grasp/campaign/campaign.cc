@@ -13,6 +13,7 @@
 #include "core/physics/physics_engine.h"
 #include "core/io/config_file.h"
 #include "core/io/strict_json.h"
+#include "grasp/campaign/campaign_modes.h"
 #include "grasp/campaign/result_store.h"
 #include "grasp/control/control_json.h"
 #include "grasp/planning/plan_json.h"
@@ -102,7 +103,12 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
   std::vector<PlannedTrial> out;
   for (const auto& object : objects) {
     if (std::find(known.begin(), known.end(), object) == known.end()) bad("objects", "no database object '" + object + "'");
-    for (int support : c.supports)
+    // Requested supports beyond the object's distinct modes are skipped (campaign_modes.h).
+    const int modes = distinctModeCount(object, asset_dir);
+    std::vector<int> supports;
+    for (int s : c.supports)
+      if (s < modes) supports.push_back(s);
+    for (int support : supports)
       for (int case_id : c.cases)
         for (uint64_t seed : c.seeds) {
           PlannedTrial t{"", trialBase()};
@@ -151,7 +157,9 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
   if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
   const std::vector<PlannedTrial> trials = planTrials(config, asset_dir);
   ResultStore store(out_dir);
-  const json manifest = campaignManifest(config, trials);
+  json manifest = campaignManifest(config, trials);
+  const std::vector<SkippedSupport> skipped = skippedSupports(config, asset_dir);
+  manifest["skipped"] = skippedSupportsToJson(skipped);
   store.begin(manifest, options.resume);
   std::set<std::string> done = store.finishedIds();
 
@@ -165,6 +173,8 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
   if (options.progress)
     std::cerr << "campaign '" << config.name << "': " << trials.size() << " trials, " << summary.finished
               << " already done, " << todo.size() << " to run on " << options.jobs << " worker(s)\n";
+  if (options.progress)
+    for (const std::string& line : describeSkipped(skipped)) std::cerr << "  skipped, not a distinct mode: " << line << "\n";
 
   std::atomic<size_t> next{0};
   std::mutex mutex;  // results, progress

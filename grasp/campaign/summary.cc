@@ -30,7 +30,8 @@ double qualityValue(const TrialResult& r, double QualityRecord::*field) {
 }
 
 void writeCampaignSummary(const std::string& dir) {
-  const SummaryTables tables = buildSummaryTables(readCampaignResults(dir).results);
+  SummaryTables tables = buildSummaryTables(readCampaignResults(dir).results);
+  tables.skipped = readSkippedSupports(dir);
   writeSummaryJson(tables, dir);
   writeSummaryMarkdown(tables, dir);
   try {

@@ -12,9 +12,20 @@ namespace {
 
 using json = nlohmann::json;
 
+json qualityToJson(const QualityStatistics& q) {
+  return {{"QF", q.qf}, {"QT", q.qt}, {"f_zero", q.f_zero}, {"t_zero", q.t_zero}, {"mean_epsilon", q.mean_epsilon}};
+}
+
+// The flat QF, QT, f_zero, t_zero and mean_epsilon are after the hold (as before both instants
+// were reported); "end_of_closing" and "after_hold" name the instant explicitly.
 json statisticsToJson(const ResultStatistics& s) {
-  return {{"trials", s.trials}, {"successes", s.successes}, {"QF", s.qf}, {"QT", s.qt}, {"f_zero", s.f_zero},
-          {"t_zero", s.t_zero}, {"mean_epsilon", s.mean_epsilon}, {"outcomes", s.outcomes}};
+  json j = qualityToJson(s.afterHold());
+  j["trials"] = s.trials;
+  j["successes"] = s.successes;
+  j["outcomes"] = s.outcomes;
+  j["end_of_closing"] = qualityToJson(s.at_closing);
+  j["after_hold"] = qualityToJson(s.afterHold());
+  return j;
 }
 
 json cellToJson(const TrialResult& r) {
@@ -26,7 +37,8 @@ json cellToJson(const TrialResult& r) {
 }  // namespace
 
 void writeSummaryJson(const SummaryTables& t, const std::string& dir) {
-  json summary{{"trials", t.results.size()}, {"outcomes", t.outcomes}, {"cases", json::object()}, {"objects", json::array()}};
+  json summary{{"trials", t.results.size()}, {"outcomes", t.outcomes}, {"cases", json::object()}, {"objects", json::array()},
+               {"skipped", skippedSupportsToJson(t.skipped)}};
   for (const auto& [c, s] : t.cases) summary["cases"][std::to_string(c)] = statisticsToJson(s);
   for (const auto& [key, cases] : t.cells) {
     json o{{"object", key.first}, {"support", key.second}, {"cases", json::object()}};

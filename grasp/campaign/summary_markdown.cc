@@ -12,18 +12,35 @@ namespace graspsim {
 
 namespace {
 
+std::string qualityCells(const QualityStatistics& q) {
+  return metricText(q.qf) + " | " + metricText(q.qt) + " | " + metricText(q.mean_epsilon);
+}
+
+void writeZeroNote(int case_id, const char* instant, const QualityStatistics& q, std::ostream& md) {
+  if (!q.f_zero && !q.t_zero) return;
+  md << "\nCase " << case_id << ", " << instant << ": " << q.f_zero << " successful grasp(s) with f = 0 and " << q.t_zero
+     << " with t = 0: their contacts cannot resist every force (or torque) direction, e.g. all fingers below a "
+        "ball's equator, so f (t) is 0 and QF (QT) infinite by definition (docs/quality.md).\n";
+}
+
+// Quality at the end of closing (the instant the paper measures) and after the lift and hold.
 void writeCaseTable(const SummaryTables& t, std::ostream& md) {
-  md << "| case | successes K of N | QF | QT | mean epsilon |\n| --- | --- | --- | --- | --- |\n";
+  md << "| case | successes K of N | QF end of closing | QT end of closing | mean ε end of closing | QF after hold | "
+        "QT after hold | mean ε after hold |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& [c, s] : t.cases)
-    md << "| " << c << " | " << s.successes << " of " << s.trials << " | " << metricText(s.qf) << " | " << metricText(s.qt)
-       << " | " << metricText(s.mean_epsilon) << " |\n";
+    md << "| " << c << " | " << s.successes << " of " << s.trials << " | " << qualityCells(s.at_closing) << " | "
+       << qualityCells(s.afterHold()) << " |\n";
   for (const auto& [c, s] : t.cases) {
-    if (!s.f_zero && !s.t_zero) continue;
-    md << "\nCase " << c << ": " << s.f_zero << " successful grasp(s) with f = 0 and " << s.t_zero
-       << " with t = 0: held against gravity, but their contacts cannot resist every force (or torque) "
-          "direction, e.g. all fingers below a ball's equator, so f (t) is 0 and QF (QT) infinite by "
-          "definition (docs/quality.md).\n";
+    writeZeroNote(c, "end of closing", s.at_closing, md);
+    writeZeroNote(c, "after the hold", s.afterHold(), md);
   }
+}
+
+void writeSkipped(const SummaryTables& t, std::ostream& md) {
+  if (t.skipped.empty()) return;
+  md << "\n## Support modes not run\n\nRequested support indices that are not a distinct mode of the object (it has "
+        "fewer distinct resting poses up to its symmetry; docs/support-poses.md): no trial was run for them.\n\n";
+  for (const std::string& line : describeSkipped(t.skipped)) md << "- " << line << ": not a distinct mode\n";
 }
 
 void writeOutcomeTable(const SummaryTables& t, std::ostream& md) {
@@ -33,8 +50,11 @@ void writeOutcomeTable(const SummaryTables& t, std::ostream& md) {
 
 std::string cellText(const TrialResult& r) {
   std::string text = outcomeName(r.outcome);
-  if (r.succeeded())
-    text += " (f " + metricText(qualityValue(r, &QualityRecord::f)) + ", t " + metricText(qualityValue(r, &QualityRecord::t)) + ")";
+  if (!r.succeeded()) return text;
+  auto ft = [](const std::optional<QualityRecord>& q) {
+    return q ? "f " + metricText(q->f) + ", t " + metricText(q->t) : std::string("n/a");
+  };
+  text += " (closing " + ft(r.quality_before_lift) + "; hold " + ft(r.quality) + ")";
   return text;
 }
 
@@ -73,8 +93,10 @@ void writeTimeTable(const SummaryTables& t, std::ostream& md) {
 void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
   std::ostringstream md;
   md << "# Campaign summary\n\n" << t.results.size() << " trials. QF = sqrt(mean f^-2), QT = sqrt(mean t^-2), and the "
-     << "mean epsilon, over the K successful grasps (lower QF and QT are better); definitions in docs/quality.md.\n\n";
+     << "mean epsilon, over the K successful grasps (lower QF and QT are better), at the end of closing (what the "
+     << "paper measures) and after the lift and hold; definitions in docs/quality.md.\n\n";
   writeCaseTable(t, md);
+  writeSkipped(t, md);
   writeOutcomeTable(t, md);
   writeObjectTable(t, md);
   writeTimeTable(t, md);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "grasp/campaign/campaign_modes.h"
 #include "grasp/results/result_statistics.h"
 #include "grasp/results/trial_result.h"
 
@@ -19,6 +20,7 @@ struct SummaryTables {
   std::map<int, ResultStatistics> cases;             // case id -> statistics of its trials
   // (object, support) -> case id -> that trial (the last one when seeds repeat a cell)
   std::map<std::pair<std::string, int>, std::map<int, const TrialResult*>> cells;
+  std::vector<SkippedSupport> skipped;  // requested supports that are not distinct modes (manifest.json)
 };
 
 SummaryTables buildSummaryTables(std::vector<TrialResult> results);

@@ -1,49 +1,28 @@
-// Online grasp control from tactile data (docs/method.md, Step 2): close the fingers (distal joints at
-// half the proximal speed), stop each finger at first touch until all three touched, then adjust
-// the finger tilts alpha_i >= 0 to minimise
-//     J(alpha) = b1 F(alpha)^2 + b2 T(alpha)^2 - b3 sum_i z_i alpha_i
+// Online grasp control from tactile data (docs/method.md, Step 2), for objectives with a weight
+// (case 2: b2 = 1, or case 0): the fingers close with the same ClosingMotion as case 1, and once
+// all three have touched, each distal joint follows a projected gradient step on its tilt
+// alpha_i >= 0 that minimises eq. 5,
+//     J(alpha) = b1 F(alpha)^2 + b2 T(alpha)^2 - b3 sum_i z_i alpha_i,
 // from the tactile arrays only: f_i (total normal force of finger i's pads), r_i (their pressure-
-// weighted centroid), z_i (its height) and the pad normal n_i(alpha_i). The controller never sees
-// the object's pose or the engine's contacts.
+// weighted centroid), z_i (its height) and the pad normal n_i(alpha_i). The proximal joints keep
+// the closing motion's squeeze. It never sees the object's pose or the engine's contacts.
+// Construct it through makeGraspController (grasp_controller.h).
 #pragma once
 
-#include <string>
 #include <vector>
 
-#include "core/control/pd_controller.h"
-#include "core/sensors/tactile_array.h"
-#include "grasp/planning/hand_model.h"
+#include "grasp/control/closing_motion.h"
+#include "grasp/control/grasp_controller.h"
 
 namespace graspsim {
 
-struct TactileControlParams {
-  double b1 = 0, b2 = 0, b3 = 0;      // objective weights (case 1: 0 0 0; case 2: 0 1 0)
-  double closing_speed = 0.5;         // [rad/s] proximal; distal at distal_ratio of it
-  double distal_ratio = 0.5;
-  double touch_force = 0.2;           // [N] a finger has touched when its pads report this much
-  double squeeze_lead = 0.15;         // [rad] how far the reference leads a joint while closing (anti-windup)
-  double grip_effort = 0.8;           // fraction of the proximal effort limit the strongest finger squeezes with
-  double step_size = 0.02;            // [rad per (N^2 or N^2 m^2)] of the projected gradient step
-  double max_alpha_rate = 0.5;        // [rad/s] tilt changes are rate-limited
-  double stopped_speed = 0.02;        // [rad/s] joints slower than this count as stopped
-  double stopped_time = 0.15;         // [s] all finger joints stopped this long: grasp done
-  double timeout = 4.0;               // [s] closing + control give up after this
-  void validate() const;
-};
-
-enum class GraspPhase { Closing, WaitingForOthers, Controlling, Done, TimedOut };
-const char* graspPhaseName(GraspPhase p);
-
-class TactileGraspController {
+class TactileGraspController : public GraspController {
  public:
-  TactileGraspController(const HandModel& hand, const TactileSystem& tactile, TactileControlParams params);
+  TactileGraspController(const HandModel& hand, const TactileReadings& tactile, TactileControlParams params);
 
-  // Start closing from the current state (phi and the approach's pre-shape as they are).
-  void start(const SimState& state);
-  // One control period: reads tactile frames, sets PD references. dt: the control period.
-  void update(const SimState& state, double dt, PdController& pd);
-  GraspPhase phase() const { return phase_; }
-  bool finished() const { return phase_ == GraspPhase::Done || phase_ == GraspPhase::TimedOut; }
+  void start(const SimState& state, const PdController& pd) override;
+  void update(const SimState& state, double dt, PdController& pd) override;
+  GraspPhase phase() const override { return phase_; }
 
   // What the controller saw in its last update (for recordings and reports).
   struct Estimate {
@@ -57,27 +36,25 @@ class TactileGraspController {
 
  private:
   void readTactile(const SimState& state);
-  // The two active phases of update(): closing until all fingers touch, then control.
+  // Closing until all fingers touch (every joint on the closing motion).
   void updateClosing(const SimState& state, double dt);
-  void updateControlling(const SimState& state, double dt, const PdController& pd);
+  // Eq. 5 on the distal joints, the closing motion's squeeze on the proximal ones.
+  void updateControlling(const SimState& state, double dt);
   // F, T and J of the objective into estimate_ (and the torque vector); returns the centre R.
   Vec3 updateObjective();
   // Finger i's distal reference after one projected gradient step on its tilt.
   double tiltStep(const SimState& state, int i, const Vec3& R, double dt) const;
-  // Squeeze shares lambda_i in [0, 1] (max 1) that cancel the horizontal net force of the fingers'
-  // pad normals as the tactile arrays see them: a parallel grip's thumb pushes twice as hard.
-  std::vector<double> balancedShares() const;
   double fingerTilt(const SimState& state, int finger) const;
 
   const HandModel& hand_;
-  const TactileSystem& tactile_;
+  const TactileReadings& tactile_;
   TactileControlParams p_;
+  ClosingMotion motion_;
   GraspPhase phase_ = GraspPhase::Closing;
-  std::vector<int> proximal_, distal_;
-  std::vector<std::vector<const TactileArray*>> pads_;  // per finger
+  std::vector<int> distal_;
+  std::vector<std::vector<int>> pads_;  // sensor indices per finger
   std::vector<bool> touched_;
-  std::vector<double> q_prox_ref_, q_dist_ref_;
-  double elapsed_ = 0, stopped_for_ = 0;
+  double elapsed_ = 0, stopped_for_ = 0;  // [s]
   Estimate estimate_;
   Vec3 estimate_torque_ = Vec3::Zero();  // [N m] the net tactile torque vector T of the last objective
 };

@@ -18,7 +18,7 @@ using render::Rgb8;
 
 namespace {
 
-constexpr int kCellW = 124, kCellH = 64, kLabelW = 170, kMargin = 16, kHeaderH = 118, kColumnHeadH = 46,
+constexpr int kCellW = 136, kCellH = 96, kLabelW = 170, kMargin = 16, kHeaderH = 118, kColumnHeadH = 46,
               kLegendH = 84;
 
 // Sorts "2" before "10" (object names may be numbers), text after numbers.
@@ -113,10 +113,15 @@ void drawCell(ImDrawList* draw, const GuiFonts& fonts, const PixelRect& r, const
   const float cx = 0.5f * (p0.x + p1.x);
   drawTextCentred(draw, fonts.bold, ImVec2(cx, p0.y + 5), ink,
                   format("%d/%d  %.0f%%", s.successes, s.trials, 100 * s.successRate()));
-  drawTextCentred(draw, fonts.small, ImVec2(cx, p0.y + 25), ink,
-                  std::string(fonts.label("ε ", "eps ")) + statText(fonts, s.mean_epsilon));
-  drawTextCentred(draw, fonts.small, ImVec2(cx, p0.y + 42), ink,
-                  "QF " + statText(fonts, s.qf) + "   QT " + statText(fonts, s.qt));
+  // The two instants of the quality: end of closing (what the paper measures), after the hold.
+  const std::pair<const char*, const QualityStatistics*> instants[] = {{"closing", &s.at_closing}, {"hold", &s.afterHold()}};
+  float y = p0.y + 24;
+  for (const auto& [label, q] : instants) {
+    drawTextCentred(draw, fonts.small, ImVec2(cx, y), ink,
+                    std::string(label) + fonts.label(" ε ", " eps ") + statText(fonts, q->mean_epsilon));
+    drawTextCentred(draw, fonts.small, ImVec2(cx, y + 15), ink, "QF " + statText(fonts, q->qf) + "  QT " + statText(fonts, q->qt));
+    y += 34;
+  }
 }
 
 // Title, the totals line (trials, successes, engines) and the outcome counts as coloured chips.
@@ -175,12 +180,14 @@ void drawSummaryLegend(ImDrawList* draw, const GuiFonts& fonts, const SummaryGri
   draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 90, ly + 16), kTextInk, "0%");
   draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin + 268, ly + 16), kTextInk, "100%");
   const char* explain = fonts.label(
-      "Cells: successes / trials and the success rate; over the successful grasps, after the hold: mean ε "
-      "(Ferrari–Canny, L1), QF = √(mean 1/f²) and QT = √(mean 1/t²), lower is better (f, t: force- and "
-      "torque-space depth; docs/quality.md). Framed cells are totals.",
-      "Cells: successes / trials and the success rate; over the successful grasps, after the hold: mean eps "
-      "(Ferrari-Canny, L1), QF = sqrt(mean 1/f^2) and QT = sqrt(mean 1/t^2), lower is better (f, t: force- and "
-      "torque-space depth; docs/quality.md). Framed cells are totals.");
+      "Cells: successes / trials and the success rate; over the successful grasps, at the end of closing "
+      "(\"closing\", what the paper measures) and after the lift and hold (\"hold\"): mean ε (Ferrari–Canny, L1), "
+      "QF = √(mean 1/f²) and QT = √(mean 1/t²), lower is better (f, t: force- and torque-space depth; "
+      "docs/quality.md). Framed cells are totals.",
+      "Cells: successes / trials and the success rate; over the successful grasps, at the end of closing "
+      "(\"closing\", what the paper measures) and after the lift and hold (\"hold\"): mean eps (Ferrari-Canny, L1), "
+      "QF = sqrt(mean 1/f^2) and QT = sqrt(mean 1/t^2), lower is better (f, t: force- and torque-space depth; "
+      "docs/quality.md). Framed cells are totals.");
   draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(kMargin, ly + 36), kMutedInk, explain, nullptr,
                 float(width - 2 * kMargin));
 }

@@ -11,6 +11,7 @@ const std::pair<Outcome, const char*> kNames[] = {
     {Outcome::ObjectSlipped, "object_slipped"},
     {Outcome::ObjectDropped, "object_dropped"},
     {Outcome::ObjectMissed, "object_missed"},
+    {Outcome::LiftUnreachable, "lift_unreachable"},
     {Outcome::NoApproach, "no_approach"},
     {Outcome::Unreachable, "unreachable"},
     {Outcome::CollisionInitially, "collision_initially"},

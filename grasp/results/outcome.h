@@ -13,6 +13,7 @@ enum class Outcome {
   ObjectSlipped,       // held, but it moved more than the slip threshold in the hand
   ObjectDropped,       // not held after the lift and hold
   ObjectMissed,        // no hand contact when closing ended
+  LiftUnreachable,     // grasped, but the arm's IK cannot raise the flange half the lift height
   NoApproach,          // the camera saw no object, or the planner found no approach
   Unreachable,         // every verified candidate was out of the arm's reach
   CollisionInitially,  // the hand touches the object at the start of the approach

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "grasp/control/tactile_grasp_controller.h"
+#include "grasp/control/tactile_control_params.h"
 #include "grasp/results/outcome.h"
 
 namespace graspsim {

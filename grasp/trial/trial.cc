@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "grasp/report/trial_report.h"
 #include "grasp/results/result_json.h"
@@ -98,7 +99,9 @@ TrialStop runDynamicPhases(TrialSimulation& ts, const TrialSetup& setup, const T
   };
   if (!approachPhase(ts, setup, cfg, place.path)) return stopped(times.approach);
   times.approach = clock.lap();
-  TactileGraspController controller(setup.hand, ts.tactile(), cfg.control);
+  const TactileSystemReadings tactile(ts.sim().model(), ts.tactile());
+  const std::unique_ptr<GraspController> grasp = makeGraspController(setup.hand, tactile, cfg.control);
+  GraspController& controller = *grasp;
   if (!closePhase(ts, controller, cfg)) return stopped(times.close);
   times.close = clock.lap();
   r.instants.grasp = ts.sim().time();
@@ -110,6 +113,11 @@ TrialStop runDynamicPhases(TrialSimulation& ts, const TrialSetup& setup, const T
             ts.firstTouch() < 0 ? "no finger touched the object" : "the fingers lost the object while closing"};
   }
   const LiftPath lift = planLift(ts, setup, cfg);
+  if (const auto stop = liftUnreachableStop(lift)) {
+    times.lift = clock.lap();
+    r.simulated_time = ts.sim().time();
+    return *stop;
+  }
   const ObjectInPalm before_lift = objectInPalm(ts, setup);
   const bool lifted = liftPhase(ts, controller, lift);
   times.lift = clock.lap();

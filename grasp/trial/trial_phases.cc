@@ -48,17 +48,14 @@ double wallClockNow() {
 TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir) {
   ObjectScene scene = buildObjectScene(asset_dir, cfg.object);
   writeObjectSceneFile(scene, asset_dir, (fs::path(out_dir) / "scene.xml").string());
-  const auto modes = supportModes(scene, cfg.support + 1, cfg.engine);
-  if (cfg.support >= static_cast<int>(modes.size()))
-    throw InputError(SourceLoc{"--support", 0}, "object '" + cfg.object.label() + "' has " + std::to_string(modes.size()) +
-                                                    " verified support modes; support " + std::to_string(cfg.support) + " does not exist");
+  const SupportMode mode = supportModeOrThrow(scene, asset_dir, cfg.support, "--support");
   const SceneModel& m = *scene.model;
   HandModel hand(scene.model, HandNames{}, cfg.planner.closing);
   const BodySet hand_set = BodySet::ofDevice(m, hand.device());
   const int object = scene.object_body;
   const int arm = m.device(cfg.planner.arm_device);
   const double rho = torqueScale(bodyHullPoints(m, object), m.bodies[object].mass.com);
-  return TrialSetup{std::move(scene), modes[cfg.support], object, arm, std::move(hand), hand_set, rho};
+  return TrialSetup{std::move(scene), mode, object, arm, std::move(hand), hand_set, rho};
 }
 
 SimState homeState(const TrialSetup& setup, const TrialConfig& cfg) {
@@ -191,8 +188,8 @@ bool approachPhase(TrialSimulation& ts, const TrialSetup& setup, const TrialConf
   });
 }
 
-bool closePhase(TrialSimulation& ts, TactileGraspController& controller, const TrialConfig& cfg) {
-  controller.start(ts.sim().state());
+bool closePhase(TrialSimulation& ts, GraspController& controller, const TrialConfig& cfg) {
+  controller.start(ts.sim().state(), ts.pd());
   const double dtc = ts.controlPeriod();
   return ts.run(cfg.control.timeout + kCloseTimeMargin, [&](double) { controller.update(ts.sim().state(), dtc, ts.pd()); },
                 [&] { return controller.finished(); });
@@ -220,7 +217,19 @@ LiftPath planLift(const TrialSimulation& ts, const TrialSetup& setup, const Tria
   return lift;
 }
 
-bool liftPhase(TrialSimulation& ts, TactileGraspController& controller, const LiftPath& lift) {
+double reachableLift(const LiftPath& lift) {
+  return static_cast<double>(lift.waypoints.size() - 1) * lift.height / lift.pieces;
+}
+
+std::optional<TrialStop> liftUnreachableStop(const LiftPath& lift) {
+  const double reach = reachableLift(lift);
+  if (reach >= kLiftedFraction * lift.height) return std::nullopt;
+  std::ostringstream detail;
+  detail << "the arm's IK reaches " << reach * 1000 << " mm of the " << lift.height * 1000 << " mm lift";
+  return TrialStop{Outcome::LiftUnreachable, detail.str()};
+}
+
+bool liftPhase(TrialSimulation& ts, GraspController& controller, const LiftPath& lift) {
   const auto& w = lift.waypoints;
   const double dtc = ts.controlPeriod();
   return ts.run(lift.piece_time * (w.size() - 1), [&](double t) {
@@ -232,7 +241,7 @@ bool liftPhase(TrialSimulation& ts, TactileGraspController& controller, const Li
   });
 }
 
-bool holdPhase(TrialSimulation& ts, TactileGraspController& controller, const LiftPath& lift, const TrialConfig& cfg) {
+bool holdPhase(TrialSimulation& ts, GraspController& controller, const LiftPath& lift, const TrialConfig& cfg) {
   ts.commandArm(lift.waypoints.back(), VecX::Zero(lift.waypoints.back().size()));
   const double dtc = ts.controlPeriod();
   return ts.run(cfg.hold_time, [&](double) { controller.update(ts.sim().state(), dtc, ts.pd()); });
@@ -273,8 +282,9 @@ TrialStop evaluatePhase(const TrialSimulation& ts, const TrialSetup& setup, cons
   r.quality = graspQualityNow(ts, setup);
   std::ostringstream detail;
   detail << "slip " << r.slip * 1000 << " mm, lifted " << r.lift * 1000 << " mm";
-  // Dropped: no hand contact, or it rose less than half of what the IK let the flange rise.
-  const double reached = kLiftedFraction * (lift.waypoints.size() - 1) * lift.height / lift.pieces;
+  // Dropped: no hand contact, or it rose less than half of what the IK let the flange rise (the
+  // trial stopped as lift_unreachable before lifting when that is under half the planned lift).
+  const double reached = kLiftedFraction * reachableLift(lift);
   if (!ts.handTouchesObject() || r.lift < reached) return {Outcome::ObjectDropped, detail.str()};
   if (r.slip > cfg.slip_threshold) return {Outcome::ObjectSlipped, detail.str()};
   return {Outcome::Success, detail.str()};

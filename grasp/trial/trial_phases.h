@@ -9,6 +9,7 @@
 
 #include "core/collision/collision_world.h"
 #include "core/sim/stepping_loop.h"
+#include "grasp/control/grasp_controller.h"
 #include "grasp/planning/approach_planner.h"
 #include "grasp/planning/hand_model.h"
 #include "grasp/results/trial_result.h"
@@ -27,7 +28,7 @@ struct TrialStop {
 // What stays fixed for the whole trial: the scene with the object, its support pose, the robot.
 struct TrialSetup {
   ObjectScene scene;
-  SupportMode mode;   // the object's pose on the table, settled in the trial's engine
+  SupportMode mode;   // the object's pose on the table, the same for every engine (support_modes.h)
   int object = -1;    // the object's body
   int arm = -1;       // the arm's device
   HandModel hand;
@@ -36,7 +37,7 @@ struct TrialSetup {
 };
 
 // The scene for cfg.object, with scene.xml written into out_dir, and the chosen support mode.
-// Throws InputError for an unknown object or a support mode the object does not have.
+// Throws InputError for an unknown object or a support index that is not one of its distinct modes.
 TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir);
 
 // The robot at home (arm out of view, hand open in the parallel pre-shape), the object in its pose.
@@ -103,7 +104,7 @@ bool approachPhase(TrialSimulation& ts, const TrialSetup& setup, const TrialConf
 
 // Close: the tactile grasp controller closes the hand until the finger joints stop (or it times
 // out). The controller is returned running: lift and hold keep it gripping.
-bool closePhase(TrialSimulation& ts, TactileGraspController& controller, const TrialConfig& cfg);
+bool closePhase(TrialSimulation& ts, GraspController& controller, const TrialConfig& cfg);
 
 // Lift: the flange straight up by cfg.lift_height at cfg.lift_speed along IK waypoints.
 struct LiftPath {
@@ -114,10 +115,16 @@ struct LiftPath {
   double piece_time = 0;        // [s] between waypoints
 };
 LiftPath planLift(const TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg);
-bool liftPhase(TrialSimulation& ts, TactileGraspController& controller, const LiftPath& lift);
+// [m] how far the IK lets the flange rise along the lift.
+double reachableLift(const LiftPath& lift);
+// The stop for a lift the arm cannot make: IK reaches less than half the planned rise (on the first
+// waypoint: none at all), so the trial cannot test whether the grasp holds the object up
+// (lift_unreachable); nothing when the lift can go ahead.
+std::optional<TrialStop> liftUnreachableStop(const LiftPath& lift);
+bool liftPhase(TrialSimulation& ts, GraspController& controller, const LiftPath& lift);
 
 // Hold: the arm stays at the top of the lift for cfg.hold_time while the controller grips.
-bool holdPhase(TrialSimulation& ts, TactileGraspController& controller, const LiftPath& lift, const TrialConfig& cfg);
+bool holdPhase(TrialSimulation& ts, GraspController& controller, const LiftPath& lift, const TrialConfig& cfg);
 
 // [s] on the steady clock, for wall-clock limits and timings.
 double wallClockNow();

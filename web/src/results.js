@@ -13,6 +13,7 @@ export const OUTCOMES = Object.freeze({
   object_slipped: { group: 'warn', meaning: 'lifted, but moved more than the slip threshold in the hand' },
   object_dropped: { group: 'bad', meaning: 'the object fell out of the hand while lifting or holding' },
   object_missed: { group: 'bad', meaning: 'the fingers did not close on the object' },
+  lift_unreachable: { group: 'none', meaning: 'grasped, but the arm cannot lift it (no IK solution for half the lift)' },
   timeout: { group: 'bad', meaning: 'the wall-clock limit of the simulation was reached' },
   simulation_failure: { group: 'bad', meaning: 'the physics engine failed' },
   crashed: { group: 'bad', meaning: 'the trial stopped with an unexpected error' },

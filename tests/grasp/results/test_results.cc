@@ -133,6 +133,20 @@ TEST(ResultStatistics, DefinitionsOverTheSuccesses) {
   EXPECT_NEAR(s.successRate(), 2.0 / 3.0, 1e-12);
 }
 
+TEST(ResultStatistics, EndOfClosingQualityOverTheSameSuccesses) {
+  // sample() gives f, t, epsilon 1.1 times larger at the end of closing than after the hold.
+  std::vector<TrialResult> rows = {sample("a", Outcome::Success, 0.5, 1.0, 0.2), sample("b", Outcome::Success, 1.0, 0.5, 0.1),
+                                   sample("c", Outcome::ObjectDropped, 9.0, 9.0, 0.9),
+                                   sample("d", Outcome::Success, 2.0, 2.0, 0.3)};
+  rows[3].quality_before_lift.reset();  // a success without a closing quality counts only after the hold
+  const ResultStatistics s = summarizeResults(rows);
+  EXPECT_NEAR(s.at_closing.qf, std::sqrt((1 / (0.55 * 0.55) + 1 / (1.1 * 1.1)) / 2), 1e-12);
+  EXPECT_NEAR(s.at_closing.qt, std::sqrt((1 / (1.1 * 1.1) + 1 / (0.55 * 0.55)) / 2), 1e-12);
+  EXPECT_NEAR(s.at_closing.mean_epsilon, (0.22 + 0.11) / 2, 1e-12);
+  EXPECT_NEAR(s.afterHold().mean_epsilon, (0.2 + 0.1 + 0.3) / 3, 1e-12);
+  EXPECT_NEAR(s.afterHold().qf, std::sqrt((4.0 + 1.0 + 0.25) / 3), 1e-12);
+}
+
 TEST(ResultStatistics, ZeroFMakesQfInfiniteAndIsCounted) {
   const ResultStatistics s = summarizeResults({sample("a", Outcome::Success, 0.0, 1.0, 0.0)});
   EXPECT_TRUE(std::isinf(s.qf));

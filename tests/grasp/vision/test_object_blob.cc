@@ -99,8 +99,9 @@ TEST(ObjectBlob, BackProjectedContourMatchesTrueFootprintForEveryObjectInEverySu
     const int body = scene.object_body;
     const render::RenderModel rmodel(*model);
     int k = 0;
-    // Each of the object's three most probable support modes, as the trials use them.
-    for (const SupportMode& mode : supportModes(scene, 3)) {
+    // Each of the object's (up to) three most probable support modes, as the trials use them.
+    const std::vector<SupportMode> modes = supportModes(scene, assets);
+    for (const SupportMode& mode : std::vector<SupportMode>(modes.begin(), modes.begin() + std::min<size_t>(3, modes.size()))) {
       const Pose& X = mode.X_WB;
       SimState s = makeInitialState(*model);
       setFloatingPose(*model, s, model->bodies[body].frame, X);

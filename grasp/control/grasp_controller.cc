@@ -1,0 +1,71 @@
+#include "grasp/control/grasp_controller.h"
+
+#include "grasp/control/closing_motion.h"
+#include "grasp/control/tactile_grasp_controller.h"
+
+namespace graspsim {
+
+const char* graspPhaseName(GraspPhase p) {
+  switch (p) {
+    case GraspPhase::Closing: return "closing";
+    case GraspPhase::WaitingForOthers: return "waiting_for_others";
+    case GraspPhase::Controlling: return "controlling";
+    case GraspPhase::Done: return "done";
+    case GraspPhase::TimedOut: return "timed_out";
+  }
+  return "?";
+}
+
+const TactileFrame* TactileSystemReadings::frame(int sensor) const {
+  if (sensor < 0 || sensor >= static_cast<int>(model_.sensors.size())) return nullptr;
+  const TactileArray* array = tactile_.find(model_.sensors[sensor].name);
+  return array ? &array->frame() : nullptr;
+}
+
+namespace {
+
+// Case 1: keep closing after the touch. Joint states only; it is done when every finger joint has
+// been blocked (stopped, reference at its squeeze lead) for stopped_time.
+class ClosingController : public GraspController {
+ public:
+  ClosingController(const HandModel& hand, const TactileControlParams& params)
+      : hand_(hand), p_(params), motion_(hand, params) {}
+
+  void start(const SimState& state, const PdController& pd) override {
+    motion_.start(state, pd);
+    phase_ = GraspPhase::Closing;
+    elapsed_ = blocked_for_ = 0;
+  }
+
+  // Once finished, the references stay where they are (the PD keeps squeezing through the lift
+  // and hold), as for the tactile controller.
+  void update(const SimState& state, double dt, PdController& pd) override {
+    if (finished()) return;
+    elapsed_ += dt;
+    for (int i = 0; i < hand_.numFingers(); ++i) motion_.advance(state, dt, i, true);
+    blocked_for_ = motion_.allBlocked(state) ? blocked_for_ + dt : 0.0;
+    if (blocked_for_ >= p_.stopped_time) phase_ = GraspPhase::Done;
+    else if (elapsed_ > p_.timeout) phase_ = GraspPhase::TimedOut;
+    motion_.command(pd);
+  }
+
+  GraspPhase phase() const override { return phase_; }
+
+ private:
+  const HandModel& hand_;
+  TactileControlParams p_;
+  ClosingMotion motion_;
+  GraspPhase phase_ = GraspPhase::Closing;
+  double elapsed_ = 0, blocked_for_ = 0;  // [s]
+};
+
+}  // namespace
+
+std::unique_ptr<GraspController> makeGraspController(const HandModel& hand, const TactileReadings& tactile,
+                                                     const TactileControlParams& params) {
+  params.validate();
+  if (!params.usesTactile()) return std::make_unique<ClosingController>(hand, params);
+  return std::make_unique<TactileGraspController>(hand, tactile, params);
+}
+
+}  // namespace graspsim
