@@ -83,8 +83,11 @@ TEST(GraspController, CaseOneNeverReadsTactileData) {
   const CountingReadings counting(real);
   const ClosingRun run = closeHand(1, &counting);
   EXPECT_EQ(counting.reads, 0);
-  // Closing on nothing, every joint ends blocked at its limit: done, not timed out.
-  EXPECT_EQ(run.end, GraspPhase::Done);
+  // With nothing to grasp the fingers keep closing: finger 0's proximal reference advanced at the
+  // closing speed (0.5 rad/s for 1.5 s), the closing is not over.
+  const size_t per_period = 6, last = run.references.size() - per_period;
+  EXPECT_NEAR(run.references[last] - run.references[0], 0.5 * 1.5, 0.05);
+  EXPECT_EQ(run.end, GraspPhase::Closing);
 }
 
 TEST(GraspController, CaseOneCommandsDoNotDependOnTactileData) {

@@ -5,10 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <unistd.h>
 
 #include "core/physics/physics_engine.h"
+#include "grasp/campaign/campaign.h"
+#include "grasp/campaign/campaign_modes.h"
+#include "grasp/campaign/summary_tables.h"
 #include "grasp/support/body_points.h"
 #include "grasp/support/pose_symmetry.h"
 #include "grasp/support/support_modes_file.h"
@@ -120,6 +125,33 @@ TEST(SupportModeFiles, BallHasOneModeAndNoPaddingBeyondIt) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not a distinct mode"), std::string::npos) << e.what();
   }
+}
+
+TEST(SupportModeFiles, CampaignSkipsSupportIndicesThatAreNotDistinctModesAndSaysSo) {
+  CampaignConfig c;
+  c.objects = {"ball"};
+  c.supports = {0, 1, 2};
+  c.cases = {1};
+  c.engine = "ode";
+  const std::vector<PlannedTrial> trials = planTrials(c, kAssets);
+  ASSERT_EQ(trials.size(), 1u);  // not padded, not run twice
+  EXPECT_EQ(trials[0].config.support, 0);
+  const std::vector<SkippedSupport> skipped = skippedSupports(c, kAssets);
+  ASSERT_EQ(skipped.size(), 2u);
+  EXPECT_EQ(skipped[0].support, 1);
+  EXPECT_EQ(skipped[1].support, 2);
+  EXPECT_EQ(skipped[0].modes, 1);
+  EXPECT_EQ(describeSkipped(skipped), std::vector<std::string>{"ball: support 1, 2 (1 distinct mode)"});
+  // summary.md lists them.
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_skipped_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  SummaryTables tables = buildSummaryTables({});
+  tables.skipped = skipped;
+  writeSummaryMarkdown(tables, dir.string());
+  std::ifstream in(dir / "summary.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("- ball: support 1, 2 (1 distinct mode): not a distinct mode"), std::string::npos) << md;
+  fs::remove_all(dir);
 }
 
 TEST(SupportModeFiles, TrialsOnEveryEngineGetTheSameModes) {
