@@ -14,23 +14,31 @@ using json = nlohmann::json;
 
 constexpr const char* kFormat = "graspsim-support-modes";
 constexpr int kVersion = 1;
+// Probabilities are sums of many faces' shares: allow their round-off above 1.
+const NumberRange kProbability{0, 1 + 1e-9};
 
 json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
+// The rotation as its 9 matrix entries (row-major), so a pose read back is bit-identical to the
+// one computed: a trial's start does not depend on whether its modes came from the file.
 json poseToJson(const Pose& X) {
-  const Quat q(X.linear());
-  return {{"translation", vec(X.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+  json rotation = json::array();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rotation.push_back(X.linear()(i, j));
+  return {{"translation", vec(X.translation())}, {"rotation", rotation}};
 }
 
 Pose poseFromJson(FieldReader r) {
   const std::vector<double> t = r.numbers("translation", Length::exactly(3));
-  const std::vector<double> q = r.numbers("quaternion_wxyz", Length::exactly(4));
+  const std::vector<double> rot = r.numbers("rotation", Length::exactly(9));
   r.finish();
-  Quat quat(q[0], q[1], q[2], q[3]);
-  if (std::abs(quat.norm() - 1) > 1e-9) (r.where() / "quaternion_wxyz").fail("not a unit quaternion");
   Pose X = Pose::Identity();
-  X.linear() = quat.normalized().toRotationMatrix();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) X.linear()(i, j) = rot[3 * i + j];
+  const Mat3& R = X.linear();
+  if ((R * R.transpose() - Mat3::Identity()).norm() > 1e-9 || R.determinant() < 0)
+    (r.where() / "rotation").fail("not a rotation matrix (row-major, orthonormal, determinant +1)");
   X.translation() = vec(t);
   return X;
 }
@@ -46,7 +54,7 @@ SupportMode modeFromJson(FieldReader r) {
   SupportMode m;
   m.rank = r.integer<int>("rank", 0, IntRange{0, 1000});
   m.X_WB = poseFromJson(r.object("pose"));
-  m.probability = r.number("probability", NumberRange{0, 1});
+  m.probability = r.number("probability", kProbability);
   m.face_normal_B = vec(r.numbers("face_normal_B", Length::exactly(3)));
   m.faces = r.integer<int>("faces", 1, IntRange{1, 1000000});
   m.copies = r.integer<int>("copies", 1, IntRange{1, 1000000});
@@ -87,7 +95,7 @@ ObjectSupportModes supportModesFromJson(const json& j, const std::string& source
   r.string("generated_by", "");
   for (FieldReader& m : r.objects("modes")) s.modes.push_back(modeFromJson(m));
   for (FieldReader& d : r.objects("dropped")) {
-    s.dropped.push_back({d.number("probability", NumberRange{0, 1}), vec(d.numbers("face_normal_B", Length::exactly(3))),
+    s.dropped.push_back({d.number("probability", kProbability), vec(d.numbers("face_normal_B", Length::exactly(3))),
                          d.string("reason")});
     d.finish();
   }

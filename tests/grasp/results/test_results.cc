@@ -75,7 +75,7 @@ TEST(Outcomes, OneTableBothWays) {
     EXPECT_EQ(parseOutcome(outcomeName(o)), o);
   }
   EXPECT_EQ(names.size(), allOutcomes().size());
-  EXPECT_EQ(names.size(), 11u);
+  EXPECT_EQ(names.size(), 12u);  // lift_unreachable is the twelfth
   EXPECT_FALSE(parseOutcome("running"));
 }
 
