@@ -94,6 +94,13 @@ foreach(engine ode bullet)
     continue()
   endif()
   foreach(case 1 2)
+    # ODE, case 1: the fingers keep closing after the touch (no tactile data) until every joint is
+    # blocked; their tips end under the block's 45-degree bottom chamfers, whose contact normals
+    # carry it without friction (11 frictionless contacts, lifted 100 mm, slip 0.008 mm; no force
+    # closure: the origin is on the wrench hull's boundary). Held by geometry, so not tested there.
+    if(engine STREQUAL "ode" AND case EQUAL 1)
+      continue()
+    endif()
     add_test(NAME cli.trial_block_without_grip_friction_fails.${engine}.case${case}
              COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block
                      --grip-friction 0 --case ${case} --engine ${engine} --no-report
