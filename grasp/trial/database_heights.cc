@@ -21,7 +21,9 @@ DatabaseHeights computeDatabaseHeights(const std::string& asset_dir, const std::
     ObjectSource source;
     source.name = name;
     const ObjectScene scene = buildObjectScene(asset_dir, source);
-    for (const SupportMode& mode : supportModes(scene, kDatabaseSupportModes)) {
+    std::vector<SupportMode> modes = supportModes(scene, asset_dir);
+    if (modes.size() > static_cast<size_t>(kDatabaseSupportModes)) modes.resize(kDatabaseSupportModes);
+    for (const SupportMode& mode : modes) {
       const std::string where = name + " (support " + std::to_string(mode.rank) + ")";
       // To the micrometre the database's mesh files are written in: the loader's single-precision
       // vertices add ~1e-9 m of noise that is no height.
