@@ -31,6 +31,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
+# Mesh repair in the mesh import helper only (core/io/mesh_importer/mesh_repair.cc); header-only.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)
 find_package(GTest REQUIRED)
 
 include(CTest)

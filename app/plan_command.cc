@@ -1,4 +1,4 @@
-// graspsim plan (--object NAME | --mesh FILE [--scale S]) [--support K] --out plan.json [--report plan.png]
+// graspsim plan (--object NAME | --mesh FILE [--scale S | --fit SIZE]) [--support K] --out plan.json [--report plan.png]
 // Step 1 of the method alone: camera image -> blob -> bounding volume -> f2D search with every
 // candidate collision-checked and IK-checked.
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include "core/kinematics/forward.h"
 #include "grasp/planning/plan_json.h"
 #include "grasp/report/plan_report.h"
+#include "grasp/trial/object_fit.h"
 #include "grasp/trial/object_scene.h"
 #include "grasp/trial/perception.h"
 #include "grasp/trial/support_modes.h"
@@ -31,6 +32,8 @@ struct PlanOptions {
 int runPlan(const PlanOptions& o) {
   const ObjectScene scene = buildObjectScene(assetDir(), o.object);
   const SceneModel& m = *scene.model;
+  for (const std::string& note : meshObjectNotes(scene, handSpan(HandModel(scene.model))))
+    std::cerr << "graspsim plan: " << note << "\n";
   if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
   const auto modes = supportModes(scene, o.support + 1);
   if (o.support >= static_cast<int>(modes.size()))
@@ -98,9 +101,13 @@ int runPlan(const PlanOptions& o) {
 
 void addObjectOptions(CLI::App* cmd, ObjectSource& object) {
   auto* name = cmd->add_option("--object", object.name, "Database object (assets/objects/objects.json)");
-  auto* mesh = cmd->add_option("--mesh", object.mesh, "Any closed mesh file (.stl .obj .ply .off .dae) instead");
+  auto* mesh = cmd->add_option("--mesh", object.mesh,
+                               "Any mesh file instead (.stl .obj .ply .off .dae .gltf .glb .3mf); repaired on import, "
+                               "open ones get the mass properties of their convex hull");
   name->excludes(mesh);
-  cmd->add_option("--scale", object.scale, "Scale of --mesh (e.g. 0.001 for millimetres)")->capture_default_str();
+  auto* scale = cmd->add_option("--scale", object.scale, "Scale of --mesh (e.g. 0.001 for millimetres)")->capture_default_str();
+  cmd->add_option("--fit", object.fit, "Scale --mesh so that its largest extent is SIZE [m] (instead of --scale)")
+      ->excludes(scale);
   cmd->add_option("--density", object.density, "Density of --mesh [kg/m^3]")->capture_default_str();
   cmd->add_option("--material", object.material, "Material of --mesh (see docs/scene-format.md)")->capture_default_str();
   cmd->add_option("--friction", object.friction, "Override the object's friction with everything (e.g. 0)");

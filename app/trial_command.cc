@@ -1,4 +1,4 @@
-// graspsim trial (--object NAME | --mesh FILE [--scale S]) [--support K] [--case N] [--engine E] --out DIR
+// graspsim trial (--object NAME | --mesh FILE [--scale S | --fit SIZE]) [--support K] [--case N] [--engine E] --out DIR
 #include <iostream>
 #include <optional>
 
@@ -64,6 +64,7 @@ Runner addTrialCommand(CLI::App& app) {
       session->live().trialStarted(id);
       c.on_frame = [&live = session->live()](const std::string& trial, const RecordedFrame& f) { live.frame(trial, f); };
     }
+    c.on_note = [](const std::string& line) { std::cerr << "graspsim trial: " << line << "\n"; };
     const TrialResult r = runTrial(c, assetDir(), o->out);
     if (session) session->live().trialFinished(r.trial, resultToJson(r).dump());
     std::cout << r.trial << ": " << outcomeName(r.outcome) << (r.detail.empty() ? "" : " (" + r.detail + ")") << "; f2D " << r.f2d;

@@ -9,6 +9,17 @@ namespace graspsim::cli {
 
 namespace {
 
+// Meshes the import repaired, and bodies whose inertia is not that of their own closed surface.
+void printMeshNotes(const SceneModel& m, std::ostream& out) {
+  for (const auto& b : m.bodies) {
+    for (const auto& g : b.geometries)
+      if (const auto* mesh = std::get_if<MeshShape>(&g.shape))
+        if (const std::string r = describeRepair(mesh->repair); !r.empty())
+          out << "  mesh '" << mesh->source << "' (body '" << b.name << "'): " << r << "\n";
+    for (const auto& note : b.mass_notes) out << "  body '" << b.name << "': " << note << "\n";
+  }
+}
+
 void printSummary(const SceneModel& m, std::ostream& out) {
   int fixed = 0, kinematic = 0, rigid = 0;
   for (const auto& b : m.bodies)
@@ -36,6 +47,7 @@ void printSummary(const SceneModel& m, std::ostream& out) {
   for (const auto& b : m.bodies)
     if (b.kind == BodyKind::Rigid) rigid_mass += b.mass.mass;
   out << "  mass:      " << m.totalMass() << " kg in all, " << rigid_mass << " kg rigid\n";
+  printMeshNotes(m, out);
 }
 
 }  // namespace

@@ -25,10 +25,13 @@ target_link_libraries(graspsim_core
 # shares only the pipe format (io/mesh_wire.cc) with core, and every target linking core gets it
 # built first.
 file(GLOB GRASPSIM_MESH_IMPORTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_importer/*.cc)
-add_executable(graspsim_mesh_import ${GRASPSIM_MESH_IMPORTER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_wire.cc)
+# Besides the pipe format it shares the mesh's plain data and topology count (mesh/tri_mesh.cc);
+# CGAL (header-only) is compiled in io/mesh_importer/mesh_repair.cc alone.
+add_executable(graspsim_mesh_import ${GRASPSIM_MESH_IMPORTER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_wire.cc
+               ${CMAKE_CURRENT_SOURCE_DIR}/mesh/tri_mesh.cc)
 set_target_properties(graspsim_mesh_import PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(graspsim_mesh_import PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(graspsim_mesh_import PRIVATE graspsim_warnings assimp::assimp pugixml::pugixml)
+target_link_libraries(graspsim_mesh_import PRIVATE graspsim_warnings assimp::assimp pugixml::pugixml CGAL::CGAL Eigen3::Eigen)
 add_dependencies(graspsim_core graspsim_mesh_import)
 set_property(SOURCE io/mesh_import.cc APPEND PROPERTY COMPILE_DEFINITIONS
              GRASPSIM_MESH_IMPORTER="$<TARGET_FILE:graspsim_mesh_import>")

@@ -5,7 +5,6 @@
 #include <cctype>
 #include <csignal>
 #include <filesystem>
-#include <map>
 #include <sstream>
 
 #include "core/io/child_process.h"
@@ -16,7 +15,7 @@ namespace graspsim {
 namespace fs = std::filesystem;
 
 namespace {
-const std::array<const char*, 5> kAllowed = {".stl", ".obj", ".ply", ".off", ".dae"};
+const std::array<const char*, 8> kAllowed = {".stl", ".obj", ".ply", ".off", ".dae", ".gltf", ".glb", ".3mf"};
 constexpr uint32_t kMaxMessageBytes = 64u << 10;
 // The helper's exit status when memory ran out even for its message (mesh_importer/main.cc).
 constexpr int kHelperOutOfMemory = 3;
@@ -41,29 +40,20 @@ std::string seconds(double s) {
   return out.str();
 }
 
-// Merge vertices with bit-identical coordinates; keeps first-seen order.
-void weldIdenticalVertices(TriMesh& mesh) {
-  std::map<std::array<double, 3>, int> index;
-  std::vector<int> remap(mesh.vertices.size());
-  std::vector<Vec3> unique;
-  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const Vec3& v = mesh.vertices[i];
-    auto [it, fresh] = index.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<int>(unique.size()));
-    if (fresh) unique.push_back(v);
-    remap[i] = it->second;
-  }
-  for (auto& t : mesh.triangles)
-    for (int& k : t) k = (k >= 0 && k < static_cast<int>(remap.size())) ? remap[k] : k;
-  mesh.vertices = std::move(unique);
-}
-
 // What the helper wrote: a mesh, or the problem it reported. `complete` is false when its output
 // ended early (it then died; its exit says how).
 struct Received {
-  TriMesh mesh;
+  ImportedMesh mesh;
   std::string problem;
   bool complete = false;
 };
+
+bool readMesh(ChildProcess& child, uint64_t vertices, uint64_t triangles, TriMesh& mesh) {
+  mesh.vertices.resize(vertices);
+  mesh.triangles.resize(triangles);
+  return child.read(mesh.vertices.data(), vertices * sizeof(Vec3)) &&
+         child.read(mesh.triangles.data(), triangles * sizeof(mesh.triangles[0]));
+}
 
 Received receive(ChildProcess& child, const MeshImportLimits& limits) {
   Received r;
@@ -79,11 +69,12 @@ Received receive(ChildProcess& child, const MeshImportLimits& limits) {
     r.problem = "has " + std::to_string(h.triangles) + " triangles and " + std::to_string(h.vertices) +
                 " vertices, more than the limits " + std::to_string(limits.max_triangles) + " and " +
                 std::to_string(limits.max_vertices);
+  } else if (h.mass_vertices > limits.max_vertices || h.mass_triangles > limits.max_triangles) {
+    r.problem = "the import helper sent a mass solid larger than the limits";
   } else {
-    r.mesh.vertices.resize(h.vertices);
-    r.mesh.triangles.resize(h.triangles);
-    r.complete = child.read(r.mesh.vertices.data(), h.vertices * sizeof(Vec3)) &&
-                 child.read(r.mesh.triangles.data(), h.triangles * sizeof(r.mesh.triangles[0]));
+    r.complete = child.read(&r.mesh.repair, sizeof r.mesh.repair) && readMesh(child, h.vertices, h.triangles, r.mesh.surface);
+    if (r.complete && h.mass_triangles > 0)
+      r.complete = readMesh(child, h.mass_vertices, h.mass_triangles, r.mesh.mass_solid.emplace());
   }
   return r;
 }
@@ -110,7 +101,7 @@ std::string exitProblem(const ChildExit& e, const std::string& stderr_text, cons
 
 // The mesh as the helper process reads it; throws InputError through `fail`.
 template <class Fail>
-TriMesh importInHelper(const std::string& path, const MeshImportLimits& limits, Fail fail) {
+ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& limits, Fail fail) {
   ChildProcess child(meshImporterPath(),
                      {path, std::to_string(limits.max_memory_mib), std::to_string(limits.max_cpu_seconds),
                       std::to_string(limits.max_triangles), std::to_string(limits.max_vertices)},
@@ -148,6 +139,10 @@ std::string allowedMeshExtensions() {
 }
 
 TriMesh importMesh(const std::string& path, const SourceLoc& where, const MeshImportLimits& limits) {
+  return importRepairedMesh(path, where, limits).surface;
+}
+
+ImportedMesh importRepairedMesh(const std::string& path, const SourceLoc& where, const MeshImportLimits& limits) {
   auto fail = [&](const std::string& what) { throw InputError(where, "mesh '" + path + "': " + what); };
   if (!isAllowedMeshExtension(path))
     fail("unsupported format '" + lowerExtension(path) + "' (allowed: " + allowedMeshExtensions() + ")");
@@ -158,9 +153,10 @@ TriMesh importMesh(const std::string& path, const SourceLoc& where, const MeshIm
   if (size == 0) fail("file is empty");
   if (size > limits.max_file_bytes) fail("file is larger than " + std::to_string(limits.max_file_bytes >> 20) + " MiB");
 
-  TriMesh mesh = importInHelper(path, limits, fail);
-  if (auto defect = findMeshDefect(mesh); !defect.empty()) fail(defect);
-  weldIdenticalVertices(mesh);
+  ImportedMesh mesh = importInHelper(path, limits, fail);
+  if (auto defect = findMeshDefect(mesh.surface); !defect.empty()) fail(defect);
+  if (mesh.mass_solid)
+    if (auto defect = findMeshDefect(*mesh.mass_solid); !defect.empty()) fail("its mass solid: " + defect);
   return mesh;
 }
 

@@ -19,15 +19,22 @@ bool writeAll(int fd, const void* data, size_t n) {
   return true;
 }
 
+bool writeFlat(int fd, const FlatMesh& mesh) {
+  return writeAll(fd, mesh.xyz.data(), mesh.xyz.size() * sizeof(double)) &&
+         writeAll(fd, mesh.triangles.data(), mesh.triangles.size() * sizeof(int32_t));
+}
+
 }  // namespace
 
-bool writeMesh(int fd, const FlatMesh& mesh) {
+bool writeMesh(int fd, const Imported& mesh) {
   Header h;
   h.status = static_cast<uint32_t>(Status::Mesh);
-  h.vertices = mesh.xyz.size() / 3;
-  h.triangles = mesh.triangles.size() / 3;
-  return writeAll(fd, &h, sizeof h) && writeAll(fd, mesh.xyz.data(), mesh.xyz.size() * sizeof(double)) &&
-         writeAll(fd, mesh.triangles.data(), mesh.triangles.size() * sizeof(int32_t));
+  h.vertices = mesh.surface.xyz.size() / 3;
+  h.triangles = mesh.surface.triangles.size() / 3;
+  h.mass_vertices = mesh.mass_solid.xyz.size() / 3;
+  h.mass_triangles = mesh.mass_solid.triangles.size() / 3;
+  return writeAll(fd, &h, sizeof h) && writeAll(fd, &mesh.repair, sizeof mesh.repair) && writeFlat(fd, mesh.surface) &&
+         writeFlat(fd, mesh.mass_solid);
 }
 
 bool writeError(int fd, const std::string& message) {

@@ -1,5 +1,6 @@
 #include "core/io/scene_xml.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -379,12 +380,16 @@ class SceneXmlReader {
         else el.attrError("scale", "expected 1 or 3 numbers");
         if (!(scale.cwiseAbs().minCoeff() > 0)) el.attrError("scale", "must be non-zero");
       }
+      // fit: the largest extent [m] the mesh is scaled to (files in unknown units), instead of scale.
+      const double fit = el.number("fit", 0.0);
+      if (el.has("fit") && el.has("scale")) el.attrError("fit", "give scale or fit, not both");
+      if (el.has("fit") && !(std::isfinite(fit) && fit > 0)) el.attrError("fit", "must be a size > 0 [m]");
       ok = ok && !file.empty();
       if (ok) {
         const std::string path = (f.dir / file).lexically_normal().string();
-        auto mesh = loadMesh(path, scale, el.loc());
-        ok = mesh != nullptr;
-        g.shape = MeshShape{mesh, path};
+        auto mesh = loadMesh(path, scale, fit, el.loc());
+        ok = mesh.has_value();
+        if (ok) g.shape = *mesh;
       }
     }
     el.finish();
@@ -393,26 +398,36 @@ class SceneXmlReader {
     return g;
   }
 
-  std::shared_ptr<const TriMesh> loadMesh(const std::string& path, const Vec3& scale, const SourceLoc& where) {
+  // `fit` > 0: scaled uniformly to that largest extent [m] instead of by `scale`.
+  std::optional<MeshShape> loadMesh(const std::string& path, Vec3 scale, double fit, const SourceLoc& where) {
     const AllowedDirs::Resolved resolved = dirs_.resolve(path);
     if (resolved.verdict == AllowedDirs::Verdict::Outside) {
       diag_.error(where, outsideMessage("mesh", path, resolved.canonical));
-      return nullptr;
+      return std::nullopt;
     }
     // The file checked is the file read; a missing one goes on to importMesh, which says so.
     const std::string& source = resolved.verdict == AllowedDirs::Verdict::Inside ? resolved.canonical : path;
     std::ostringstream key;
-    key << source << '|' << scale.x() << ' ' << scale.y() << ' ' << scale.z();
-    if (auto it = mesh_cache_.find(key.str()); it != mesh_cache_.end()) return it->second;
+    key << source << '|' << scale.x() << ' ' << scale.y() << ' ' << scale.z() << " fit " << fit;
+    if (auto it = mesh_cache_.find(key.str()); it != mesh_cache_.end()) {
+      MeshShape shape = it->second;
+      shape.source = path;
+      return shape;
+    }
     try {
-      TriMesh mesh = importMesh(source, where, options_.mesh);
+      ImportedMesh mesh = importRepairedMesh(source, where, options_.mesh);
+      if (fit > 0) {
+        const double extent = mesh.surface.bounds().sizes().maxCoeff();
+        if (!(extent > 0)) throw InputError(where, "mesh '" + path + "': has no extent to fit");
+        scale = Vec3::Constant(fit / extent);
+      }
       mesh.scale(scale);
-      auto shared = std::make_shared<const TriMesh>(std::move(mesh));
-      mesh_cache_[key.str()] = shared;
-      return shared;
+      MeshShape shape = makeMeshShape(std::move(mesh), path);
+      mesh_cache_[key.str()] = shape;
+      return shape;
     } catch (const InputError& e) {
       for (const auto& d : e.diagnostics()) diag_.error(d.where, d.message);
-      return nullptr;
+      return std::nullopt;
     }
   }
 
@@ -532,7 +547,7 @@ class SceneXmlReader {
   bool stopped_ = false;    // a load-wide limit was crossed: follow no more includes
   std::vector<std::string> stack_;  // canonical paths being read, for cycle detection
   std::vector<std::unique_ptr<OpenFile>> files_;
-  std::map<std::string, std::shared_ptr<const TriMesh>> mesh_cache_;
+  std::map<std::string, MeshShape> mesh_cache_;  // by canonical file and scale
 };
 
 }  // namespace

@@ -281,31 +281,9 @@ class SceneCompiler {
       diag_.error(bs.loc, "density must be > 0, got " + fmt(*bs.density));
       return;
     }
-    MassProperties total;
     bool have_density = true;
-    for (const auto& g : body.geometries) {
-      double rho = bs.density ? body_density
-                              : (m().materials[g.material].density > 0 ? m().materials[g.material].density : body_density);
-      if (!(rho > 0)) {
-        have_density = false;
-        continue;
-      }
-      if (auto* mesh = std::get_if<MeshShape>(&g.shape); mesh && mesh->mesh) {
-        const MeshTopology topo = analyzeTopology(*mesh->mesh);
-        if (!topo.closed() && needs_mass) {
-          diag_.error(g.loc, "mesh '" + mesh->source + "' is not closed (" + std::to_string(topo.boundary_edges) +
-                                 " boundary, " + std::to_string(topo.nonmanifold_edges) +
-                                 " non-manifold edges): its inertia cannot be computed; give <inertial>");
-          continue;
-        }
-      }
-      MassProperties mp = shapeMassProperties(g.shape, rho, g.X_BG);
-      if (mp.mass < 0) {
-        diag_.error(g.loc, "geometry '" + g.name + "' has negative volume (inside-out mesh?)");
-        continue;
-      }
-      total = combine(total, mp);
-    }
+    bool geometry_failed = false;  // a geometry's own error said why: no second line about the body
+    MassProperties total = geometryMass(bs, body, body_density, have_density, geometry_failed);
     if (bs.mass) {
       if (!positiveFinite(*bs.mass)) {
         diag_.error(bs.loc, "mass must be > 0, got " + fmt(*bs.mass));
@@ -323,11 +301,67 @@ class SceneCompiler {
     if (needs_mass) {
       if (!have_density && !bs.mass)
         diag_.error(bs.loc, "rigid body '" + bs.name + "' needs <inertial>, a density, or a material with a density");
-      else if (!(total.mass > 0))
+      else if (!(total.mass > 0) && !geometry_failed)
         diag_.error(bs.loc, "rigid body '" + bs.name + "' has no mass (no geometry?)");
       else if (std::string why; !isPhysicalInertia(total.inertia, &why))
         diag_.error(bs.loc, "rigid body '" + bs.name + "': computed " + why);
     }
+  }
+
+  // The sum of the geometries' mass properties at their densities; clears `have_density` when one
+  // has none, sets `geometry_failed` when one's own error was reported.
+  MassProperties geometryMass(const BodySpec& bs, Body& body, double body_density, bool& have_density,
+                              bool& geometry_failed) {
+    const bool needs_mass = bs.kind == BodyKind::Rigid;
+    MassProperties total;
+    for (const auto& g : body.geometries) {
+      double rho = bs.density ? body_density
+                              : (m().materials[g.material].density > 0 ? m().materials[g.material].density : body_density);
+      if (!(rho > 0)) {
+        have_density = false;
+        continue;
+      }
+      if (auto* mesh = std::get_if<MeshShape>(&g.shape); mesh && mesh->mesh && needs_mass) {
+        if (!checkMeshSolid(g, *mesh, body)) {
+          geometry_failed = true;
+          continue;
+        }
+      }
+      MassProperties mp = shapeMassProperties(g.shape, rho, g.X_BG);
+      if (mp.mass < 0) {
+        diag_.error(g.loc, "geometry '" + g.name + "' has negative volume (inside-out mesh?)");
+        geometry_failed = true;
+        continue;
+      }
+      total = combine(total, mp);
+    }
+    return total;
+  }
+
+  // A mesh's mass comes from a closed solid: the mesh itself, or the solid the import made of its
+  // closed parts and the hull of the open ones (noted on the body). False after an error.
+  bool checkMeshSolid(const Geometry& g, const MeshShape& mesh, Body& body) {
+    const std::string name = "mesh '" + mesh.source + "'";
+    const double volume = solidProperties(*mesh.solid()).volume;
+    if (mesh.repair.mass_from_hull && !(mesh.mass_solid && std::abs(volume) > 0)) {
+      diag_.error(g.loc, name + " is not closed (" + std::to_string(mesh.repair.boundary_edges_after) +
+                             " boundary edges after repair) and its convex hull is flat: it bounds no volume, so its "
+                             "inertia cannot be computed; give <inertial>");
+      return false;
+    }
+    const MeshTopology topo = analyzeTopology(*mesh.solid());
+    if (!topo.closed()) {
+      diag_.error(g.loc, name + " is not closed (" + std::to_string(topo.boundary_edges) + " boundary, " +
+                             std::to_string(topo.nonmanifold_edges) +
+                             " non-manifold edges): its inertia cannot be computed; give <inertial>");
+      return false;
+    }
+    if (!(std::abs(volume) > 0)) {
+      diag_.error(g.loc, name + " bounds no volume: its inertia cannot be computed; give <inertial>");
+      return false;
+    }
+    if (const std::string note = inertiaNote(mesh.repair); !note.empty()) body.mass_notes.push_back(g.name + ": " + note);
+    return true;
   }
 
   void compileJoints() {

@@ -62,8 +62,14 @@ SolidProperties shapeSolidProperties(const Shape& shape) {
             p.inertia_unit = Vec3(ixx, ixx, izz).asDiagonal();
             return p;
           },
-          [](const MeshShape& m) { return m.mesh ? solidProperties(*m.mesh) : SolidProperties{}; }},
+          [](const MeshShape& m) { return m.solid() ? solidProperties(*m.solid()) : SolidProperties{}; }},
       shape);
+}
+
+MeshShape makeMeshShape(ImportedMesh&& imported, const std::string& source) {
+  MeshShape shape{std::make_shared<const TriMesh>(std::move(imported.surface)), source, nullptr, imported.repair};
+  if (imported.mass_solid) shape.mass_solid = std::make_shared<const TriMesh>(std::move(*imported.mass_solid));
+  return shape;
 }
 
 MassProperties shapeMassProperties(const Shape& shape, double density, const Pose& X_BG) {

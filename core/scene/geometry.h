@@ -6,7 +6,7 @@
 #include <variant>
 
 #include "core/common/math.h"
-#include "core/mesh/tri_mesh.h"
+#include "core/mesh/imported_mesh.h"
 
 namespace graspsim {
 
@@ -25,9 +25,18 @@ struct CapsuleShape {
   double length = 0;  // [m] of the cylindrical part along z, centred; total extent length + 2 radius
 };
 struct MeshShape {
-  std::shared_ptr<const TriMesh> mesh;  // already scaled, in the geometry frame
+  std::shared_ptr<const TriMesh> mesh;  // already scaled, in the geometry frame; what collides and is drawn
   std::string source;                   // file it was loaded from (for messages and the viewer)
+  // The closed solid whose mass properties the geometry has, when `mesh` is not closed (its closed
+  // parts and the convex hull of its open parts; core/io/mesh_import.h); null: `mesh` itself.
+  std::shared_ptr<const TriMesh> mass_solid;
+  MeshRepairReport repair;              // what the import's repair found and did
+
+  const TriMesh* solid() const { return mass_solid ? mass_solid.get() : mesh.get(); }
 };
+
+// A MeshShape of an imported mesh (already scaled and placed).
+MeshShape makeMeshShape(ImportedMesh&& imported, const std::string& source);
 using Shape = std::variant<BoxShape, SphereShape, CylinderShape, CapsuleShape, MeshShape>;
 
 const char* shapeName(const Shape& shape);  // "box", "sphere", ...

@@ -81,6 +81,9 @@ struct Body {
   int frame = -1;
   std::vector<Geometry> geometries;
   MassProperties mass;  // in the body frame; mass 0 allowed only for fixed/kinematic bodies
+  // Where mass properties computed from geometry are not those of the surface that collides, one
+  // line per geometry ("shell: inertia from the convex hull: 412 boundary edges").
+  std::vector<std::string> mass_notes;
   int material = 0;     // default material of its geometries
   int device = -1;
   SourceLoc loc;

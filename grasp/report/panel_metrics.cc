@@ -121,6 +121,7 @@ void trialRows(const GuiFonts& fonts, const TrialData& data) {
   valueRow("outcome", outcome ? outcomeLabel(*outcome) : "", colourU32(outcomeColour(outcome)));
   // Object, support, case, engine and seed are in the header band above.
   if (data.result && !data.result->detail.empty()) textRow("detail", data.result->detail);
+  if (data.result && !data.result->object_inertia.empty()) textRow("object inertia", data.result->object_inertia);
 }
 
 void graspRows(const GuiFonts& fonts, const TrialData& data, const json& chosen) {

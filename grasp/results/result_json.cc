@@ -55,6 +55,7 @@ json resultToJson(const TrialResult& r) {
   j["phase_seconds"] = phases;
   if (r.friction) j["friction"] = *r.friction;
   if (r.grip_friction) j["grip_friction"] = *r.grip_friction;
+  if (!r.object_inertia.empty()) j["object_inertia"] = r.object_inertia;
   return j;
 }
 
@@ -144,6 +145,7 @@ void readIdentity(const FieldSource& s, const std::string& where, TrialResult& r
   if (const json* c = s.find("control")) controlParamsFromJson(*c, r.control, where + ": control");
   r.friction = optionalNumber(s, "friction");
   r.grip_friction = optionalNumber(s, "grip_friction");
+  s.text("object_inertia", r.object_inertia);
 }
 
 void readOutcome(const FieldSource& s, TrialResult& r) {

@@ -63,6 +63,9 @@ struct TrialResult {
   uint64_t seed = 0;
   std::optional<double> friction;       // --friction override: the object's friction with everything
   std::optional<double> grip_friction;  // --grip-friction override: with the robot only
+  // Where the object's mass properties are not those of its own closed surface, why and whence
+  // ("shell: inertia from the convex hull: 412 boundary edges"); "": exact from its surface.
+  std::string object_inertia;
 
   // How it went.
   Outcome outcome = Outcome::Crashed;

@@ -79,6 +79,21 @@ void overrideObjectFriction(SceneSpec& spec, const std::string& body_name, const
   for (auto& g : object.geometries) g.material.clear();
 }
 
+// The uniform scale of a --mesh object: `scale`, or the one that makes its largest extent `fit`.
+double meshScale(const ObjectSource& source, const TriMesh& raw) {
+  if (!(std::isfinite(source.density) && source.density > 0)) throw InputError(SourceLoc{"--density", 0}, "must be > 0");
+  if (source.fit == 0) {
+    if (!(std::isfinite(source.scale) && source.scale > 0 && source.scale < 1000))
+      throw InputError(SourceLoc{"--scale", 0}, "must be a number in (0, 1000)");
+    return source.scale;
+  }
+  if (!(std::isfinite(source.fit) && source.fit > 0 && source.fit <= 10))
+    throw InputError(SourceLoc{"--fit", 0}, "must be a size in (0, 10] m");
+  const double extent = raw.bounds().sizes().maxCoeff();
+  if (!(extent > 0)) throw InputError(SourceLoc{source.mesh, 0}, "mesh has no extent to fit");
+  return source.fit / extent;
+}
+
 SceneLoadOptions objectSceneOptions(const std::string& asset_dir, const ObjectSource& source) {
   SceneLoadOptions options;
   options.allowed_dirs.push_back(asset_dir);
@@ -90,6 +105,8 @@ SceneLoadOptions objectSceneOptions(const std::string& asset_dir, const ObjectSo
 
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
   Vec3 mesh_shift_out = Vec3::Zero();
+  double mesh_scale_out = 1.0;
+  MeshRepairReport repair_out;
   const SceneLoadOptions options = objectSceneOptions(asset_dir, source);
   SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml", options);
   std::string body_name;
@@ -104,15 +121,14 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
     for (const auto& b : object.bodies) spec.bodies.push_back(b);
     body_name = source.name;
   } else {
-    if (!(std::isfinite(source.scale) && source.scale > 0 && source.scale < 1000))
-      throw InputError(SourceLoc{"--scale", 0}, "must be a number in (0, 1000)");
-    if (!(std::isfinite(source.density) && source.density > 0)) throw InputError(SourceLoc{"--density", 0}, "must be > 0");
-    TriMesh mesh = importMesh(source.mesh, SourceLoc{"--mesh", 0});
-    mesh.scale(Vec3::Constant(source.scale));
+    ImportedMesh mesh = importRepairedMesh(source.mesh, SourceLoc{"--mesh", 0});
+    mesh_scale_out = meshScale(source, mesh.surface);
+    mesh.scale(Vec3::Constant(mesh_scale_out));
     // Stand it on the table centre: lowest point at z = 0, bounding box centred on the z axis.
-    const Eigen::AlignedBox3d box = mesh.bounds();
+    const Eigen::AlignedBox3d box = mesh.surface.bounds();
     const Vec3 shift(-box.center().x(), -box.center().y(), -box.min().z());
     mesh.transform(makePose(shift));
+    repair_out = mesh.repair;
     BodySpec b;
     b.name = body_name = "object";
     b.kind = BodyKind::Rigid;
@@ -122,7 +138,7 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
     mesh_shift_out = shift;
     GeometrySpec g;
     g.name = "shell";
-    g.shape = MeshShape{std::make_shared<const TriMesh>(std::move(mesh)), source.mesh};
+    g.shape = makeMeshShape(std::move(mesh), source.mesh);
     g.color = Rgba{0.95f, 0.35f, 0.05f, 1.0f};  // bright for the camera
     g.loc = b.loc;
     b.geometries.push_back(std::move(g));
@@ -133,6 +149,8 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
   ObjectScene scene;
   scene.source = source;
   scene.mesh_shift = mesh_shift_out;
+  scene.mesh_scale = mesh_scale_out;
+  scene.mesh_repair = repair_out;
   scene.model = compileScene(spec);
   scene.object_body = scene.model->body(body_name);
   return scene;
@@ -168,7 +186,7 @@ void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir
     out.precision(17);
     out << "  <body name=\"object\" kind=\"rigid\" material=\"" << s.material << "\" density=\"" << s.density
         << "\">\n    <geom name=\"shell\" type=\"mesh\" file=\"" << copyMeshBeside(s.mesh, path) << "\" scale=\""
-        << s.scale << "\" pos=\"" << t.x() << " " << t.y() << " " << t.z() << "\" color=\"0.95 0.35 0.05\"/>\n  </body>\n";
+        << scene.mesh_scale << "\" pos=\"" << t.x() << " " << t.y() << " " << t.z() << "\" color=\"0.95 0.35 0.05\"/>\n  </body>\n";
   }
   if (!std::isnan(s.friction) || !std::isnan(s.grip_friction))
     out << "  <!-- Not in this file: the trial's friction overrides (--friction / --grip-friction), which\n"

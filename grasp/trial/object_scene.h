@@ -14,6 +14,7 @@ struct ObjectSource {
   std::string name;   // database object name; or, with `mesh`, the body name to use
   std::string mesh;   // a mesh file (any format the loader accepts); empty: database object
   double scale = 1.0;
+  double fit = 0;                  // [m] > 0: scale the mesh so its largest extent is this (instead of `scale`)
   double density = 400;            // [kg/m^3] for --mesh objects (the database gives its own)
   std::string material = "plastic";
   // Coulomb friction overrides (e.g. 0 to check that a grasp then fails); the object gets a
@@ -33,6 +34,8 @@ struct ObjectScene {
   int object_body = -1;
   ObjectSource source;
   Vec3 mesh_shift = Vec3::Zero();  // --mesh objects: translation applied to stand them on the table centre
+  double mesh_scale = 1.0;         // --mesh objects: the scale applied (`scale`, or what `fit` asked for)
+  MeshRepairReport mesh_repair;    // --mesh objects: what the import's repair did
 };
 
 // A scene XML equivalent to the object scene (includes the robot cell and the object), so tools

@@ -135,6 +135,8 @@ TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, co
   PhaseTimes& times = r.phase_seconds;
 
   const TrialSetup setup = setupTrial(cfg, asset_dir, out_dir);
+  for (const std::string& note : setup.scene.model->bodies[setup.object].mass_notes)
+    r.object_inertia += (r.object_inertia.empty() ? "" : "; ") + note;
   const SimState home = homeState(setup, cfg);
   times.setup = clock.lap();
   const Perception seen = perceivePhase(setup, home, out_dir);

@@ -38,6 +38,9 @@ struct TrialConfig {
   // Called with every recorded frame (and the trial id) as the trial runs, e.g. to stream it to a
   // viewer; it runs on the trial's thread and must be cheap. Not part of the result.
   std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
+  // Called with each note or warning about a --mesh object (its repair, where its inertia comes
+  // from, its size against the hand's span: grasp/trial/object_fit.h) before the trial runs.
+  std::function<void(const std::string& line)> on_note;
   std::string id;                    // trial id (file names, results); default from the config
   std::string defaultId() const;
   // Cases 1 and 2 set the objective weights b1 b2 b3 of `control` (its other fields stay).

@@ -13,6 +13,7 @@
 #include "grasp/quality/torque_scale.h"
 #include "grasp/quality/wrench_space.h"
 #include "grasp/support/body_points.h"
+#include "grasp/trial/object_fit.h"
 #include "render/png_io.h"
 
 namespace graspsim {
@@ -47,6 +48,9 @@ double wallClockNow() {
 
 TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir) {
   ObjectScene scene = buildObjectScene(asset_dir, cfg.object);
+  if (cfg.on_note)
+    for (const std::string& note : meshObjectNotes(scene, handSpan(HandModel(scene.model, HandNames{}, cfg.planner.closing))))
+      cfg.on_note(note);
   writeObjectSceneFile(scene, asset_dir, (fs::path(out_dir) / "scene.xml").string());
   const auto modes = supportModes(scene, cfg.support + 1, cfg.engine);
   if (cfg.support >= static_cast<int>(modes.size()))
@@ -116,9 +120,9 @@ Placement placePhase(const TrialSetup& setup, const TrialConfig& /*cfg*/, const 
 
 namespace {
 
-json recordingMeta(const TrialConfig& cfg, const std::string& trial_id, const std::string& out_dir) {
+json recordingMeta(const TrialConfig& cfg, double mesh_scale, const std::string& trial_id, const std::string& out_dir) {
   return {{"trial", trial_id}, {"scene_file", fs::absolute(fs::path(out_dir) / "scene.xml").string()},
-          {"object", {{"name", cfg.object.label()}, {"mesh", cfg.object.mesh}, {"scale", cfg.object.scale}}},
+          {"object", {{"name", cfg.object.label()}, {"mesh", cfg.object.mesh}, {"scale", mesh_scale}}},
           {"case", cfg.case_id}, {"seed", cfg.seed}};
 }
 
@@ -133,7 +137,7 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
       tactile_(*setup.scene.model),
       pd_(PdController::forDevice(*setup.scene.model, setup.hand.device(), PdGains{}, cfg.control_period)),
       recording_((fs::path(out_dir) / "recording.gsrec").string(), *setup.scene.model, &tactile_, sim_.dt(), cfg.engine,
-                 recordingMeta(cfg, trial_id, out_dir)),
+                 recordingMeta(cfg, setup.scene.mesh_scale, trial_id, out_dir)),
       loop_(sim_, pd_, &tactile_, LoopTiming{cfg.control_period, cfg.record_rate}, [this] { record(); }),
       wall_start_(wall_start) {
   pd_.holdCurrent(sim_.state());

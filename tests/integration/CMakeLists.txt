@@ -66,6 +66,7 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
   add_test(NAME cli.campaign_resume_and_jobs.ode
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
   add_test(NAME cli.search_resume.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_resume.sh $<TARGET_FILE:graspsim>)
+  add_test(NAME cli.trial_damaged_mesh.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_intake.sh $<TARGET_FILE:graspsim> ode)
 endif()
 add_test(NAME cli.run_bad_yaml_campaign
          COMMAND ${EXPECT} 2 "bad_campaign.yaml:4: .*malformed YAML" -- $<TARGET_FILE:graspsim> run
@@ -86,6 +87,17 @@ endforeach()
 add_test(NAME cli.plan_any_mesh
          COMMAND ${EXPECT} 0 "chosen" -- $<TARGET_FILE:graspsim> plan --mesh ${CMAKE_CURRENT_SOURCE_DIR}/meshes/wedge_mm.stl
                  --scale 0.001 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wedge.json)
+# Mesh intake (docs/scene-format.md): an open mesh's inertia from its hull, said by validate; --fit
+# and --scale exclusive; an unusable mesh is one message.
+add_test(NAME cli.validate_open_mesh_uses_hull
+         COMMAND ${EXPECT} 0 "body 'box': shell: inertia from the convex hull: 8 boundary edges" -- $<TARGET_FILE:graspsim>
+                 validate ${CMAKE_CURRENT_SOURCE_DIR}/mesh_scenes/open_box.xml)
+add_test(NAME cli.plan_fit_excludes_scale
+         COMMAND ${EXPECT} 2 "excludes" -- $<TARGET_FILE:graspsim> plan --mesh ${MESHES}/wedge_mm.stl --scale 0.001 --fit 0.1
+                 --out ${CMAKE_BINARY_DIR}/artifacts/plan_fit.json)
+add_test(NAME cli.plan_warns_when_too_wide_for_the_hand
+         COMMAND ${EXPECT} 0 "warning: mesh .*box_open_top_mm.off.*wider than the SDH opens" -- $<TARGET_FILE:graspsim> plan
+                 --mesh ${MESHES}/box_open_top_mm.off --scale 0.01 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wide.json)
 add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
 # Without friction between hand and object the block must not be held, on both engines and in
 # both cases (the table keeps its friction, so the fingers still meet the block where it stands).

@@ -1,6 +1,6 @@
 // graspsim_mesh_import FILE MAX_MEMORY_MIB MAX_CPU_SECONDS MAX_TRIANGLES MAX_VERTICES
 //
-// Reads one mesh file with assimp and writes it to stdout in the form of core/io/mesh_wire.h:
+// Reads one mesh file with assimp, repairs it (mesh_repair.h) and writes it to stdout in the form of core/io/mesh_wire.h:
 // the mesh, or a message saying why it cannot be had. graspsim runs this as a process of its own
 // (core/io/mesh_import.cc) so that assimp crashing, exhausting memory or looping on a hostile file
 // cannot take graspsim down; the limits are set here, on this process, before the file is opened.
@@ -18,6 +18,7 @@
 #include "core/io/mesh_importer/assimp_reader.h"
 #include "core/io/mesh_importer/collada_cycles.h"
 #include "core/io/mesh_importer/declared_sizes.h"
+#include "core/io/mesh_importer/mesh_repair.h"
 #include "core/io/mesh_wire.h"
 
 namespace {
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
   a.file = argv[1];
   limitThisProcess(a);
   try {
-    const mesh_wire::FlatMesh mesh = readMesh(a);
+    const mesh_wire::Imported mesh = mesh_importer::repairMesh(readMesh(a));
     return mesh_wire::writeMesh(1, mesh) ? 0 : 1;
   } catch (const std::bad_alloc&) {
   } catch (const std::exception& e) {

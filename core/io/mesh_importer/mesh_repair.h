@@ -1,0 +1,14 @@
+// Repair of a mesh as files give it (duplicate vertices, degenerate triangles, split borders,
+// inconsistent winding, non-manifold edges and vertices, small holes) with CGAL's Polygon Mesh
+// Processing, and the closed solid its mass properties come from. The only translation unit that
+// includes CGAL (header-only and slow to compile); it runs in the import helper process only.
+#pragma once
+
+#include "core/io/mesh_wire.h"
+
+namespace graspsim::mesh_importer {
+
+// Throws std::runtime_error when a vertex is not finite or no triangle is left after the repair.
+mesh_wire::Imported repairMesh(const mesh_wire::FlatMesh& raw);
+
+}  // namespace graspsim::mesh_importer
