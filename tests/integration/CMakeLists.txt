@@ -95,9 +95,10 @@ add_test(NAME cli.validate_open_mesh_uses_hull
 add_test(NAME cli.plan_fit_excludes_scale
          COMMAND ${EXPECT} 2 "excludes" -- $<TARGET_FILE:graspsim> plan --mesh ${MESHES}/wedge_mm.stl --scale 0.001 --fit 0.1
                  --out ${CMAKE_BINARY_DIR}/artifacts/plan_fit.json)
+# (the plan may find no approach for a 40 cm wide box: only the warning is checked)
 add_test(NAME cli.plan_warns_when_too_wide_for_the_hand
-         COMMAND ${EXPECT} 0 "warning: mesh .*box_open_top_mm.off.*wider than the SDH opens" -- $<TARGET_FILE:graspsim> plan
-                 --mesh ${MESHES}/box_open_top_mm.off --scale 0.01 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wide.json)
+         COMMAND bash -c "\"$0\" plan --mesh \"$1\" --scale 0.01 --out \"$2\" 2>&1 | grep -E 'warning: mesh .*wider than the SDH opens'"
+                 $<TARGET_FILE:graspsim> ${MESHES}/box_open_top_mm.off ${CMAKE_BINARY_DIR}/artifacts/plan_wide.json)
 add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
 # Without friction between hand and object the block must not be held, on both engines and in
 # both cases (the table keeps its friction, so the fingers still meet the block where it stands).

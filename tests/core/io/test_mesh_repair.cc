@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/io/mesh_import.h"
+#include "core/io/scene_xml.h"
 #include "tests/core/io/damaged_meshes.h"
 #include "tests/core/io/temp_dir.h"
 
@@ -201,6 +202,38 @@ TEST_F(MeshRepair, RepairIsDeterministic) {
   ASSERT_EQ(a.surface.numTriangles(), b.surface.numTriangles());
   EXPECT_EQ(a.surface.vertices, b.surface.vertices);
   EXPECT_EQ(a.surface.triangles, b.surface.triangles);
+}
+
+// In a scene: a rigid body on an open mesh compiles with the hull's mass and says so; `fit`
+// scales the mesh to its largest extent; a flat open mesh is one error, without a second line.
+TEST_F(MeshRepair, SceneBodiesOnOpenMeshesGetTheHullsMassAndANote) {
+  const Vec3 cube(0.05, 0.05, 0.05);
+  TriMesh box = test::gridBox(cube, kGrid);
+  std::vector<int> top;
+  for (int t = 4 * 2 * kGrid * kGrid; t < 5 * 2 * kGrid * kGrid; ++t) top.push_back(t);
+  test::removeTriangles(box, top);
+  write("no_top.off", test::offText(box));
+  const double density = 500;  // [kg/m^3]
+  const std::string scene = write("s.xml", "<graspsim><body name='b' kind='rigid' density='500'>\n"
+                                           "<geom name='shell' type='mesh' file='no_top.off' fit='0.1'/></body></graspsim>");
+  const SceneModelPtr m = loadScene(scene);
+  const Body& b = m->bodies[m->body("b")];
+  EXPECT_NEAR(b.mass.mass, density * 0.1 * 0.1 * 0.1, kFloatTol * density * 1e-3);  // fitted to 10 cm
+  EXPECT_NEAR(b.mass.inertia(0, 0), density * test::boxSolid(Vec3::Constant(0.1)).inertia_unit(0, 0), 1e-5 * b.mass.inertia(0, 0));
+  ASSERT_EQ(b.mass_notes.size(), 1u);
+  EXPECT_EQ(b.mass_notes[0], "shell: inertia from the convex hull: 16 boundary edges");
+
+  write("sheet.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4\nf 1 4 3\n");
+  try {
+    loadScene(write("flat.xml", "<graspsim><body name='b' kind='rigid' density='500'>\n"
+                                "<geom type='mesh' file='sheet.obj'/></body></graspsim>"));
+    ADD_FAILURE() << "a flat open mesh cannot give a rigid body mass";
+  } catch (const InputError& e) {
+    const std::string err = e.what();
+    EXPECT_NE(err.find("flat.xml:2: mesh '"), std::string::npos) << err;
+    EXPECT_NE(err.find("is not closed (4 boundary edges after repair) and its convex hull is flat"), std::string::npos) << err;
+    EXPECT_EQ(err.find("has no mass"), std::string::npos) << err;  // no second, misleading line
+  }
 }
 
 // Every format a user would bring, with the same box: closed and of the box's volume.
