@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "core/io/mesh_import.h"
 #include "core/io/scene_xml.h"
@@ -233,6 +236,56 @@ TEST_F(MeshRepair, SceneBodiesOnOpenMeshesGetTheHullsMassAndANote) {
     EXPECT_NE(err.find("flat.xml:2: mesh '"), std::string::npos) << err;
     EXPECT_NE(err.find("is not closed (4 boundary edges after repair) and its convex hull is flat"), std::string::npos) << err;
     EXPECT_EQ(err.find("has no mass"), std::string::npos) << err;  // no second, misleading line
+  }
+}
+
+// An OBJ as assimp hands it over (a float32 vertex per face corner), welded at identical
+// positions in first-seen order: what graspsim imported before it repaired meshes.
+TriMesh weldedCorners(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<Vec3> positions;
+  TriMesh out;
+  std::map<std::array<double, 3>, int> index;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag == "v") {
+      float x, y, z;
+      words >> x >> y >> z;
+      positions.emplace_back(x, y, z);
+    } else if (tag == "f") {
+      std::vector<int> corners;
+      for (std::string w; words >> w;) corners.push_back(std::stoi(w) - 1);
+      for (size_t k = 1; k + 1 < corners.size(); ++k) {
+        std::array<int, 3> t{};
+        for (int c = 0; c < 3; ++c) {
+          const Vec3& p = positions[corners[c == 0 ? 0 : k + c - 1]];
+          auto [it, fresh] = index.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(out.vertices.size()));
+          if (fresh) out.vertices.push_back(p);
+          t[c] = it->second;
+        }
+        out.triangles.push_back(t);
+      }
+    }
+  }
+  return out;
+}
+
+// The database's meshes are clean: the repair must hand them over exactly as before (same
+// vertices, triangles and order), so the bundled experiment's results do not move.
+TEST(MeshRepairOfCleanMeshes, TheDatabaseMeshesComeThroughUnchanged) {
+  // The generated database (assets/generator); foreign meshes added later may well need repair.
+  for (const char* name : {"ball", "banana", "block", "bottle", "cereal_box", "cup", "mug", "mug_handle", "soda_can",
+                           "spray_bottle", "spray_bottle_head", "tube"}) {
+    const std::string file = std::string(GRASPSIM_ASSET_DIR) + "/objects/" + name + ".obj";
+    SCOPED_TRACE(file);
+    const ImportedMesh m = load(file);
+    const TriMesh before = weldedCorners(file);
+    EXPECT_EQ(m.surface.vertices, before.vertices);
+    EXPECT_EQ(m.surface.triangles, before.triangles);
+    EXPECT_FALSE(m.mass_solid);
+    EXPECT_EQ(describeRepair(m.repair), "");
   }
 }
 
