@@ -91,7 +91,7 @@ add_test(NAME cli.plan_any_mesh
 # and --scale exclusive; an unusable mesh is one message.
 add_test(NAME cli.validate_open_mesh_uses_hull
          COMMAND ${EXPECT} 0 "body 'box': shell: inertia from the convex hull: 8 boundary edges" -- $<TARGET_FILE:graspsim>
-                 validate ${CMAKE_CURRENT_SOURCE_DIR}/mesh_scenes/open_box.xml)
+                 validate ${CMAKE_CURRENT_SOURCE_DIR}/mesh_scenes/open_box.xml --allow-path ${MESHES})
 add_test(NAME cli.plan_fit_excludes_scale
          COMMAND ${EXPECT} 2 "excludes" -- $<TARGET_FILE:graspsim> plan --mesh ${MESHES}/wedge_mm.stl --scale 0.001 --fit 0.1
                  --out ${CMAKE_BINARY_DIR}/artifacts/plan_fit.json)
