@@ -97,7 +97,7 @@ int runPlan(const PlanOptions& o) {
 }  // namespace
 
 void addObjectOptions(CLI::App* cmd, ObjectSource& object) {
-  auto* name = cmd->add_option("--object", object.name, "Database object (assets/objects/objects.json)");
+  auto* name = cmd->add_option("--object", object.name, "Database object (assets/objects/objects.json) or foreign object (assets/objects/foreign/foreign.json)");
   auto* mesh = cmd->add_option("--mesh", object.mesh, "Any closed mesh file (.stl .obj .ply .off .dae) instead");
   name->excludes(mesh);
   cmd->add_option("--scale", object.scale, "Scale of --mesh (e.g. 0.001 for millimetres)")->capture_default_str();

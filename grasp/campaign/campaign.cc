@@ -98,10 +98,10 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
   if (std::find(engines.begin(), engines.end(), c.engine) == engines.end())
     bad("engine", "unknown physics engine '" + c.engine + "'");
   const std::vector<std::string> objects = c.objects.empty() ? databaseObjects(asset_dir) : c.objects;
-  const auto known = databaseObjects(asset_dir);
+  const auto known = objectNames(asset_dir);  // foreign objects run when a campaign names them
   std::vector<PlannedTrial> out;
   for (const auto& object : objects) {
-    if (std::find(known.begin(), known.end(), object) == known.end()) bad("objects", "no database object '" + object + "'");
+    if (std::find(known.begin(), known.end(), object) == known.end()) bad("objects", "no database or foreign object '" + object + "'");
     for (int support : c.supports)
       for (int case_id : c.cases)
         for (uint64_t seed : c.seeds) {

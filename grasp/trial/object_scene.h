@@ -1,5 +1,6 @@
 // The scene of one trial: the bundled robot cell plus one object, either from the database
-// (assets/objects/NAME.xml) or any mesh file the user gives (--mesh FILE --scale S).
+// (assets/objects/NAME.xml), from the foreign-object catalogue (assets/objects/foreign/, a mesh
+// scaled to its fit size) or any mesh file the user gives (--mesh FILE --scale S).
 #pragma once
 
 #include <limits>
@@ -11,7 +12,7 @@
 namespace graspsim {
 
 struct ObjectSource {
-  std::string name;   // database object name; or, with `mesh`, the body name to use
+  std::string name;   // database or foreign object name; or, with `mesh`, the body name to use
   std::string mesh;   // a mesh file (any format the loader accepts); empty: database object
   double scale = 1.0;
   double density = 400;            // [kg/m^3] for --mesh objects (the database gives its own)
@@ -42,10 +43,15 @@ struct ObjectScene {
 void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path);
 
 // Robot cell (assets/scenes/robot_cell.xml) + the object as a floating rigid body at the origin.
-// Throws InputError naming the object or file.
+// A foreign object is built as a mesh object; the scene's `source` then says which file, scale,
+// material and density it resolved to. Throws InputError naming the object or file.
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source);
 
 // The names of the database objects (assets/objects/objects.json order).
 std::vector<std::string> databaseObjects(const std::string& asset_dir);
+
+// Every object name trials accept: the database's, then the foreign catalogue's (its order).
+// Throws InputError when a foreign name repeats a database one.
+std::vector<std::string> objectNames(const std::string& asset_dir);
 
 }  // namespace graspsim

@@ -116,9 +116,10 @@ Placement placePhase(const TrialSetup& setup, const TrialConfig& /*cfg*/, const 
 
 namespace {
 
-json recordingMeta(const TrialConfig& cfg, const std::string& trial_id, const std::string& out_dir) {
+// `object`: the source the scene resolved (a foreign object's mesh file and scale).
+json recordingMeta(const ObjectSource& object, const TrialConfig& cfg, const std::string& trial_id, const std::string& out_dir) {
   return {{"trial", trial_id}, {"scene_file", fs::absolute(fs::path(out_dir) / "scene.xml").string()},
-          {"object", {{"name", cfg.object.label()}, {"mesh", cfg.object.mesh}, {"scale", cfg.object.scale}}},
+          {"object", {{"name", object.label()}, {"mesh", object.mesh}, {"scale", object.scale}}},
           {"case", cfg.case_id}, {"seed", cfg.seed}};
 }
 
@@ -133,7 +134,7 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
       tactile_(*setup.scene.model),
       pd_(PdController::forDevice(*setup.scene.model, setup.hand.device(), PdGains{}, cfg.control_period)),
       recording_((fs::path(out_dir) / "recording.gsrec").string(), *setup.scene.model, &tactile_, sim_.dt(), cfg.engine,
-                 recordingMeta(cfg, trial_id, out_dir)),
+                 recordingMeta(setup.scene.source, cfg, trial_id, out_dir)),
       loop_(sim_, pd_, &tactile_, LoopTiming{cfg.control_period, cfg.record_rate}, [this] { record(); }),
       wall_start_(wall_start) {
   pd_.holdCurrent(sim_.state());
