@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -87,64 +88,29 @@ SceneLoadOptions objectSceneOptions(const std::string& asset_dir, const ObjectSo
   return options;
 }
 
-}  // namespace
-
-namespace {
-
-std::string joinedNames(const std::vector<std::string>& names) {
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  return list;
-}
-
-// The object as a rigid body made of one mesh, stood on the table centre: lowest point at z = 0,
-// bounding box centred on the z axis. `shift` receives the translation applied.
-BodySpec standingMeshBody(TriMesh mesh, const ObjectSource& source, Vec3& shift) {
-  const Eigen::AlignedBox3d box = mesh.bounds();
-  shift = Vec3(-box.center().x(), -box.center().y(), -box.min().z());
-  mesh.transform(makePose(shift));
-  BodySpec b;
-  b.name = "object";
-  b.kind = BodyKind::Rigid;
-  b.material = source.material;
-  b.density = source.density;
-  b.loc = SourceLoc{source.mesh, 0};
-  GeometrySpec g;
-  g.name = "shell";
-  g.shape = MeshShape{std::make_shared<const TriMesh>(std::move(mesh)), source.mesh};
-  g.color = Rgba{0.95f, 0.35f, 0.05f, 1.0f};  // bright for the camera
-  g.loc = b.loc;
-  b.geometries.push_back(std::move(g));
-  return b;
-}
-
-// A --mesh object: the user's file at the user's scale.
-BodySpec userMeshBody(const ObjectSource& source, Vec3& shift) {
-  if (!(std::isfinite(source.scale) && source.scale > 0 && source.scale < 1000))
-    throw InputError(SourceLoc{"--scale", 0}, "must be a number in (0, 1000)");
-  if (!(std::isfinite(source.density) && source.density > 0)) throw InputError(SourceLoc{"--density", 0}, "must be > 0");
-  TriMesh mesh = importMesh(source.mesh, SourceLoc{"--mesh", 0});
-  mesh.scale(Vec3::Constant(source.scale));
-  return standingMeshBody(std::move(mesh), source, shift);
-}
-
-// A foreign object: its catalogue entry's mesh scaled so that its largest extent is the fit size.
-// `resolved` becomes the equivalent --mesh source (file, scale, material, density).
-BodySpec foreignMeshBody(const ForeignCatalog& catalog, const ForeignObject& object, ObjectSource& resolved, Vec3& shift) {
-  resolved.mesh = catalog.meshPath(object);
-  resolved.material = object.material;
-  resolved.density = object.density;
-  TriMesh mesh = importMesh(resolved.mesh, SourceLoc{catalog.path, 0});
-  const double extent = mesh.bounds().sizes().maxCoeff();
-  if (!(extent > 0)) throw InputError(SourceLoc{catalog.path, 0}, "object '" + object.name + "': its mesh has no extent");
-  resolved.scale = object.fit_size / extent;
-  mesh.scale(Vec3::Constant(resolved.scale));
-  return standingMeshBody(std::move(mesh), resolved, shift);
-}
-
 ForeignCatalog foreignCatalog(const std::string& asset_dir) {
   const std::string path = foreignCatalogPath(asset_dir);
   return fs::exists(path) ? loadForeignCatalog(path) : ForeignCatalog{path, {}};
+}
+
+// A foreign object as the equivalent --mesh source: its catalogue entry's file, material and
+// density, and the scale that makes its largest extent the fit size (the name and the friction
+// overrides stay). Nothing when `source` is not a foreign object.
+std::optional<ObjectSource> foreignMeshSource(const std::string& asset_dir, const ObjectSource& source) {
+  if (!source.mesh.empty()) return std::nullopt;
+  const auto database = databaseObjects(asset_dir);
+  if (std::find(database.begin(), database.end(), source.name) != database.end()) return std::nullopt;
+  const ForeignCatalog catalog = foreignCatalog(asset_dir);
+  const ForeignObject* object = catalog.find(source.name);
+  if (!object) return std::nullopt;
+  ObjectSource resolved = source;
+  resolved.mesh = catalog.meshPath(*object);
+  resolved.material = object->material;
+  resolved.density = object->density;
+  const double extent = importMesh(resolved.mesh, SourceLoc{catalog.path, 0}).bounds().sizes().maxCoeff();
+  if (!(extent > 0)) throw InputError(SourceLoc{catalog.path, 0}, "object '" + object->name + "': its mesh has no extent");
+  resolved.scale = object->fit_size / extent;
+  return resolved;
 }
 
 }  // namespace
@@ -161,27 +127,51 @@ std::vector<std::string> objectNames(const std::string& asset_dir) {
 }
 
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
-  ObjectScene scene;
-  scene.source = source;
+  if (const auto foreign = foreignMeshSource(asset_dir, source)) return buildObjectScene(asset_dir, *foreign);
+  Vec3 mesh_shift_out = Vec3::Zero();
   const SceneLoadOptions options = objectSceneOptions(asset_dir, source);
   SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml", options);
-  std::string body_name = "object";
-  if (!source.mesh.empty()) {
-    spec.bodies.push_back(userMeshBody(source, scene.mesh_shift));
-  } else if (const auto names = databaseObjects(asset_dir); std::find(names.begin(), names.end(), source.name) != names.end()) {
+  std::string body_name;
+  if (source.mesh.empty()) {
+    const auto names = databaseObjects(asset_dir);
+    if (std::find(names.begin(), names.end(), source.name) == names.end()) {
+      std::string list;
+      for (const auto& n : objectNames(asset_dir)) list += (list.empty() ? "" : ", ") + n;
+      throw InputError(SourceLoc{"--object", 0}, "no database or foreign object '" + source.name + "' (objects: " + list + ")");
+    }
     const SceneSpec object = loadSceneSpecFile(asset_dir + "/objects/" + source.name + ".xml", options);
     for (const auto& b : object.bodies) spec.bodies.push_back(b);
     body_name = source.name;
   } else {
-    const ForeignCatalog catalog = foreignCatalog(asset_dir);
-    const ForeignObject* foreign = catalog.find(source.name);
-    if (!foreign)
-      throw InputError(SourceLoc{"--object", 0},
-                       "no database or foreign object '" + source.name + "' (objects: " + joinedNames(objectNames(asset_dir)) + ")");
-    spec.bodies.push_back(foreignMeshBody(catalog, *foreign, scene.source, scene.mesh_shift));
+    if (!(std::isfinite(source.scale) && source.scale > 0 && source.scale < 1000))
+      throw InputError(SourceLoc{"--scale", 0}, "must be a number in (0, 1000)");
+    if (!(std::isfinite(source.density) && source.density > 0)) throw InputError(SourceLoc{"--density", 0}, "must be > 0");
+    TriMesh mesh = importMesh(source.mesh, SourceLoc{"--mesh", 0});
+    mesh.scale(Vec3::Constant(source.scale));
+    // Stand it on the table centre: lowest point at z = 0, bounding box centred on the z axis.
+    const Eigen::AlignedBox3d box = mesh.bounds();
+    const Vec3 shift(-box.center().x(), -box.center().y(), -box.min().z());
+    mesh.transform(makePose(shift));
+    BodySpec b;
+    b.name = body_name = "object";
+    b.kind = BodyKind::Rigid;
+    b.material = source.material;
+    b.density = source.density;
+    b.loc = SourceLoc{source.mesh, 0};
+    mesh_shift_out = shift;
+    GeometrySpec g;
+    g.name = "shell";
+    g.shape = MeshShape{std::make_shared<const TriMesh>(std::move(mesh)), source.mesh};
+    g.color = Rgba{0.95f, 0.35f, 0.05f, 1.0f};  // bright for the camera
+    g.loc = b.loc;
+    b.geometries.push_back(std::move(g));
+    spec.bodies.push_back(std::move(b));
   }
-  overrideObjectFriction(spec, body_name, scene.source);
+  overrideObjectFriction(spec, body_name, source);
   spec.name = "trial_" + source.label();
+  ObjectScene scene;
+  scene.source = source;
+  scene.mesh_shift = mesh_shift_out;
   scene.model = compileScene(spec);
   scene.object_body = scene.model->body(body_name);
   return scene;

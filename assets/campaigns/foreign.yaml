@@ -1,0 +1,14 @@
+# The foreign objects (assets/objects/foreign/README.md): meshes graspsim did not make, taken
+# unmodified from Debian's libcgal-demo and assimp-testmodels packages, scaled to everyday sizes.
+# The same protocol as the default campaign (docs/campaign-format.md): the two most probable
+# resting poses, the seed's two cases, on ODE; every trial writes a report, and the campaign its
+# summary and gallery (summary.png, index.html).
+# Placements: one per object (the table centre at yaw 0) until campaigns have placement keys.
+name: foreign
+objects: [spool, pinion, drag_knob, rotor, joint, blob, elk, coupling, eight, cactus, handle, anchor,
+          cgal_sphere, duck, unit_box]
+supports: [0, 1]
+cases: [1, 2]
+seeds: [1]
+engine: ode
+reports: true
