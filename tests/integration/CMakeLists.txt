@@ -86,7 +86,11 @@ endforeach()
 add_test(NAME cli.plan_any_mesh
          COMMAND ${EXPECT} 0 "chosen" -- $<TARGET_FILE:graspsim> plan --mesh ${CMAKE_CURRENT_SOURCE_DIR}/meshes/wedge_mm.stl
                  --scale 0.001 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wedge.json)
-add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
+add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database or foreign object 'unicorn'.*block.*duck" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
+# A foreign object (assets/objects/foreign/) by name, like a database one.
+add_test(NAME cli.plan_foreign_object
+         COMMAND ${EXPECT} 0 "planned 'cgal_sphere' \\(support 0\\)" -- $<TARGET_FILE:graspsim> plan --object cgal_sphere
+                 --out ${CMAKE_BINARY_DIR}/artifacts/plan_cgal_sphere.json)
 # Without friction between hand and object the block must not be held, on both engines and in
 # both cases (the table keeps its friction, so the fingers still meet the block where it stands).
 foreach(engine ode bullet)

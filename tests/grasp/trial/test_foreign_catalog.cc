@@ -161,6 +161,14 @@ TEST_F(BadCatalog, FilesOutsideTheCatalogueOrOfOtherFormatsAreNamed) {
   expectRefused("colour");
 }
 
+TEST_F(BadCatalog, ANameListedTwiceIsNamed) {
+  writeWith("name", "\"thing\"");
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(path()));
+  j["objects"].push_back(j["objects"][0]);
+  std::ofstream(path()) << j.dump(1);
+  expectRefused("objects[1].name");
+}
+
 TEST_F(BadCatalog, AForeignNameThatIsADatabaseNameIsRefused) {
   fs::copy_file(fs::path(GRASPSIM_ASSET_DIR) / "objects/objects.json", dir / "objects/objects.json");
   writeWith("name", "\"block\"");
