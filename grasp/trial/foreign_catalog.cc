@@ -64,10 +64,9 @@ ForeignObject readObject(FieldReader& r, const std::vector<std::string>& materia
   if (!isObjectName(o.name)) r.error("name", "must be lower-case letters, digits and '_'");
   o.description = text(r, "description");
   o.file = meshFile(r);
-  o.format = r.choice("format", {"stl", "obj", "ply", "off", "dae"}, "");
-  if (!r.has("format")) r.error("format", "required");
-  else if (fs::path(o.file).extension().string() != "." + o.format && !o.format.empty())
-    r.error("format", "'" + o.format + "' does not match the file's extension");
+  o.format = r.string("format");
+  if (fs::path(o.file).extension().string() != "." + o.format)
+    r.error("format", "'" + o.format + "' is not the file's extension (in lower case, without the dot)");
   o.fit_size = r.number("fit_size", NumberRange{kMinFitSize, kMaxFitSize});
   o.material = r.choice("material", materials, "");
   if (!r.has("material")) r.error("material", "required");

@@ -21,7 +21,7 @@ struct ForeignObject {
   std::string name;         // what trials and campaigns call it; unique among all objects
   std::string description;  // one line for people browsing the catalogue
   std::string file;         // the mesh, relative to the catalogue's directory, unmodified
-  std::string format;       // the file's format as its extension names it ("off", "dae", ...)
+  std::string format;       // the file's format: its extension without the dot ("off", "dae", ...)
   double fit_size = 0;      // [m] largest extent of the object once scaled (the file has no units)
   std::string material;     // contact material (docs/scene-format.md "Materials")
   double density = 0;       // [kg/m^3] mass = density x enclosed volume
@@ -29,8 +29,8 @@ struct ForeignObject {
   std::string licence;      // SPDX identifier where one exists, as the source states it
   std::string copyright;    // the copyright line the source gives for the file
   std::string note;         // anything else about its provenance or state ("" when nothing)
-  bool closed = false;      // no boundary or non-manifold edges (as imported, before any repair)
-  int triangles = 0;        // triangles as imported
+  bool closed = false;      // no boundary or non-manifold edges as read (before the import's repair)
+  int triangles = 0;        // triangles as read (polygons triangulated, before the repair)
 };
 
 struct ForeignCatalog {

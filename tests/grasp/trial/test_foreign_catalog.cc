@@ -37,33 +37,34 @@ TEST(ForeignCatalog, EveryEntryNamesItsSourceAndLicence) {
   }
 }
 
-// What the catalogue says about the file is what importing it finds.
-TEST(ForeignCatalog, RecordedTopologyIsTheImportedMeshes) {
+// What the catalogue says about the file is what importing it finds, before the repair.
+TEST(ForeignCatalog, RecordedTopologyIsTheFilesAsRead) {
   for (const ForeignObject& o : bundled().objects) {
     SCOPED_TRACE(o.name);
-    const TriMesh mesh = importMesh(bundled().meshPath(o), SourceLoc{o.file, 0});
-    EXPECT_EQ(static_cast<int>(mesh.numTriangles()), o.triangles);
-    EXPECT_EQ(analyzeTopology(mesh).closed(), o.closed);
+    const MeshRepairReport r = importRepairedMesh(bundled().meshPath(o), SourceLoc{o.file, 0}).repair;
+    EXPECT_EQ(static_cast<int>(r.input_triangles), o.triangles);
+    EXPECT_EQ(r.boundary_edges_before == 0 && r.nonmanifold_edges_before == 0, o.closed);
   }
 }
 
-// Each object builds as a trial scene: scaled to its fit size, standing on the table, with a mass
-// no larger than its bounding box full of its material.
+// Each object builds as a trial scene: scaled to its fit size, standing on the table, with the
+// mass of its material filling its solid (its convex hull's where the repaired mesh stays open),
+// no larger than its bounding box full of it.
 TEST(ForeignCatalog, EveryEntryLoadsAtItsFitSizeWithAMass) {
   for (const ForeignObject& o : bundled().objects) {
     SCOPED_TRACE(o.name);
-    if (!o.closed) continue;  // open meshes need the repair/convex-hull intake
     ObjectSource source;
     source.name = o.name;
     const ObjectScene scene = buildObjectScene(GRASPSIM_ASSET_DIR, source);
-    TriMesh mesh = importMesh(scene.source.mesh, SourceLoc{o.file, 0});
-    mesh.scale(Vec3::Constant(scene.source.scale));
-    const Vec3 size = mesh.bounds().sizes();
+    ImportedMesh mesh = importRepairedMesh(scene.source.mesh, SourceLoc{o.file, 0});
+    mesh.scale(Vec3::Constant(scene.mesh_scale));
+    const Vec3 size = mesh.surface.bounds().sizes();
     EXPECT_NEAR(size.maxCoeff(), o.fit_size, 1e-9 * o.fit_size);
     const double mass = scene.model->bodies[scene.object_body].mass.mass;
     EXPECT_GT(mass, 0.0);
     EXPECT_LE(mass, o.density * size.prod() * (1 + 1e-9));  // a box fills its bounding box
-    EXPECT_NEAR(mass, o.density * solidProperties(mesh).volume, 1e-6 * mass);
+    const double volume = solidProperties(mesh.mass_solid ? *mesh.mass_solid : mesh.surface).volume;
+    EXPECT_NEAR(mass, o.density * volume, 1e-6 * mass);
     EXPECT_EQ(scene.source.density, o.density);
   }
 }
@@ -151,7 +152,7 @@ TEST_F(BadCatalog, ImplausibleSizesAndMaterialsAreNamed) {
 TEST_F(BadCatalog, FilesOutsideTheCatalogueOrOfOtherFormatsAreNamed) {
   writeWith("file", "\"../objects.json\"");
   expectRefused("objects[0].file");
-  writeWith("file", "\"thing.glb\"");
+  writeWith("file", "\"thing.fbx\"");  // a format the importer refuses
   expectRefused("objects[0].file");
   writeWith("format", "\"stl\"");  // thing.off
   expectRefused("objects[0].format");
