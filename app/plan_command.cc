@@ -107,7 +107,7 @@ int runPlan(const PlanOptions& o) {
 }  // namespace
 
 void addObjectOptions(CLI::App* cmd, ObjectSource& object) {
-  auto* name = cmd->add_option("--object", object.name, "Database object (assets/objects/objects.json)");
+  auto* name = cmd->add_option("--object", object.name, "Database object (assets/objects/objects.json) or foreign object (assets/objects/foreign/foreign.json)");
   auto* mesh = cmd->add_option("--mesh", object.mesh,
                                "Any mesh file instead (.stl .obj .ply .off .dae .gltf .glb .3mf); repaired on import, "
                                "open ones get the mass properties of their convex hull");

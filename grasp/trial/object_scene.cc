@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "core/io/mesh_import.h"
 #include "core/io/scene_xml.h"
 #include "core/scene/compile.h"
+#include "grasp/trial/foreign_catalog.h"
 
 namespace graspsim {
 
@@ -126,9 +128,44 @@ SceneLoadOptions objectSceneOptions(const std::string& asset_dir, const ObjectSo
   return options;
 }
 
+ForeignCatalog foreignCatalog(const std::string& asset_dir) {
+  const std::string path = foreignCatalogPath(asset_dir);
+  return fs::exists(path) ? loadForeignCatalog(path) : ForeignCatalog{path, {}};
+}
+
+// A foreign object as the equivalent --mesh source: its catalogue entry's file, material, density
+// and fit size (the name and the friction overrides stay). Nothing when `source` is not a foreign
+// object.
+std::optional<ObjectSource> foreignMeshSource(const std::string& asset_dir, const ObjectSource& source) {
+  if (!source.mesh.empty()) return std::nullopt;
+  const auto database = databaseObjects(asset_dir);
+  if (std::find(database.begin(), database.end(), source.name) != database.end()) return std::nullopt;
+  const ForeignCatalog catalog = foreignCatalog(asset_dir);
+  const ForeignObject* object = catalog.find(source.name);
+  if (!object) return std::nullopt;
+  ObjectSource resolved = source;
+  resolved.mesh = catalog.meshPath(*object);
+  resolved.material = object->material;
+  resolved.density = object->density;
+  resolved.fit = object->fit_size;
+  return resolved;
+}
+
 }  // namespace
 
+std::vector<std::string> objectNames(const std::string& asset_dir) {
+  std::vector<std::string> names = databaseObjects(asset_dir);
+  const ForeignCatalog catalog = foreignCatalog(asset_dir);
+  for (const ForeignObject& o : catalog.objects) {
+    if (std::find(names.begin(), names.end(), o.name) != names.end())
+      throw InputError(SourceLoc{catalog.path, 0}, "foreign object '" + o.name + "' has the name of a database object");
+    names.push_back(o.name);
+  }
+  return names;
+}
+
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
+  if (const auto foreign = foreignMeshSource(asset_dir, source)) return buildObjectScene(asset_dir, *foreign);
   Vec3 mesh_shift_out = Vec3::Zero();
   double mesh_scale_out = 1.0;
   MeshRepairReport repair_out;
@@ -139,8 +176,8 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
     const auto names = databaseObjects(asset_dir);
     if (std::find(names.begin(), names.end(), source.name) == names.end()) {
       std::string list;
-      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(SourceLoc{"--object", 0}, "no database object '" + source.name + "' (objects: " + list + ")");
+      for (const auto& n : objectNames(asset_dir)) list += (list.empty() ? "" : ", ") + n;
+      throw InputError(SourceLoc{"--object", 0}, "no database or foreign object '" + source.name + "' (objects: " + list + ")");
     }
     const SceneSpec object = loadSceneSpecFile(asset_dir + "/objects/" + source.name + ".xml", options);
     for (const auto& b : object.bodies) spec.bodies.push_back(b);

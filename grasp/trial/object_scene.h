@@ -1,5 +1,6 @@
 // The scene of one trial: the bundled robot cell plus one object, either from the database
-// (assets/objects/NAME.xml) or any mesh file the user gives (--mesh FILE --scale S).
+// (assets/objects/NAME.xml), from the foreign-object catalogue (assets/objects/foreign/, a mesh
+// scaled to its fit size) or any mesh file the user gives (--mesh FILE --scale S).
 #pragma once
 
 #include <limits>
@@ -11,7 +12,7 @@
 namespace graspsim {
 
 struct ObjectSource {
-  std::string name;   // database object name; or, with `mesh`, the body name to use
+  std::string name;   // database or foreign object name; or, with `mesh`, the body name to use
   std::string mesh;   // a mesh file (any format the loader accepts); empty: database object
   double scale = 1.0;
   double fit = 0;                  // [m] > 0: scale the mesh so its largest extent is this (instead of `scale`)
@@ -45,7 +46,8 @@ struct ObjectScene {
 void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path);
 
 // Robot cell (assets/scenes/robot_cell.xml) + the object as a floating rigid body at the origin.
-// Throws InputError naming the object or file.
+// A foreign object is built as a mesh object; the scene's `source` then says which file, scale,
+// material and density it resolved to. Throws InputError naming the object or file.
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source);
 
 // The names of the database objects (assets/objects/objects.json order).
@@ -54,5 +56,9 @@ std::vector<std::string> databaseObjects(const std::string& asset_dir);
 std::vector<std::string> databaseObjects(const std::string& asset_dir, const std::string& set);
 // The set a database object belongs to (InputError for an unknown name).
 std::string databaseObjectSet(const std::string& asset_dir, const std::string& name);
+
+// Every object name trials accept: the database's, then the foreign catalogue's (its order).
+// Throws InputError when a foreign name repeats a database one.
+std::vector<std::string> objectNames(const std::string& asset_dir);
 
 }  // namespace graspsim

@@ -110,7 +110,11 @@ add_test(NAME cli.plan_fit_excludes_scale
 add_test(NAME cli.plan_warns_when_too_wide_for_the_hand
          COMMAND bash -c "\"$0\" plan --mesh \"$1\" --scale 0.01 --out \"$2\" 2>&1 | grep -E 'warning: mesh .*wider than the SDH opens'"
                  $<TARGET_FILE:graspsim> ${MESHES}/box_open_top_mm.off ${CMAKE_BINARY_DIR}/artifacts/plan_wide.json)
-add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
+add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database or foreign object 'unicorn'.*block.*duck" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
+# A foreign object (assets/objects/foreign/) by name, like a database one.
+add_test(NAME cli.plan_foreign_object
+         COMMAND ${EXPECT} 0 "planned 'cgal_sphere' \\(support 0\\)" -- $<TARGET_FILE:graspsim> plan --object cgal_sphere
+                 --out ${CMAKE_BINARY_DIR}/artifacts/plan_cgal_sphere.json)
 # Without friction between hand and object the block must not be held, on both engines and in
 # both cases (the table keeps its friction, so the fingers still meet the block where it stands).
 foreach(engine ode bullet)
