@@ -1,4 +1,4 @@
-// graspsim trial (--object NAME | --mesh FILE [--scale S]) [--support K] [--case N] [--engine E] --out DIR
+// graspsim trial (--object NAME | --mesh FILE [--scale S]) [--support K] [--x X --y Y --yaw A] [--case N] [--engine E] --out DIR
 #include <iostream>
 #include <optional>
 
@@ -34,6 +34,11 @@ Runner addTrialCommand(CLI::App& app) {
   auto o = std::make_shared<TrialOptions>();
   addObjectOptions(cmd, o->config.object);
   cmd->add_option("--support", o->config.support, "Support mode (0 = most probable resting pose)")->capture_default_str();
+  cmd->add_option("--x", o->config.placement.x, "Object position on the table [m] (its centre of mass; 0 = table centre)")
+      ->capture_default_str();
+  cmd->add_option("--y", o->config.placement.y, "Object position on the table [m]")->capture_default_str();
+  cmd->add_option("--yaw", o->config.placement.yaw, "Object turn about the vertical from its support pose [rad]")
+      ->capture_default_str();
   cmd->add_option("--case", o->config.case_id, "Control case: 1 (b1 = b2 = 0) or 2 (b1 = 0, b2 = 1)")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();

@@ -36,6 +36,33 @@ void readTrialOverrides(const json& j, TrialConfig& c, const FieldPath& where) {
   r.finish();
 }
 
+// `placements`: a count (the default region and yaw range) or an object (docs/placements.md).
+PlacementSampling readPlacements(FieldReader& r, PlacementSampling p) {
+  if (!r.has("placements")) return p;
+  if (r.value().at("placements").is_number_integer()) {
+    p.count = r.integer("placements", p.count, IntRange{1, 100});
+    return p;
+  }
+  FieldReader o = r.object("placements");
+  p.count = o.integer("count", p.count, IntRange{1, 100});
+  const auto range = [&o](const char* key, double& lo, double& hi) {
+    const std::vector<double> v = o.numbers(key, {lo, hi}, Length::exactly(2));
+    lo = v[0];
+    hi = v[1];
+  };
+  range("x", p.x_min, p.x_max);
+  range("y", p.y_min, p.y_max);
+  range("yaw", p.yaw_min, p.yaw_max);
+  p.first_centred = o.boolean("first_centred", p.first_centred);
+  o.finish();
+  return p;
+}
+
+json placementsToJson(const PlacementSampling& p) {
+  return {{"count", p.count}, {"x", {p.x_min, p.x_max}}, {"y", {p.y_min, p.y_max}},
+          {"yaw", {p.yaw_min, p.yaw_max}}, {"first_centred", p.first_centred}};
+}
+
 // What every planned trial starts from before the campaign's overrides.
 TrialConfig trialBase() {
   TrialConfig t;
@@ -51,6 +78,7 @@ CampaignConfig readCampaign(FieldReader& r, CampaignConfig c) {
   c.cases = r.integers("cases", c.cases);
   c.seeds = r.integers("seeds", c.seeds);
   c.engine = r.string("engine", c.engine);
+  c.placements = readPlacements(r, c.placements);
   // Kept as given (the manifest records them); validateCampaign checks them against their readers.
   for (auto [key, overrides] : {std::pair{"trial", &c.trial}, {"planner", &c.planner}, {"control", &c.control}})
     if (r.has(key)) *overrides = r.object(key).value();
@@ -77,6 +105,7 @@ void validateCampaign(const CampaignConfig& c, const FieldPath& where) {
   for (const char* w : {"b1", "b2", "b3"})
     if (c.control.contains(w) && !custom)
       (where / "control" / w).fail("the weights apply to case 0 only (cases 1 and 2 fix them); add 0 to cases");
+  validateAt(where / "placements", [&] { c.placements.validate(); });
   // The overrides as planTrials applies them, so a bad one is named here, with the file.
   TrialConfig probe = trialBase();
   readTrialOverrides(c.trial, probe, where / "trial");
@@ -88,10 +117,39 @@ void validateCampaign(const CampaignConfig& c, const FieldPath& where) {
 CampaignConfig loadCampaign(const std::string& path) { return campaignFromJson(readConfigFile(path, "campaign file"), path); }
 
 json campaignToJson(const CampaignConfig& c) {
-  return {{"name", c.name},   {"objects", c.objects}, {"supports", c.supports}, {"cases", c.cases},
+  json j{{"name", c.name},   {"objects", c.objects}, {"supports", c.supports}, {"cases", c.cases},
           {"seeds", c.seeds}, {"engine", c.engine},   {"trial", c.trial},       {"planner", c.planner},
           {"control", c.control}, {"reports", c.write_reports}};
+  // Written only when it is not the single centred placement, so the manifests of campaigns from
+  // before placements (and their --resume) stay as they were.
+  const PlacementSampling single;
+  if (placementsToJson(c.placements) != placementsToJson(single)) j["placements"] = placementsToJson(c.placements);
+  return j;
 }
+
+namespace {
+// One trial of the campaign with its overrides applied and its id.
+PlannedTrial plannedTrial(const CampaignConfig& c, const std::string& object, int support, int placement, int case_id,
+                          uint64_t seed) {
+  PlannedTrial t{"", trialBase()};
+  t.config.object.name = object;
+  t.config.support = support;
+  t.config.sampling = c.placements;  // drawn in the trial, from (seed, object, index) alone
+  t.config.placement.index = placement;
+  t.config.case_id = case_id;
+  t.config.engine = c.engine;
+  t.config.seed = seed;
+  readTrialOverrides(c.trial, t.config, FieldPath("campaign", "trial"));
+  controlParamsFromJson(c.control, t.config.control, FieldPath("campaign", "control"));
+  t.config.applyCase();
+  plannerConfigFromJson(c.planner, t.config.planner, FieldPath("campaign", "planner"));
+  t.config.write_report = c.write_reports;
+  t.id = t.config.defaultId();
+  t.config.id = t.id;
+  t.config.validate();
+  return t;
+}
+}  // namespace
 
 std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string& asset_dir) {
   const auto engines = availableEngines();
@@ -103,24 +161,9 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
   for (const auto& object : objects) {
     if (std::find(known.begin(), known.end(), object) == known.end()) bad("objects", "no database object '" + object + "'");
     for (int support : c.supports)
-      for (int case_id : c.cases)
-        for (uint64_t seed : c.seeds) {
-          PlannedTrial t{"", trialBase()};
-          t.config.object.name = object;
-          t.config.support = support;
-          t.config.case_id = case_id;
-          t.config.engine = c.engine;
-          t.config.seed = seed;
-          readTrialOverrides(c.trial, t.config, FieldPath("campaign", "trial"));
-          controlParamsFromJson(c.control, t.config.control, FieldPath("campaign", "control"));
-          t.config.applyCase();
-          plannerConfigFromJson(c.planner, t.config.planner, FieldPath("campaign", "planner"));
-          t.config.write_report = c.write_reports;
-          t.id = t.config.defaultId();
-          t.config.id = t.id;
-          t.config.validate();
-          out.push_back(t);
-        }
+      for (int placement = 0; placement < c.placements.count; ++placement)
+        for (int case_id : c.cases)
+          for (uint64_t seed : c.seeds) out.push_back(plannedTrial(c, object, support, placement, case_id, seed));
   }
   return out;
 }

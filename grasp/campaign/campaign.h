@@ -22,6 +22,7 @@ struct CampaignConfig {
   std::vector<int> supports = {0, 1, 2};
   std::vector<int> cases = {1, 2};   // 1, 2: the seed's cases; 0: the weights b1 b2 b3 of `control`
   std::vector<uint64_t> seeds = {1};
+  PlacementSampling placements;      // `placements`: how many per object, support and case, and where
   std::string engine = "bullet";
   nlohmann::json trial = nlohmann::json::object();    // TrialConfig overrides (documented keys)
   nlohmann::json planner = nlohmann::json::object();  // PlannerConfig overrides

@@ -16,12 +16,15 @@ SummaryTables buildSummaryTables(std::vector<TrialResult> results) {
   SummaryTables t;
   t.results = std::move(results);
   std::map<int, std::vector<const TrialResult*>> by_case;
+  std::map<std::pair<int, int>, std::vector<const TrialResult*>> by_placement;
   for (const TrialResult& r : t.results) {
     by_case[r.case_id].push_back(&r);
-    t.cells[{r.object, r.support}][r.case_id] = &r;
+    by_placement[{r.placement.index, r.case_id}].push_back(&r);
+    t.cells[{r.object, r.support, r.placement.index}][r.case_id] = &r;
     ++t.outcomes[outcomeName(r.outcome)];
   }
   for (const auto& [c, rows] : by_case) t.cases[c] = summarizeResults(rows);
+  for (const auto& [key, rows] : by_placement) t.placements[key] = summarizeResults(rows);
   return t;
 }
 

@@ -18,7 +18,7 @@ json statisticsToJson(const ResultStatistics& s) {
 }
 
 json cellToJson(const TrialResult& r) {
-  return {{"outcome", outcomeName(r.outcome)}, {"f", qualityValue(r, &QualityRecord::f)},
+  return {{"outcome", outcomeName(r.outcome)}, {"x", r.placement.x}, {"y", r.placement.y}, {"yaw", r.placement.yaw}, {"f", qualityValue(r, &QualityRecord::f)},
           {"t", qualityValue(r, &QualityRecord::t)}, {"epsilon", qualityValue(r, &QualityRecord::epsilon)},
           {"trial", r.trial}};
 }
@@ -28,8 +28,12 @@ json cellToJson(const TrialResult& r) {
 void writeSummaryJson(const SummaryTables& t, const std::string& dir) {
   json summary{{"trials", t.results.size()}, {"outcomes", t.outcomes}, {"cases", json::object()}, {"objects", json::array()}};
   for (const auto& [c, s] : t.cases) summary["cases"][std::to_string(c)] = statisticsToJson(s);
+  summary["placements"] = json::array();
+  for (const auto& [key, s] : t.placements)
+    summary["placements"].push_back({{"placement", key.first}, {"case", key.second}, {"statistics", statisticsToJson(s)}});
   for (const auto& [key, cases] : t.cells) {
-    json o{{"object", key.first}, {"support", key.second}, {"cases", json::object()}};
+    const auto& [object, support, placement] = key;
+    json o{{"object", object}, {"support", support}, {"placement", placement}, {"cases", json::object()}};
     for (const auto& [c, r] : cases) o["cases"][std::to_string(c)] = cellToJson(*r);
     summary["objects"].push_back(o);
   }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/common/math.h"
 #include "core/io/durable_files.h"
 #include "grasp/campaign/summary_tables.h"
 #include "grasp/results/metric_text.h"
@@ -12,11 +13,14 @@ namespace graspsim {
 
 namespace {
 
+std::string statisticsCells(const ResultStatistics& s) {
+  return std::to_string(s.successes) + " of " + std::to_string(s.trials) + " | " + metricText(s.qf) + " | " + metricText(s.qt) +
+         " | " + metricText(s.mean_epsilon) + " |";
+}
+
 void writeCaseTable(const SummaryTables& t, std::ostream& md) {
   md << "| case | successes K of N | QF | QT | mean epsilon |\n| --- | --- | --- | --- | --- |\n";
-  for (const auto& [c, s] : t.cases)
-    md << "| " << c << " | " << s.successes << " of " << s.trials << " | " << metricText(s.qf) << " | " << metricText(s.qt)
-       << " | " << metricText(s.mean_epsilon) << " |\n";
+  for (const auto& [c, s] : t.cases) md << "| " << c << " | " << statisticsCells(s) << "\n";
   for (const auto& [c, s] : t.cases) {
     if (!s.f_zero && !s.t_zero) continue;
     md << "\nCase " << c << ": " << s.f_zero << " successful grasp(s) with f = 0 and " << s.t_zero
@@ -24,6 +28,14 @@ void writeCaseTable(const SummaryTables& t, std::ostream& md) {
           "direction, e.g. all fingers below a ball's equator, so f (t) is 0 and QF (QT) infinite by "
           "definition (docs/quality.md).\n";
   }
+}
+
+// Only with several placements (docs/placements.md): placement 0 is the table centre by default.
+void writePlacementTable(const SummaryTables& t, std::ostream& md) {
+  if (t.placements.empty() || t.placements.rbegin()->first.first == 0) return;
+  md << "\n## Per placement\n\n| placement | case | successes K of N | QF | QT | mean epsilon |\n"
+        "| --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& [key, s] : t.placements) md << "| " << key.first << " | " << key.second << " | " << statisticsCells(s) << "\n";
 }
 
 void writeOutcomeTable(const SummaryTables& t, std::ostream& md) {
@@ -39,13 +51,15 @@ std::string cellText(const TrialResult& r) {
 }
 
 void writeObjectTable(const SummaryTables& t, std::ostream& md) {
-  md << "\n## Per object and support mode\n\n| object | support | ";
+  md << "\n## Per object, support mode and placement\n\n| object | support | placement (x, y mm, yaw deg) | ";
   for (const auto& entry : t.cases) md << "case " << entry.first << " | ";
-  md << "\n| --- | --- | ";
+  md << "\n| --- | --- | --- | ";
   for (size_t i = 0; i < t.cases.size(); ++i) md << "--- | ";
   md << "\n";
   for (const auto& [key, cases] : t.cells) {
-    md << "| " << key.first << " | " << key.second << " | ";
+    const ObjectPlacement& p = cases.begin()->second->placement;
+    md << "| " << std::get<0>(key) << " | " << std::get<1>(key) << " | " << std::get<2>(key) << " (" << std::lround(p.x * 1000)
+       << ", " << std::lround(p.y * 1000) << ", " << std::lround(p.yaw * 180 / kPi) << ") | ";
     for (const auto& entry : t.cases) {
       const auto it = cases.find(entry.first);
       md << (it == cases.end() ? std::string() : cellText(*it->second)) << " | ";
@@ -75,6 +89,7 @@ void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
   md << "# Campaign summary\n\n" << t.results.size() << " trials. QF = sqrt(mean f^-2), QT = sqrt(mean t^-2), and the "
      << "mean epsilon, over the K successful grasps (lower QF and QT are better); definitions in docs/quality.md.\n\n";
   writeCaseTable(t, md);
+  writePlacementTable(t, md);
   writeOutcomeTable(t, md);
   writeObjectTable(t, md);
   writeTimeTable(t, md);

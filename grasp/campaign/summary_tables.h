@@ -1,10 +1,11 @@
 // A campaign's results grouped the way its summaries show them: per control case, and per
-// object x support mode x case. Built once from results.jsonl; each output (summary_json.cc,
+// object x support mode x placement x case, and per placement x case. Built once from results.jsonl; each output (summary_json.cc,
 // summary_markdown.cc, gallery_html.cc, and the summary image in grasp/report) reads it.
 #pragma once
 
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -17,8 +18,10 @@ struct SummaryTables {
   std::vector<TrialResult> results;                  // file order (finishing order)
   std::map<std::string, int> outcomes;               // over every trial
   std::map<int, ResultStatistics> cases;             // case id -> statistics of its trials
-  // (object, support) -> case id -> that trial (the last one when seeds repeat a cell)
-  std::map<std::pair<std::string, int>, std::map<int, const TrialResult*>> cells;
+  // (placement index, case id) -> statistics of its trials: how outcomes vary with placement
+  std::map<std::pair<int, int>, ResultStatistics> placements;
+  // (object, support, placement index) -> case id -> that trial (the last one when seeds repeat a cell)
+  std::map<std::tuple<std::string, int, int>, std::map<int, const TrialResult*>> cells;
 };
 
 SummaryTables buildSummaryTables(std::vector<TrialResult> results);

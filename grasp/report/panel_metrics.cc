@@ -120,6 +120,11 @@ void trialRows(const GuiFonts& fonts, const TrialData& data) {
   const auto outcome = outcomeOf(data);
   valueRow("outcome", outcome ? outcomeLabel(*outcome) : "", colourU32(outcomeColour(outcome)));
   // Object, support, case, engine and seed are in the header band above.
+  if (data.result) {
+    const ObjectPlacement& p = data.result->placement;
+    valueRow(fonts.label("object placed at x, y [mm], yaw [°]", "object placed at x, y [mm], yaw [deg]"),
+             format("%.1f, %.1f, %.1f  (placement %d)", p.x * 1000, p.y * 1000, p.yaw * 180 / kPi, p.index));
+  }
   if (data.result && !data.result->detail.empty()) textRow("detail", data.result->detail);
 }
 

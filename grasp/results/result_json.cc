@@ -41,6 +41,7 @@ json resultToJson(const TrialResult& r) {
          {"control", controlParamsToJson(r.control)},
          {"engine", r.engine},
          {"seed", r.seed},
+         {"placement", {{"x", r.placement.x}, {"y", r.placement.y}, {"yaw", r.placement.yaw}, {"index", r.placement.index}}},
          {"outcome", outcomeName(r.outcome)},
          {"detail", r.detail},
          {"metrics", metrics},
@@ -144,6 +145,12 @@ void readIdentity(const FieldSource& s, const std::string& where, TrialResult& r
   if (const json* c = s.find("control")) controlParamsFromJson(*c, r.control, where + ": control");
   r.friction = optionalNumber(s, "friction");
   r.grip_friction = optionalNumber(s, "grip_friction");
+  if (const auto p = s.object("placement")) {  // absent in results written before placements: the centre
+    p->number("x", r.placement.x);
+    p->number("y", r.placement.y);
+    p->number("yaw", r.placement.yaw);
+    p->integer("index", r.placement.index);
+  }
 }
 
 void readOutcome(const FieldSource& s, TrialResult& r) {

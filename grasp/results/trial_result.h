@@ -52,6 +52,14 @@ struct PhaseTimes {
 // The phases' names as in JSON and tables, with their fields, in protocol order.
 const std::vector<std::pair<const char*, double PhaseTimes::*>>& phaseFields();
 
+// Where the object stood on the table: its support pose (which puts its centre of mass above the
+// table centre) turned by `yaw` about the vertical and moved by (x, y) (docs/placements.md).
+struct ObjectPlacement {
+  double x = 0, y = 0;  // [m] of the object's centre of mass on the table; (0, 0) is the table centre
+  double yaw = 0;       // [rad] about the table's z axis
+  int index = 0;        // which of a campaign's placements (0 = the first; a single trial: 0)
+};
+
 struct TrialResult {
   // Which trial: identity as planned.
   std::string trial;      // trial id (folder and file names, URLs)
@@ -63,6 +71,7 @@ struct TrialResult {
   uint64_t seed = 0;
   std::optional<double> friction;       // --friction override: the object's friction with everything
   std::optional<double> grip_friction;  // --grip-friction override: with the robot only
+  ObjectPlacement placement;            // as used (a sampled one as drawn); old results: the centre
 
   // How it went.
   Outcome outcome = Outcome::Crashed;

@@ -21,6 +21,7 @@ TrialResult resultIdentity(const TrialConfig& cfg) {
   r.control = cfg.control;
   r.engine = cfg.engine;
   r.seed = cfg.seed;
+  r.placement = cfg.placement;  // a sampled one's x, y, yaw are filled in once it is drawn
   if (!std::isnan(cfg.object.friction)) r.friction = cfg.object.friction;
   if (!std::isnan(cfg.object.grip_friction)) r.grip_friction = cfg.object.grip_friction;
   return r;
@@ -135,6 +136,7 @@ TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, co
   PhaseTimes& times = r.phase_seconds;
 
   const TrialSetup setup = setupTrial(cfg, asset_dir, out_dir);
+  r.placement = setup.placement;
   const SimState home = homeState(setup, cfg);
   times.setup = clock.lap();
   const Perception seen = perceivePhase(setup, home, out_dir);

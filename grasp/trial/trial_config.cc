@@ -24,7 +24,9 @@ void TrialConfig::applyCase() {
 
 std::string TrialConfig::defaultId() const {
   std::ostringstream out;
-  out << object.label() << "_s" << support << "_c" << case_id << "_" << engine << "_seed" << seed;
+  out << object.label() << "_s" << support << "_c" << case_id;
+  if (sampling && sampling->count > 1) out << "_p" << placement.index;  // one of several placements
+  out << "_" << engine << "_seed" << seed;
   // Ids name folders and URLs: anything but [A-Za-z0-9_.-] (from a mesh file's name, say) becomes _.
   std::string id = out.str();
   for (char& ch : id)
@@ -43,6 +45,12 @@ void TrialConfig::validate() const {
     if (!std::isfinite(v) || v <= 0) bad(f, "must be a finite number > 0");
   if (!std::isfinite(hold_time) || hold_time < 0) bad("hold_time", "must be >= 0");
   if (approach_speed > 1) bad("approach_speed", "must be in (0, 1]");
+  for (auto [v, f] : {std::pair{placement.x, "x"}, {placement.y, "y"}, {placement.yaw, "yaw"}})
+    if (!std::isfinite(v)) bad(f, "must be a finite number");
+  if (sampling) {
+    sampling->validate();
+    if (placement.index < 0 || placement.index >= sampling->count) bad("placement", "index must be below the placement count");
+  }
   physics.validate();
   planner.validate();
   control.validate();

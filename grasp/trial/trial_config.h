@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "core/physics/physics_config.h"
@@ -11,6 +12,7 @@
 #include "grasp/control/tactile_grasp_controller.h"
 #include "grasp/planning/approach_planner.h"
 #include "grasp/trial/object_scene.h"
+#include "grasp/trial/placement.h"
 
 namespace graspsim {
 
@@ -20,6 +22,10 @@ TactileControlParams controlCase(int case_id);
 struct TrialConfig {
   ObjectSource object;
   int support = 0;                   // support mode index (0 = most probable)
+  // Where the object stands (docs/placements.md): x, y and yaw as given, or, with `sampling`,
+  // placement number `placement.index` drawn from its region for this seed.
+  ObjectPlacement placement;
+  std::optional<PlacementSampling> sampling;
   int case_id = 1;                   // 1 or 2 set b1 b2 b3; 0 = use `control` as given
   TactileControlParams control = controlCase(1);
   std::string engine = "bullet";

@@ -45,6 +45,29 @@ double wallClockNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+namespace {
+
+// The support pose moved to the config's placement: drawn from its sampling, or as given (then a
+// failed check is the user's error, named by the option).
+void placeObject(TrialSetup& setup, const TrialConfig& cfg) {
+  const PlacementCheck check(setup.scene.model, setup.object, homeState(setup, cfg));
+  const Pose X_centre = setup.mode.X_WB;
+  if (cfg.sampling) {
+    setup.placement = samplePlacement(*cfg.sampling, cfg.seed, cfg.object.label(), cfg.placement.index, X_centre, check);
+  } else {
+    setup.placement = cfg.placement;
+    const std::string problem = check.problem(placedPose(setup.placement, X_centre));
+    if (!problem.empty()) {
+      std::ostringstream at;
+      at << "placement x " << cfg.placement.x << " m, y " << cfg.placement.y << " m, yaw " << cfg.placement.yaw << " rad";
+      throw InputError(SourceLoc{"--x/--y/--yaw", 0}, at.str() + ": " + problem);
+    }
+  }
+  setup.mode.X_WB = placedPose(setup.placement, X_centre);
+}
+
+}  // namespace
+
 TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir) {
   ObjectScene scene = buildObjectScene(asset_dir, cfg.object);
   writeObjectSceneFile(scene, asset_dir, (fs::path(out_dir) / "scene.xml").string());
@@ -58,7 +81,9 @@ TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, cons
   const int object = scene.object_body;
   const int arm = m.device(cfg.planner.arm_device);
   const double rho = torqueScale(bodyHullPoints(m, object), m.bodies[object].mass.com);
-  return TrialSetup{std::move(scene), modes[cfg.support], object, arm, std::move(hand), hand_set, rho};
+  TrialSetup setup{std::move(scene), modes[cfg.support], {}, object, arm, std::move(hand), hand_set, rho};
+  placeObject(setup, cfg);
+  return setup;
 }
 
 SimState homeState(const TrialSetup& setup, const TrialConfig& cfg) {

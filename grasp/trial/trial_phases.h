@@ -27,7 +27,8 @@ struct TrialStop {
 // What stays fixed for the whole trial: the scene with the object, its support pose, the robot.
 struct TrialSetup {
   ObjectScene scene;
-  SupportMode mode;   // the object's pose on the table, settled in the trial's engine
+  SupportMode mode;   // the object's pose on the table: settled in the trial's engine, then placed
+  ObjectPlacement placement;  // where it was placed (docs/placements.md)
   int object = -1;    // the object's body
   int arm = -1;       // the arm's device
   HandModel hand;
@@ -35,8 +36,9 @@ struct TrialSetup {
   double rho = 0;     // [m] torque scale of the grasp quality: the object's largest COM-to-surface distance
 };
 
-// The scene for cfg.object, with scene.xml written into out_dir, and the chosen support mode.
-// Throws InputError for an unknown object or a support mode the object does not have.
+// The scene for cfg.object, with scene.xml written into out_dir, and the chosen support mode at
+// the config's placement (given, or drawn per seed). Throws InputError for an unknown object, a
+// support mode the object does not have, or a placement that fails its checks.
 TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir);
 
 // The robot at home (arm out of view, hand open in the parallel pre-shape), the object in its pose.

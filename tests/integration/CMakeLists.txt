@@ -87,6 +87,11 @@ add_test(NAME cli.plan_any_mesh
          COMMAND ${EXPECT} 0 "chosen" -- $<TARGET_FILE:graspsim> plan --mesh ${CMAKE_CURRENT_SOURCE_DIR}/meshes/wedge_mm.stl
                  --scale 0.001 --out ${CMAKE_BINARY_DIR}/artifacts/plan_wedge.json)
 add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database object 'unicorn'" -- $<TARGET_FILE:graspsim> trial --object unicorn --out /tmp/x)
+# A placement that puts the object off the table, or out of the camera's view, is refused with the reason.
+add_test(NAME cli.trial_placement_off_table COMMAND ${EXPECT} 2 "x 0.5 m.*off the table top" -- $<TARGET_FILE:graspsim> trial
+         --object block --x 0.5 --engine ode --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_off_table)
+add_test(NAME cli.trial_placement_out_of_view COMMAND ${EXPECT} 2 "outside the camera's image" -- $<TARGET_FILE:graspsim> trial
+         --object block --y 0.30 --engine ode --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_out_of_view)
 # Without friction between hand and object the block must not be held, on both engines and in
 # both cases (the table keeps its friction, so the fingers still meet the block where it stands).
 foreach(engine ode bullet)

@@ -117,6 +117,28 @@ TEST(ResultJson, ReadsLinesOfEarlierVersions) {
   EXPECT_FALSE(r.quality);
 }
 
+TEST(ResultJson, PlacementRoundTripsAndOldLinesMeanTheCentre) {
+  TrialResult r = sample("block_s1_c2_p3_ode_seed7", Outcome::Success, 0.7, 0.9, 0.12);
+  r.placement = {0.0731, -0.1152, 2.25, 3};
+  const json written = resultToJson(r);
+  EXPECT_EQ(written["placement"], json({{"x", 0.0731}, {"y", -0.1152}, {"yaw", 2.25}, {"index", 3}}));
+  const TrialResult back = resultFromJson(written, "test");
+  EXPECT_EQ(back.placement.x, 0.0731);
+  EXPECT_EQ(back.placement.y, -0.1152);
+  EXPECT_EQ(back.placement.yaw, 2.25);
+  EXPECT_EQ(back.placement.index, 3);
+  json old = written;
+  old.erase("placement");  // a line from before placements
+  const TrialResult centred = resultFromJson(old, "old");
+  EXPECT_EQ(centred.placement.x, 0.0);
+  EXPECT_EQ(centred.placement.y, 0.0);
+  EXPECT_EQ(centred.placement.yaw, 0.0);
+  EXPECT_EQ(centred.placement.index, 0);
+  json bad = written;
+  bad["placement"]["index"] = "first";
+  EXPECT_THROW(resultFromJson(bad, "bad"), InputError);
+}
+
 TEST(ResultStatistics, DefinitionsOverTheSuccesses) {
   const std::vector<TrialResult> rows = {sample("a", Outcome::Success, 0.5, 1.0, 0.2),
                                          sample("b", Outcome::Success, 1.0, 0.5, 0.1),
