@@ -87,6 +87,8 @@ void expectApproachFreeOfTheObject(const PlannedScene& p) {
   // volume, whose boundary they touch); no other part of the hand may reach it.
   for (double frac : {0.25, 0.5, 0.75, 0.9, 1.0})
     EXPECT_FALSE(check.touches(path.back(), frac, check.handButTips())) << "closing " << frac;
+  // The check is not blind: closing on past the touch, the fingers do reach the object.
+  EXPECT_TRUE(check.touches(path.back(), 1.6, check.robot())) << "closing past the touch";
 }
 
 // The object's hull points lie in the cone's cross-section at their height (to a pixel and a half,
