@@ -1,14 +1,21 @@
 // The campaign's `placements` key (docs/campaign-format.md, docs/placements.md): read as a count or
-// a region, every placement a trial of its own with its index in the id, bad values named.
+// a region, every placement a trial of its own with its index in the id, bad values named, and
+// summaries that keep placements apart.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "core/common/error.h"
 #include "grasp/campaign/campaign.h"
+#include "grasp/campaign/summary_tables.h"
 
 namespace graspsim {
 namespace {
 
 using json = nlohmann::json;
+namespace fs = std::filesystem;
 
 std::string errorOf(const json& j) {
   try {
@@ -63,6 +70,37 @@ TEST(CampaignPlacements, BadValuesAreNamed) {
   EXPECT_NE(errorOf({{"placements", {{"x", {0.1, -0.1}}}}}).find("'x' must be [low, high]"), std::string::npos);
   EXPECT_NE(errorOf({{"placements", {{"yaw", {-4, 4}}}}}).find("full turn"), std::string::npos);
   EXPECT_NE(errorOf({{"placements", {{"where", 1}}}}).find("unknown field 'where'"), std::string::npos);
+}
+
+TrialResult resultAt(int placement, int case_id, Outcome outcome, double t) {
+  TrialResult r;
+  r.trial = "block_s0_c" + std::to_string(case_id) + "_p" + std::to_string(placement) + "_ode_seed1";
+  r.object = "block";
+  r.case_id = case_id;
+  r.placement = {0.01 * placement, -0.02 * placement, 0.5 * placement, placement};
+  r.outcome = outcome;
+  if (outcome == Outcome::Success) r.quality = QualityRecord{true, 0.1, 0.5, t, 0.01, 9, ""};
+  return r;
+}
+
+TEST(CampaignPlacements, SummariesKeepEachPlacementApart) {
+  const std::vector<TrialResult> results = {resultAt(0, 1, Outcome::Success, 0.2), resultAt(0, 2, Outcome::Success, 0.4),
+                                            resultAt(1, 1, Outcome::ObjectDropped, 0), resultAt(1, 2, Outcome::Success, 0.1)};
+  const SummaryTables t = buildSummaryTables(results);
+  ASSERT_EQ(t.cells.size(), 2u) << "one row per (object, support, placement)";
+  EXPECT_EQ(t.cells.at({"block", 0, 1}).at(1)->outcome, Outcome::ObjectDropped);
+  ASSERT_EQ(t.placements.size(), 4u);
+  EXPECT_EQ(t.placements.at({1, 1}).successes, 0);
+  EXPECT_EQ(t.placements.at({1, 2}).successes, 1);
+  EXPECT_DOUBLE_EQ(t.placements.at({1, 2}).qt, 10.0);  // sqrt(mean t^-2) of one t = 0.1
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_placement_summary_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  writeSummaryMarkdown(t, dir.string());
+  std::ifstream in(dir / "summary.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Per placement"), std::string::npos);
+  EXPECT_NE(md.find("| block | 0 | 1 (10, -20, 29) |"), std::string::npos) << md;
+  fs::remove_all(dir);
 }
 
 }  // namespace
