@@ -7,6 +7,9 @@ import { INSTANTS } from './results.js';
 const instant = (t) => (t === null ? 'not reached' : seconds(t));
 const orDash = (v) => v ?? '—';
 
+const placementText = (p) =>
+  p ? `${mm(p.x)}, ${mm(p.y)}, ${num((p.yaw * 180) / Math.PI, 1, '°')} (${p.index})` : '—';
+
 // result: readResult() of the trial's result.json, or null.
 export function renderMetrics(container, result) {
   if (!result) {
@@ -20,6 +23,7 @@ export function renderMetrics(container, result) {
     ['detail', orDash(result.detail)],
     ['object / support / case', `${orDash(result.object)} / ${orDash(result.support)} / ${orDash(result.caseId)}`],
     ['engine, seed', `${orDash(result.engine)}, ${orDash(result.seed)}`],
+    ['placed at x, y, yaw (placement)', placementText(result.placement)],
     ['section', 'Grasp'],
     ['slip in the hand', mm(m.slip, 2)],
     ['object lifted by', mm(m.lift, 1)],

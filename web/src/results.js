@@ -64,6 +64,11 @@ function readQuality(q) {
   };
 }
 
+function readPlacement(p) {
+  const o = p && typeof p === 'object' ? p : {};
+  return { x: number(o.x) ?? 0, y: number(o.y) ?? 0, yaw: number(o.yaw) ?? 0, index: number(o.index) ?? 0 }; // [m] [m] [rad]
+}
+
 // A result (result.json, a result line, or an /api/trials entry, which carries `id` instead of
 // `trial`) → named fields with units; anything missing or of the wrong type is null. Returns null
 // for no result at all.
@@ -81,6 +86,8 @@ export function readResult(json) {
     engine: text(json.engine),
     seed: number(json.seed),
     control: json.control && typeof json.control === 'object' ? json.control : null, // as used
+    // where the object stood (docs/placements.md); results from before placements: the centre
+    placement: readPlacement(json.placement),
     outcome: text(json.outcome),
     detail: text(json.detail),
     metrics: {
