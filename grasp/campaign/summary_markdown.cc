@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/common/math.h"
 #include "core/io/durable_files.h"
 #include "grasp/campaign/summary_tables.h"
 #include "grasp/results/metric_text.h"
@@ -36,11 +37,28 @@ void writeCaseTable(const SummaryTables& t, std::ostream& md) {
   }
 }
 
+// Only with several placements (docs/placements.md): placement 0 is the table centre by default.
+void writePlacementTable(const SummaryTables& t, std::ostream& md) {
+  if (t.placements.empty() || t.placements.rbegin()->first.first == 0) return;
+  md << "\n## Per placement\n\n| placement | case | successes K of N | QF end of closing | QT end of closing | "
+        "mean ε end of closing | QF after hold | QT after hold | mean ε after hold |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& [key, s] : t.placements)
+    md << "| " << key.first << " | " << key.second << " | " << s.successes << " of " << s.trials << " | "
+       << qualityCells(s.at_closing) << " | " << qualityCells(s.afterHold()) << " |\n";
+}
+
 void writeSkipped(const SummaryTables& t, std::ostream& md) {
   if (t.skipped.empty()) return;
   md << "\n## Support modes not run\n\nRequested support indices that are not a distinct mode of the object (it has "
         "fewer distinct resting poses up to its symmetry; docs/support-poses.md): no trial was run for them.\n\n";
   for (const std::string& line : describeSkipped(t.skipped)) md << "- " << line << ": not a distinct mode\n";
+// Only with several placements (docs/placements.md): placement 0 is the table centre by default.
+void writePlacementTable(const SummaryTables& t, std::ostream& md) {
+  if (t.placements.empty() || t.placements.rbegin()->first.first == 0) return;
+  md << "\n## Per placement\n\n| placement | case | successes K of N | QF | QT | mean epsilon |\n"
+        "| --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& [key, s] : t.placements) md << "| " << key.first << " | " << key.second << " | " << statisticsCells(s) << "\n";
 }
 
 void writeOutcomeTable(const SummaryTables& t, std::ostream& md) {
@@ -59,13 +77,15 @@ std::string cellText(const TrialResult& r) {
 }
 
 void writeObjectTable(const SummaryTables& t, std::ostream& md) {
-  md << "\n## Per object and support mode\n\n| object | support | ";
+  md << "\n## Per object, support mode and placement\n\n| object | support | placement (x, y mm, yaw deg) | ";
   for (const auto& entry : t.cases) md << "case " << entry.first << " | ";
-  md << "\n| --- | --- | ";
+  md << "\n| --- | --- | --- | ";
   for (size_t i = 0; i < t.cases.size(); ++i) md << "--- | ";
   md << "\n";
   for (const auto& [key, cases] : t.cells) {
-    md << "| " << key.first << " | " << key.second << " | ";
+    const ObjectPlacement& p = cases.begin()->second->placement;
+    md << "| " << std::get<0>(key) << " | " << std::get<1>(key) << " | " << std::get<2>(key) << " (" << std::lround(p.x * 1000)
+       << ", " << std::lround(p.y * 1000) << ", " << std::lround(p.yaw * 180 / kPi) << ") | ";
     for (const auto& entry : t.cases) {
       const auto it = cases.find(entry.first);
       md << (it == cases.end() ? std::string() : cellText(*it->second)) << " | ";
@@ -97,6 +117,7 @@ void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
      << "paper measures) and after the lift and hold; definitions in docs/quality.md.\n\n";
   writeCaseTable(t, md);
   writeSkipped(t, md);
+  writePlacementTable(t, md);
   writeOutcomeTable(t, md);
   writeObjectTable(t, md);
   writeTimeTable(t, md);

@@ -28,7 +28,8 @@ struct TrialStop {
 // What stays fixed for the whole trial: the scene with the object, its support pose, the robot.
 struct TrialSetup {
   ObjectScene scene;
-  SupportMode mode;   // the object's pose on the table, the same for every engine (support_modes.h)
+  SupportMode mode;   // the object's pose on the table: its stored support mode (the same for every engine), then placed
+  ObjectPlacement placement;  // where it was placed (docs/placements.md)
   int object = -1;    // the object's body
   int arm = -1;       // the arm's device
   HandModel hand;
@@ -37,8 +38,9 @@ struct TrialSetup {
   PlannerConfig planner;  // the trial's planner config, blind heights resolved from the database
 };
 
-// The scene for cfg.object, with scene.xml written into out_dir, and the chosen support mode.
-// Throws InputError for an unknown object or a support index that is not one of its distinct modes.
+// The scene for cfg.object, with scene.xml written into out_dir, and the chosen support mode at
+// the config's placement (given, or drawn per seed). Throws InputError for an unknown object, a
+// support index that is not one of its distinct modes, or a placement that fails its checks.
 TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir);
 
 // The robot at home (arm out of view, hand open in the parallel pre-shape), the object in its pose.

@@ -115,6 +115,11 @@ add_test(NAME cli.trial_unknown_object COMMAND ${EXPECT} 2 "no database or forei
 add_test(NAME cli.plan_foreign_object
          COMMAND ${EXPECT} 0 "planned 'cgal_sphere' \\(support 0\\)" -- $<TARGET_FILE:graspsim> plan --object cgal_sphere
                  --out ${CMAKE_BINARY_DIR}/artifacts/plan_cgal_sphere.json)
+# A placement that puts the object off the table, or out of the camera's view, is refused with the reason.
+add_test(NAME cli.trial_placement_off_table COMMAND ${EXPECT} 2 "x 0.5 m.*off the table top" -- $<TARGET_FILE:graspsim> trial
+         --object block --x 0.5 --engine ode --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_off_table)
+add_test(NAME cli.trial_placement_out_of_view COMMAND ${EXPECT} 2 "outside the camera's image" -- $<TARGET_FILE:graspsim> trial
+         --object block --y 0.30 --engine ode --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_out_of_view)
 # Without friction between hand and object the block must not be held, on both engines and in
 # both cases (the table keeps its friction, so the fingers still meet the block where it stands).
 foreach(engine ode bullet)
