@@ -3,6 +3,7 @@
 file(GLOB GRASPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(graspsim ${GRASPSIM_CLI_SOURCES})
 set_target_properties(graspsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_dependencies(graspsim graspsim_trial_worker)  # campaigns run their trials in it
 target_link_libraries(graspsim PRIVATE graspsim_viewer graspsim_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(graspsim PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"
   GRASPSIM_VERSION="${PROJECT_VERSION}")

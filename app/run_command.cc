@@ -1,4 +1,4 @@
-// graspsim run [CAMPAIGN] --out DIR [--engine E] [--jobs N] [--resume]: the experiment campaign.
+// graspsim run [CAMPAIGN] --out DIR [--engine E] [--jobs N] [--resume] [--trial-timeout S]: the experiment campaign.
 #include <iostream>
 #include <thread>
 
@@ -13,6 +13,7 @@ namespace {
 struct RunOptions {
   std::string campaign, out, engine;
   int jobs = 0;
+  double trial_timeout = 0;  // [s] 0: the campaign's wall_timeout + 2 min
   bool resume = false, quiet = false;
   ServeFlags serve;
 };
@@ -28,8 +29,13 @@ Runner addRunCommand(CLI::App& app) {
                                            "assets/campaigns/default.json");
   cmd->add_option("--out", o->out, "Campaign directory")->required();
   cmd->add_option("--engine", o->engine, "Override the campaign's engine: " + engineList());
-  cmd->add_option("--jobs", o->jobs, "Worker threads (default: all cores)");
-  cmd->add_flag("--resume", o->resume, "Continue a campaign in DIR: skip finished trials, re-run unfinished ones");
+  cmd->add_option("--jobs", o->jobs, "Trials at once, each in a worker process of its own (default: all cores)");
+  cmd->add_option("--trial-timeout", o->trial_timeout,
+                  "Watchdog [s]: a trial still running after this long (planning, settling, rendering included) is "
+                  "stopped and recorded as timeout (default: the trial's wall_timeout + 120)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--resume", o->resume, "Continue a campaign in DIR: skip finished trials, re-run unfinished, crashed, "
+                                       "timed-out and invalid ones");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   addServeOptions(cmd, o->serve, true);
   return [o]() {
@@ -38,6 +44,7 @@ Runner addRunCommand(CLI::App& app) {
     CampaignOptions opt;
     opt.jobs = o->jobs > 0 ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
     opt.resume = o->resume;
+    opt.trial_timeout = o->trial_timeout;
     opt.progress = !o->quiet;
     auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Campaign);
     if (session) {

@@ -23,6 +23,7 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_build_type)
 target_compile_definitions(graspsim_bench PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"
                            GRASPSIM_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                            GRASPSIM_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_build_type}}")
+add_dependencies(graspsim_bench graspsim_trial_worker)  # the trial group runs campaigns
 set_target_properties(graspsim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 # MuJoCo (Debian's libmujoco-dev) is optional: a reference row for the grasp scene when found.

@@ -9,6 +9,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # vision/: segmentation o
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 file(GLOB_RECURSE GRASPSIM_GRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER GRASPSIM_GRASP_SOURCES EXCLUDE REGEX "/campaign/trial_worker/")
 add_library(graspsim_grasp STATIC ${GRASPSIM_GRASP_SOURCES})
 # Trials and campaigns create engines by name, so every program on top of grasp gets all built
 # engines (graspsim_engines, core/CMakeLists.txt).
@@ -16,3 +17,14 @@ target_link_libraries(graspsim_grasp
   PUBLIC graspsim_render graspsim_core graspsim_engines
   PRIVATE graspsim_warnings Qhull::qhull_r PkgConfig::IMGUI opencv_core opencv_imgproc)
 target_include_directories(graspsim_grasp SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# graspsim_trial_worker: one campaign trial per process (campaign/trial_worker.h). Built beside the
+# graspsim executable (bin/), where campaigns look first; other programs (tests, benchmarks) find
+# it at the path compiled into campaign/trial_worker.cc. Every program that runs campaigns
+# depends on it (app/, bench/, tests/): it links grasp, so grasp itself cannot.
+add_executable(graspsim_trial_worker ${CMAKE_CURRENT_SOURCE_DIR}/campaign/trial_worker/main.cc)
+set_target_properties(graspsim_trial_worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_include_directories(graspsim_trial_worker PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(graspsim_trial_worker PRIVATE graspsim_grasp graspsim_warnings)
+set_property(SOURCE campaign/trial_worker.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             GRASPSIM_TRIAL_WORKER="$<TARGET_FILE:graspsim_trial_worker>")

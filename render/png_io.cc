@@ -4,12 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/error.h"
+#include "core/io/durable_files.h"
 
 namespace graspsim::render {
 
@@ -32,17 +34,21 @@ cv::Mat toBgr(const ImageRGB8& image) {
   return bgr;
 }
 
+// Encoded in memory, then written by the one checked writer (core/io/durable_files.h): a full
+// disk is a StorageError naming the file, and a half-written image never replaces a whole one.
 void write(const std::string& path, const cv::Mat& mat) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     throw std::runtime_error("cannot write '" + path + "': folder '" + parent.string() + "' does not exist");
+  std::vector<uchar> encoded;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, mat);
+    ok = cv::imencode(std::filesystem::path(path).extension().string(), mat, encoded);
   } catch (const cv::Exception& e) {
     throw std::runtime_error("cannot write '" + path + "': " + e.what());
   }
-  if (!ok) throw std::runtime_error("cannot write '" + path + "' (is the name a .png and the folder writable?)");
+  if (!ok) throw std::runtime_error("cannot write '" + path + "' (is the name a .png?)");
+  writeFileAtomically(path, std::string(encoded.begin(), encoded.end()));
 }
 
 cv::Mat read(const std::string& path, int flags) {

@@ -7,14 +7,28 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/storage_error.h"
+
 namespace graspsim {
 
-// Writes `text` to `path` atomically (temporary file, then rename).
+// Every write below is checked: a failure (disk full, too many open files, no permission) throws
+// StorageError (core/common/storage_error.h) naming the file and the system's reason, and leaves what was
+// on disk before whole.
+
+// Writes `text` to `path` atomically: a temporary file beside it, written, fsync'ed, renamed over
+// `path`, then the directory fsync'ed, so after a crash or power loss `path` is the old version
+// or the new one, never a mix or a truncated file.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
-// Appends one JSON line and fsyncs it before returning; a torn last line (no newline: the writer
-// died mid-line) is cut first, so the new line starts cleanly.
+// Appends one JSON line and fsyncs it before returning (and the directory when the file is new);
+// a torn last line (no newline: the writer died mid-line) is cut first, so the new line starts
+// cleanly. A line that cannot be written whole is taken back before the error is thrown.
 void appendJsonLine(const std::string& path, const nlohmann::json& item);
+
+// fsync of a directory (its entries: created, renamed and linked files), and of every regular file
+// in a directory and then the directory itself.
+void syncDirectory(const std::string& dir);
+void syncFilesIn(const std::string& dir);
 
 struct JsonLines {
   std::vector<nlohmann::json> items;  // every complete line, in file order

@@ -1,10 +1,13 @@
 #include "core/sim/recording.h"
+#include "core/sim/recording_items.h"
 
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/storage_error.h"
 #include "core/sensors/tactile_array.h"
 #include "core/sim/simulator.h"
 
@@ -63,7 +66,7 @@ RecordingWriter::RecordingWriter(const std::string& path, const SceneModel& mode
                                  double dt, const std::string& engine, const json& extra)
     : path_(path) {
   file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) throw InputError(SourceLoc{path, 0}, "cannot create recording file");
+  if (!file_) throw StorageError("cannot create recording '" + path + "': " + std::strerror(errno));
   writeItem(json::to_cbor(headerJson(model, tactile, dt, engine, extra)));
 }
 
@@ -76,7 +79,7 @@ void RecordingWriter::writeItem(const std::vector<std::uint8_t>& bytes) {
   const std::uint8_t len[4] = {std::uint8_t(n), std::uint8_t(n >> 8), std::uint8_t(n >> 16), std::uint8_t(n >> 24)};
   if (std::fwrite(len, 1, 4, file_) != 4 || std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size() ||
       std::fflush(file_) != 0)
-    throw std::runtime_error("cannot write recording '" + path_ + "' (disk full?)");
+    throw StorageError("cannot write recording '" + path_ + "': " + std::strerror(errno));
 }
 
 void RecordingWriter::write(const Simulator& sim, const TactileSystem* tactile) { write(captureFrame(sim, tactile)); }
@@ -98,7 +101,7 @@ RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile) {
   return f;
 }
 
-void RecordingWriter::write(const RecordedFrame& f) {
+json recordingFrameItem(const RecordedFrame& f) {
   std::vector<double> poses;
   poses.reserve(f.X_WB.size() * 7);
   for (const Pose& X : f.X_WB) {
@@ -123,8 +126,49 @@ void RecordingWriter::write(const RecordedFrame& f) {
   j["contacts"] = pack(contacts.data(), contacts.size());
   j["tactile"] = pack(tactile.data(), tactile.size());
   j["tactile_force"] = f.tactile_force;
-  writeItem(json::to_cbor(j));
+  return j;
+}
+
+void RecordingWriter::write(const RecordedFrame& f) {
+  writeItem(json::to_cbor(recordingFrameItem(f)));
   ++frames_;
+}
+
+RecordedFrame frameFromRecordingItem(const json& j, const std::vector<int>& pad_cells, const std::string& path) {
+  RecordedFrame f;
+  f.time = j.at("t").get<double>();
+  const auto poses = unpack<double>(j.at("poses"), path, "poses");
+  for (size_t k = 0; k + 7 <= poses.size(); k += 7) {
+    const Quat q(poses[k + 3], poses[k + 4], poses[k + 5], poses[k + 6]);
+    f.X_WB.push_back(makePose(Vec3(poses[k], poses[k + 1], poses[k + 2]), q.toRotationMatrix()));
+  }
+  auto vec = [&](const char* field) {
+    const auto v = unpack<double>(j.at(field), path, field);
+    return VecX(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size())));
+  };
+  f.q = vec("q");
+  f.qd = vec("qd");
+  f.tau = vec("tau");
+  const auto c = unpack<double>(j.at("contacts"), path, "contacts");
+  for (size_t k = 0; k + kContactFields <= c.size(); k += kContactFields) {
+    Contact ct;
+    ct.body_a = int(c[k]), ct.body_b = int(c[k + 1]), ct.geom_a = int(c[k + 2]), ct.geom_b = int(c[k + 3]);
+    ct.p_W = Vec3(c[k + 4], c[k + 5], c[k + 6]);
+    ct.n_W = Vec3(c[k + 7], c[k + 8], c[k + 9]);
+    ct.depth = c[k + 10];
+    ct.normal_force = c[k + 11];
+    ct.friction_W = Vec3(c[k + 12], c[k + 13], c[k + 14]);
+    f.contacts.push_back(ct);
+  }
+  const auto t = unpack<float>(j.at("tactile"), path, "tactile");
+  size_t off = 0;
+  for (int cells : pad_cells) {
+    if (off + cells > t.size()) break;
+    f.tactile.emplace_back(t.begin() + static_cast<long>(off), t.begin() + static_cast<long>(off + cells));
+    off += cells;
+  }
+  f.tactile_force = j.value("tactile_force", std::vector<double>{});
+  return f;
 }
 
 Recording readRecording(const std::string& path) {
@@ -160,40 +204,7 @@ Recording readRecording(const std::string& path) {
       first = false;
       continue;
     }
-    RecordedFrame f;
-    f.time = j.at("t").get<double>();
-    const auto poses = unpack<double>(j.at("poses"), path, "poses");
-    for (size_t k = 0; k + 7 <= poses.size(); k += 7) {
-      const Quat q(poses[k + 3], poses[k + 4], poses[k + 5], poses[k + 6]);
-      f.X_WB.push_back(makePose(Vec3(poses[k], poses[k + 1], poses[k + 2]), q.toRotationMatrix()));
-    }
-    auto vec = [&](const char* field) {
-      const auto v = unpack<double>(j.at(field), path, field);
-      return VecX(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size())));
-    };
-    f.q = vec("q");
-    f.qd = vec("qd");
-    f.tau = vec("tau");
-    const auto c = unpack<double>(j.at("contacts"), path, "contacts");
-    for (size_t k = 0; k + kContactFields <= c.size(); k += kContactFields) {
-      Contact ct;
-      ct.body_a = int(c[k]), ct.body_b = int(c[k + 1]), ct.geom_a = int(c[k + 2]), ct.geom_b = int(c[k + 3]);
-      ct.p_W = Vec3(c[k + 4], c[k + 5], c[k + 6]);
-      ct.n_W = Vec3(c[k + 7], c[k + 8], c[k + 9]);
-      ct.depth = c[k + 10];
-      ct.normal_force = c[k + 11];
-      ct.friction_W = Vec3(c[k + 12], c[k + 13], c[k + 14]);
-      f.contacts.push_back(ct);
-    }
-    const auto t = unpack<float>(j.at("tactile"), path, "tactile");
-    size_t off = 0;
-    for (int cells : pad_cells) {
-      if (off + cells > t.size()) break;
-      f.tactile.emplace_back(t.begin() + static_cast<long>(off), t.begin() + static_cast<long>(off + cells));
-      off += cells;
-    }
-    f.tactile_force = j.value("tactile_force", std::vector<double>{});
-    rec.frames.push_back(std::move(f));
+    rec.frames.push_back(frameFromRecordingItem(j, pad_cells, path));
   }
   if (!rec.header) throw InputError(SourceLoc{path, 0}, "recording has no header");
   return rec;

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,10 @@
 #include "core/physics/physics_engine.h"
 #include "core/io/config_file.h"
 #include "core/io/strict_json.h"
+#include "core/io/durable_files.h"
 #include "grasp/campaign/result_store.h"
+#include "grasp/campaign/trial_worker.h"
+#include "grasp/results/result_json.h"
 #include "grasp/control/control_json.h"
 #include "grasp/planning/plan_json.h"
 
@@ -127,21 +131,141 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
 
 namespace {
 
-// One planned trial; an exception ends it as `invalid` (a refused config or object) or `crashed`.
-TrialResult runPlannedTrial(const PlannedTrial& t, const std::string& asset_dir, const std::string& dir,
-                            const CampaignOptions& options) {
-  try {
-    TrialConfig config = t.config;
-    config.on_frame = options.on_frame;
-    return runTrial(config, asset_dir, dir);
-  } catch (const std::exception& e) {
-    TrialConfig config = t.config;
-    config.applyCase();
-    TrialResult r = resultIdentity(config);
-    r.outcome = dynamic_cast<const InputError*>(&e) ? Outcome::Invalid : Outcome::Crashed;
-    r.detail = e.what();
-    return r;
+// The watchdog's allowance beyond the trial's own wall_timeout (which only the physics steps
+// check): settling, rendering, planning and the report.
+constexpr double kWatchdogGrace = 120;  // [s]
+
+std::string trialDir(const std::string& out_dir, const std::string& id) { return (fs::path(out_dir) / "trials" / id).string(); }
+
+void clearTrialDir(const std::string& dir) {
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (ec) throw StorageError("cannot clear '" + dir + "': " + ec.message());
+}
+
+// A trial that ended without its worker's result (a crash, the watchdog): its result line, also
+// written as the trial folder's result.json.
+TrialResult endedWithout(const PlannedTrial& t, const std::string& dir, Outcome outcome, const std::string& detail) {
+  TrialConfig config = t.config;
+  config.applyCase();
+  TrialResult r = resultIdentity(config);
+  r.outcome = outcome;
+  r.detail = detail;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw StorageError("cannot create '" + dir + "': " + ec.message());
+  writeFileAtomically((fs::path(dir) / "result.json").string(), resultToJson(r).dump(2) + "\n");
+  return r;
+}
+
+std::string seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", s);
+  return b;
+}
+
+// One trial in worker processes (trial_worker.h), its folder cleared before each attempt: a
+// crashed worker is retried once in a fresh one; a second crash, or the watchdog, is the result.
+// A worker that could not write throws StorageError: the campaign stops.
+TrialResult runTrialInWorkers(const PlannedTrial& t, const std::string& asset_dir, const std::string& out_dir,
+                              const CampaignOptions& options) {
+  const std::string dir = trialDir(out_dir, t.id);
+  WorkerJob job{out_dir, t.id, asset_dir, 1, 0, static_cast<bool>(options.on_frame)};
+  job.timeout = options.trial_timeout > 0 ? options.trial_timeout : t.config.wall_timeout + kWatchdogGrace;
+  std::function<void(const RecordedFrame&)> frames;
+  if (options.on_frame) frames = [&](const RecordedFrame& f) { options.on_frame(t.id, f); };
+  for (;; ++job.attempt) {
+    clearTrialDir(dir);
+    const WorkerEnd end = runTrialInWorker(job, frames);
+    switch (end.how) {
+      case WorkerEnd::How::Result:
+        return end.result;
+      case WorkerEnd::How::StorageFailed:
+        throw StorageError(end.message);
+      case WorkerEnd::How::TimedOut:
+        return endedWithout(t, dir, Outcome::Timeout,
+                            "stopped by the campaign's watchdog after " + seconds(job.timeout) + " s without a result");
+      case WorkerEnd::How::Crashed:
+        if (job.attempt < 2) {
+          std::cerr << t.id << ": the trial's worker process was " << end.message << "; retrying once\n";
+          continue;
+        }
+        return endedWithout(t, dir, Outcome::Crashed, "the trial's worker process crashed twice (" + end.message + ")");
+    }
   }
+}
+
+// The campaign's trials shared by its threads: each takes the next trial, runs it in worker
+// processes and records the result. Nothing escapes a thread: the first failure (a storage error,
+// no worker could be started) stops every thread from taking another trial, and run() rethrows it
+// once all have ended.
+class CampaignRun {
+ public:
+  CampaignRun(std::vector<const PlannedTrial*> todo, ResultStore& store, CampaignSummary& summary,
+              const std::string& asset_dir, const std::string& out_dir, const CampaignOptions& options)
+      : todo_(std::move(todo)), store_(store), summary_(summary), asset_dir_(asset_dir), out_dir_(out_dir), options_(options) {}
+
+  void run(int threads) {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < std::min<int>(threads, static_cast<int>(todo_.size())); ++w) pool.emplace_back([this] { work(); });
+    for (auto& th : pool) th.join();
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+ private:
+  void work() noexcept {
+    try {
+      for (size_t i = next_++; i < todo_.size() && !stop_; i = next_++) {
+        const PlannedTrial& t = *todo_[i];
+        if (options_.on_trial_start) options_.on_trial_start(t.id);
+        record(runTrialInWorkers(t, asset_dir_, out_dir_, options_));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!failure_) failure_ = std::current_exception();
+      stop_ = true;
+    }
+  }
+
+  void record(const TrialResult& result) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    store_.append(result, trialDir(out_dir_, result.trial));
+    if (options_.on_trial_end) options_.on_trial_end(result);
+    ++ran_;
+    ++summary_.finished;
+    if (result.succeeded()) ++summary_.successes;
+    if (options_.progress) printProgress(result);
+  }
+
+  void printProgress(const TrialResult& result) const {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double eta = elapsed / ran_ * static_cast<double>(todo_.size() - ran_);
+    std::fprintf(stderr, "[%d/%d] %-40s %-18s successes %d, ETA %dm%02ds\n", summary_.finished, summary_.planned,
+                 result.trial.c_str(), outcomeName(result.outcome), summary_.successes, int(eta) / 60, int(eta) % 60);
+  }
+
+  const std::vector<const PlannedTrial*> todo_;
+  ResultStore& store_;
+  CampaignSummary& summary_;
+  const std::string& asset_dir_;
+  const std::string& out_dir_;
+  const CampaignOptions& options_;
+  std::atomic<size_t> next_{0};
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;  // the store, the summary, progress, failure_
+  std::exception_ptr failure_;
+  int ran_ = 0;
+  const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+// What the user reads when a run stops: the cause, and that nothing finished is lost.
+[[noreturn]] void stopCampaign(const std::exception& e) {
+  const std::string what = std::string(e.what()) +
+                           "; the campaign stopped (every finished trial is kept in results.jsonl; "
+                           "run again with --resume once the problem is fixed)";
+  if (dynamic_cast<const InputError*>(&e)) throw;
+  if (dynamic_cast<const StorageError*>(&e)) throw StorageError(what);
+  throw std::runtime_error(what);
 }
 
 }  // namespace
@@ -151,10 +275,8 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
   if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
   const std::vector<PlannedTrial> trials = planTrials(config, asset_dir);
   ResultStore store(out_dir);
-  const json manifest = campaignManifest(config, trials);
-  store.begin(manifest, options.resume);
-  std::set<std::string> done = store.finishedIds();
-
+  store.begin(campaignManifest(config, trials), options.resume);
+  const std::set<std::string> done = store.finishedIds();
   std::vector<const PlannedTrial*> todo;
   for (const auto& t : trials)
     if (!done.count(t.id)) todo.push_back(&t);
@@ -164,37 +286,12 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
   summary.successes = store.successes();
   if (options.progress)
     std::cerr << "campaign '" << config.name << "': " << trials.size() << " trials, " << summary.finished
-              << " already done, " << todo.size() << " to run on " << options.jobs << " worker(s)\n";
-
-  std::atomic<size_t> next{0};
-  std::mutex mutex;  // results, progress
-  const auto t0 = std::chrono::steady_clock::now();
-  int ran = 0;
-  auto worker = [&] {
-    for (size_t i = next++; i < todo.size(); i = next++) {
-      const PlannedTrial& t = *todo[i];
-      const std::string dir = (fs::path(out_dir) / "trials" / t.id).string();
-      std::error_code ec;
-      fs::remove_all(dir, ec);  // a trial that was in flight when a previous run died starts over
-      if (options.on_trial_start) options.on_trial_start(t.id);
-      const TrialResult result = runPlannedTrial(t, asset_dir, dir, options);
-      std::lock_guard<std::mutex> lock(mutex);
-      store.append(result, dir);
-      if (options.on_trial_end) options.on_trial_end(result);
-      ++ran;
-      ++summary.finished;
-      if (result.succeeded()) ++summary.successes;
-      if (options.progress) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double eta = elapsed / ran * (todo.size() - ran);
-        std::fprintf(stderr, "[%d/%d] %-40s %-18s successes %d, ETA %dm%02ds\n", summary.finished, summary.planned,
-                     t.id.c_str(), outcomeName(result.outcome), summary.successes, int(eta) / 60, int(eta) % 60);
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < std::min<int>(options.jobs, static_cast<int>(todo.size())); ++w) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
+              << " already done, " << todo.size() << " to run on " << options.jobs << " worker process(es)\n";
+  try {
+    CampaignRun(todo, store, summary, asset_dir, out_dir, options).run(options.jobs);
+  } catch (const std::exception& e) {
+    stopCampaign(e);  // no summary: the one from the last complete run (if any) stays
+  }
   writeCampaignSummary(out_dir);
   return summary;
 }

@@ -49,6 +49,10 @@ struct CampaignOptions {
   int jobs = 2;
   bool resume = false;
   bool progress = true;  // one line per finished trial on stderr
+  // [s] the watchdog: a trial's worker process still running after this long is killed and the
+  // trial recorded as `timeout` (planning, settling, rendering included). 0: the trial's
+  // wall_timeout plus two minutes.
+  double trial_timeout = 0;
   // Observers (e.g. the live viewer), called on the workers' threads; they must be cheap.
   std::function<void(const std::string& trial_id)> on_trial_start;
   std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
@@ -59,8 +63,11 @@ struct CampaignSummary {
   int planned = 0, finished = 0, successes = 0;
 };
 
-// Runs (or resumes) the campaign into out_dir. Throws InputError for bad configs, or when out_dir
-// holds another campaign's results and --resume was not given.
+// Runs (or resumes) the campaign into out_dir, each trial in a worker process
+// (grasp/campaign/trial_worker.h), with out_dir locked for the whole run (DirectoryLock). Throws
+// InputError for bad configs, when out_dir is in use by another run, or holds another campaign's
+// results and --resume was not given; StorageError when a write fails (the run stops; every
+// finished trial is kept and no summary is written over the last good one).
 CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
                             const CampaignOptions& options);
 

@@ -1,13 +1,16 @@
 #include "grasp/campaign/result_store.h"
 
-#include <iostream>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "core/common/error.h"
-#include "core/physics/physics_engine.h"
+#include "core/io/directory_lock.h"
 #include "core/io/durable_files.h"
+#include "core/physics/physics_engine.h"
 #include "grasp/campaign/campaign.h"
 #include "grasp/results/result_json.h"
 #include "grasp/results/results_file.h"
@@ -31,31 +34,65 @@ json campaignManifest(const CampaignConfig& config, const std::vector<PlannedTri
           {"build", {{"compiler", __VERSION__}, {"graspsim", "0.1.0"}}}};
 }
 
+bool runsAgainOnResume(Outcome outcome) {
+  return outcome == Outcome::Crashed || outcome == Outcome::Timeout || outcome == Outcome::Invalid;
+}
+
+namespace {
+
+void createDirectory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw StorageError("cannot create '" + dir.string() + "': " + ec.message());
+}
+
+// With resume, the manifest already there must be this campaign's.
+void checkSameCampaign(const fs::path& manifest_path, const json& manifest) {
+  std::ifstream in(manifest_path);
+  json old;
+  try {
+    in >> old;
+  } catch (const json::exception&) {
+    throw InputError(SourceLoc{manifest_path.string(), 0}, "corrupt manifest; cannot resume");
+  }
+  if (old.value("trials", json()) != manifest["trials"] || old.value("campaign", json()) != manifest["campaign"])
+    throw InputError(SourceLoc{manifest_path.string(), 0}, "is a different campaign (trials or settings differ); cannot resume");
+}
+
+// results.jsonl holding exactly `kept`, replaced atomically.
+void rewriteResults(const std::string& path, const std::vector<TrialResult>& kept) {
+  std::string text;
+  for (const TrialResult& r : kept) text += resultToJson(r).dump() + "\n";
+  writeFileAtomically(path, text);
+}
+
+}  // namespace
+
 ResultStore::ResultStore(std::string dir) : dir_(std::move(dir)) {}
+ResultStore::~ResultStore() = default;
 
 void ResultStore::begin(const json& manifest, bool resume) {
-  fs::create_directories(fs::path(dir_) / "trials");
-  fs::create_directories(fs::path(dir_) / "reports");
-  fs::create_directories(fs::path(dir_) / "recordings");
+  createDirectory(dir_);
+  lock_ = std::make_unique<DirectoryLock>(dir_);  // before anything in it is read or changed
+  for (const char* sub : {"trials", "reports", "recordings"}) createDirectory(fs::path(dir_) / sub);
   const fs::path manifest_path = fs::path(dir_) / "manifest.json";
-  const bool has_results = fs::exists(fs::path(dir_) / "results.jsonl") && fs::file_size(fs::path(dir_) / "results.jsonl") > 0;
+  const std::string results_path = (fs::path(dir_) / "results.jsonl").string();
+  std::error_code ec;
+  const bool has_results = fs::exists(results_path, ec) && fs::file_size(results_path, ec) > 0;
   if (has_results && !resume)
     throw InputError(SourceLoc{dir_, 0}, "already holds campaign results; use --resume to continue it, or another --out");
-  if (resume && fs::exists(manifest_path)) {
-    std::ifstream in(manifest_path);
-    json old;
-    try {
-      in >> old;
-    } catch (const json::exception&) {
-      throw InputError(SourceLoc{manifest_path.string(), 0}, "corrupt manifest; cannot resume");
-    }
-    if (old.value("trials", json()) != manifest["trials"] || old.value("campaign", json()) != manifest["campaign"])
-      throw InputError(SourceLoc{manifest_path.string(), 0}, "is a different campaign (trials or settings differ); cannot resume");
-  }
+  if (resume && fs::exists(manifest_path, ec)) checkSameCampaign(manifest_path, manifest);
   writeFileAtomically(manifest_path.string(), manifest.dump(2) + "\n");
   const ResultsFile file = readCampaignResults(dir_);
   if (!file.torn_last_line.empty()) std::cerr << file.torn_last_line << "; that trial runs again\n";
-  existing_ = file.results;
+  existing_.clear();
+  std::copy_if(file.results.begin(), file.results.end(), std::back_inserter(existing_),
+               [](const TrialResult& r) { return !runsAgainOnResume(r.outcome); });
+  if (existing_.size() < file.results.size()) {
+    std::cerr << dir_ << ": " << file.results.size() - existing_.size()
+              << " crashed, timed-out or invalid trial(s) run again\n";
+    rewriteResults(results_path, existing_);
+  }
 }
 
 std::set<std::string> ResultStore::finishedIds() const {
@@ -71,16 +108,19 @@ int ResultStore::successes() const {
 }
 
 void ResultStore::append(const TrialResult& result, const std::string& trial_dir) {
-  appendJsonLine((fs::path(dir_) / "results.jsonl").string(), resultToJson(result));
+  // The links first, so a result line never names a report or recording that is not there.
   const std::string& id = result.trial;
-  std::error_code ec;
   for (auto [src, dst] : {std::pair{fs::path(trial_dir) / "report.png", fs::path(dir_) / "reports" / (id + ".png")},
                           {fs::path(trial_dir) / "recording.gsrec", fs::path(dir_) / "recordings" / (id + ".gsrec")}}) {
-    if (!fs::exists(src)) continue;
+    std::error_code ec;
+    if (!fs::exists(src, ec)) continue;
     fs::remove(dst, ec);
     fs::create_hard_link(src, dst, ec);
     if (ec) fs::copy_file(src, dst, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw StorageError("cannot link '" + src.string() + "' as '" + dst.string() + "': " + ec.message());
+    syncDirectory(dst.parent_path().string());
   }
+  appendJsonLine((fs::path(dir_) / "results.jsonl").string(), resultToJson(result));
 }
 
 }  // namespace graspsim

@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/durable_files.h"
 #include "core/io/mesh_import.h"
 #include "core/io/scene_xml.h"
 #include "core/scene/compile.h"
@@ -156,8 +158,7 @@ std::string copyMeshBeside(const std::string& mesh, const std::string& scene_pat
 
 void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path) {
   const std::string cell = fs::absolute(asset_dir + "/scenes/robot_cell.xml").string();
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<!-- Written by graspsim: the scene of this trial. -->\n<graspsim name=\""
       << scene.model->name << "\">\n  <include file=\"" << cell << "\"/>\n";
   const ObjectSource& s = scene.source;
@@ -174,6 +175,7 @@ void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir
     out << "  <!-- Not in this file: the trial's friction overrides (--friction / --grip-friction), which\n"
            "       gave the object a material of its own; result.json records them (friction, grip_friction). -->\n";
   out << "</graspsim>\n";
+  writeFileAtomically(path, out.str());
 }
 
 }  // namespace graspsim

@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
+#include "core/common/error.h"
+#include "core/io/durable_files.h"
 #include "grasp/report/trial_report.h"
 #include "grasp/results/result_json.h"
 #include "grasp/trial/trial_phases.h"
@@ -68,6 +69,8 @@ class TrialWriter {
     PhaseClock clock(wallClockNow());
     try {
       report::writeTrialReport(out_dir_);  // it reads result.json
+    } catch (const StorageError&) {
+      throw;  // a full disk stops the campaign; it is not this trial's doing
     } catch (const std::exception&) {
       // A report that cannot be drawn never changes the trial's result.
     }
@@ -80,7 +83,7 @@ class TrialWriter {
   const TrialConfig& cfg_;
   void writeResult(TrialResult& r) const {
     r.wall_seconds = wallClockNow() - wall_start_;
-    std::ofstream(fs::path(out_dir_) / "result.json") << resultToJson(r).dump(2) << "\n";
+    writeFileAtomically((fs::path(out_dir_) / "result.json").string(), resultToJson(r).dump(2) + "\n");
   }
 
   std::string out_dir_;

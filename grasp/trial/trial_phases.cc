@@ -8,6 +8,7 @@
 
 #include "core/control/joint_trajectory.h"
 #include "core/kinematics/forward.h"
+#include "core/io/durable_files.h"
 #include "core/kinematics/ik.h"
 #include "grasp/planning/plan_json.h"
 #include "grasp/quality/torque_scale.h"
@@ -86,7 +87,7 @@ PlanResult planPhase(const TrialSetup& setup, const TrialConfig& cfg, const Perc
   json outline = json::array();
   for (const auto& p : seen.blob.outline_px) outline.push_back({p.x(), p.y()});
   pj["blob"] = {{"area_px", seen.blob.area_px}, {"outline_px", outline}};
-  std::ofstream(fs::path(out_dir) / "plan.json") << pj.dump(1) << "\n";
+  writeFileAtomically((fs::path(out_dir) / "plan.json").string(), pj.dump(1) + "\n");
   return plan;
 }
 

@@ -13,6 +13,7 @@ foreach(dir ${GRASPSIM_GRASP_TEST_DIRS})
       target_link_libraries(test_grasp_${sub} PRIVATE graspsim_grasp GTest::gtest_main graspsim_warnings)
       target_compile_definitions(test_grasp_${sub} PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}"
         GRASPSIM_ARTIFACT_DIR="${GRASPSIM_GRASP_ARTIFACTS}")
+      add_dependencies(test_grasp_${sub} graspsim_trial_worker)  # campaigns run trials in it
       gtest_discover_tests(test_grasp_${sub} DISCOVERY_TIMEOUT 60)
     endif()
   endif()

@@ -66,6 +66,16 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
   add_test(NAME cli.campaign_resume_and_jobs.ode
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
   add_test(NAME cli.search_resume.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_resume.sh $<TARGET_FILE:graspsim>)
+  # Faults a campaign survives (campaign_faults.sh), and SIGKILLs at random moments (a short run of
+  # scripts/campaign_kill_test.sh; the full 20 kills run by hand).
+  foreach(scenario lock crash hang diskfull)
+    add_test(NAME cli.campaign_faults.${scenario}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_faults.sh $<TARGET_FILE:graspsim> ${scenario})
+    set_tests_properties(cli.campaign_faults.${scenario} PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED")
+  endforeach()
+  add_test(NAME cli.campaign_kill_resume.ode
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short)
+  set_tests_properties(cli.campaign_kill_resume.ode PROPERTIES TIMEOUT 120)
 endif()
 add_test(NAME cli.run_bad_yaml_campaign
          COMMAND ${EXPECT} 2 "bad_campaign.yaml:4: .*malformed YAML" -- $<TARGET_FILE:graspsim> run

@@ -3,6 +3,7 @@ pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(test_viewer ${srcs})
 target_link_libraries(test_viewer PRIVATE graspsim_viewer GTest::gtest_main graspsim_warnings PkgConfig::HTTPLIB_TEST)
+add_dependencies(test_viewer graspsim_trial_worker)  # its campaign test runs trials in it
 target_compile_definitions(test_viewer PRIVATE GRASPSIM_ASSET_DIR="${GRASPSIM_ASSET_DIR}")
 gtest_discover_tests(test_viewer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer TIMEOUT 120)
 

@@ -1,9 +1,13 @@
-// JSON-lines files: the one reader's policy for torn and bad lines, and appends after a crash.
+// JSON-lines files: the one reader's policy for torn and bad lines, and appends after a crash;
+// atomic files: a failed write (too many open files, a missing folder) is a StorageError naming
+// the file, and leaves the old version whole.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "core/common/error.h"
@@ -78,6 +82,72 @@ TEST(AtomicFile, ReplacesWholeFile) {
   std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(text, "second\n");
   EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Every descriptor this process may still open, taken, for as long as it lives (EMFILE).
+class AllDescriptorsTaken {
+ public:
+  AllDescriptorsTaken() {
+    getrlimit(RLIMIT_NOFILE, &saved_);
+    rlimit low = saved_;
+    low.rlim_cur = 64;  // a few to take, whatever the machine's limit
+    setrlimit(RLIMIT_NOFILE, &low);
+    for (int fd; (fd = ::open("/dev/null", O_RDONLY)) >= 0;) taken_.push_back(fd);
+  }
+  ~AllDescriptorsTaken() {
+    for (int fd : taken_) ::close(fd);
+    setrlimit(RLIMIT_NOFILE, &saved_);
+  }
+
+ private:
+  rlimit saved_{};
+  std::vector<int> taken_;
+};
+
+TEST(AtomicFile, TooManyOpenFilesIsAStorageErrorAndKeepsTheOldVersion) {
+  const fs::path p = scratch("emfile.txt");
+  writeFileAtomically(p.string(), "good\n");
+  try {
+    AllDescriptorsTaken taken;
+    writeFileAtomically(p.string(), "new\n");
+    FAIL() << "a write without a free descriptor must fail";
+  } catch (const StorageError& e) {
+    EXPECT_NE(std::string(e.what()).find("emfile.txt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Too many open files"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readText(p), "good\n");
+}
+
+TEST(AtomicFile, MissingFolderIsAStorageErrorNamingTheFile) {
+  const fs::path p = scratch("no_such_folder") / "x.json";
+  EXPECT_THROW(writeFileAtomically(p.string(), "{}"), StorageError);
+  EXPECT_FALSE(fs::exists(p));
+}
+
+TEST(JsonLines, AFailedAppendIsAStorageErrorAndLeavesTheLinesThere) {
+  const fs::path p = scratch("emfile.jsonl");
+  fs::remove(p);
+  appendJsonLine(p.string(), json{{"a", 1}});
+  {
+    AllDescriptorsTaken taken;
+    EXPECT_THROW(appendJsonLine(p.string(), json{{"a", 2}}), StorageError);
+  }
+  const JsonLines lines = readJsonLines(p.string());
+  ASSERT_EQ(lines.items.size(), 1u);
+  EXPECT_EQ(lines.items[0]["a"], 1);
+}
+
+TEST(SyncFiles, SyncsEveryFileOfAFolder) {
+  const fs::path dir = scratch("sync_folder");
+  fs::create_directories(dir);
+  writeText(dir / "a.txt", "a");
+  EXPECT_NO_THROW(syncFilesIn(dir.string()));
+  EXPECT_THROW(syncFilesIn((dir / "missing").string()), StorageError);
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+// One recorded frame as a recording item (a JSON object with binary arrays, stored as CBOR), and
+// back; recording.cc writes and reads recordings with them, and campaign trial workers send live
+// frames in the same form (grasp/campaign/trial_worker.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/sim/recording.h"
+
+namespace graspsim {
+
+nlohmann::json recordingFrameItem(const RecordedFrame& frame);
+// `pad_cells`: rows*cols of each tactile pad in the header's order; `path` names the source in
+// errors (InputError).
+RecordedFrame frameFromRecordingItem(const nlohmann::json& item, const std::vector<int>& pad_cells, const std::string& path);
+
+}  // namespace graspsim
