@@ -74,7 +74,7 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
     set_tests_properties(cli.campaign_faults.${scenario} PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED")
   endforeach()
   add_test(NAME cli.campaign_kill_resume.ode
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short)
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short 12)
   set_tests_properties(cli.campaign_kill_resume.ode PROPERTIES TIMEOUT 120)
 endif()
 add_test(NAME cli.run_bad_yaml_campaign
