@@ -5,9 +5,11 @@
 #include <fstream>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/durable_files.h"
 #include "core/io/mesh_import.h"
 #include "core/io/scene_xml.h"
 #include "core/scene/compile.h"
@@ -236,8 +238,7 @@ std::string copyMeshBeside(const std::string& mesh, const std::string& scene_pat
 
 void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir, const std::string& path) {
   const std::string cell = fs::absolute(asset_dir + "/scenes/robot_cell.xml").string();
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<!-- Written by graspsim: the scene of this trial. -->\n<graspsim name=\""
       << scene.model->name << "\">\n  <include file=\"" << cell << "\"/>\n";
   const ObjectSource& s = scene.source;
@@ -254,6 +255,7 @@ void writeObjectSceneFile(const ObjectScene& scene, const std::string& asset_dir
     out << "  <!-- Not in this file: the trial's friction overrides (--friction / --grip-friction), which\n"
            "       gave the object a material of its own; result.json records them (friction, grip_friction). -->\n";
   out << "</graspsim>\n";
+  writeFileAtomically(path, out.str());
 }
 
 }  // namespace graspsim
