@@ -3,8 +3,8 @@
 # The same protocol as the default campaign (docs/campaign-format.md): the two most probable
 # resting poses, the seed's two cases, on ODE; every trial writes a report, and the campaign its
 # summary and gallery (summary.png, index.html).
-# Placements: one per object (the table centre at yaw 0): campaigns have no placement keys yet;
-# add them here (several placements per object) when they do.
+# Placements: two per object, as in the default campaign: the table centre at yaw 0, and one drawn
+# per seed across the camera's view and the arm's reach (docs/placements.md).
 name: foreign
 objects: [spool, pinion, drag_knob, rotor, joint, blob, elk, coupling, eight, cactus, handle, anchor,
           cgal_sphere, duck, unit_box,
@@ -12,6 +12,7 @@ objects: [spool, pinion, drag_knob, rotor, joint, blob, elk, coupling, eight, ca
           box_3mf, box_glb]
 supports: [0, 1]
 cases: [1, 2]
+placements: 2
 seeds: [1]
 engine: ode
 reports: true

@@ -53,12 +53,6 @@ void writeSkipped(const SummaryTables& t, std::ostream& md) {
   md << "\n## Support modes not run\n\nRequested support indices that are not a distinct mode of the object (it has "
         "fewer distinct resting poses up to its symmetry; docs/support-poses.md): no trial was run for them.\n\n";
   for (const std::string& line : describeSkipped(t.skipped)) md << "- " << line << ": not a distinct mode\n";
-// Only with several placements (docs/placements.md): placement 0 is the table centre by default.
-void writePlacementTable(const SummaryTables& t, std::ostream& md) {
-  if (t.placements.empty() || t.placements.rbegin()->first.first == 0) return;
-  md << "\n## Per placement\n\n| placement | case | successes K of N | QF | QT | mean epsilon |\n"
-        "| --- | --- | --- | --- | --- | --- |\n";
-  for (const auto& [key, s] : t.placements) md << "| " << key.first << " | " << key.second << " | " << statisticsCells(s) << "\n";
 }
 
 void writeOutcomeTable(const SummaryTables& t, std::ostream& md) {
