@@ -1,5 +1,6 @@
 #include "grasp/trial/database_heights.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -48,7 +49,11 @@ DatabaseHeights databaseHeights(const std::string& asset_dir, const std::string&
 }
 
 std::string heightSetFor(const std::string& asset_dir, const std::string& object_name, bool is_mesh) {
-  return is_mesh ? "paper" : databaseObjectSet(asset_dir, object_name);
+  if (is_mesh) return "paper";
+  const std::vector<std::string> database = databaseObjects(asset_dir);
+  const bool in_database = std::find(database.begin(), database.end(), object_name) != database.end();
+  // A foreign object is an unknown object like a user's mesh (its name is checked when its scene is built).
+  return in_database ? databaseObjectSet(asset_dir, object_name) : "paper";
 }
 
 void resolveDatabaseHeights(PlannerConfig& config, const std::string& asset_dir, const std::string& set) {

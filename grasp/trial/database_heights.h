@@ -23,7 +23,7 @@ struct DatabaseHeights {
 DatabaseHeights databaseHeights(const std::string& asset_dir, const std::string& set);
 
 // The set whose heights a trial's blind planner uses: the object's own set for a database object,
-// the paper set for a user's mesh (the reproduction database).
+// the paper set for a user's mesh or a foreign object (the reproduction database).
 std::string heightSetFor(const std::string& asset_dir, const std::string& object_name, bool is_mesh);
 
 // config's NaN zmin/zmax from databaseHeights(asset_dir, set) (resolveBlindHeights).

@@ -77,7 +77,9 @@ TEST(ObjectGenerator, CommittedFilesAreExactlyWhatTheGeneratorWrites) {
   const std::set<std::string> generated(names.begin(), names.end());
   for (const auto& entry : fs::directory_iterator(kObjectDir)) {
     const std::string ext = entry.path().extension().string();
-    if (ext == ".obj" || ext == ".xml" || ext == ".json") {
+    const std::string file = entry.path().filename().string();
+    const bool support_modes = file.size() > 13 && file.compare(file.size() - 13, 13, ".support.json") == 0;
+    if ((ext == ".obj" || ext == ".xml" || ext == ".json") && !support_modes) {  // support modes: `graspsim support`
       EXPECT_TRUE(generated.count(entry.path().filename().string())) << entry.path() << " is not generated any more";
     }
   }

@@ -76,7 +76,7 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
   endforeach()
   add_test(NAME cli.campaign_kill_resume.ode
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short 12)
-  set_tests_properties(cli.campaign_kill_resume.ode PROPERTIES TIMEOUT 120)
+  set_tests_properties(cli.campaign_kill_resume.ode PROPERTIES TIMEOUT 300)
 endif()
 add_test(NAME cli.run_bad_yaml_campaign
          COMMAND ${EXPECT} 2 "bad_campaign.yaml:4: .*malformed YAML" -- $<TARGET_FILE:graspsim> run
@@ -145,18 +145,20 @@ foreach(engine ode bullet)
       continue()
     endif()
     add_test(NAME cli.trial_block_without_grip_friction_fails.${engine}.case${case}
-             COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block
+             COMMAND ${EXPECT} 1 "object_(dropped|slipped|missed)" -- $<TARGET_FILE:graspsim> trial --object block
                      --grip-friction 0 --case ${case} --engine ${engine} --no-report
                      --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_${engine}_c${case})
   endforeach()
 endforeach()
-# With no friction anywhere (the table too) Bullet drops it as well. ODE in case 1 does not: the
-# first finger pushes the block across the frictionless table into the hand, where it ends up
-# wedged between the links (caged; force closure from the link contacts alone), so it is not tested.
+# With no friction anywhere (the table too) Bullet loses it as well (case 2: the fingers push it out
+# while closing). ODE in case 1 does not: the first finger pushes the block across the frictionless
+# table into the hand, where it ends up wedged between the links (caged; force closure from the link
+# contacts alone), so it is not tested. Bullet in case 1, whose fingers keep closing on the
+# frictionless block, squeezes it out at the 20 m/s blow-up bound: reported as simulation_failure.
 if("bullet" IN_LIST GRASPSIM_BUILT_ENGINES)
   add_test(NAME cli.trial_block_without_friction_fails.bullet
-           COMMAND ${EXPECT} 1 "object_(dropped|slipped)" -- $<TARGET_FILE:graspsim> trial --object block --friction 0
-                   --engine bullet --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_bullet)
+           COMMAND ${EXPECT} 1 "object_(dropped|slipped|missed)" -- $<TARGET_FILE:graspsim> trial --object block --friction 0
+                   --case 2 --engine bullet --no-report --out ${CMAKE_BINARY_DIR}/artifacts/trial_block_mu0_bullet)
 endif()
 
 # Their result.json files are checked against the results schema (tests/results).

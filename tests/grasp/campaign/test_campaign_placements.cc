@@ -43,10 +43,10 @@ TEST(CampaignPlacements, ACountGivesOneTrialPerPlacementWithItsIndexInTheId) {
 }
 
 TEST(CampaignPlacements, OnePlacementKeepsTheIdsAndTheManifestOfBefore) {
-  const CampaignConfig c = campaignFromJson(json{{"objects", {"ball"}}, {"supports", {1}}, {"cases", {2}}}, "t");
+  const CampaignConfig c = campaignFromJson(json{{"objects", {"block"}}, {"supports", {1}}, {"cases", {2}}}, "t");
   const auto trials = planTrials(c, GRASPSIM_ASSET_DIR);
   ASSERT_EQ(trials.size(), 1u);
-  EXPECT_EQ(trials[0].id, "ball_s1_c2_bullet_seed1");
+  EXPECT_EQ(trials[0].id, "block_s1_c2_bullet_seed1");
   EXPECT_FALSE(campaignToJson(c).contains("placements"));
 }
 

@@ -8,6 +8,7 @@
 #include "core/kinematics/forward.h"
 #include "core/kinematics/ik.h"
 #include "grasp/support/body_points.h"
+#include "grasp/trial/database_heights.h"
 #include "grasp/trial/placement.h"
 #include "grasp/trial/trial_phases.h"
 
@@ -149,6 +150,7 @@ TEST(Placement, DefaultRegionCornersAreReachableAndInView) {
   PlannerConfig config;
   config.global_samples = 800;
   config.max_verified = 120;
+  resolveDatabaseHeights(config, GRASPSIM_ASSET_DIR, "paper");  // blind limits, as a trial of the block has
   const ApproachPlanner planner(o.scene.model, config);
   for (double x : {kPlacementXMin, kPlacementXMax})
     for (double y : {kPlacementYMin, kPlacementYMax})
