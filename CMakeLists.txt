@@ -34,13 +34,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
+# Before CGAL: its CMake files declare BUILD_TESTING OFF, which would turn the test tree off.
+include(CTest)
+enable_testing()
 # Mesh repair in the mesh import helper only (core/io/mesh_importer/mesh_repair.cc); header-only.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 find_package(GTest REQUIRED)
-
-include(CTest)
-enable_testing()
 
 # Where the bundled assets live, for the executable's defaults and for the tests.
 set(GRASPSIM_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
