@@ -220,9 +220,18 @@ TrialResult runTrialInWorkers(const PlannedTrial& t, const std::string& asset_di
   const std::string dir = trialDir(out_dir, t.id);
   WorkerJob job{out_dir, t.id, asset_dir, 1, 0, static_cast<bool>(options.on_frame)};
   job.timeout = options.trial_timeout > 0 ? options.trial_timeout : t.config.wall_timeout + kWatchdogGrace;
+  // With a frame observer (the live viewer) the trial is announced at its first frame: by then the
+  // worker has written the trial's scene.xml, which the viewer asks for as soon as it hears of it.
+  bool announced = false;
   std::function<void(const RecordedFrame&)> frames;
-  if (options.on_frame) frames = [&](const RecordedFrame& f) { options.on_frame(t.id, f); };
+  if (options.on_frame)
+    frames = [&](const RecordedFrame& f) {
+      if (!announced && options.on_trial_start) options.on_trial_start(t.id);
+      announced = true;
+      options.on_frame(t.id, f);
+    };
   for (;; ++job.attempt) {
+    announced = false;
     clearTrialDir(dir);
     const WorkerEnd end = runTrialInWorker(job, frames);
     switch (end.how) {
@@ -265,7 +274,7 @@ class CampaignRun {
     try {
       for (size_t i = next_++; i < todo_.size() && !stop_; i = next_++) {
         const PlannedTrial& t = *todo_[i];
-        if (options_.on_trial_start) options_.on_trial_start(t.id);
+        if (options_.on_trial_start && !options_.on_frame) options_.on_trial_start(t.id);  // else at its first frame
         record(runTrialInWorkers(t, asset_dir_, out_dir_, options_));
       }
     } catch (...) {

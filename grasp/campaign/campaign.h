@@ -55,6 +55,8 @@ struct CampaignOptions {
   // wall_timeout plus two minutes.
   double trial_timeout = 0;
   // Observers (e.g. the live viewer), called on the workers' threads; they must be cheap.
+  // on_trial_start: when the trial's worker starts, or, with on_frame set, at the trial's first
+  // frame (its scene.xml is written by then).
   std::function<void(const std::string& trial_id)> on_trial_start;
   std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
   std::function<void(const TrialResult& result)> on_trial_end;
