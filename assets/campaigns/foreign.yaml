@@ -15,4 +15,8 @@ cases: [1, 2]
 placements: 2
 seeds: [1]
 engine: ode
+# The paper's blind zmax (10 cm): computed over the paper set's distinct modes it would be 11 cm
+# (the cereal box on its end), at which the blind planner finds almost no approach.
+planner:
+  zmax: 0.10
 reports: true
