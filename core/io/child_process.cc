@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
+#include <map>
+#include <mutex>
 #include <poll.h>
 #include <spawn.h>
 #include <stdexcept>
@@ -165,6 +168,19 @@ ChildExit ChildProcess::wait() {
   if (timed_out_) return {ChildExit::How::TimedOut, 0};
   if (WIFSIGNALED(status)) return {ChildExit::How::Signaled, WTERMSIG(status)};
   return {ChildExit::How::Exited, WEXITSTATUS(status)};
+}
+
+std::string helperExecutablePath(const std::string& name, const std::string& built_path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> resolved;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = resolved.find(name);
+  if (it != resolved.end()) return it->second;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path beside = self.parent_path() / name;
+  const bool found = !ec && std::filesystem::is_regular_file(beside, ec);
+  return resolved.emplace(name, found ? beside.string() : built_path).first->second;
 }
 
 }  // namespace graspsim

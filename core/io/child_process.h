@@ -21,6 +21,11 @@ struct ChildExit {
 // "SIGSEGV" for SIGSEGV, "signal 77" for a number without a name.
 std::string signalName(int signal);
 
+// The path of one of graspsim's helper executables (e.g. "graspsim_mesh_import"): the one beside
+// the running executable when there is one (an installed or copied bin/), else `built_path`, where
+// the build put it. Resolved once per name.
+std::string helperExecutablePath(const std::string& name, const std::string& built_path);
+
 class ChildProcess {
  public:
   // Starts `exe` with `args` as argv[1..], stdin from /dev/null, this process's environment plus

@@ -116,16 +116,7 @@ ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& lim
 
 }  // namespace
 
-std::string meshImporterPath() {
-  static const std::string path = [] {
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    const fs::path beside = self.parent_path() / "graspsim_mesh_import";
-    if (!ec && fs::is_regular_file(beside, ec)) return beside.string();
-    return std::string(GRASPSIM_MESH_IMPORTER);
-  }();
-  return path;
-}
+std::string meshImporterPath() { return helperExecutablePath("graspsim_mesh_import", GRASPSIM_MESH_IMPORTER); }
 
 bool isAllowedMeshExtension(const std::string& path) {
   const std::string ext = lowerExtension(path);

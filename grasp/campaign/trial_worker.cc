@@ -172,16 +172,7 @@ WorkerEnd runTrialInWorker(const WorkerJob& job, const std::function<void(const 
   return classifyEnd(exit, result, storage, child.errorOutput());
 }
 
-std::string trialWorkerPath() {
-  static const std::string path = [] {
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    const fs::path beside = self.parent_path() / "graspsim_trial_worker";
-    if (!ec && fs::is_regular_file(beside, ec)) return beside.string();
-    return std::string(GRASPSIM_TRIAL_WORKER);
-  }();
-  return path;
-}
+std::string trialWorkerPath() { return helperExecutablePath("graspsim_trial_worker", GRASPSIM_TRIAL_WORKER); }
 
 int trialWorkerMain(int argc, char** argv) {
   if (argc != 7) {

@@ -37,6 +37,15 @@ void expectBoxSolid(const SolidProperties& p, const Vec3& size, const Vec3& cent
 
 ImportedMesh load(const std::string& file) { return importRepairedMesh(file, SourceLoc{"test", 1}); }
 
+// A grid-meshed box of size `size` without its top face (+z, the fifth of gridBox's six faces).
+TriMesh cubeWithoutTop(const Vec3& size) {
+  TriMesh box = test::gridBox(size, kGrid);
+  std::vector<int> top;
+  for (int t = 4 * 2 * kGrid * kGrid; t < 5 * 2 * kGrid * kGrid; ++t) top.push_back(t);
+  test::removeTriangles(box, top);
+  return box;
+}
+
 TEST_F(MeshRepair, AnUndamagedBoxIsLeftAsItIs) {
   const ImportedMesh m = load(write("box.off", test::offText(test::gridBox(kBox, kGrid))));
   EXPECT_TRUE(analyzeTopology(m.surface).closed());
@@ -137,10 +146,7 @@ TEST_F(MeshRepair, AMissingFaceTooLargeToFillGetsTheHullsMassProperties) {
   // A cube without its top face: the hole spans most of the part, so it stays open, and the hull
   // of what is left is the whole cube.
   const Vec3 cube(0.05, 0.05, 0.05);
-  TriMesh box = test::gridBox(cube, kGrid);
-  std::vector<int> top;
-  for (int t = 4 * 2 * kGrid * kGrid; t < 5 * 2 * kGrid * kGrid; ++t) top.push_back(t);
-  test::removeTriangles(box, top);
+  const TriMesh box = cubeWithoutTop(cube);
   const ImportedMesh m = load(write("no_top.stl", test::stlBinaryBytes(box)));
   EXPECT_EQ(m.repair.boundary_edges_after, 4u * kGrid);
   EXPECT_EQ(m.repair.holes_left, 1u);
@@ -211,10 +217,7 @@ TEST_F(MeshRepair, RepairIsDeterministic) {
 // scales the mesh to its largest extent; a flat open mesh is one error, without a second line.
 TEST_F(MeshRepair, SceneBodiesOnOpenMeshesGetTheHullsMassAndANote) {
   const Vec3 cube(0.05, 0.05, 0.05);
-  TriMesh box = test::gridBox(cube, kGrid);
-  std::vector<int> top;
-  for (int t = 4 * 2 * kGrid * kGrid; t < 5 * 2 * kGrid * kGrid; ++t) top.push_back(t);
-  test::removeTriangles(box, top);
+  const TriMesh box = cubeWithoutTop(cube);
   write("no_top.off", test::offText(box));
   const double density = 500;  // [kg/m^3]
   const std::string scene = write("s.xml", "<graspsim><body name='b' kind='rigid' density='500'>\n"
