@@ -59,7 +59,7 @@ int runPlan(const PlanOptions& o) {
   for (const std::string& note : meshObjectNotes(scene, handSpan(HandModel(scene.model))))
     std::cerr << "graspsim plan: " << note << "\n";
   if (o.support < 0) throw InputError(SourceLoc{"--support", 0}, "must be >= 0");
-  const SupportMode mode = supportModeOrThrow(scene, assetDir(), o.support, "--support");
+  const SupportMode mode = supportModeOrThrow(scene, o.support, "--support");
   SimState state = makeInitialState(m);
   setFloatingPose(m, state, m.bodies[scene.object_body].frame, mode.X_WB);
 

@@ -1,5 +1,6 @@
-// graspsim support [--object NAME]... [--write | --check]: the database objects' support modes
-// (docs/support-poses.md): print them, (re)write assets/objects/NAME.support.json, or check that
+// graspsim support [--object NAME]... [--write | --check]: the database and foreign objects'
+// support modes (docs/support-poses.md): print them, (re)write their NAME.support.json (beside
+// the object's scene, or its mesh in assets/objects/foreign/), or check that
 // the committed files are what the computation gives now (exit 1 when one is not).
 #include <cstdio>
 #include <iostream>
@@ -14,7 +15,7 @@ namespace graspsim::cli {
 namespace {
 
 struct SupportOptions {
-  std::vector<std::string> objects;  // empty: the whole database
+  std::vector<std::string> objects;  // empty: the database and the foreign catalogue
   bool write = false, check = false;
 };
 
@@ -40,14 +41,16 @@ void printModes(const ObjectSupportModes& s, std::ostream& out) {
 // 0 when every object's file is current (or was written), 1 when a --check found one that is not.
 int runSupport(const SupportOptions& o) {
   const std::string assets = assetDir();
-  const std::vector<std::string> objects = o.objects.empty() ? databaseObjects(assets) : o.objects;
+  const std::vector<std::string> objects = o.objects.empty() ? objectNames(assets) : o.objects;
   int stale = 0;
   for (const std::string& name : objects) {
     ObjectSource source;
     source.name = name;
     const ObjectScene scene = buildObjectScene(assets, source);
-    const ObjectSupportModes fresh = computeObjectSupportModes(scene.model, scene.object_body);
-    const std::string path = supportModesPath(assets, name);
+    ObjectSupportModes fresh = computeObjectSupportModes(scene.model, scene.object_body);
+    fresh.object = name;  // a foreign object's body is called "object" in its scene
+    const std::string& path = scene.support_file;
+    if (path.empty()) throw InputError(SourceLoc{"--object", 0}, "'" + name + "' has no stored support modes");
     printModes(fresh, std::cout);
     if (o.write) {
       writeSupportModesFile(path, fresh);
@@ -66,11 +69,11 @@ int runSupport(const SupportOptions& o) {
 }  // namespace
 
 Runner addSupportCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("support", "Compute the database objects' support modes (quasi-static, merged up to "
+  auto* cmd = app.add_subcommand("support", "Compute the database and foreign objects' support modes (quasi-static, merged up to "
                                             "symmetry, settled in the reference engine); print, --write or --check "
-                                            "assets/objects/NAME.support.json.");
+                                            "their NAME.support.json (assets/objects/, assets/objects/foreign/).");
   auto o = std::make_shared<SupportOptions>();
-  cmd->add_option("--object", o->objects, "Database object (repeatable; default: all)");
+  cmd->add_option("--object", o->objects, "Database or foreign object (repeatable; default: all)");
   auto* write = cmd->add_flag("--write", o->write, "Write the files");
   cmd->add_flag("--check", o->check, "Exit 1 when a committed file differs from a fresh computation")->excludes(write);
   return [o]() { return runSupport(*o); };

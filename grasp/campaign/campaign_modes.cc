@@ -13,7 +13,7 @@ using json = nlohmann::json;
 int distinctModeCount(const std::string& object, const std::string& asset_dir) {
   ObjectSource source;
   source.name = object;
-  return static_cast<int>(supportModes(buildObjectScene(asset_dir, source), asset_dir).size());
+  return static_cast<int>(supportModes(buildObjectScene(asset_dir, source)).size());
 }
 
 std::vector<SkippedSupport> skippedSupports(const CampaignConfig& c, const std::string& asset_dir) {

@@ -74,6 +74,10 @@ std::string supportModesPath(const std::string& asset_dir, const std::string& ob
   return (std::filesystem::path(asset_dir) / "objects" / (object + ".support.json")).string();
 }
 
+std::string foreignSupportModesPath(const std::string& asset_dir, const std::string& object) {
+  return (std::filesystem::path(asset_dir) / "objects" / "foreign" / (object + ".support.json")).string();
+}
+
 json supportModesToJson(const ObjectSupportModes& s) {
   json modes = json::array(), dropped = json::array();
   for (const SupportMode& m : s.modes) modes.push_back(modeToJson(m));

@@ -22,7 +22,7 @@ DatabaseHeights computeDatabaseHeights(const std::string& asset_dir, const std::
     ObjectSource source;
     source.name = name;
     const ObjectScene scene = buildObjectScene(asset_dir, source);
-    std::vector<SupportMode> modes = supportModes(scene, asset_dir);
+    std::vector<SupportMode> modes = supportModes(scene);
     if (modes.size() > static_cast<size_t>(kDatabaseSupportModes)) modes.resize(kDatabaseSupportModes);
     for (const SupportMode& mode : modes) {
       const std::string where = name + " (support " + std::to_string(mode.rank) + ")";

@@ -13,6 +13,7 @@
 #include "core/io/mesh_import.h"
 #include "core/io/scene_xml.h"
 #include "core/scene/compile.h"
+#include "grasp/support/support_modes_file.h"
 #include "grasp/trial/foreign_catalog.h"
 
 namespace graspsim {
@@ -167,7 +168,11 @@ std::vector<std::string> objectNames(const std::string& asset_dir) {
 }
 
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
-  if (const auto foreign = foreignMeshSource(asset_dir, source)) return buildObjectScene(asset_dir, *foreign);
+  if (const auto foreign = foreignMeshSource(asset_dir, source)) {
+    ObjectScene scene = buildObjectScene(asset_dir, *foreign);
+    scene.support_file = foreignSupportModesPath(asset_dir, source.name);
+    return scene;
+  }
   Vec3 mesh_shift_out = Vec3::Zero();
   double mesh_scale_out = 1.0;
   MeshRepairReport repair_out;
@@ -217,6 +222,7 @@ ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& s
   scene.mesh_repair = repair_out;
   scene.model = compileScene(spec);
   scene.object_body = scene.model->body(body_name);
+  if (source.mesh.empty()) scene.support_file = supportModesPath(asset_dir, source.name);
   return scene;
 }
 

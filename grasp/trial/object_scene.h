@@ -37,6 +37,10 @@ struct ObjectScene {
   Vec3 mesh_shift = Vec3::Zero();  // --mesh objects: translation applied to stand them on the table centre
   double mesh_scale = 1.0;         // --mesh objects: the scale applied (`scale`, or what `fit` asked for)
   MeshRepairReport mesh_repair;    // --mesh objects: what the import's repair did
+  // Where the object's support modes are stored (docs/support-poses.md): beside a database
+  // object's scene, or beside a foreign object's mesh. Empty for a user's --mesh object, whose
+  // modes are computed for each use.
+  std::string support_file;
 };
 
 // A scene XML equivalent to the object scene (includes the robot cell and the object), so tools

@@ -6,11 +6,11 @@ namespace graspsim {
 
 double objectHeight(const SceneModel& model, int body, const Pose& X_WB) { return bodyTopHeight(model, body, X_WB); }
 
-ObjectModes objectSupportModes(const ObjectScene& scene, const std::string& asset_dir) {
+ObjectModes objectSupportModes(const ObjectScene& scene) {
   const SceneModel& m = *scene.model;
   ObjectModes out;
-  if (scene.source.mesh.empty()) {
-    const std::string path = supportModesPath(asset_dir, scene.source.name);
+  if (!scene.support_file.empty()) {
+    const std::string& path = scene.support_file;
     const auto stored = readSupportModesFile(path);
     if (stored && stored->geometry_key == supportGeometryKey(m, scene.object_body)) {
       out.modes = *stored;
@@ -25,12 +25,12 @@ ObjectModes objectSupportModes(const ObjectScene& scene, const std::string& asse
   return out;
 }
 
-std::vector<SupportMode> supportModes(const ObjectScene& scene, const std::string& asset_dir) {
-  return objectSupportModes(scene, asset_dir).modes.modes;
+std::vector<SupportMode> supportModes(const ObjectScene& scene) {
+  return objectSupportModes(scene).modes.modes;
 }
 
-SupportMode supportModeOrThrow(const ObjectScene& scene, const std::string& asset_dir, int support, const std::string& option) {
-  const std::vector<SupportMode> modes = supportModes(scene, asset_dir);
+SupportMode supportModeOrThrow(const ObjectScene& scene, int support, const std::string& option) {
+  const std::vector<SupportMode> modes = supportModes(scene);
   if (support < 0 || support >= static_cast<int>(modes.size()))
     throw InputError(SourceLoc{option, 0}, "object '" + scene.source.label() + "' has " + std::to_string(modes.size()) +
                                                " distinct support mode(s) (0.." + std::to_string(modes.size() - 1) +

@@ -77,7 +77,7 @@ TrialSetup setupTrial(const TrialConfig& cfg, const std::string& asset_dir, cons
     for (const std::string& note : meshObjectNotes(scene, handSpan(HandModel(scene.model, HandNames{}, cfg.planner.closing))))
       cfg.on_note(note);
   writeObjectSceneFile(scene, asset_dir, (fs::path(out_dir) / "scene.xml").string());
-  const SupportMode mode = supportModeOrThrow(scene, asset_dir, cfg.support, "--support");
+  const SupportMode mode = supportModeOrThrow(scene, cfg.support, "--support");
   const SceneModel& m = *scene.model;
   HandModel hand(scene.model, HandNames{}, cfg.planner.closing);
   const BodySet hand_set = BodySet::ofDevice(m, hand.device());

@@ -75,20 +75,21 @@ TEST(PoseSymmetry, YawedCopyIsTheSamePoseAMirrorImageOrLiftIsNot) {
   EXPECT_FALSE(samePoseUpToYaw(pts, com, A, lifted, 1e-6));
 }
 
-TEST(SupportModeFiles, CommittedFilesAreCurrentForEveryDatabaseObject) {
-  for (const std::string& name : databaseObjects(kAssets)) {
+TEST(SupportModeFiles, CommittedFilesAreCurrentForEveryDatabaseAndForeignObject) {
+  for (const std::string& name : objectNames(kAssets)) {
     SCOPED_TRACE(name);
     ObjectSource source;
     source.name = name;
     const ObjectScene scene = buildObjectScene(kAssets, source);
-    const auto stored = readSupportModesFile(supportModesPath(kAssets, name));
+    ASSERT_FALSE(scene.support_file.empty());
+    const auto stored = readSupportModesFile(scene.support_file);
     ASSERT_TRUE(stored.has_value()) << "run `graspsim support --write`";
     EXPECT_EQ(stored->geometry_key, supportGeometryKey(*scene.model, scene.object_body))
         << "stale: run `graspsim support --write`";
     EXPECT_EQ(stored->object, name);
     EXPECT_EQ(stored->reference_engine, kSupportReferenceEngine);
     ASSERT_FALSE(stored->modes.empty());
-    EXPECT_EQ(objectSupportModes(scene, kAssets).source, SupportModesSource::File);
+    EXPECT_EQ(objectSupportModes(scene).source, SupportModesSource::File);
     // The file round-trips exactly through its one reader and writer.
     EXPECT_EQ(supportModesToJson(supportModesFromJson(supportModesToJson(*stored), "x")), supportModesToJson(*stored));
   }
@@ -105,7 +106,7 @@ TEST(SupportModeFiles, NoTwoModesOfAnyObjectAreTheSamePoseUpToSymmetry) {
     const Vec3& com = m.bodies[scene.object_body].mass.com;
     double size = 0;
     for (const Vec3& p : points) size = std::max(size, (p - com).norm());
-    const std::vector<SupportMode> modes = supportModes(scene, kAssets);
+    const std::vector<SupportMode> modes = supportModes(scene);
     for (size_t a = 0; a < modes.size(); ++a) {
       EXPECT_NEAR(objectHeight(m, scene.object_body, modes[a].X_WB), modes[a].height, 1e-12);
       for (size_t b = a + 1; b < modes.size(); ++b)
@@ -118,9 +119,9 @@ TEST(SupportModeFiles, BallHasOneModeAndNoPaddingBeyondIt) {
   ObjectSource ball;
   ball.name = "ball";
   const ObjectScene scene = buildObjectScene(kAssets, ball);
-  EXPECT_EQ(supportModes(scene, kAssets).size(), 1u);
+  EXPECT_EQ(supportModes(scene).size(), 1u);
   try {
-    supportModeOrThrow(scene, kAssets, 1, "--support");
+    supportModeOrThrow(scene, 1, "--support");
     ADD_FAILURE() << "support 1 of the ball must not exist";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not a distinct mode"), std::string::npos) << e.what();

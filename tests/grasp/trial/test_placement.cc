@@ -28,7 +28,7 @@ PlacedObject databaseObjectAtHome(const std::string& name) {
   cfg.object.name = name;
   ObjectScene scene = buildObjectScene(GRASPSIM_ASSET_DIR, cfg.object);
   const SceneModel& m = *scene.model;
-  const Pose X_centre = supportModes(scene, GRASPSIM_ASSET_DIR).front().X_WB;
+  const Pose X_centre = supportModes(scene).front().X_WB;
   SimState home = makeInitialState(m);
   const VecX arm_home = Eigen::Map<const VecX>(cfg.planner.arm_home.data(), 7);
   setDeviceDofs(m, home, m.device(cfg.planner.arm_device), arm_home);

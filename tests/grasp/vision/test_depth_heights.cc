@@ -27,7 +27,7 @@ ObjectScene sceneOf(const std::string& name) {
 
 // The tallest of the object's three most probable support modes (a full-size object standing up).
 SupportMode tallestMode(const ObjectScene& scene) {
-  const auto modes = supportModes(scene, kAssets);
+  const auto modes = supportModes(scene);
   return *std::max_element(modes.begin(), modes.end(),
                            [](const SupportMode& a, const SupportMode& b) { return a.height < b.height; });
 }
@@ -63,7 +63,7 @@ TEST(DepthHeights, MeasuredTopMatchesTheTrueTopOnAndOffTheOpticalAxis) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.object);
     const ObjectScene scene = sceneOf(c.object);
-    const auto modes = supportModes(scene, kAssets);
+    const auto modes = supportModes(scene);
     Pose X = c.tallest ? tallestMode(scene).X_WB : modes.front().X_WB;
     X = makePose(c.shift) * Pose(Eigen::AngleAxisd(c.yaw, Vec3::UnitZ())) * X;
     const double truth = objectHeight(*scene.model, scene.object_body, X);
@@ -154,7 +154,7 @@ TEST(DepthHeights, HeightWeightA1ChoosesTheTouchHeightOnlyWhenThereIsABand) {
   EXPECT_LT(low.h + 0.03, high.h) << "a1 > 0 prefers touching low, a1 < 0 high";
 
   const ObjectScene block = sceneOf("block");
-  const Seen block_seen = look(block, supportModes(block, kAssets).front().X_WB);
+  const Seen block_seen = look(block, supportModes(block).front().X_WB);
   PlannerConfig blind;
   blind.global_samples = 1000;
   resolveDatabaseHeights(blind, kAssets, "paper");

@@ -100,7 +100,7 @@ TEST(ObjectBlob, BackProjectedContourMatchesTrueFootprintForEveryObjectInEverySu
     const render::RenderModel rmodel(*model);
     int k = 0;
     // Each of the object's (up to) three most probable support modes, as the trials use them.
-    const std::vector<SupportMode> modes = supportModes(scene, assets);
+    const std::vector<SupportMode> modes = supportModes(scene);
     for (const SupportMode& mode : std::vector<SupportMode>(modes.begin(), modes.begin() + std::min<size_t>(3, modes.size()))) {
       const Pose& X = mode.X_WB;
       SimState s = makeInitialState(*model);
