@@ -28,7 +28,7 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_option("CAMPAIGN", o->campaign, "Campaign file (JSON, or YAML as .yaml/.yml; docs/campaign-format.md); default "
                                            "assets/campaigns/default.json");
   cmd->add_option("--out", o->out, "Campaign directory")->required();
-  cmd->add_option("--engine", o->engine, "Override the campaign's engine: " + engineList());
+  cmd->add_option("--engine", o->engine, "Override the campaign's engine(s) with one: " + engineList());
   cmd->add_option("--jobs", o->jobs, "Trials at once, each in a worker process of its own (default: all cores)");
   cmd->add_option("--trial-timeout", o->trial_timeout,
                   "Watchdog [s]: a trial still running after this long (planning, settling, rendering included) is "
@@ -40,7 +40,7 @@ Runner addRunCommand(CLI::App& app) {
   addServeOptions(cmd, o->serve, true);
   return [o]() {
     CampaignConfig c = loadCampaign(o->campaign.empty() ? assetDir() + "/campaigns/default.json" : o->campaign);
-    if (!o->engine.empty()) c.engine = o->engine;
+    if (!o->engine.empty()) c.engines = {o->engine};
     CampaignOptions opt;
     opt.jobs = o->jobs > 0 ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
     opt.resume = o->resume;
@@ -54,7 +54,7 @@ Runner addRunCommand(CLI::App& app) {
       opt.on_trial_end = [&live](const TrialResult& r) { live.trialFinished(r.trial, resultToJson(r).dump()); };
     }
     const CampaignSummary s = runCampaign(c, assetDir(), o->out, opt);
-    std::cout << "campaign '" << c.name << "' on " << c.engine << ": " << s.successes << " successes in " << s.finished
+    std::cout << "campaign '" << c.name << "' on " << enginesLabel(c) << ": " << s.successes << " successes in " << s.finished
               << " of " << s.planned << " trials\nresults: " << o->out << "/summary.md, " << o->out
               << "/results.jsonl\ngallery: " << o->out << "/index.html (open it in a browser)" << std::endl;
     if (session) session->serveUntilInterrupted("campaign");

@@ -40,7 +40,7 @@ Runner addSearchCommand(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   return [o]() {
     SearchConfig c = o->file.empty() ? defaultSearchConfig() : loadSearch(o->file);
-    if (!o->engine.empty()) c.campaign.engine = o->engine;
+    if (!o->engine.empty()) c.campaign.engines = {o->engine};
     if (!o->objects.empty()) c.campaign.objects = o->objects;
     if (o->iterations) c.iterations = *o->iterations;
     if (o->seed) c.seed = *o->seed;
@@ -59,7 +59,7 @@ Runner addSearchCommand(CLI::App& app) {
     }
     const SearchOutcome r = runSearch(c, assetDir(), o->out, opt);
     const Evaluation& b = r.evaluations[r.best];
-    std::cout << "search '" << c.name << "' on " << c.campaign.engine << ": " << r.evaluations.size()
+    std::cout << "search '" << c.name << "' on " << enginesLabel(c.campaign) << ": " << r.evaluations.size()
               << " evaluations; best " << b.toJson()["evaluation"].get<std::string>() << " with";
     for (const auto& [k, v] : b.params.items()) std::cout << " " << k << " = " << v.get<double>();
     std::cout << ": " << b.successes << " of " << b.trials << " successes\nresults: " << o->out << "/search.md, "

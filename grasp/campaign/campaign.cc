@@ -68,6 +68,19 @@ json placementsToJson(const PlacementSampling& p) {
           {"yaw", {p.yaw_min, p.yaw_max}}, {"first_centred", p.first_centred}};
 }
 
+// `engine` (one) or `engines` (several, side by side), not both.
+std::vector<std::string> readEngines(FieldReader& r, std::vector<std::string> engines) {
+  if (r.has("engine") && r.has("engines")) (r.where() / "engines").fail("give `engine` or `engines`, not both");
+  if (r.has("engine")) return {r.string("engine", "")};
+  if (!r.has("engines")) return engines;
+  engines = r.strings("engines", engines);
+  if (engines.empty()) (r.where() / "engines").fail("needs at least one engine");
+  for (size_t i = 0; i < engines.size(); ++i)
+    if (std::find(engines.begin(), engines.begin() + i, engines[i]) != engines.begin() + i)
+      (r.where() / "engines").fail("lists '" + engines[i] + "' twice");
+  return engines;
+}
+
 // What every planned trial starts from before the campaign's overrides.
 TrialConfig trialBase() {
   TrialConfig t;
@@ -82,7 +95,7 @@ CampaignConfig readCampaign(FieldReader& r, CampaignConfig c) {
   c.supports = r.integers("supports", c.supports);
   c.cases = r.integers("cases", c.cases);
   c.seeds = r.integers("seeds", c.seeds);
-  c.engine = r.string("engine", c.engine);
+  c.engines = readEngines(r, c.engines);
   c.placements = readPlacements(r, c.placements);
   // Kept as given (the manifest records them); validateCampaign checks them against their readers.
   for (auto [key, overrides] : {std::pair{"trial", &c.trial}, {"planner", &c.planner}, {"control", &c.control}})
@@ -123,8 +136,12 @@ CampaignConfig loadCampaign(const std::string& path) { return campaignFromJson(r
 
 json campaignToJson(const CampaignConfig& c) {
   json j{{"name", c.name},   {"objects", c.objects}, {"supports", c.supports}, {"cases", c.cases},
-          {"seeds", c.seeds}, {"engine", c.engine},   {"trial", c.trial},       {"planner", c.planner},
+          {"seeds", c.seeds}, {"trial", c.trial},       {"planner", c.planner},
           {"control", c.control}, {"reports", c.write_reports}};
+  // One engine as `engine`, as manifests were before engines side by side (so --resume of older
+  // campaigns matches).
+  if (c.engines.size() == 1) j["engine"] = c.engines.front();
+  else j["engines"] = c.engines;
   // Written only when it is not the single centred placement, so the manifests of campaigns from
   // before placements (and their --resume) stay as they were.
   const PlacementSampling single;
@@ -132,17 +149,23 @@ json campaignToJson(const CampaignConfig& c) {
   return j;
 }
 
+std::string enginesLabel(const CampaignConfig& c) {
+  std::string label;
+  for (const std::string& e : c.engines) label += (label.empty() ? "" : "+") + e;
+  return label;
+}
+
 namespace {
 // One trial of the campaign with its overrides applied and its id.
 PlannedTrial plannedTrial(const CampaignConfig& c, const std::string& object, int support, int placement, int case_id,
-                          uint64_t seed) {
+                          uint64_t seed, const std::string& engine) {
   PlannedTrial t{"", trialBase()};
   t.config.object.name = object;
   t.config.support = support;
   t.config.sampling = c.placements;  // drawn in the trial, from (seed, object, index) alone
   t.config.placement.index = placement;
   t.config.case_id = case_id;
-  t.config.engine = c.engine;
+  t.config.engine = engine;
   t.config.seed = seed;
   readTrialOverrides(c.trial, t.config, FieldPath("campaign", "trial"));
   controlParamsFromJson(c.control, t.config.control, FieldPath("campaign", "control"));
@@ -157,9 +180,10 @@ PlannedTrial plannedTrial(const CampaignConfig& c, const std::string& object, in
 }  // namespace
 
 std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string& asset_dir) {
-  const auto engines = availableEngines();
-  if (std::find(engines.begin(), engines.end(), c.engine) == engines.end())
-    bad("engine", "unknown physics engine '" + c.engine + "'");
+  const auto available = availableEngines();
+  for (const std::string& engine : c.engines)
+    if (std::find(available.begin(), available.end(), engine) == available.end())
+      bad(c.engines.size() == 1 ? "engine" : "engines", "unknown physics engine '" + engine + "'");
   const std::vector<std::string> objects = c.objects.empty() ? databaseObjects(asset_dir) : c.objects;
   const auto known = objectNames(asset_dir);  // foreign objects run when a campaign names them
   std::vector<PlannedTrial> out;
@@ -171,7 +195,11 @@ std::vector<PlannedTrial> planTrials(const CampaignConfig& c, const std::string&
       if (support >= modes) continue;
       for (int placement = 0; placement < c.placements.count; ++placement)
         for (int case_id : c.cases)
-          for (uint64_t seed : c.seeds) out.push_back(plannedTrial(c, object, support, placement, case_id, seed));
+          for (uint64_t seed : c.seeds)
+            // The same trial on each engine next to each other: planned alike (planning is
+            // engine-independent), from the same stored support pose.
+            for (const std::string& engine : c.engines)
+              out.push_back(plannedTrial(c, object, support, placement, case_id, seed, engine));
     }
   }
   return out;

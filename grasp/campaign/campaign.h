@@ -23,7 +23,9 @@ struct CampaignConfig {
   std::vector<int> cases = {1, 2};   // 1, 2: the seed's cases; 0: the weights b1 b2 b3 of `control`
   std::vector<uint64_t> seeds = {1};
   PlacementSampling placements;      // `placements`: how many per object, support and case, and where
-  std::string engine = "bullet";
+  // `engine: E`, or `engines: [A, B, ...]` to run every trial on each (engines side by side,
+  // docs/engine-comparison.md); at least one, none twice.
+  std::vector<std::string> engines = {"bullet"};
   nlohmann::json trial = nlohmann::json::object();    // TrialConfig overrides (documented keys)
   nlohmann::json planner = nlohmann::json::object();  // PlannerConfig overrides
   nlohmann::json control = nlohmann::json::object();  // TactileControlParams overrides (all cases)
@@ -39,6 +41,8 @@ CampaignConfig readCampaign(FieldReader& r, CampaignConfig defaults);
 // Ranges and combinations, and the trial / planner / control overrides as their readers see them.
 void validateCampaign(const CampaignConfig& c, const FieldPath& where);
 nlohmann::json campaignToJson(const CampaignConfig& c);
+// "ode", or "bullet+ode" for several engines: how messages name the campaign's engines.
+std::string enginesLabel(const CampaignConfig& c);
 
 struct PlannedTrial {
   std::string id;

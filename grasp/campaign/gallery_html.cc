@@ -16,13 +16,44 @@ std::string html(const std::string& s) {
   return o;
 }
 
+// With several engines: each trial the engines disagree on, its reports in one row.
+void writeDisagreements(const EngineComparison& c, std::ostream& h) {
+  const auto disagree = c.disagreements();
+  h << "<h2>Engines disagree</h2>\n<p>" << disagree.size() << " of " << c.trials.size()
+    << " trials succeeded on some engines and failed on others; <a href=\"summary.md\">summary.md</a> has the "
+       "agreement per pair.</p>\n";
+  if (disagree.empty()) return;
+  h << "<table><tr><th>trial</th>";
+  for (const std::string& engine : c.engines) h << "<th>" << html(engine) << "</th>";
+  h << "</tr>\n";
+  for (const CrossEngineTrial* t : disagree) {
+    h << "<tr><td>" << html(t->label) << "</td>";
+    for (const std::string& engine : c.engines) {
+      const auto run = t->runs.find(engine);
+      if (run == t->runs.end()) {
+        h << "<td>–</td>";
+        continue;
+      }
+      const TrialResult& r = *run->second;
+      const std::string id = html(r.trial);
+      h << "<td class=\"" << (r.succeeded() ? "success" : "fail") << "\">" << outcomeName(r.outcome) << "<br><a href=\"reports/"
+        << id << ".png\"><img class=\"thumb\" src=\"reports/" << id << ".png\" alt=\"\"></a></td>";
+    }
+    h << "</tr>\n";
+  }
+  h << "</table>\n<h2>All trials</h2>\n";
+}
+
+
 void writeHead(const SummaryTables& t, std::ostream& h) {
   h << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>graspsim campaign</title><style>"
     << "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:4px 8px}"
     << "img.thumb{width:320px}.success{background:#dfd}.fail{background:#fdd}</style></head><body>\n"
     << "<h1>graspsim campaign</h1>\n<p>" << t.results.size() << " trials; <a href=\"summary.md\">summary.md</a>, "
     << "<a href=\"summary.json\">summary.json</a>, <a href=\"results.jsonl\">results.jsonl</a></p>\n"
-    << "<p><img src=\"summary.png\" style=\"max-width:100%\" alt=\"campaign summary\"></p>\n<table><tr><th>trial</th><th>outcome</th>"
+    << "<p><img src=\"summary.png\" style=\"max-width:100%\" alt=\"campaign summary\"></p>\n";
+  if (!t.engines.engines.empty()) writeDisagreements(t.engines, h);
+  h << "<table><tr><th>trial</th><th>outcome</th>"
     << "<th>f2D</th><th>force closure</th><th>&epsilon;</th><th>f</th><th>t</th><th>report</th></tr>\n";
 }
 

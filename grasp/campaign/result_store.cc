@@ -22,14 +22,17 @@ using json = nlohmann::json;
 
 json campaignManifest(const CampaignConfig& config, const std::vector<PlannedTrial>& trials) {
   json planned = json::array();
-  for (const auto& t : trials)
+  for (const auto& t : trials) {
     planned.push_back({{"id", t.id}, {"object", t.config.object.label()}, {"support", t.config.support},
                        {"case", t.config.case_id}, {"seed", t.config.seed}});
+    // Each trial's engine only with several (one engine's manifests stay as they were, for --resume).
+    if (config.engines.size() > 1) planned.back()["engine"] = t.config.engine;
+  }
   return {{"format", "graspsim-campaign"},
           {"version", 1},
           {"campaign", campaignToJson(config)},
           {"trials", planned},
-          {"engine", config.engine},
+          {"engine", enginesLabel(config)},
           {"engines_available", availableEngines()},
           {"build", {{"compiler", __VERSION__}, {"graspsim", "0.1.0"}}}};
 }

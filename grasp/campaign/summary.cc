@@ -20,11 +20,12 @@ SummaryTables buildSummaryTables(std::vector<TrialResult> results) {
   for (const TrialResult& r : t.results) {
     by_case[r.case_id].push_back(&r);
     by_placement[{r.placement.index, r.case_id}].push_back(&r);
-    t.cells[{r.object, r.support, r.placement.index}][r.case_id] = &r;
+    t.cells[{r.object, r.support, r.placement.index, r.engine}][r.case_id] = &r;
     ++t.outcomes[outcomeName(r.outcome)];
   }
   for (const auto& [c, rows] : by_case) t.cases[c] = summarizeResults(rows);
   for (const auto& [key, rows] : by_placement) t.placements[key] = summarizeResults(rows);
+  t.engines = compareEngines(t.results);
   return t;
 }
 

@@ -71,15 +71,18 @@ std::string cellText(const TrialResult& r) {
 }
 
 void writeObjectTable(const SummaryTables& t, std::ostream& md) {
-  md << "\n## Per object, support mode and placement\n\n| object | support | placement (x, y mm, yaw deg) | ";
+  const bool engines = !t.engines.engines.empty();  // several: a column says which ran the row
+  md << "\n## Per object, support mode and placement\n\n| object | support | placement (x, y mm, yaw deg) | "
+     << (engines ? "engine | " : "");
   for (const auto& entry : t.cases) md << "case " << entry.first << " | ";
-  md << "\n| --- | --- | --- | ";
+  md << "\n| --- | --- | --- | " << (engines ? "--- | " : "");
   for (size_t i = 0; i < t.cases.size(); ++i) md << "--- | ";
   md << "\n";
   for (const auto& [key, cases] : t.cells) {
     const ObjectPlacement& p = cases.begin()->second->placement;
     md << "| " << std::get<0>(key) << " | " << std::get<1>(key) << " | " << std::get<2>(key) << " (" << std::lround(p.x * 1000)
        << ", " << std::lround(p.y * 1000) << ", " << std::lround(p.yaw * 180 / kPi) << ") | ";
+    if (engines) md << std::get<3>(key) << " | ";
     for (const auto& entry : t.cases) {
       const auto it = cases.find(entry.first);
       md << (it == cases.end() ? std::string() : cellText(*it->second)) << " | ";
@@ -102,6 +105,50 @@ void writeTimeTable(const SummaryTables& t, std::ostream& md) {
   md << "| all | " << metricText(total) << " | 100 % | " << metricText(t.results.empty() ? NAN : total / t.results.size()) << " |\n";
 }
 
+void writeEngineCases(const EngineComparison& c, std::ostream& md) {
+  md << "\n| engine | case | successes K of N | QF end of closing | QT end of closing | mean ε end of closing | "
+        "QF after hold | QT after hold | mean ε after hold |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& [engine, cases] : c.per_engine)
+    for (const auto& [case_id, s] : cases)
+      md << "| " << engine << " | " << case_id << " | " << s.successes << " of " << s.trials << " | "
+         << qualityCells(s.at_closing) << " | " << qualityCells(s.afterHold()) << " |\n";
+}
+
+void writeEnginePairs(const EngineComparison& c, std::ostream& md) {
+  md << "\nPer pair of engines, over the trials both ran: how often both succeeded or both failed, how often "
+        "the outcome was the same, and the mean absolute difference of ε, f and t (after the hold, over the "
+        "trials both grasped) and of lift and slip [mm] (over all).\n\n"
+        "| engines | trials | success agrees | same outcome | Δε | Δf | Δt | Δlift mm | Δslip mm |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const EnginePairAgreement& p : c.pairs)
+    md << "| " << p.a << " / " << p.b << " | " << p.trials << " | " << p.same_success << " ("
+       << metricText(100 * p.successAgreement(), 3) << " %) | " << p.same_outcome << " | " << metricText(p.epsilon.mean())
+       << " | " << metricText(p.f.mean()) << " | " << metricText(p.t.mean()) << " | " << metricText(1000 * p.lift.mean())
+       << " | " << metricText(1000 * p.slip.mean()) << " |\n";
+}
+
+void writeDisagreements(const EngineComparison& c, std::ostream& md) {
+  const auto disagree = c.disagreements();
+  md << "\n" << disagree.size() << " of " << c.trials.size() << " trials succeeded on some engines and failed on others"
+     << (disagree.empty() ? ".\n" : " (the reports side by side in index.html):\n\n");
+  for (const CrossEngineTrial* t : disagree) {
+    md << "- " << t->label << ":";
+    for (const auto& [engine, r] : t->runs)
+      md << " " << engine << " [" << outcomeName(r->outcome) << "](reports/" << r->trial << ".png)";
+    md << "\n";
+  }
+}
+
+// Only with several engines (docs/engine-comparison.md).
+void writeEngineComparison(const SummaryTables& t, std::ostream& md) {
+  if (t.engines.engines.empty()) return;
+  md << "\n## Engines side by side\n\nEvery trial ran on each engine from the same plan and support pose; the "
+        "case table above is over all engines together.\n";
+  writeEngineCases(t.engines, md);
+  writeEnginePairs(t.engines, md);
+  writeDisagreements(t.engines, md);
+}
+
 }  // namespace
 
 void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
@@ -110,6 +157,7 @@ void writeSummaryMarkdown(const SummaryTables& t, const std::string& dir) {
      << "mean epsilon, over the K successful grasps (lower QF and QT are better), at the end of closing (what the "
      << "paper measures) and after the lift and hold; definitions in docs/quality.md.\n\n";
   writeCaseTable(t, md);
+  writeEngineComparison(t, md);
   writeSkipped(t, md);
   writePlacementTable(t, md);
   writeOutcomeTable(t, md);

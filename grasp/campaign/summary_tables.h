@@ -1,5 +1,6 @@
 // A campaign's results grouped the way its summaries show them: per control case, and per
-// object x support mode x placement x case, and per placement x case. Built once from results.jsonl; each output (summary_json.cc,
+// object x support mode x placement x engine x case, and per placement x case, and with several
+// engines each trial across them. Built once from results.jsonl; each output (summary_json.cc,
 // summary_markdown.cc, gallery_html.cc, and the summary image in grasp/report) reads it.
 #pragma once
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "grasp/campaign/campaign_modes.h"
+#include "grasp/campaign/engine_comparison.h"
 #include "grasp/results/result_statistics.h"
 #include "grasp/results/trial_result.h"
 
@@ -21,8 +23,10 @@ struct SummaryTables {
   std::map<int, ResultStatistics> cases;             // case id -> statistics of its trials
   // (placement index, case id) -> statistics of its trials: how outcomes vary with placement
   std::map<std::pair<int, int>, ResultStatistics> placements;
-  // (object, support, placement index) -> case id -> that trial (the last one when seeds repeat a cell)
-  std::map<std::tuple<std::string, int, int>, std::map<int, const TrialResult*>> cells;
+  // (object, support, placement index, engine) -> case id -> that trial (the last one when seeds
+  // repeat a cell)
+  std::map<std::tuple<std::string, int, int, std::string>, std::map<int, const TrialResult*>> cells;
+  EngineComparison engines;  // with several engines: each trial's runs side by side
   std::vector<SkippedSupport> skipped;  // requested supports that are not distinct modes (manifest.json)
 };
 

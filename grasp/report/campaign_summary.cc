@@ -48,23 +48,29 @@ struct SummaryGrid {
   const ResultStatistics& all() const { return stats[rows.size()][cols.size()]; }
 };
 
-std::string rowName(const TrialResult& r) { return r.object.empty() ? "?" : r.object; }
+// With several engines a row is one object on one engine, so engines stay apart.
+std::string rowName(const TrialResult& r, bool by_engine) {
+  const std::string object = r.object.empty() ? "?" : r.object;
+  return by_engine ? object + " · " + r.engine : object;
+}
 
 SummaryGrid groupResults(const std::vector<TrialResult>& results) {
   std::set<std::string, NaturalLess> objects;
   std::set<Column> columns;
   SummaryGrid g;
-  for (const TrialResult& r : results) {
-    objects.insert(rowName(r));
-    columns.insert({r.support, r.case_id});
+  for (const TrialResult& r : results)
     if (!r.engine.empty()) g.engines.insert(r.engine);
+  const bool by_engine = g.engines.size() > 1;
+  for (const TrialResult& r : results) {
+    objects.insert(rowName(r, by_engine));
+    columns.insert({r.support, r.case_id});
   }
   g.rows.assign(objects.begin(), objects.end());
   g.cols.assign(columns.begin(), columns.end());
   std::vector<std::vector<std::vector<const TrialResult*>>> buckets(
       g.rows.size() + 1, std::vector<std::vector<const TrialResult*>>(g.cols.size() + 1));
   for (const TrialResult& r : results) {
-    const int i = int(std::lower_bound(g.rows.begin(), g.rows.end(), rowName(r), NaturalLess()) - g.rows.begin());
+    const int i = int(std::lower_bound(g.rows.begin(), g.rows.end(), rowName(r, by_engine), NaturalLess()) - g.rows.begin());
     const int j = int(std::lower_bound(g.cols.begin(), g.cols.end(), Column{r.support, r.case_id}) - g.cols.begin());
     for (int row : {i, g.nrow()})
       for (int col : {j, g.ncol()}) buckets[row][col].push_back(&r);

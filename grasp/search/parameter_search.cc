@@ -90,7 +90,7 @@ std::string evalName(int index) {
 
 SearchConfig defaultSearchConfig() {
   SearchConfig s;
-  s.campaign.engine = "ode";
+  s.campaign.engines = {"ode"};
   s.campaign.write_reports = false;
   s.parameters = {{"b1", 0, 2, true}, {"b2", 0, 2, true}, {"b3", 0, 2, true}};
   s.start = {json{{"b1", 0.0}, {"b2", 0.0}, {"b3", 0.0}}, json{{"b1", 0.0}, {"b2", 1.0}, {"b3", 0.0}}};
@@ -362,7 +362,7 @@ class SearchRun {
 
     std::ostringstream md;
     md << "# Parameter search '" << c_.name << "'\n\n"
-       << out_.evaluations.size() << " evaluations of " << b.trials << " trials each (engine " << c_.campaign.engine
+       << out_.evaluations.size() << " evaluations of " << b.trials << " trials each (engine " << enginesLabel(c_.campaign)
        << "; objects " << (c_.campaign.objects.empty() ? "all" : std::to_string(c_.campaign.objects.size()))
        << ", supports " << c_.campaign.supports.size() << ", seeds " << c_.campaign.seeds.size() << "). Score: successes, then lower QT, then lower QF"
        << " (docs/parameter-search.md).\n\n## Best\n\n`" << evalName(b.index) << "`: ";

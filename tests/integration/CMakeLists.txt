@@ -74,6 +74,10 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_faults.sh $<TARGET_FILE:graspsim> ${scenario})
     set_tests_properties(cli.campaign_faults.${scenario} PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED")
   endforeach()
+  # Engines side by side: one trial on every engine built, planned once alike, compared.
+  add_test(NAME cli.campaign_engines
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_engines.sh $<TARGET_FILE:graspsim> ${GRASPSIM_BUILT_ENGINES})
+  set_tests_properties(cli.campaign_engines PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED")
   add_test(NAME cli.campaign_kill_resume.ode
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short 12)
   set_tests_properties(cli.campaign_kill_resume.ode PROPERTIES TIMEOUT 300)

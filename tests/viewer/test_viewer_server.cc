@@ -319,7 +319,7 @@ TEST(ViewerServerCampaign, ServesTheSummaryImageAndDescribesTheRunningTrialFromT
   c.objects = {"block"};
   c.supports = {0};
   c.cases = {1, 2};
-  c.engine = "ode";
+  c.engines = {"ode"};
   c.write_reports = false;
   CampaignOptions co;
   co.progress = false;

@@ -110,7 +110,7 @@ struct ViewerServer::Impl {
       if (t.value("id", "") == running) {
         for (const char* k : {"object", "support", "case", "seed"})
           if (t.contains(k)) entry[k] = t[k];
-        entry["engine"] = manifest.value("engine", "");
+        entry["engine"] = t.value("engine", manifest.value("engine", ""));  // per trial with several engines
       }
     return entry;
   }

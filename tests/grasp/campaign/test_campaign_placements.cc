@@ -76,6 +76,7 @@ TrialResult resultAt(int placement, int case_id, Outcome outcome, double t) {
   TrialResult r;
   r.trial = "block_s0_c" + std::to_string(case_id) + "_p" + std::to_string(placement) + "_ode_seed1";
   r.object = "block";
+  r.engine = "ode";
   r.case_id = case_id;
   r.placement = {0.01 * placement, -0.02 * placement, 0.5 * placement, placement};
   r.outcome = outcome;
@@ -87,8 +88,8 @@ TEST(CampaignPlacements, SummariesKeepEachPlacementApart) {
   const std::vector<TrialResult> results = {resultAt(0, 1, Outcome::Success, 0.2), resultAt(0, 2, Outcome::Success, 0.4),
                                             resultAt(1, 1, Outcome::ObjectDropped, 0), resultAt(1, 2, Outcome::Success, 0.1)};
   const SummaryTables t = buildSummaryTables(results);
-  ASSERT_EQ(t.cells.size(), 2u) << "one row per (object, support, placement)";
-  EXPECT_EQ(t.cells.at({"block", 0, 1}).at(1)->outcome, Outcome::ObjectDropped);
+  ASSERT_EQ(t.cells.size(), 2u) << "one row per (object, support, placement, engine)";
+  EXPECT_EQ(t.cells.at({"block", 0, 1, "ode"}).at(1)->outcome, Outcome::ObjectDropped);
   ASSERT_EQ(t.placements.size(), 4u);
   EXPECT_EQ(t.placements.at({1, 1}).successes, 0);
   EXPECT_EQ(t.placements.at({1, 2}).successes, 1);

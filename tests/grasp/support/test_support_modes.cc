@@ -133,7 +133,7 @@ TEST(SupportModeFiles, CampaignSkipsSupportIndicesThatAreNotDistinctModesAndSays
   c.objects = {"ball"};
   c.supports = {0, 1, 2};
   c.cases = {1};
-  c.engine = "ode";
+  c.engines = {"ode"};
   const std::vector<PlannedTrial> trials = planTrials(c, kAssets);
   ASSERT_EQ(trials.size(), 1u);  // not padded, not run twice
   EXPECT_EQ(trials[0].config.support, 0);
