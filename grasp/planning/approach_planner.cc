@@ -146,11 +146,37 @@ struct Verification {
   Pose X_grasp;
   double z_top;  // [m] palm height where the descent starts
 
-  bool reject(CandidateStatus status, std::string detail) {
+  bool reject(CandidateStatus status, std::string detail, std::string phase, double palm_z) {
     a.status = status;
     a.detail = std::move(detail);
+    a.rejection.phase = std::move(phase);
+    a.rejection.palm_z = palm_z;
     return false;
   }
+
+  // Whether `robot` meets `obstacles` in the current pose; if so, records each colliding (link,
+  // obstacle) pair once, at its deepest contact point.
+  bool collides(const BodySet& robot, const BodySet& obstacles) {
+    if (!check.world.inCollision(robot, obstacles)) return false;
+    std::vector<double> depth;
+    for (const CollisionContact& c : check.world.contacts(robot, obstacles, 1)) {
+      CollisionHit hit{m.bodies[c.a.body].name, obstacleName(c.b), c.p_W};
+      auto& hits = a.rejection.hits;
+      auto same = std::find_if(hits.begin(), hits.end(),
+                               [&](const CollisionHit& h) { return h.link == hit.link && h.obstacle == hit.obstacle; });
+      if (same == hits.end() && static_cast<int>(hits.size()) < Rejection::kMaxHits) {
+        hits.push_back(hit);
+        depth.push_back(c.depth);
+      } else if (same != hits.end() && c.depth > depth[same - hits.begin()]) {
+        *same = hit;
+        depth[same - hits.begin()] = c.depth;
+      }
+    }
+    return true;
+  }
+
+  // A fixed body's name, or "bounding_volume" for any of the volume's convex pieces.
+  std::string obstacleName(const ElementId& e) const { return e.isExtra() ? "bounding_volume" : m.bodies[e.body].name; }
 
   // Closing parameters at touch, from each finger's 2D travel.
   bool closingAtTouch() {
@@ -159,7 +185,8 @@ struct Verification {
     for (int i = 0; i < nf; ++i) {
       a.closing[i] = hand.closingForTravel(s, X_grasp, a.phi, i, a.objective.touches[i].travel);
       if (!std::isfinite(a.closing[i]))
-        return reject(CandidateStatus::MissedBoundary, "finger " + std::to_string(i + 1) + " cannot close far enough to touch");
+        return reject(CandidateStatus::MissedBoundary, "finger " + std::to_string(i + 1) + " cannot close far enough to touch",
+                      "closing_range", a.z);
     }
     return true;
   }
@@ -171,8 +198,9 @@ struct Verification {
       z = std::max(z, a.z);
       hand.placeHand(s, HandModel::handDownPose(a.x, a.y, z, a.theta));
       check.world.update(s);
-      if (check.world.inCollision(check.hand, check.obstacles))
-        return reject(CandidateStatus::Collision, "hand collides during the descent at palm height " + std::to_string(z) + " m");
+      if (collides(check.hand, check.obstacles))
+        return reject(CandidateStatus::Collision, "hand collides during the descent at palm height " + std::to_string(z) + " m",
+                      "descent", z);
       if (z <= a.z) return true;
     }
   }
@@ -192,9 +220,11 @@ struct Verification {
       hand.setHandJoints(s, a.phi, c);
       hand.placeHand(s, X_grasp);
       check.world.update(s);
-      if (check.world.inCollision(check.hand_but_tips, check.obstacles) || check.world.inCollision(check.tips, check.table))
+      if (collides(check.hand_but_tips, check.obstacles) || collides(check.tips, check.table)) {
+        a.rejection.closing_step = k;
         return reject(CandidateStatus::Collision, "the hand collides while closing (step " + std::to_string(k) + " of " +
-                                                      std::to_string(config.closing_steps) + ")");
+                                                      std::to_string(config.closing_steps) + ")", "closing", a.z);
+      }
     }
     return true;
   }
@@ -212,15 +242,18 @@ struct Verification {
     ik.restarts = 8;
     setDeviceDofs(m, arm_state, arm, home);
     const IkResult top = solveIk(m, arm_state, arm, flange, HandModel::handDownPose(a.x, a.y, z_top, a.theta) * X_flange_palm.inverse(), home, ik);
-    if (!top.success) return reject(CandidateStatus::Unreachable, "arm cannot reach the descent start: " + top.failure);
+    if (!top.success)
+      return reject(CandidateStatus::Unreachable, "arm cannot reach the descent start: " + top.failure, "arm_reach", z_top);
     const IkResult bottom = solveIk(m, arm_state, arm, flange, X_grasp * X_flange_palm.inverse(), top.q, ik);
-    if (!bottom.success) return reject(CandidateStatus::Unreachable, "arm cannot reach the grasp pose: " + bottom.failure);
+    if (!bottom.success)
+      return reject(CandidateStatus::Unreachable, "arm cannot reach the grasp pose: " + bottom.failure, "arm_reach", a.z);
     setDeviceDofs(m, arm_state, arm, bottom.q);
     hand.setHandJoints(arm_state, a.phi, std::vector<double>(hand.numFingers(), 0.0));
     forwardKinematics(m, arm_state);
     check.world.update(arm_state);
-    if (check.world.inCollision(check.arm, check.obstacles))
-      return reject(CandidateStatus::Collision, "the arm collides with the table or the object's volume at the grasp pose");
+    if (collides(check.arm, check.obstacles))
+      return reject(CandidateStatus::Collision, "the arm collides with the table or the object's volume at the grasp pose",
+                    "arm", a.z);
     a.arm_q.assign(bottom.q.data(), bottom.q.data() + bottom.q.size());
     return true;
   }
@@ -237,12 +270,17 @@ void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
     check.tips.addBody(tip);
     check.hand_but_tips.removeBody(tip);
   }
-  const double tip_below_palm = a.z - a.h;  // roughly the hand's reach below the palm
   Verification v{m, hand_, config_, check, a, makeInitialState(m), HandModel::handDownPose(a.x, a.y, a.z, a.theta),
-                 volume.zmax + config_.descent_clearance + tip_below_palm};
+                 descentStartHeight(a, volume.zmax)};
   if (!v.closingAtTouch() || !v.descentIsFree() || !v.closingIsFree() || !v.armReachesFreely()) return;
   a.status = CandidateStatus::Accepted;
   a.detail.clear();
+  a.rejection = {};
+}
+
+double ApproachPlanner::descentStartHeight(const Approach& a, double zmax) const {
+  const double tip_below_palm = a.z - a.h;  // roughly the hand's reach below the palm
+  return zmax + config_.descent_clearance + tip_below_palm;
 }
 
 std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a, double zmax) const {
@@ -256,7 +294,7 @@ std::vector<std::vector<double>> ApproachPlanner::armPath(const Approach& a, dou
   setDeviceDofs(m, s, arm, q);
   const Pose X_flange_palm = s.X_WF[flange].inverse() * s.X_WF[hand_.palmFrame()];
   std::vector<std::vector<double>> path{config_.arm_home};
-  const double z_top = zmax + config_.descent_clearance + (a.z - a.h);
+  const double z_top = descentStartHeight(a, zmax);
   IkOptions ik;
   ik.seed = config_.seed;
   ik.restarts = 8;
@@ -322,6 +360,7 @@ void ApproachPlanner::verifyInScoreOrder(std::vector<Approach>& candidates, Plan
     verifyBatch(batch);
     for (Approach* a : batch) {
       ++result.verified;
+      result.verified_candidates.push_back(*a);
       if (a->status == CandidateStatus::Accepted) accepted.push_back(*a);
       else {
         (a->status == CandidateStatus::Collision ? result.rejected_collision : result.rejected_unreachable)++;
@@ -349,6 +388,8 @@ Approach ApproachPlanner::refine(Approach best, PlanResult& result) const {
         if (trial.status == CandidateStatus::MissedBoundary || trial.score >= best.score) continue;
         verify(trial, result.volume);
         ++result.verified;
+        trial.refinement = true;
+        result.verified_candidates.push_back(trial);
         if (trial.status != CandidateStatus::Accepted) {
           (trial.status == CandidateStatus::Collision ? result.rejected_collision : result.rejected_unreachable)++;
           continue;
@@ -383,7 +424,10 @@ PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera
   std::stable_sort(accepted.begin(), accepted.end(), [](const Approach& a, const Approach& b) { return a.score < b.score; });
   result.ranked = accepted;
   result.best_rejected = rejected;
-  if (result.found()) result.arm_path = armPath(result.chosen(), result.volume.zmax);
+  if (result.found()) {
+    result.arm_path = armPath(result.chosen(), result.volume.zmax);
+    result.chosen_poses = handPoses(result.chosen(), result.volume.zmax);
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

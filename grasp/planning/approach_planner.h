@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "grasp/planning/approach_objective.h"
@@ -85,6 +86,31 @@ struct PlanHeights {
 enum class CandidateStatus { Accepted, MissedBoundary, Collision, Unreachable };
 const char* candidateStatusName(CandidateStatus s);
 
+// A robot link meeting an obstacle in the pose that rejected a candidate.
+struct CollisionHit {
+  std::string link;             // robot body (hand or arm link)
+  std::string obstacle;         // a fixed body of the cell (the table) or "bounding_volume"
+  Vec3 point_W = Vec3::Zero();  // [m] a contact point of the pair, world frame
+};
+
+// Where verification rejected a candidate (docs/approach-objective.md, "Output").
+struct Rejection {
+  // "closing_range" (a finger cannot close far enough), "descent", "closing", "arm_reach" (no IK
+  // solution), "arm" (the arm at the grasp pose collides); empty: not rejected by verification
+  std::string phase;
+  double palm_z = std::numeric_limits<double>::quiet_NaN();  // [m] palm height of the rejected pose
+  int closing_step = 0;          // "closing": which of closing_steps (1-based)
+  std::vector<CollisionHit> hits;  // collisions: each colliding (link, obstacle) pair, at most kMaxHits
+  static constexpr int kMaxHits = 8;
+};
+
+// The hand as posed along the chosen approach, for inspection: each hand body's world pose.
+struct HandPose {
+  std::string label;  // "descent start", "grasp height", "closing k/N", "touch"
+  Vec3 palm_W = Vec3::Zero();  // [m] palm frame origin
+  std::vector<std::pair<std::string, Pose>> bodies;  // hand body name, body frame in the world
+};
+
 struct Approach {
   double x = 0, y = 0, theta = 0, phi = 0;
   double h = 0;              // touch height of the fingertips [m]
@@ -94,6 +120,8 @@ struct Approach {
   std::vector<double> arm_q;    // arm joint positions at grasp height
   CandidateStatus status = CandidateStatus::MissedBoundary;
   std::string detail;           // why it was rejected
+  Rejection rejection;          // where it was rejected (verified and rejected candidates)
+  bool refinement = false;      // verified by the local refinement (else by the global stage)
   double score = 0;             // f2D, or the combined objective
 };
 
@@ -102,6 +130,8 @@ struct PlanResult {
   PlanHeights heights;
   std::vector<Approach> ranked;          // accepted, best first
   std::vector<Approach> best_rejected;   // the best few rejected ones, for the report
+  std::vector<Approach> verified_candidates;  // every verified candidate, in the order verified
+  std::vector<HandPose> chosen_poses;    // the chosen approach: descent start, grasp height, closing
   int evaluated = 0, missed_boundary = 0, rejected_collision = 0, rejected_unreachable = 0, verified = 0;
   std::vector<std::vector<double>> arm_path;  // home, pre-approach (above zmax), descent..., grasp
   double seconds = 0;
@@ -125,6 +155,10 @@ class ApproachPlanner {
   // f2D on the volume's cross-section at the touch height h, and the eq. 1 score.
   Approach evaluate(double x, double y, double theta, double phi, double h, const BoundingVolume& volume) const;
   std::vector<std::vector<double>> armPath(const Approach& a, double zmax) const;
+  // The hand's poses along the chosen approach: descent start, grasp height, each closing step.
+  std::vector<HandPose> handPoses(const Approach& a, double zmax) const;
+  // [m] palm height where the descent starts: the fingertips descent_clearance above zmax.
+  double descentStartHeight(const Approach& a, double zmax) const;
   // The plan's stages: f2D on random samples; verification in score order (accepted and the first
   // rejected ones collected, counts in `result`); local refinement of the best accepted approach.
   std::vector<Approach> sampleCandidates(const PlanResult& plan) const;

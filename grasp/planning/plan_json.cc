@@ -1,5 +1,6 @@
 #include "grasp/planning/plan_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,6 +10,51 @@ using json = nlohmann::json;
 
 namespace {
 json vec2(const Vec2& v) { return json::array({v.x(), v.y()}); }
+json vec3(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// A body frame in the world as recordings' frames write it: [x, y, z, qw, qx, qy, qz].
+json pose7(const Pose& X) {
+  const Quat q(X.linear());
+  const Vec3 p = X.translation();
+  return json::array({p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()});
+}
+
+json rejectionToJson(const Rejection& r) {
+  json j{{"phase", r.phase}};
+  if (std::isfinite(r.palm_z)) j["palm_z"] = r.palm_z;
+  if (r.phase == "closing") j["closing_step"] = r.closing_step;
+  j["hits"] = json::array();
+  for (const CollisionHit& h : r.hits)
+    j["hits"].push_back({{"link", h.link}, {"obstacle", h.obstacle}, {"point", vec3(h.point_W)}});
+  return j;
+}
+
+json handPosesToJson(const std::vector<HandPose>& poses) {
+  json out = json::array();
+  for (const HandPose& p : poses) {
+    json bodies = json::object();
+    for (const auto& [name, X] : p.bodies) bodies[name] = pose7(X);
+    out.push_back({{"label", p.label}, {"palm", vec3(p.palm_W)}, {"bodies", std::move(bodies)}});
+  }
+  return out;
+}
+
+// Every verified candidate, best score first (ties in the order verified), ranked from 1.
+json candidatesToJson(const std::vector<Approach>& verified) {
+  std::vector<const Approach*> order;
+  for (const Approach& a : verified) order.push_back(&a);
+  std::stable_sort(order.begin(), order.end(), [](const Approach* a, const Approach* b) { return a->score < b->score; });
+  json out = json::array();
+  for (size_t k = 0; k < order.size(); ++k) {
+    json j = approachToJson(*order[k]);
+    // Of the fingers, what is drawn: hundreds of candidates would otherwise triple plan.json.
+    for (json& f : j["fingers"]) f = {{"open_point", f["open_point"]}, {"touch_point", f["touch_point"]}};
+    j["rank"] = static_cast<int>(k) + 1;
+    j["stage"] = order[k]->refinement ? "refinement" : "global";
+    out.push_back(std::move(j));
+  }
+  return out;
+}
 }  // namespace
 
 json contourToJson(const Contour2D& c) {
@@ -28,6 +74,7 @@ json approachToJson(const Approach& a) {
   j["score"] = a.score;
   j["status"] = candidateStatusName(a.status);
   if (!a.detail.empty()) j["detail"] = a.detail;
+  if (!a.rejection.phase.empty()) j["rejection"] = rejectionToJson(a.rejection);
   const ApproachTerms& t = a.objective.terms;
   j["f2d"] = t.f2d;
   j["terms"] = {{"orth", t.orth}, {"force", t.force}, {"torque", t.torque}, {"simultaneous", t.simultaneous},
@@ -143,6 +190,7 @@ json planToJson(const PlanResult& plan, const PlannerConfig& config) {
   j["bounding_volume"] = {{"kind", boundingVolumeKindName(plan.volume.kind)},
                           {"zmax", plan.volume.zmax},
                           {"contour", contourToJson(plan.volume.contour)},
+                          {"top", contourToJson(plan.volume.crossSection(plan.volume.zmax))},
                           {"camera", {plan.volume.camera_W.x(), plan.volume.camera_W.y(), plan.volume.camera_W.z()}}};
   const PlanHeights& h = plan.heights;
   j["heights"] = {{"source", heightSourceName(h.source)}, {"zmax", h.zmax}, {"touch_band", {h.touch_low, h.touch_high}}};
@@ -155,11 +203,15 @@ json planToJson(const PlanResult& plan, const PlannerConfig& config) {
                  {"accepted", plan.ranked.size()}};
   j["seconds"] = plan.seconds;
   j["verified_per_second"] = plan.seconds > 0 ? plan.verified / plan.seconds : 0.0;
-  if (plan.found()) j["chosen"] = approachToJson(plan.chosen());
+  if (plan.found()) {
+    j["chosen"] = approachToJson(plan.chosen());
+    j["chosen"]["poses"] = handPosesToJson(plan.chosen_poses);
+  }
   j["ranked"] = json::array();
   for (const auto& a : plan.ranked) j["ranked"].push_back(approachToJson(a));
   j["best_rejected"] = json::array();
   for (const auto& a : plan.best_rejected) j["best_rejected"].push_back(approachToJson(a));
+  j["candidates"] = candidatesToJson(plan.verified_candidates);
   j["arm_path"] = plan.arm_path;
   j["config"] = plannerConfigToJson(config);
   return j;

@@ -77,6 +77,23 @@ TEST(ApproachPlanner, BoxIsGraspedWithFingersNormalToItsFaces) {
   }
   EXPECT_EQ(a.arm_q.size(), 7u);
   EXPECT_GE(plan.arm_path.size(), 3u);
+  // For inspection: every verified candidate kept; the chosen hand posed from above the volume
+  // down to grasp height, then through each closing step, the fingertips closing inwards.
+  EXPECT_EQ(static_cast<int>(plan.verified_candidates.size()), plan.verified);
+  ASSERT_EQ(plan.chosen_poses.size(), static_cast<size_t>(config.closing_steps + 2));
+  const Vec2 centre(a.x, a.y);
+  EXPECT_GT(plan.chosen_poses.front().palm_W.z(), config.zmax + config.descent_clearance);
+  EXPECT_NEAR(plan.chosen_poses[1].palm_W.z(), a.z, 1e-9);
+  EXPECT_LT((plan.chosen_poses[1].palm_W.head<2>() - centre).norm(), 1e-9);
+  auto distal = [&](const HandPose& p, const std::string& name) {
+    for (const auto& [n, X] : p.bodies)
+      if (n == name) return Vec2(X.translation().head<2>());
+    ADD_FAILURE() << "no body " << name << " in pose " << p.label;
+    return Vec2(0, 0);
+  };
+  for (const std::string finger : {"sdh_f1_distal", "sdh_f2_distal", "sdh_thumb_distal"})
+    EXPECT_LT((distal(plan.chosen_poses.back(), finger) - centre).norm(), (distal(plan.chosen_poses[1], finger) - centre).norm())
+        << finger << " closes towards the hand centre";
   std::cout << "box: f2D " << a.objective.terms.f2d << " phi " << a.phi << " in " << plan.seconds << " s, "
             << plan.verified << " verified\n";
 }
@@ -112,11 +129,23 @@ TEST(ApproachPlanner, RejectsDescentIntoTheVolumeAndUnreachableApproaches) {
   planner.verify(descent, v);
   EXPECT_EQ(descent.status, CandidateStatus::Collision) << descent.detail;
   EXPECT_NE(descent.detail.find("descent"), std::string::npos) << descent.detail;
+  // Where: finger 1's proximal link meets the volume, within the block's footprint, at or below zmax.
+  EXPECT_EQ(descent.rejection.phase, "descent");
+  EXPECT_GE(descent.rejection.palm_z, descent.z);
+  ASSERT_FALSE(descent.rejection.hits.empty());
+  for (const CollisionHit& hit : descent.rejection.hits) {
+    EXPECT_EQ(hit.link, "sdh_f1_proximal");
+    EXPECT_EQ(hit.obstacle, "bounding_volume");
+    EXPECT_LT((hit.point_W.head<2>() - under_link).cwiseAbs().maxCoeff(), 0.006 + 0.003) << hit.point_W.transpose();
+    EXPECT_LE(hit.point_W.z(), config.zmax + 0.003);
+  }
   // The same hand with the block moved away from every finger is accepted.
   v.contour = rectangle(0.3, 0.3, 0.012, 0.012);
   Approach clear = descent;
   planner.verify(clear, v);
   EXPECT_EQ(clear.status, CandidateStatus::Accepted) << clear.detail;
+  EXPECT_TRUE(clear.rejection.phase.empty());
+  EXPECT_TRUE(clear.rejection.hits.empty());
 
   // Far beyond the arm's reach (0.9 m from the table centre, 1.35 m from the arm's base).
   BoundingVolume far_v;
@@ -130,6 +159,8 @@ TEST(ApproachPlanner, RejectsDescentIntoTheVolumeAndUnreachableApproaches) {
   far.z = planner.hand().palmHeightForTouch(config.h_touch);
   planner.verify(far, far_v);
   EXPECT_EQ(far.status, CandidateStatus::Unreachable) << far.detail;
+  EXPECT_EQ(far.rejection.phase, "arm_reach");
+  EXPECT_TRUE(far.rejection.hits.empty());
 }
 
 TEST(ApproachPlanner, SameSeedSameResultForAnyThreadCount) {
