@@ -1,6 +1,6 @@
 // The viewer on a finished campaign (the 4 block trials of viewer.test.mjs's live test, in a
 // directory named "campaign"), served by `graspsim serve`: memory stays flat while trials are
-// switched back and forth, the URL's time is honoured, the header names the campaign once, and
+// switched back and forth (with the approach inspector shown), the URL's time is honoured, the header names the campaign once, and
 // the frame-stepping keys move one recorded frame. Registered by viewer.test.mjs, after the live
 // test that writes the campaign, through describeCampaignViewer(fixture).
 import assert from 'node:assert/strict';
@@ -43,6 +43,9 @@ async function switchingKeepsMemoryFlat({ browser, url, trials }) {
   // Each trial opens at its grasp (through the URL): contacts, force arrows and pad cells drawn.
   const at = { [a]: await instantOf(url, a, 'grasp'), [b]: await instantOf(url, b, 'grasp') };
   await openAndWait(page, `${url}#trial=${a}&t=${at[a]}`, a);
+  // The approach inspector shown: each trial's volume, candidates and planned hand are drawn too.
+  await page.keyboard.press('KeyI');
+  assert.equal((await page.evaluate(() => window.graspsimViewer.inspector())).visible, true);
   const samples = {};
   const start = Date.now();
   for (let k = 1; k <= SWITCHES; ++k) {

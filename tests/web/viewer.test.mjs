@@ -12,6 +12,7 @@ import {
   waitForState, watchErrors,
 } from './harness.mjs';
 import { describeCampaignViewer } from './campaign-viewer.mjs';
+import { expectInspectorMatchesPlan, measurePlayback } from './inspector.mjs';
 import { canvasStats, hueOf, padStats } from './pixels.mjs';
 
 let graspsim, work, webRoot, trialDir, browser, campaignFile, campaignDir;
@@ -160,6 +161,23 @@ describe('viewer on a recorded trial', () => {
     assert.equal(fingers.size, 3, `pads with a pressure pattern: ${touching.map((p) => p.name).join(', ')}`);
     const forces = await page.locator('.pad-force').allInnerTexts();
     assert.ok(forces.some((f) => parseFloat(f) > 0.5), `pad forces ${forces}`);
+  });
+
+  test('the approach inspector draws what plan.json holds and steps through it by rank', async () => {
+    const plan = (await (await fetch(`${server.url}api/trials/${result.trial}`)).json()).plan;
+    await expectInspectorMatchesPlan(page, plan);
+  });
+
+  test('playback frame rate and the 3D view\'s work per frame', async () => {
+    const r = await measurePlayback(page, 3000);
+    console.log(`playback: ${r.fps.toFixed(1)} fps by requestAnimationFrame over ${r.seconds.toFixed(1)} s ` +
+      `(longest gap ${r.worstGapMs.toFixed(0)} ms); per rendered frame ${r.workMs.toFixed(2)} ms on the main thread ` +
+      `(render ${r.renderMs.toFixed(2)}, posing and heatmaps ${r.showMs.toFixed(2)}), ${r.calls} draw calls, ${r.triangles} triangles; ` +
+      `${r.blankFps.toFixed(1)} fps on an empty page`);
+    assert.ok(r.frames >= 3, `${r.frames} frames rendered while playing`);
+    // What the viewer itself does per frame must fit a 60 Hz frame; the frame rate also depends
+    // on the software rasteriser's share of this machine's cores (see web/README.md, Performance).
+    assert.ok(r.workMs < 1000 / 60, `${r.workMs} ms of main-thread work per frame`);
   });
 
   test('a screenshot; no console or page errors', async () => {

@@ -3,6 +3,7 @@
 // success, else the first), and follow the live stream when the campaign is live. Any uncaught
 // failure ends up as a visible message.
 import { api } from './api.js';
+import { ApproachInspector } from './approach-inspector.js';
 import { showSource } from './header.js';
 import { LiveStream } from './live.js';
 import { Messages } from './messages.js';
@@ -17,9 +18,16 @@ import { readHash, throttled, writeHash } from './url-state.js';
 const $ = (id) => document.getElementById(id);
 const messages = new Messages($('messages'));
 
-// The panels, wired together; returns {view, list, playback, sceneView}.
+// The panels, wired together; returns {view, list, playback, sceneView, inspector}.
 function buildPanels(onSelect) {
   const sceneView = makeSceneView();
+  const inspector = new ApproachInspector({
+    dom: { show: $('show-plan3d'), prev: $('candidate-prev'), next: $('candidate-next'), chosen: $('candidate-chosen'),
+      rank: $('candidate-rank'), info: $('candidate-info') },
+    layer: sceneView.planLayer ?? null,
+    onShow: (on) => sceneView.inspectPlan?.(on),
+    requestRender: () => sceneView.requestRender?.(),
+  });
   let view = null;
   const rememberTime = throttled(() => view.id && writeHash(view.id, playback.enabled ? playback.t : null));
   const playback = new Playback({
@@ -37,10 +45,10 @@ function buildPanels(onSelect) {
       viewEmpty: $('view3d-empty'), showContacts: $('show-contacts'), showForces: $('show-forces'),
       showPads: $('show-pads'), forceScale: $('force-scale'),
     },
-    sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages,
+    sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages, inspector,
   });
   const list = new TrialList({ table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'), onSelect });
-  return { view, list, playback, sceneView };
+  return { view, list, playback, sceneView, inspector };
 }
 
 function makeSceneView() {
@@ -56,7 +64,7 @@ function makeSceneView() {
 
 // The test and console hook (read-only, documented in web/README.md): what is loaded, where the
 // object is drawn, and what the renderer holds.
-function exposeHook({ view, playback, sceneView }) {
+function exposeHook({ view, playback, sceneView, inspector }) {
   window.graspsimViewer = {
     get state() {
       const { detail, result, ...state } = view.state;
@@ -65,6 +73,13 @@ function exposeHook({ view, playback, sceneView }) {
     objectOnScreen: () => sceneView.objectOnScreen(),
     objectIndex: () => sceneView.objectIndex ?? -1,
     currentFrame: () => view.currentFrame ?? null,
+    // The approach inspector: {selectedRank, count, visible, markers [{rank, position}], hits,
+    // ghosts, volumeEdgeVertices} as drawn in 3D.
+    inspector: () => inspector.inspect(),
+    // Where the time of showing frames goes, summed since the last reset [ms]: {frames (3D
+    // renders), renderMs (three.js render calls), poseMs (posing the 3D view), showMs (posing and
+    // the heatmaps), calls, triangles (of the last render)}.
+    renderTiming: (reset = false) => ({ ...(sceneView.timing?.(reset) ?? {}), showMs: view.takeShowMs(reset) }),
     // {geometries, textures, programs, objects, contactPool} of the 3D view (null without WebGL),
     // frames: frames held, heatmaps: tactile canvases on the page.
     stats: () => ({

@@ -42,7 +42,7 @@ export class Playback {
     this.slider.disabled = !on;
     this.playButton.disabled = !on;
     if (!on) {
-      this.pause();
+      this.stop();
       this.label.textContent = 't = –';
     }
   }
@@ -100,19 +100,31 @@ export class Playback {
     if (this.t >= this.tEnd) this.seek(0);
     this.playing = true;
     this.playButton.textContent = '❚❚';
-    let last = performance.now();
+    this.lastTick = performance.now();
     const step = (now) => {
       if (!this.playing) return;
-      const speed = Number(this.speedSelect.value) || 1;
-      this.seek(this.t + ((now - last) / 1000) * speed);
-      last = now;
+      this.advanceTo(now);
       if (this.t >= this.tEnd) this.pause();
       else requestAnimationFrame(step);
     };
     requestAnimationFrame(step);
   }
 
+  // Moves the time on by the wall time since the last tick × speed.
+  advanceTo(now) {
+    const speed = Number(this.speedSelect.value) || 1;
+    this.seek(this.t + (Math.max(0, now - this.lastTick) / 1000) * speed);
+    this.lastTick = now;
+  }
+
+  // A pause between animation frames (which a software renderer can space by hundreds of ms)
+  // still stops at the time reached then.
   pause() {
+    if (this.playing) this.advanceTo(performance.now());
+    this.stop();
+  }
+
+  stop() {
     this.playing = false;
     this.playButton.textContent = '▶';
   }

@@ -9,6 +9,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { buildBodies, disposeTree, setWorldPose } from './geometry.js';
 import { ContactLayer } from './contacts.js';
 import { PadCells } from './pad-cells.js';
+import { PlanLayer } from './plan-layer.js';
 
 export class SceneView {
   constructor(container) {
@@ -34,8 +35,10 @@ export class SceneView {
     this.root = new THREE.Group();
     this.scene.add(this.root);
     this.contacts = new ContactLayer(this.scene);
+    this.planLayer = new PlanLayer(this.scene);
     this.padCells = null;
     this.objectIndex = -1;
+    this.spent = { frames: 0, renderMs: 0, poseMs: 0 }; // see timing()
     this.retired = []; // the last scene's body groups, disposed once the next scene is drawn
 
     new ResizeObserver(() => this.resize()).observe(container);
@@ -64,9 +67,50 @@ export class SceneView {
     this.contacts.setObjectColour(scene.bodies?.[this.objectIndex]?.geoms?.[0]?.color);
     this.padCells = new PadCells(scene.pads ?? [], groups);
     this.framed = false;
+    this.fadeRobot(this.robotFaded);
     this.root.visible = false; // bodies sit at the origin until the first frame poses them
     this.requestRender();
     return unknown;
+  }
+
+  // The plan is inspected (on) or not: the robot is faded, and the camera turns to the volume,
+  // close enough to see the candidates and the planned hand above it.
+  // Hiding the plan again restores the camera as it was.
+  inspectPlan(on) {
+    this.fadeRobot(on);
+    const centre = on ? this.planLayer.centre() : null;
+    if (on && centre) {
+      this.cameraBeforePlan = { target: this.controls.target.clone(), position: this.camera.position.clone() };
+      this.aim(centre, centre.clone().add(new THREE.Vector3(0.2, -0.17, 0.24)));
+    } else if (!on && this.cameraBeforePlan) {
+      this.aim(this.cameraBeforePlan.target, this.cameraBeforePlan.position);
+      this.cameraBeforePlan = null;
+    }
+  }
+
+  aim(target, position) {
+    this.controls.target.copy(target);
+    this.camera.position.copy(position);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  // Draws the robot (SDH and LWA3 links) see-through while the plan is inspected, so the planned
+  // hand and the volume are not hidden behind the recorded one; off restores their materials.
+  fadeRobot(on) {
+    this.robotFaded = on;
+    for (const g of this.bodies) {
+      if (!/^(sdh|lwa3)_/.test(g.name)) continue;
+      g.traverse((o) => {
+        if (!o.isMesh) return;
+        const m = o.material;
+        m.userData.opaque ??= { transparent: m.transparent, opacity: m.opacity, depthWrite: m.depthWrite };
+        Object.assign(m, on ? { transparent: true, opacity: 0.08, depthWrite: false } : m.userData.opaque);
+        m.needsUpdate = true;
+      });
+      g.traverse((o) => o.isMesh && (o.castShadow = !on));
+    }
+    this.requestRender();
   }
 
   clear() {
@@ -79,6 +123,7 @@ export class SceneView {
   // bodies wait in `retired` for disposeRetired(). Bodies retired earlier and never replaced by a
   // drawn scene are disposed now.
   retireBodies() {
+    this.planLayer.setHandBodies([]); // its ghost hands share the retiring bodies' geometry
     this.disposeRetired();
     this.retired = [...this.root.children];
     this.root.clear();
@@ -104,21 +149,21 @@ export class SceneView {
   // Poses every body from a frame; the first posed frame also aims the camera at the object.
   showFrame(frame, options) {
     if (!frame) return;
+    const t0 = performance.now();
     const poses = frame.poses ?? [];
     this.bodies.forEach((g, i) => setWorldPose(g, poses[i]));
     this.root.visible = true;
     this.contacts.show(frame.contacts ?? [], this.objectIndex, options);
     this.padCells?.show(frame.tactile, options.pads);
     if (!this.framed) this.frameCamera(poses[this.objectIndex]);
+    this.spent.poseMs += performance.now() - t0;
     this.requestRender();
   }
 
   frameCamera(objectPose) {
     const target = objectPose ? new THREE.Vector3(objectPose[0], objectPose[1], objectPose[2]) : new THREE.Vector3(0, 0, 0.1);
     target.z += 0.06; // the hand above the object matters as much as the object
-    this.controls.target.copy(target);
-    this.camera.position.copy(target).add(new THREE.Vector3(0.44, -0.38, 0.26));
-    this.controls.update();
+    this.aim(target, target.clone().add(new THREE.Vector3(0.44, -0.38, 0.26)));
     this.framed = true;
   }
 
@@ -145,9 +190,22 @@ export class SceneView {
     this.pending = true;
     requestAnimationFrame(() => {
       this.pending = false;
+      const t0 = performance.now();
       this.renderer.render(this.scene, this.camera);
+      this.spent.renderMs += performance.now() - t0;
+      this.spent.frames += 1;
       if (this.root.visible) this.disposeRetired(); // the new scene holds the programs now
     });
+  }
+
+  // Main-thread time the 3D view took since the last reset: {frames (renders), renderMs
+  // (three.js render calls), poseMs (posing bodies, contacts and pad cells)} [ms], and the last
+  // render's draw calls and triangles.
+  timing(reset = false) {
+    const { calls, triangles } = this.renderer.info.render; // of the last render
+    const t = { ...this.spent, calls, triangles };
+    if (reset) this.spent = { frames: 0, renderMs: 0, poseMs: 0 };
+    return t;
   }
 }
 

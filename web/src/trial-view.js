@@ -9,9 +9,10 @@ import { renderPlan } from './plan-view.js';
 import { outcomeClass, parseTrialId, readResult, RUNNING } from './results.js';
 
 export class TrialView {
-  constructor({ dom, sceneView, playback, tactile, messages }) {
-    Object.assign(this, { dom, sceneView, playback, tactile, messages });
+  constructor({ dom, sceneView, playback, tactile, messages, inspector }) {
+    Object.assign(this, { dom, sceneView, playback, tactile, messages, inspector });
     this.frames = new FrameStore();
+    this.showMs = 0; // see takeShowMs()
     this.id = null;
     this.state = { trial: null, framesLoaded: false, sceneLoaded: false, live: false };
     for (const box of [dom.showContacts, dom.showForces, dom.showPads, dom.forceScale]) {
@@ -60,7 +61,7 @@ export class TrialView {
     const files = detail?.files ?? {};
     this.showHeader(id, result, files, live);
     renderMetrics(this.dom.metrics, result);
-    renderPlan(this.dom.planCanvas, this.dom.planCaption, detail?.plan ?? null);
+    this.showPlan(detail?.plan ?? null);
     if (detail && !detail.plan && !live) this.messages.set('plan', 'no plan.json: the planner did not run or wrote nothing');
     this.playback.setMarkers(result?.instants);
 
@@ -88,8 +89,13 @@ export class TrialView {
   async refreshPlan(token) {
     const detail = await api.trial(token.id).catch(() => null);
     if (this.token !== token || !detail) return;
-    renderPlan(this.dom.planCanvas, this.dom.planCaption, detail.plan ?? null);
+    this.showPlan(detail.plan ?? null);
     this.showHeader(token.id, readResult(detail.result), detail.files ?? {}, this.state.live);
+  }
+
+  showPlan(plan) {
+    renderPlan(this.dom.planCanvas, this.dom.planCaption, plan);
+    this.inspector.setPlan(plan);
   }
 
   showHeader(id, result, files, live) {
@@ -143,6 +149,7 @@ export class TrialView {
     }
     if (unknown.length) this.messages.set('geoms', `not drawn (unknown geometry type): ${unknown.join(', ')}`, 'warn');
     this.dom.viewEmpty.hidden = true;
+    this.inspector.setBodies(this.sceneView.bodies ?? []);
     this.tactile.setPads(scene.pads ?? []);
     this.state.sceneLoaded = true;
     this.playback.setRange(scene.frames?.t_end ?? 0);
@@ -214,7 +221,16 @@ export class TrialView {
     if (frame === this.currentFrame && !redraw) return;
     this.currentFrame = frame;
     if (!frame) return;
+    const t0 = performance.now();
     this.sceneView.showFrame(frame, this.viewOptions());
     this.tactile.show(frame);
+    this.showMs += performance.now() - t0;
+  }
+
+  // [ms] spent showing frames (posing the 3D view, drawing the heatmaps) since the last reset.
+  takeShowMs(reset) {
+    const ms = this.showMs;
+    if (reset) this.showMs = 0;
+    return ms;
   }
 }
