@@ -37,6 +37,7 @@ function buildPanels(onSelect) {
       rememberTime();
     },
     onStep: (step) => view.stepFrame(step),
+    onPlaying: (on) => sceneView.setPlaying?.(on),
   });
   view = new TrialView({
     dom: {

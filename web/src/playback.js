@@ -2,15 +2,16 @@
 // changes (slider, playing, a jump to a marker). Playing advances in real time × speed and stops
 // at the end. Markers show the result's instants (first touch, grasp, after lift); clicking one
 // jumps there. Keys: space plays or pauses; "," or ← and "." or → pause and step one recorded
-// frame back or forward (onStep(−1 | +1): the frames are the trial view's).
+// frame back or forward (onStep(−1 | +1): the frames are the trial view's). onPlaying(bool) says
+// when playing starts and stops.
 import { el } from './format.js';
 import { INSTANTS } from './results.js';
 
 const STEP_KEYS = { Comma: -1, ArrowLeft: -1, Period: 1, ArrowRight: 1 };
 
 export class Playback {
-  constructor({ play, slider, label, speed, markers, onTime, onStep }) {
-    Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime, onStep });
+  constructor({ play, slider, label, speed, markers, onTime, onStep, onPlaying }) {
+    Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime, onStep, onPlaying });
     this.t = 0;
     this.tEnd = 0;
     this.playing = false;
@@ -100,6 +101,7 @@ export class Playback {
     if (this.t >= this.tEnd) this.seek(0);
     this.playing = true;
     this.playButton.textContent = '❚❚';
+    this.onPlaying?.(true);
     this.lastTick = performance.now();
     const step = (now) => {
       if (!this.playing) return;
@@ -125,6 +127,7 @@ export class Playback {
   }
 
   stop() {
+    if (this.playing) this.onPlaying?.(false);
     this.playing = false;
     this.playButton.textContent = '▶';
   }

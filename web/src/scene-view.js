@@ -16,9 +16,14 @@ export class SceneView {
     this.container = container;
     // preserveDrawingBuffer: the canvas keeps its last image, so screenshots and pixel reads
     // (tests, "save image as") see what the user sees.
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-    this.renderer.shadowMap.enabled = true;
+    // A software rasteriser (SwiftShader, llvmpipe: no GPU) draws every pixel on the CPU:
+    // there the view has no multisampling and no shadows (each halves the frame rate) and is
+    // drawn at half resolution while playing (setPlaying).
+    this.software = isSoftwareWebGL();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, preserveDrawingBuffer: true });
+    this.fullPixelRatio = Math.min(window.devicePixelRatio || 1, 2);
+    this.renderer.setPixelRatio(this.fullPixelRatio);
+    this.renderer.shadowMap.enabled = !this.software;
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.renderer.domElement.id = 'view3d-canvas';
     container.append(this.renderer.domElement);
@@ -198,15 +203,36 @@ export class SceneView {
     });
   }
 
+  // Playback started or stopped. With a software rasteriser, frames while playing are drawn at
+  // half the resolution (a quarter of the pixels), which keeps the motion fluid; a paused view
+  // is drawn at full resolution again.
+  setPlaying(on) {
+    const ratio = this.software && on ? this.fullPixelRatio / 2 : this.fullPixelRatio;
+    if (ratio === this.renderer.getPixelRatio()) return;
+    this.renderer.setPixelRatio(ratio);
+    this.resize();
+  }
+
   // Main-thread time the 3D view took since the last reset: {frames (renders), renderMs
   // (three.js render calls), poseMs (posing bodies, contacts and pad cells)} [ms], and the last
   // render's draw calls and triangles.
   timing(reset = false) {
     const { calls, triangles } = this.renderer.info.render; // of the last render
-    const t = { ...this.spent, calls, triangles };
+    const t = { ...this.spent, calls, triangles, software: this.software, pixelRatio: this.renderer.getPixelRatio() };
     if (reset) this.spent = { frames: 0, renderMs: 0, poseMs: 0 };
     return t;
   }
+}
+
+// Whether WebGL is drawn by a CPU rasteriser: the renderer's name (WEBGL_debug_renderer_info)
+// on a probe context, released right away.
+function isSoftwareWebGL() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
 }
 
 // The grasped object's body: the one named like the trial's object, else the last rigid body
