@@ -48,7 +48,8 @@ export async function expectInspectorMatchesPlan(page, plan) {
     assert.equal((await inspector(page)).selectedRank, rank, `after ${key}`);
   }
   await expectRejectedShown(page, candidates);
-  await page.screenshot({ path: join(artifactsDir(), 'web-viewer-inspector.png'), fullPage: true });
+  await page.screenshot({ path: join(artifactsDir(), 'web-viewer-inspector.png') });
+  await page.locator('#inspector-panel').screenshot({ path: join(artifactsDir(), 'web-viewer-inspector-panel.png') });
   await page.keyboard.press('KeyI');
   const hidden = await inspector(page);
   assert.deepEqual([hidden.visible, hidden.hits.length, hidden.ghosts.length], [false, 0, 0]);
