@@ -21,9 +21,10 @@ export function candidatesOf(plan) {
 export class ApproachInspector {
   // dom: {show, prev, next, chosen, rank, info}; layer: the scene view's PlanLayer (or null
   // without WebGL); onShow(on): the plan is shown in 3D or hidden (the view fades the robot);
-  // requestRender: redraws the 3D view.
-  constructor({ dom, layer, onShow, requestRender }) {
-    Object.assign(this, { dom, layer, onShow, requestRender });
+  // onSelect(candidate or null): the candidate shown (the 2D plan marks it); requestRender:
+  // redraws the 3D view.
+  constructor({ dom, layer, onShow, onSelect, requestRender }) {
+    Object.assign(this, { dom, layer, onShow, onSelect, requestRender });
     this.candidates = [];
     this.index = -1;
     dom.show.addEventListener('change', () => this.show(dom.show.checked));
@@ -92,6 +93,7 @@ export class ApproachInspector {
     const on = this.dom.show.checked;
     this.layer?.show(on);
     this.layer?.select(on ? c : null);
+    this.onSelect?.(on ? c : null);
     this.dom.rank.textContent = c ? `rank ${c.rank} of ${this.candidates.length}` : 'no candidates';
     this.dom.info.replaceChildren(...(c ? describe(c, c === chosenOf(this.plan, this.candidates), this.plan) : []));
     this.requestRender();

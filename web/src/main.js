@@ -21,14 +21,15 @@ const messages = new Messages($('messages'));
 // The panels, wired together; returns {view, list, playback, sceneView, inspector}.
 function buildPanels(onSelect) {
   const sceneView = makeSceneView();
+  let view = null;
   const inspector = new ApproachInspector({
     dom: { show: $('show-plan3d'), prev: $('candidate-prev'), next: $('candidate-next'), chosen: $('candidate-chosen'),
       rank: $('candidate-rank'), info: $('candidate-info') },
     layer: sceneView.planLayer ?? null,
     onShow: (on) => sceneView.inspectPlan?.(on),
     requestRender: () => sceneView.requestRender?.(),
+    onSelect: (c) => view?.showSelectedInPlan(c),
   });
-  let view = null;
   const rememberTime = throttled(() => view.id && writeHash(view.id, playback.enabled ? playback.t : null));
   const playback = new Playback({
     play: $('play'), slider: $('timeline'), label: $('time-label'), speed: $('speed'), markers: $('markers'),

@@ -1,11 +1,12 @@
 // The plan in 2D, as in docs/approach-objective.md's figure: the bounding volume's contour (table
 // frame, metres), every ranked approach's hand centre (blue = low f2D), and the chosen approach:
 // each finger's closing path from its open point (circle) to its touch point (dot) with the
-// boundary's outward normal there (red), and the hand centre (+). A 5 cm scale bar.
+// boundary's outward normal there (red), and the hand centre (+). A 5 cm scale bar. The approach
+// inspector's selected candidate is ringed in red.
 const FINGER_COLOURS = ['#1f77b4', '#ff7f0e', '#2ca02c'];
 const FINGER_NAMES = ['f1', 'f2', 'thumb'];
 
-export function renderPlan(canvas, caption, plan) {
+export function renderPlan(canvas, caption, plan, selected = null) {
   const g = canvas.getContext('2d');
   g.setTransform(1, 0, 0, 1, 0, 0);
   g.clearRect(0, 0, canvas.width, canvas.height);
@@ -33,13 +34,15 @@ export function renderPlan(canvas, caption, plan) {
   drawRanked(g, ranked, toPx);
   fingers.forEach((f, i) => drawFinger(g, f, FINGER_COLOURS[i % 3], toPx));
   if (chosen) cross(g, toPx([chosen.x, chosen.y]), '#222');
+  if (Number.isFinite(selected?.x) && Number.isFinite(selected?.y)) ring(g, toPx([selected.x, selected.y]), '#c62828');
   scaleBar(g, canvas, toPx);
 
   const bv = plan.bounding_volume;
   caption.textContent = chosen
     ? `${bv.kind ?? 'volume'} to zmax ${((bv.zmax ?? NaN) * 100).toFixed(1)} cm; chosen f2D ${Number(chosen.f2d).toExponential(2)}, ` +
       `θ ${deg(chosen.theta)}°, φ ${deg(chosen.phi)}°; dots: the ${ranked.length} ranked hand centres (bluer = lower f2D); ` +
-      `${fingers.map((_, i) => FINGER_NAMES[i]).join(' / ')} = blue / orange / green, ○ open → ● touch, red: surface normal`
+      `${fingers.map((_, i) => FINGER_NAMES[i]).join(' / ')} = blue / orange / green, ○ open → ● touch, red: surface normal` +
+      (selected ? `; red ring: the inspector's candidate (rank ${selected.rank})` : '')
     : `no approach found (${JSON.stringify(plan.counts ?? {})})`;
 }
 
@@ -109,6 +112,15 @@ function cross(g, [x, y], colour) {
   g.lineTo(x + 6, y);
   g.moveTo(x, y - 6);
   g.lineTo(x, y + 6);
+  g.stroke();
+}
+
+// The approach inspector's selected candidate.
+function ring(g, [x, y], colour) {
+  g.strokeStyle = colour;
+  g.lineWidth = 2;
+  g.beginPath();
+  g.arc(x, y, 7, 0, 2 * Math.PI);
   g.stroke();
 }
 

@@ -94,8 +94,14 @@ export class TrialView {
   }
 
   showPlan(plan) {
+    this.plan = plan;
     renderPlan(this.dom.planCanvas, this.dom.planCaption, plan);
     this.inspector.setPlan(plan);
+  }
+
+  // The approach inspector's candidate (null: none) marked in the 2D plan.
+  showSelectedInPlan(candidate) {
+    renderPlan(this.dom.planCanvas, this.dom.planCaption, this.plan ?? null, candidate);
   }
 
   showHeader(id, result, files, live) {
