@@ -226,7 +226,8 @@ function line(points, material) {
 // two rings and every few vertical edges. Null without both vertex rings.
 function volumeMeshes(bv, materials) {
   const bottom = bv?.contour;
-  const top = bv?.top;
+  // A plan.json from before `top` existed: a prism's top is its contour.
+  const top = bv?.top ?? (bv?.kind === 'prism' ? bottom : null);
   const zmax = bv?.zmax;
   if (!Array.isArray(bottom) || !Array.isArray(top) || top.length !== bottom.length || bottom.length < 3 || !Number.isFinite(zmax)) return null;
   const n = bottom.length;
