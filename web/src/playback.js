@@ -2,15 +2,16 @@
 // changes (slider, playing, a jump to a marker). Playing advances in real time × speed and stops
 // at the end. Markers show the result's instants (first touch, grasp, after lift); clicking one
 // jumps there. Keys: space plays or pauses; "," or ← and "." or → pause and step one recorded
-// frame back or forward (onStep(−1 | +1): the frames are the trial view's).
+// frame back or forward (onStep(−1 | +1): the frames are the trial view's). onPlaying(bool) says
+// when playing starts and stops.
 import { el } from './format.js';
 import { INSTANTS } from './results.js';
 
 const STEP_KEYS = { Comma: -1, ArrowLeft: -1, Period: 1, ArrowRight: 1 };
 
 export class Playback {
-  constructor({ play, slider, label, speed, markers, onTime, onStep }) {
-    Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime, onStep });
+  constructor({ play, slider, label, speed, markers, onTime, onStep, onPlaying }) {
+    Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime, onStep, onPlaying });
     this.t = 0;
     this.tEnd = 0;
     this.playing = false;
@@ -42,7 +43,7 @@ export class Playback {
     this.slider.disabled = !on;
     this.playButton.disabled = !on;
     if (!on) {
-      this.pause();
+      this.stop();
       this.label.textContent = 't = –';
     }
   }
@@ -100,19 +101,33 @@ export class Playback {
     if (this.t >= this.tEnd) this.seek(0);
     this.playing = true;
     this.playButton.textContent = '❚❚';
-    let last = performance.now();
+    this.onPlaying?.(true);
+    this.lastTick = performance.now();
     const step = (now) => {
       if (!this.playing) return;
-      const speed = Number(this.speedSelect.value) || 1;
-      this.seek(this.t + ((now - last) / 1000) * speed);
-      last = now;
+      this.advanceTo(now);
       if (this.t >= this.tEnd) this.pause();
       else requestAnimationFrame(step);
     };
     requestAnimationFrame(step);
   }
 
+  // Moves the time on by the wall time since the last tick × speed.
+  advanceTo(now) {
+    const speed = Number(this.speedSelect.value) || 1;
+    this.seek(this.t + (Math.max(0, now - this.lastTick) / 1000) * speed);
+    this.lastTick = now;
+  }
+
+  // A pause between animation frames (which a software renderer can space by hundreds of ms)
+  // still stops at the time reached then.
   pause() {
+    if (this.playing) this.advanceTo(performance.now());
+    this.stop();
+  }
+
+  stop() {
+    if (this.playing) this.onPlaying?.(false);
     this.playing = false;
     this.playButton.textContent = '▶';
   }
