@@ -3,7 +3,7 @@
 // driven by playwright-core. Every missing prerequisite fails with a message saying what to
 // install: CI installs all of them (scripts/setup.sh), so a skip would hide a broken setup.
 import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -108,13 +108,24 @@ export async function startServing(graspsim, args) {
 
 export async function launchBrowser() {
   const { chromium } = loadPlaywright();
-  // A persistent context on a fresh directory is Chromium's --user-data-dir.
-  return chromium.launchPersistentContext(makeTempDir('graspsim-chromium-'), {
+  // A persistent context on a fresh directory is Chromium's --user-data-dir; closing the context
+  // removes the directory (each run left tens of MB in /tmp before).
+  const profile = makeTempDir('graspsim-chromium-');
+  const context = await chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
     headless: true,
     args: CHROMIUM_ARGS,
     viewport: { width: 1500, height: 980 },
   });
+  const close = context.close.bind(context);
+  context.close = async (...args) => {
+    try {
+      await close(...args);
+    } finally {
+      rmSync(profile, { recursive: true, force: true });
+    }
+  };
+  return context;
 }
 
 // Collects console errors and uncaught page errors of a page; the tests require none.
