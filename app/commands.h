@@ -38,6 +38,7 @@ Runner addPlanCommand(CLI::App& app);
 Runner addSupportCommand(CLI::App& app);
 Runner addTrialCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
+Runner addMergeCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
 Runner addSearchCommand(CLI::App& app);
 Runner addServeCommand(CLI::App& app);

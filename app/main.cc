@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   add(cli::addSupportCommand);
   add(cli::addTrialCommand);
   add(cli::addRunCommand);
+  add(cli::addMergeCommand);
   add(cli::addSearchCommand);
   add(cli::addServeCommand);
   add(cli::addReportCommand);

@@ -1,4 +1,5 @@
-// graspsim run [CAMPAIGN] --out DIR [--engine E] [--jobs N] [--resume] [--trial-timeout S]: the experiment campaign.
+// graspsim run [CAMPAIGN] --out DIR [--engine E] [--jobs N] [--resume] [--trial-timeout S] [--shard I/N]: the
+// experiment campaign, or one shard of it (grasp/campaign/campaign_shard.h; `graspsim merge` joins them).
 #include <iostream>
 #include <thread>
 
@@ -11,7 +12,7 @@ namespace graspsim::cli {
 
 namespace {
 struct RunOptions {
-  std::string campaign, out, engine;
+  std::string campaign, out, engine, shard;
   int jobs = 0;
   double trial_timeout = 0;  // [s] 0: the campaign's wall_timeout + 2 min
   bool resume = false, quiet = false;
@@ -36,6 +37,9 @@ Runner addRunCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", o->resume, "Continue a campaign in DIR: skip finished trials, re-run unfinished, crashed, "
                                        "timed-out and invalid ones");
+  cmd->add_option("--shard", o->shard,
+                  "Run only shard I of N (1 <= I <= N): the planned trials whose 0-based index k has k mod N = I-1; "
+                  "`graspsim merge` joins the N shard directories (docs/campaign-format.md, \"Shards\")");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   addServeOptions(cmd, o->serve, true);
   return [o]() {
@@ -46,6 +50,7 @@ Runner addRunCommand(CLI::App& app) {
     opt.resume = o->resume;
     opt.trial_timeout = o->trial_timeout;
     opt.progress = !o->quiet;
+    if (!o->shard.empty()) opt.shard = parseShard(o->shard);
     auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Campaign);
     if (session) {
       viewer::LiveChannel& live = session->live();
@@ -54,7 +59,8 @@ Runner addRunCommand(CLI::App& app) {
       opt.on_trial_end = [&live](const TrialResult& r) { live.trialFinished(r.trial, resultToJson(r).dump()); };
     }
     const CampaignSummary s = runCampaign(c, assetDir(), o->out, opt);
-    std::cout << "campaign '" << c.name << "' on " << c.engine << ": " << s.successes << " successes in " << s.finished
+    std::cout << "campaign '" << c.name << "'" << (opt.shard ? ", shard " + opt.shard->text() + "," : "") << " on "
+              << c.engine << ": " << s.successes << " successes in " << s.finished
               << " of " << s.planned << " trials\nresults: " << o->out << "/summary.md, " << o->out
               << "/results.jsonl\ngallery: " << o->out << "/index.html (open it in a browser)" << std::endl;
     if (session) session->serveUntilInterrupted("campaign");

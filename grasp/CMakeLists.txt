@@ -3,7 +3,7 @@
 # viewer/). Qhull stays PRIVATE: only grasp/quality/convex_hull.cc includes it, the public headers
 # are plain C++ and Eigen.
 find_package(Qhull REQUIRED CONFIG)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # vision/: segmentation of the camera image
+include(${PROJECT_SOURCE_DIR}/cmake/opencv_parts.cmake)  # vision/: segmentation of the camera image
 # report/ draws with render/gui's Dear ImGui toolkit; private like Qhull: report/'s public headers
 # (trial_report.h, campaign_summary.h) are plain C++.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -16,7 +16,6 @@ add_library(graspsim_grasp STATIC ${GRASPSIM_GRASP_SOURCES})
 target_link_libraries(graspsim_grasp
   PUBLIC graspsim_render graspsim_core graspsim_engines
   PRIVATE graspsim_warnings Qhull::qhull_r PkgConfig::IMGUI opencv_core opencv_imgproc)
-target_include_directories(graspsim_grasp SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # graspsim_trial_worker: one campaign trial per process (campaign/trial_worker.h). Built beside the
 # graspsim executable (bin/), where campaigns look first; other programs (tests, benchmarks) find

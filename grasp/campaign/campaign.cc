@@ -330,23 +330,28 @@ class CampaignRun {
 CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
                             const CampaignOptions& options) {
   if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
-  const std::vector<PlannedTrial> trials = planTrials(config, asset_dir);
+  const std::vector<PlannedTrial> planned = planTrials(config, asset_dir);
+  const std::vector<const PlannedTrial*> trials =
+      shardTrials(planned, options.shard.value_or(CampaignShard{}));  // every trial without a shard
   ResultStore store(out_dir);
-  json manifest = campaignManifest(config, trials);
+  json manifest = campaignManifest(config, planned);
   const std::vector<SkippedSupport> skipped = skippedSupports(config, asset_dir);
   manifest["skipped"] = skippedSupportsToJson(skipped);
+  if (options.shard) manifest["shard"] = shardToJson(*options.shard, trials);
   store.begin(manifest, options.resume);
   const std::set<std::string> done = store.finishedIds();
   std::vector<const PlannedTrial*> todo;
-  for (const auto& t : trials)
-    if (!done.count(t.id)) todo.push_back(&t);
+  for (const PlannedTrial* t : trials)
+    if (!done.count(t->id)) todo.push_back(t);
   CampaignSummary summary;
   summary.planned = static_cast<int>(trials.size());
   summary.finished = static_cast<int>(trials.size() - todo.size());
   summary.successes = store.successes();
   if (options.progress)
-    std::cerr << "campaign '" << config.name << "': " << trials.size() << " trials, " << summary.finished
-              << " already done, " << todo.size() << " to run on " << options.jobs << " worker process(es)\n";
+    std::cerr << "campaign '" << config.name << "'"
+              << (options.shard ? ", shard " + options.shard->text() + " of its " + std::to_string(planned.size()) : "")
+              << ": " << trials.size() << " trials, " << summary.finished << " already done, " << todo.size()
+              << " to run on " << options.jobs << " worker process(es)\n";
   if (options.progress)
     for (const std::string& line : describeSkipped(skipped)) std::cerr << "  skipped, not a distinct mode: " << line << "\n";
   try {

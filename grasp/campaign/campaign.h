@@ -5,12 +5,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/io/strict_json.h"
+#include "grasp/campaign/campaign_shard.h"
 #include "grasp/results/trial_result.h"
 #include "grasp/trial/trial.h"
 
@@ -54,6 +56,9 @@ struct CampaignOptions {
   // trial recorded as `timeout` (planning, settling, rendering included). 0: the trial's
   // wall_timeout plus two minutes.
   double trial_timeout = 0;
+  // Only this share of the planned trials (campaign_shard.h); the manifest records it, and --resume
+  // must name the same shard. None: every trial.
+  std::optional<CampaignShard> shard;
   // Observers (e.g. the live viewer), called on the workers' threads; they must be cheap.
   // on_trial_start: when the trial's worker starts, or, with on_frame set, at the trial's first
   // frame (its scene.xml is written by then).
@@ -63,7 +68,7 @@ struct CampaignOptions {
 };
 
 struct CampaignSummary {
-  int planned = 0, finished = 0, successes = 0;
+  int planned = 0, finished = 0, successes = 0;  // of this run's trials (its shard's, when sharded)
 };
 
 // Runs (or resumes) the campaign into out_dir, each trial in a worker process

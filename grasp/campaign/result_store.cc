@@ -46,7 +46,14 @@ void createDirectory(const fs::path& dir) {
   if (ec) throw StorageError("cannot create '" + dir.string() + "': " + ec.message());
 }
 
-// With resume, the manifest already there must be this campaign's.
+// "shard 2/3 of the campaign" or "the whole campaign", from a manifest.
+std::string shardName(const json& manifest) {
+  const json shard = manifest.value("shard", json());
+  if (!shard.is_object()) return "the whole campaign";
+  return "shard " + std::to_string(shard.value("index", 0)) + "/" + std::to_string(shard.value("count", 0)) + " of the campaign";
+}
+
+// With resume, the manifest already there must be this campaign's (and the same shard of it).
 void checkSameCampaign(const fs::path& manifest_path, const json& manifest) {
   std::ifstream in(manifest_path);
   json old;
@@ -57,6 +64,9 @@ void checkSameCampaign(const fs::path& manifest_path, const json& manifest) {
   }
   if (old.value("trials", json()) != manifest["trials"] || old.value("campaign", json()) != manifest["campaign"])
     throw InputError(SourceLoc{manifest_path.string(), 0}, "is a different campaign (trials or settings differ); cannot resume");
+  if (old.value("shard", json()) != manifest.value("shard", json()))
+    throw InputError(SourceLoc{manifest_path.string(), 0},
+                     "holds " + shardName(old) + ", this run is " + shardName(manifest) + "; cannot resume");
 }
 
 // results.jsonl holding exactly `kept`, replaced atomically.

@@ -1,4 +1,5 @@
 // writeCampaignSummary: every summary of a campaign directory, rebuilt from results.jsonl alone.
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 
@@ -14,6 +15,11 @@ namespace fs = std::filesystem;
 
 SummaryTables buildSummaryTables(std::vector<TrialResult> results) {
   SummaryTables t;
+  // In trial-id order, not finishing order: which trial is a cell's "last" when seeds repeat it,
+  // the gallery's rows and the image then do not depend on --jobs, or on shards merged
+  // (campaign_merge.h), so a merged campaign's summaries are the unsharded run's byte for byte.
+  std::stable_sort(results.begin(), results.end(),
+                   [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
   t.results = std::move(results);
   std::map<int, std::vector<const TrialResult*>> by_case;
   std::map<std::pair<int, int>, std::vector<const TrialResult*>> by_placement;

@@ -16,7 +16,7 @@
 namespace graspsim {
 
 struct SummaryTables {
-  std::vector<TrialResult> results;                  // file order (finishing order)
+  std::vector<TrialResult> results;                  // in trial-id order (whatever the file order)
   std::map<std::string, int> outcomes;               // over every trial
   std::map<int, ResultStatistics> cases;             // case id -> statistics of its trials
   // (placement index, case id) -> statistics of its trials: how outcomes vary with placement

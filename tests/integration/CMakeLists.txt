@@ -65,6 +65,15 @@ add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim>
 if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
   add_test(NAME cli.campaign_resume_and_jobs.ode
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
+  # `run --shard I/N` + `graspsim merge` == the unsharded run (docs/campaign-format.md, "Shards").
+  add_test(NAME cli.campaign_shard_merge.ode
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_shard.sh $<TARGET_FILE:graspsim> ode)
+  set_tests_properties(cli.campaign_shard_merge.ode PROPERTIES TIMEOUT 900)
+  # The same through scripts/slurm_campaign.sh on a one-node Slurm the test starts and stops itself
+  # (skipped, exit 77, where it cannot: not root, or no slurm-wlm).
+  add_test(NAME cli.slurm_campaign.ode
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign.sh $<TARGET_FILE:graspsim> ode ${CMAKE_BINARY_DIR}/slurm_test)
+  set_tests_properties(cli.slurm_campaign.ode PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
   add_test(NAME cli.search_resume.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_resume.sh $<TARGET_FILE:graspsim>)
   add_test(NAME cli.trial_damaged_mesh.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_intake.sh $<TARGET_FILE:graspsim> ode)
   # Faults a campaign survives (campaign_faults.sh), and SIGKILLs at random moments (a short run of
