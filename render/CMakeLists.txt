@@ -3,7 +3,7 @@
 # OSMesa, GL and OpenCV stay PRIVATE: the public headers outside gui/ are plain C++ and Eigen, so
 # users of rendered images need neither GL nor OpenCV headers.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+include(${PROJECT_SOURCE_DIR}/cmake/opencv_parts.cmake)  # opencv_core, opencv_imgcodecs, opencv_imgproc
 
 # Dear ImGui draws the pictures of gui/. Private: gui/'s ImGui headers (imgui_offscreen.h,
 # gui_widgets.h, plot.h) are for .cc files of libraries that link Dear ImGui privately themselves.
@@ -15,5 +15,3 @@ add_library(graspsim_render STATIC ${GRASPSIM_RENDER_SOURCES})
 target_link_libraries(graspsim_render
   PUBLIC graspsim_core
   PRIVATE graspsim_warnings PkgConfig::OSMESA PkgConfig::IMGUI opencv_core opencv_imgcodecs opencv_imgproc)
-# OpenCV's headers as system headers, so their warnings are not ours.
-target_include_directories(graspsim_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
