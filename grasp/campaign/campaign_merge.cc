@@ -74,8 +74,8 @@ std::vector<std::string> plannedIds(const json& manifest) {
 void checkSameCampaign(const ShardDir& first, const ShardDir& s) {
   for (const char* key : {"campaign", "trials", "skipped", "engine"})
     if (first.manifest.value(key, json()) != s.manifest.value(key, json()))
-      refuse(s.dir, "is a shard of a different campaign than '" + first.dir + "' (its " + key +
-                        " differ); merge the shards of one campaign only");
+      refuse(s.dir, "is a shard of a different campaign than '" + first.dir + "' (manifest.json's \"" + key +
+                        "\" differs); merge the shards of one campaign only");
   if (s.shard.count != first.shard.count)
     refuse(s.dir, "is shard " + s.shard.text() + " but '" + first.dir + "' is shard " + first.shard.text() +
                       ": the shards of one split share N");

@@ -60,7 +60,7 @@ python3 - "$work/s2copy/manifest.json" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1])); m["campaign"]["name"] = "another"; json.dump(m, open(sys.argv[1], "w"))
 PY
-refused "s2copy: is a shard of a different campaign than '.*s1' \(its campaign differ" \
+refused "s2copy: is a shard of a different campaign than '.*s1' \(manifest.json's \"campaign\" differs\)" \
   "$bin" merge "$work/m5" "$work/s1" "$work/s2copy" "$work/s3"
 refused "whole: is not a shard" "$bin" merge "$work/m6" "$work/whole"
 refused "merged: already holds a campaign" "$bin" merge "$work/merged" "$work/s1" "$work/s2" "$work/s3"
