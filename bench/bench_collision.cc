@@ -50,8 +50,8 @@ void runCollisionGroup(const Options& o, std::vector<Row>& rows) {
   prism.contour = circleContour(0.035, 24);  // a can-sized object's prism, 24 sides
   prism.zmax = 0.12;
   const auto mesh = std::make_shared<TriMesh>(prism.mesh());
-  const int convex = world.addExtraGeometry("prism_convex", MeshShape{mesh, "bench"}, Pose::Identity(), ExtraMode::Convex);
-  const int surface = world.addExtraGeometry("prism_surface", MeshShape{mesh, "bench"}, Pose::Identity(), ExtraMode::Surface);
+  const int convex = world.addExtraGeometry("prism_convex", MeshShape{mesh, "bench", nullptr, {}}, Pose::Identity(), ExtraMode::Convex);
+  const int surface = world.addExtraGeometry("prism_surface", MeshShape{mesh, "bench", nullptr, {}}, Pose::Identity(), ExtraMode::Surface);
   const BodySet hand = BodySet::ofBody(world.model().body("hand"));
   const BodySet setC = BodySet::ofExtra(convex), setS = BodySet::ofExtra(surface);
 

@@ -16,7 +16,7 @@ void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engi
   c.objects = {"block", "ball"};
   c.supports = {0};
   c.cases = {1};
-  c.engine = engine;
+  c.engines = {engine};
   c.write_reports = false;
   const int planned = static_cast<int>(c.objects.size());
   const auto base = std::filesystem::temp_directory_path() / "graspsim_bench_trials";
