@@ -10,7 +10,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # also lets the static libraries go into the Python module
+include(GNUInstallDirs)  # install layout (cmake/install.cmake)
 
 # ccache, where installed, makes rebuilds of unchanged sources (a second checkout, CI re-runs) cheap.
 find_program(GRASPSIM_CCACHE ccache)
@@ -50,8 +51,16 @@ add_subdirectory(render)
 add_subdirectory(grasp)
 add_subdirectory(viewer)
 add_subdirectory(app)
+# The Python module (docs/python.md): on top of the libraries, like app/.
+option(GRASPSIM_WITH_PYTHON "Build the graspsim Python module (pybind11) into build/python" ON)
+if(GRASPSIM_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(assets)
 add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# `cmake --install`: headers, libraries, executables, assets, graspsimConfig.cmake (docs/cmake-package.md).
+include(cmake/install.cmake)

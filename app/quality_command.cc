@@ -21,16 +21,7 @@ Runner addQualityCommand(CLI::App& app) {
   return [path]() {
     const ContactsFile file = readContactsFile(*path);
     const GraspQuality q = evaluateGrasp(file.contacts, file.com, file.options);
-    nlohmann::ordered_json out;
-    out["force_closure"] = q.force_closure;
-    out["epsilon"] = q.epsilon;
-    out["f"] = q.f;
-    out["t"] = q.t;
-    out["volume"] = q.volume;
-    out["wrenches"] = q.wrenches;
-    out["rank"] = q.rank;
-    out["note"] = q.note;
-    std::cout << out.dump() << "\n";
+    std::cout << graspQualityToJson(q).dump() << "\n";
     return 0;
   };
 }

@@ -56,15 +56,6 @@ void validateSimOptions(const SimOptions& o) {
     throw InputError(SourceLoc{"--control-period", 0}, "must be between dt and 0.1 s");
 }
 
-// PD on every joint that moves a rigid body; kinematic joints are commanded directly.
-PdController drivenJointsPd(const SceneModel& m) {
-  std::vector<int> driven;
-  for (const auto& d : m.devices)
-    for (int j : d.joints)
-      if (m.bodies[m.frames[m.joints[j].frame].body].kind == BodyKind::Rigid) driven.push_back(j);
-  return PdController(m, driven);
-}
-
 // One synchronous ramp over every --move joint, from its initial position to its target.
 struct JointRamp {
   std::vector<int> joints;
@@ -106,7 +97,7 @@ int runSim(const SimOptions& o) {
   config.dt = o.dt;
   Simulator sim(model, config, initial);
   TactileSystem tactile(m);
-  PdController pd = drivenJointsPd(m);
+  PdController pd = PdController::forRigidDeviceJoints(m);
   pd.holdCurrent(sim.state());
 
   fs::create_directories(o.out);

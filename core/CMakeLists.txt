@@ -14,7 +14,10 @@ file(GLOB GRASPSIM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cc)
 
 add_library(graspsim_core STATIC ${GRASPSIM_CORE_SOURCES})
-target_include_directories(graspsim_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Headers are included as "core/...", "grasp/...": from the source tree, or from include/graspsim/
+# of an installed package (cmake/install.cmake).
+target_include_directories(graspsim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim>)
 # urdfdom (Debian's liburdfdom-dev) parses URDF robots for the scene reader (io/urdf_import.cc).
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 target_link_libraries(graspsim_core
@@ -91,6 +94,8 @@ function(graspsim_add_engine name module debian_package)
     return()
   endif()
   _graspsim_engine_library(${name} PkgConfig::GRASPSIM_${upper} ${ARGN})
+  # The installed package's config recreates the imported target from this (cmake/install.cmake).
+  set_property(TARGET graspsim_engines PROPERTY GRASPSIM_ENGINE_PKG_${name} ${module})
 endfunction()
 
 # graspsim_add_engine_by_files(<name> <header> <library> <Debian package> [compile definitions...]):
@@ -115,6 +120,8 @@ function(graspsim_add_engine_by_files name header library debian_package)
   set_target_properties(GRASPSIM_${upper}::engine PROPERTIES IMPORTED_LOCATION ${GRASPSIM_${upper}_LIBRARY}
                         INTERFACE_INCLUDE_DIRECTORIES ${GRASPSIM_${upper}_INCLUDE_DIR})
   _graspsim_engine_library(${name} GRASPSIM_${upper}::engine ${ARGN})
+  set_property(TARGET graspsim_engines PROPERTY GRASPSIM_ENGINE_FILES_${name}
+               "${GRASPSIM_${upper}_LIBRARY}" "${GRASPSIM_${upper}_INCLUDE_DIR}")
 endfunction()
 
 add_subdirectory(physics/bullet)

@@ -7,7 +7,7 @@ if(NOT GRASPSIM_BUILT_ENGINES)
 endif()
 # Each test folder mirrors a module folder; every executable links the module it tests. Trials,
 # campaigns and the viewer need an engine, so grasp/, viewer/, integration/ and web/ need one too.
-foreach(sub core assets render grasp viewer integration results layering web fuzz)
+foreach(sub core assets render grasp viewer integration results layering web fuzz python install)
   if(NOT GRASPSIM_BUILT_ENGINES AND NOT sub MATCHES "^(core|assets|render|layering|fuzz)$")
     continue()
   endif()

@@ -49,6 +49,14 @@ PdController PdController::forDevice(const SceneModel& model, int device, PdGain
   return pd;
 }
 
+PdController PdController::forRigidDeviceJoints(const SceneModel& model) {
+  std::vector<int> driven;
+  for (const auto& d : model.devices)
+    for (int j : d.joints)
+      if (model.bodies[model.frames[model.joints[j].frame].body].kind == BodyKind::Rigid) driven.push_back(j);
+  return PdController(model, driven);
+}
+
 void PdController::setGains(int joint, PdGains gains) { gains_[joint] = gains; }
 
 void PdController::setReference(int joint, double q_ref, double qd_ref) {

@@ -31,6 +31,9 @@ class PdController {
   // All joints of a device, including coupled ones.
   // With gains = stableGains(desired) per joint for the given control period.
   static PdController forDevice(const SceneModel& model, int device, PdGains desired = {}, double control_period = 0.001);
+  // Every device joint that moves a rigid body, with the default gains (kinematic joints are
+  // commanded directly, not through PD): what `graspsim sim` and the Python Simulator hold.
+  static PdController forRigidDeviceJoints(const SceneModel& model);
 
   void setGains(int joint, PdGains gains);
   const PdGains& gains(int joint) const { return gains_[joint]; }

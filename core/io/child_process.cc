@@ -179,8 +179,12 @@ std::string helperExecutablePath(const std::string& name, const std::string& bui
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::filesystem::path beside = self.parent_path() / name;
-  const bool found = !ec && std::filesystem::is_regular_file(beside, ec);
-  return resolved.emplace(name, found ? beside.string() : built_path).first->second;
+  if (!ec && std::filesystem::is_regular_file(beside, ec)) return resolved.emplace(name, beside.string()).first->second;
+  if (const char* dir = std::getenv("GRASPSIM_BIN_DIR"); dir && *dir) {
+    const std::filesystem::path in_dir = std::filesystem::path(dir) / name;
+    if (std::filesystem::is_regular_file(in_dir, ec)) return resolved.emplace(name, in_dir.string()).first->second;
+  }
+  return resolved.emplace(name, built_path).first->second;
 }
 
 }  // namespace graspsim

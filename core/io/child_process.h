@@ -22,8 +22,9 @@ struct ChildExit {
 std::string signalName(int signal);
 
 // The path of one of graspsim's helper executables (e.g. "graspsim_mesh_import"): the one beside
-// the running executable when there is one (an installed or copied bin/), else `built_path`, where
-// the build put it. Resolved once per name.
+// the running executable when there is one (an installed or copied bin/), else the one in
+// $GRASPSIM_BIN_DIR when set (programs that are not in bin/: the Python module, projects built on
+// the installed package), else `built_path`, where the build put it. Resolved once per name.
 std::string helperExecutablePath(const std::string& name, const std::string& built_path);
 
 class ChildProcess {

@@ -64,4 +64,17 @@ json contactsToJson(const ContactsFile& file) {
   return {{"contacts", contacts}, {"com", vec3Json(file.com)}, {"rho", file.options.rho}, {"edges", file.options.edges}};
 }
 
+nlohmann::ordered_json graspQualityToJson(const GraspQuality& q) {
+  nlohmann::ordered_json out;
+  out["force_closure"] = q.force_closure;
+  out["epsilon"] = q.epsilon;
+  out["f"] = q.f;
+  out["t"] = q.t;
+  out["volume"] = q.volume;
+  out["wrenches"] = q.wrenches;
+  out["rank"] = q.rank;
+  out["note"] = q.note;
+  return out;
+}
+
 }  // namespace graspsim

@@ -22,5 +22,7 @@ struct ContactsFile {
 ContactsFile readContactsFile(const std::string& path);
 ContactsFile contactsFromJson(const nlohmann::json& j, const std::string& where);
 nlohmann::json contactsToJson(const ContactsFile& file);
+// What `graspsim quality` prints for a contact set's quality (docs/quality.md), in that order.
+nlohmann::ordered_json graspQualityToJson(const GraspQuality& quality);
 
 }  // namespace graspsim

@@ -3,7 +3,8 @@
 
 check_layering.py ROOT: exit 0 when every include respects the rules, 1 (listing each violation as
 file:line) otherwise. The rules:
-  - dependencies point one way: core <- render <- grasp <- viewer <- app;
+  - dependencies point one way: core <- render <- grasp <- viewer <- app; python/ (the Python
+    module) may use every library and nothing includes it;
   - a physics engine's headers are included only in its backend folder core/physics/<engine>/
     (and in bench/); a backend includes nothing of another backend; nothing outside a backend
     includes the backend's own headers (engines are leaves behind core/physics/physics_engine.h).
@@ -38,6 +39,9 @@ def violations(root, rel, included):
         head = included.split("/")[0]
         if head in LAYERS and LAYERS.index(head) > LAYERS.index(top):
             yield f"{top}/ may not include {head}/ (dependencies point core <- render <- grasp <- viewer <- app)"
+    # python/ (the Python module) sits on top like app/: no library, and not app/, includes it.
+    if included.startswith("python/") and top in LAYERS:
+        yield "includes the Python module: python/ sits on top of every library, like app/"
     own = backend_of(rel)
     for engine, prefixes in ENGINES.items():
         if included.startswith(prefixes) and own != engine and top != "bench":
