@@ -64,7 +64,10 @@ function(_graspsim_engine_library name link_target)
   add_library(graspsim_engine_${name} STATIC ${sources})
   target_link_libraries(graspsim_engine_${name} PRIVATE graspsim_core graspsim_warnings ${link_target})
   target_compile_definitions(graspsim_engine_${name} PRIVATE ${ARGN})
-  target_link_libraries(graspsim_engines INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,graspsim_engine_${name}>")
+  # The installed package names the engine graspsim::engine_<name> (cmake/install.cmake); export
+  # does not rename targets inside $<LINK_LIBRARY>, so the installed form is spelled out.
+  target_link_libraries(graspsim_engines INTERFACE "$<BUILD_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,graspsim_engine_${name}>>"
+                        "$<INSTALL_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,graspsim::engine_${name}>>")
   set_property(TARGET graspsim_engines APPEND PROPERTY GRASPSIM_ENGINE_NAMES ${name})
 endfunction()
 

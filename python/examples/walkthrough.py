@@ -30,13 +30,14 @@ def load_scenes(object_name):
 
 def drop_object(scene, object_name, engine):
     sim = graspsim.Simulator(scene, engine=engine)
-    start = sim.body_position(object_name)
-    sim.apply_force(object_name, [0, 0, 0.5 * scene.body(object_name)["mass"] * 9.81])  # a small push up
+    rest = sim.body_position(object_name)
+    sim.set_body_position(object_name, rest + [0, 0, 0.05])  # 5 cm up: in the air for 0.10 s
+    sim.run(0.08)
+    fallen = 0.05 - (sim.body_position(object_name)[2] - rest[2])
     sim.run(1.0)
-    end = sim.body_position(object_name)
     speed = np.linalg.norm(sim.body_velocity(object_name)[0])
-    print(f"2. after {sim.time:.2f} s on {sim.engine}: {object_name} moved {np.linalg.norm(end - start) * 1000:.1f} mm, "
-          f"speed {speed:.4f} m/s, {len(sim.contacts)} contacts")
+    print(f"2. {object_name} on {sim.engine}: fell {fallen * 1000:.1f} mm in 0.08 s (g t^2/2 = "
+          f"{9.81 * 0.08 ** 2 / 2 * 1000:.1f} mm), after {sim.time:.2f} s {speed:.4f} m/s, {len(sim.contacts)} contacts")
     return sim
 
 
@@ -60,9 +61,9 @@ def plan_and_trial(object_name, engine, out):
 
 
 def score(result):
-    grasp = {"contacts": [{"p": [0.03, 0, 0], "n": [-1, 0, 0], "mu": 0.5},
-                          {"p": [-0.015, 0.026, 0], "n": [0.5, -0.866, 0], "mu": 0.5},
-                          {"p": [-0.015, -0.026, 0], "n": [0.5, 0.866, 0], "mu": 0.5}],
+    fingers = [np.radians(a) for a in (0, 120, 240)]  # on the equator of a 3 cm sphere, pushing inwards
+    grasp = {"contacts": [{"p": [0.03 * np.cos(a), 0.03 * np.sin(a), 0.0], "n": [-np.cos(a), -np.sin(a), 0.0], "mu": 0.5}
+                          for a in fingers],
              "com": [0, 0, 0], "rho": 0.03}
     q = graspsim.grasp_quality(grasp)
     stats = graspsim.result_statistics([result])

@@ -9,6 +9,7 @@ namespace graspsim::python {
 
 void bindErrors(py::module_& m) {
   static py::handle input_error = py::exception<InputError>(m, "InputError", PyExc_ValueError).release();
+  input_error.attr("__module__") = "graspsim";  // its public name, graspsim.InputError
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

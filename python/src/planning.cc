@@ -1,6 +1,8 @@
 // plan: step 1 of the method alone (camera image -> blob -> bounding volume -> f2D search with
 // every candidate collision- and IK-checked), through the trial's own setup, perceive and plan
 // phases, so a Python plan is the plan a trial of the same object, placement and seed makes.
+#include <filesystem>
+
 #include <pybind11/stl.h>
 
 #include "grasp/planning/plan_json.h"
@@ -19,6 +21,7 @@ nlohmann::json planFor(const ObjectArgs& args, const std::string& height_source,
   else if (!height_source.empty() && height_source != "blind")
     throw InputError(SourceLoc{"height_source", 0}, "must be 'blind' or 'depth', not '" + height_source + "'");
   cfg.validate();
+  std::filesystem::create_directories(out);
   const TrialSetup setup = setupTrial(cfg, assetDir(), out);
   const Perception seen = perceivePhase(setup, homeState(setup, cfg), out);
   if (!seen.blob.found) throw InputError(SourceLoc{"plan", 0}, "no object found in the camera image: " + seen.blob.problem);

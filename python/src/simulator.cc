@@ -79,6 +79,18 @@ py::list contactList(const Simulator& sim) {
   return out;
 }
 
+// Teleports a rigid body (a perturbation or a drop); kinematic and fixed bodies are not the
+// simulation's to move.
+void setBodyPosition(PySimulator& s, const std::string& name, const Vec3& p_W, const Vec3& v_W) {
+  const int b = s.model().body(name);
+  if (s.model().bodies[b].kind != BodyKind::Rigid)
+    throw InputError(SourceLoc{"body", 0}, "'" + name + "' is not a rigid body: only rigid bodies can be moved");
+  BodyState state = s.sim().bodyStates()[b];
+  state.X_WB.translation() = p_W;
+  state.V_WB = Twist{v_W, Vec3::Zero()};
+  s.sim().setBodyState(b, state);
+}
+
 }  // namespace
 
 PySimulator::PySimulator(const Scene& scene, const SimulatorOptions& options)
@@ -131,6 +143,9 @@ void bindSimulator(py::module_& m) {
            },
            py::arg("body"), py::arg("force"), py::arg("torque") = Vec3(Vec3::Zero()),
            "A force [N] and torque [N m] (world frame, at the centre of mass) on a rigid body for the next step")
+      .def("set_body_position", &setBodyPosition, py::arg("body"), py::arg("position"),
+           py::arg("velocity") = Vec3(Vec3::Zero()),
+           "Move a rigid body's frame to `position` [m] (orientation kept) with linear `velocity` [m/s], now")
       .def_property_readonly("time", [](const PySimulator& s) { return s.sim().time(); }, "[s] simulated")
       .def_property_readonly("step_count", [](const PySimulator& s) { return s.sim().stepCount(); })
       .def_property_readonly("dt", [](const PySimulator& s) { return s.sim().dt(); }, "[s]")

@@ -23,8 +23,9 @@ def test_campaign_results_and_their_statistics(trials, tmp_path):
     assert stats["successes"] == (1 if succeeded else 0)
     assert stats["success_rate"] == pytest.approx(stats["successes"] / 2)
     if succeeded and cli["quality"]["f"] > 0:
-        # QF = sqrt(mean f^-2) over the successes: with one success, its own f.
-        assert stats["after_hold"]["qf"] == pytest.approx(cli["quality"]["f"])
+        # QF = sqrt(mean f^-2) over the successes: with one success, 1/f of its own f.
+        assert stats["after_hold"]["qf"] == pytest.approx(1 / cli["quality"]["f"])
+        assert stats["end_of_closing"]["qf"] == pytest.approx(1 / cli["quality_before_lift"]["f"])
     else:
         assert math.isnan(stats["after_hold"]["qf"]) or stats["successes"] == 1
 

@@ -38,7 +38,7 @@ def test_plan_is_the_trials_plan(trials, tmp_path):
     with open(out / "plan.json") as f:
         trial_plan = json.load(f)
     assert plan["chosen"] == trial_plan["chosen"]
-    assert plan["chosen"]["f2d"] == pytest.approx(py["f2d"])
+    assert plan["chosen"]["f2d"] == py["metrics"]["f2d"]  # the f2D the trial reports is its plan's
 
 
 def test_unknown_object_raises_input_error(tmp_path):

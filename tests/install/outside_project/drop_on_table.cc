@@ -1,6 +1,6 @@
 // Built against an installed graspsim (find_package): loads the installed robot cell with the
 // database's block, lifts the block 5 cm above the table, lets it fall on every engine and checks
-// that it lands where it started, at rest, carried by the table. Exit 0 when all holds.
+// that it falls freely, lands where it started, comes to rest and is carried by the table. Exit 0 when all holds.
 #include <cmath>
 #include <cstdio>
 
@@ -29,15 +29,21 @@ bool dropOn(const std::string& engine, const SceneModelPtr& model, double drop) 
   PhysicsConfig config;
   config.engine = engine;
   Simulator sim(model, config, initial);
+  // In the air for sqrt(2 drop / g) = 0.10 s: at 0.08 s it has fallen g t^2 / 2.
+  const double g = -model->gravity.z(), t_air = 0.08;
+  while (sim.time() < t_air - 1e-9 && sim.step()) {
+  }
+  const double fallen = X_high.translation().z() - sim.bodyStates()[block].X_WB.translation().z();
   while (sim.time() < 1.5 && sim.step()) {
   }
   const BodyState& s = sim.bodyStates()[block];
   double carried = 0;  // [N] vertical force of the table on the block
   for (const Contact& c : sim.contacts())
     if (c.body_a == block || c.body_b == block) carried += (c.body_b == block ? 1 : -1) * c.force_on_b().z();
-  const double weight = model->bodies[block].mass.mass * -model->gravity.z();
+  const double weight = model->bodies[block].mass.mass * g;
   std::printf("%s:\n", engine.c_str());
   bool ok = check(!sim.failure(), "no simulation failure", sim.failure() ? 1 : 0);
+  ok &= check(std::abs(fallen - g * t_air * t_air / 2) < 1e-3, "fell g t^2/2 in 0.08 s, error [m]", fallen - g * t_air * t_air / 2);
   ok &= check(std::abs(s.X_WB.translation().z() - X_rest.translation().z()) < 0.003, "landed at its rest height, error [m]",
               s.X_WB.translation().z() - X_rest.translation().z());
   ok &= check(s.V_WB.linear.norm() < 0.01, "at rest, speed [m/s]", s.V_WB.linear.norm());
