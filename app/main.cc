@@ -21,10 +21,7 @@ void addAllowPathOption(CLI::App* cmd, std::vector<std::string>& dirs) {
 }
 
 SceneLoadOptions sceneLoadOptions(const std::vector<std::string>& allowed) {
-  SceneLoadOptions options;
-  options.allowed_dirs.push_back(assetDir());
-  options.allowed_dirs.insert(options.allowed_dirs.end(), allowed.begin(), allowed.end());
-  return options;
+  return sceneLoadOptionsAllowing(assetDir(), allowed);
 }
 
 }  // namespace graspsim::cli

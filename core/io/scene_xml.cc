@@ -592,6 +592,13 @@ SceneSpec loadSceneSpecString(const std::string& xml, const std::string& name, c
   return spec;
 }
 
+SceneLoadOptions sceneLoadOptionsAllowing(const std::string& asset_dir, const std::vector<std::string>& extra) {
+  SceneLoadOptions options;
+  options.allowed_dirs.push_back(asset_dir);
+  options.allowed_dirs.insert(options.allowed_dirs.end(), extra.begin(), extra.end());
+  return options;
+}
+
 SceneModelPtr loadScene(const std::string& path, const SceneLoadOptions& options) {
   return compileScene(loadSceneSpecFile(path, options));
 }

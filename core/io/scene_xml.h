@@ -26,6 +26,10 @@ struct SceneLoadOptions {
   MeshImportLimits mesh;
 };
 
+// Default options that also allow `asset_dir` (an asset directory other than the bundled one, e.g.
+// $GRASPSIM_ASSETS) and each of `extra` (--allow-path): how programs load scenes named by a user.
+SceneLoadOptions sceneLoadOptionsAllowing(const std::string& asset_dir, const std::vector<std::string>& extra);
+
 // Parse only (names unresolved); the built-in materials are included.
 SceneSpec loadSceneSpecFile(const std::string& path, const SceneLoadOptions& options = {});
 // `name` is used in messages; relative paths (includes, meshes) resolve against base_dir.

@@ -14,10 +14,7 @@ const std::string& assetDir() { return assetDirStorage(); }
 void setAssetDir(const std::string& dir) { assetDirStorage() = dir; }
 
 SceneLoadOptions sceneLoadOptions(const std::vector<std::string>& allowed) {
-  SceneLoadOptions options;
-  options.allowed_dirs.push_back(assetDir());
-  options.allowed_dirs.insert(options.allowed_dirs.end(), allowed.begin(), allowed.end());
-  return options;
+  return sceneLoadOptionsAllowing(assetDir(), allowed);
 }
 
 }  // namespace graspsim::python

@@ -120,33 +120,9 @@ void PySimulator::setJointTarget(const std::string& joint, double q, double qd) 
   else throw InputError(SourceLoc{"joint", 0}, "'" + joint + "' is not a device joint: nothing drives it");
 }
 
-void bindSimulator(py::module_& m) {
-  py::class_<PySimulator> simulator(m, "Simulator",
-                          "One scene on one physics engine, stepped by the library's stepping loop (PD control, "
-                          "physics step, tactile arrays).");
-  simulator.def(py::init([](const Scene& scene, const std::string& engine, double dt, double control_period,
-                       const std::map<std::string, double>& joint_positions) {
-             return std::make_unique<PySimulator>(scene, SimulatorOptions{engine, dt, control_period, joint_positions});
-           }),
-           py::arg("scene"), py::arg("engine") = "bullet", py::arg("dt") = 0.0005, py::arg("control_period") = 0.001,
-           py::arg("joint_positions") = std::map<std::string, double>{},
-           "engine: bullet, ode or mujoco (graspsim.engines()); dt [s] physics step; control_period [s]; "
-           "joint_positions: initial q by joint name [rad | m]")
-      .def("step", &PySimulator::step, py::arg("steps") = 1, py::call_guard<py::gil_scoped_release>(),
-           "Advance `steps` physics steps; 'elapsed', or 'failed' when the simulation blew up (see failure)")
-      .def("run", &PySimulator::run, py::arg("duration"), py::call_guard<py::gil_scoped_release>(),
-           "Advance `duration` [s] of simulated time")
-      .def("set_joint_target", &PySimulator::setJointTarget, py::arg("joint"), py::arg("q"), py::arg("qd") = 0.0,
-           "Drive a joint to q [rad | m] (PD for joints with rigid links, a kinematic command for arm joints)")
-      .def("apply_force", [](PySimulator& s, const std::string& body, const Vec3& f, const Vec3& t) {
-             s.sim().addBodyWrench(s.model().body(body), f, t);
-           },
-           py::arg("body"), py::arg("force"), py::arg("torque") = Vec3(Vec3::Zero()),
-           "A force [N] and torque [N m] (world frame, at the centre of mass) on a rigid body for the next step")
-      .def("set_body_position", &setBodyPosition, py::arg("body"), py::arg("position"),
-           py::arg("velocity") = Vec3(Vec3::Zero()),
-           "Move a rigid body's frame to `position` [m] (orientation kept) with linear `velocity` [m/s], now")
-      .def_property_readonly("time", [](const PySimulator& s) { return s.sim().time(); }, "[s] simulated")
+// What the simulation is at now: time, joint coordinates, body poses and velocities, contacts.
+static void bindState(py::class_<PySimulator>& simulator) {
+  simulator.def_property_readonly("time", [](const PySimulator& s) { return s.sim().time(); }, "[s] simulated")
       .def_property_readonly("step_count", [](const PySimulator& s) { return s.sim().stepCount(); })
       .def_property_readonly("dt", [](const PySimulator& s) { return s.sim().dt(); }, "[s]")
       .def_property_readonly("engine", [](const PySimulator& s) { return s.sim().engine().name(); })
@@ -176,6 +152,35 @@ void bindSimulator(py::module_& m) {
                              "normal_force [N], friction [N] on b")
       .def_property_readonly("failure", [](const PySimulator& s) { return failureInfo(s.sim()); },
                              "None, or why the simulation stopped (kind, body, step, time, message)");
+}
+
+void bindSimulator(py::module_& m) {
+  py::class_<PySimulator> simulator(m, "Simulator",
+                          "One scene on one physics engine, stepped by the library's stepping loop (PD control, "
+                          "physics step, tactile arrays).");
+  simulator.def(py::init([](const Scene& scene, const std::string& engine, double dt, double control_period,
+                       const std::map<std::string, double>& joint_positions) {
+             return std::make_unique<PySimulator>(scene, SimulatorOptions{engine, dt, control_period, joint_positions});
+           }),
+           py::arg("scene"), py::arg("engine") = "bullet", py::arg("dt") = 0.0005, py::arg("control_period") = 0.001,
+           py::arg("joint_positions") = std::map<std::string, double>{},
+           "engine: bullet, ode or mujoco (graspsim.engines()); dt [s] physics step; control_period [s]; "
+           "joint_positions: initial q by joint name [rad | m]")
+      .def("step", &PySimulator::step, py::arg("steps") = 1, py::call_guard<py::gil_scoped_release>(),
+           "Advance `steps` physics steps; 'elapsed', or 'failed' when the simulation blew up (see failure)")
+      .def("run", &PySimulator::run, py::arg("duration"), py::call_guard<py::gil_scoped_release>(),
+           "Advance `duration` [s] of simulated time")
+      .def("set_joint_target", &PySimulator::setJointTarget, py::arg("joint"), py::arg("q"), py::arg("qd") = 0.0,
+           "Drive a joint to q [rad | m] (PD for joints with rigid links, a kinematic command for arm joints)")
+      .def("apply_force", [](PySimulator& s, const std::string& body, const Vec3& f, const Vec3& t) {
+             s.sim().addBodyWrench(s.model().body(body), f, t);
+           },
+           py::arg("body"), py::arg("force"), py::arg("torque") = Vec3(Vec3::Zero()),
+           "A force [N] and torque [N m] (world frame, at the centre of mass) on a rigid body for the next step")
+      .def("set_body_position", &setBodyPosition, py::arg("body"), py::arg("position"),
+           py::arg("velocity") = Vec3(Vec3::Zero()),
+           "Move a rigid body's frame to `position` [m] (orientation kept) with linear `velocity` [m/s], now");
+  bindState(simulator);
   bindSensors(simulator);
   m.def("engines", &availableEngines, "The physics engines built in, e.g. ['bullet', 'mujoco', 'ode']");
 }

@@ -6,7 +6,7 @@ if(NOT TARGET graspsim_python)
            COMMAND sh -c "echo 'python.module: the Python module was not built (pybind11-dev, python3-dev: see the configure warning)' >&2; exit 1")
   return()
 endif()
-set(GRASPSIM_PYTEST ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider)
+set(GRASPSIM_PYTEST ${GRASPSIM_PYTHON} -m pytest -q -p no:cacheprovider)
 function(graspsim_python_test name)
   add_test(NAME python.${name} COMMAND ${GRASPSIM_PYTEST} ${ARGN} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 300
