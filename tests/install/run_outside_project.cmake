@@ -31,3 +31,10 @@ run("build the outside project" ${CMAKE_COMMAND} --build ${WORK} -j2)
 # The installed helpers (the mesh importer) through GRASPSIM_BIN_DIR, not the build tree's.
 run("run drop_on_table" ${CMAKE_COMMAND} -E env GRASPSIM_BIN_DIR=${PREFIX}/bin ${WORK}/drop_on_table)
 message("${last_output}")
+
+# The installed Python package: imported from the prefix, it uses the installed assets and helpers.
+if(DEFINED PYTHON)
+  run("import the installed Python package" ${CMAKE_COMMAND} -E env PYTHONPATH=${PREFIX}/${PYTHON_DIR} ${PYTHON}
+      ${CMAKE_CURRENT_LIST_DIR}/check_python_package.py ${PREFIX})
+  message("${last_output}")
+endif()
