@@ -43,6 +43,7 @@ Runner addSearchCommand(CLI::App& app);
 Runner addServeCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
 Runner addImportCommand(CLI::App& app);
+Runner addReplayCommand(CLI::App& app);
 // "bullet, ode": the engines compiled in, for --help texts.
 std::string engineList();
 

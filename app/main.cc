@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   add(cli::addReportCommand);
   add(cli::addExportCommand);
   add(cli::addImportCommand);
+  add(cli::addReplayCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

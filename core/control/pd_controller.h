@@ -37,6 +37,7 @@ class PdController {
   // References for one driven joint; coupled joints follow their master's reference.
   void setReference(int joint, double q_ref, double qd_ref = 0);
   double reference(int joint) const { return q_ref_[joint]; }
+  double velocityReference(int joint) const { return qd_ref_[joint]; }
   // Holds every driven joint where the state has it now.
   void holdCurrent(const SimState& state);
   // Adds this controller's efforts for its joints into tau (njoint).

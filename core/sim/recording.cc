@@ -1,5 +1,6 @@
 #include "core/sim/recording.h"
 #include "core/sim/recording_items.h"
+#include "core/sim/recording_arrays.h"
 
 #include <cerrno>
 #include <cmath>
@@ -19,23 +20,6 @@ using json = nlohmann::json;
 namespace {
 constexpr int kContactFields = 15;  // a b geom_a geom_b p(3) n(3) depth normal_force friction(3)
 
-template <class T>
-json::binary_t pack(const T* data, size_t n) {
-  std::vector<std::uint8_t> bytes(n * sizeof(T));
-  if (n > 0) std::memcpy(bytes.data(), data, bytes.size());  // memcpy from an empty vector's null: UB
-  return json::binary_t(std::move(bytes));
-}
-
-template <class T>
-std::vector<T> unpack(const json& j, const std::string& file, const char* field) {
-  if (!j.is_binary()) throw InputError(SourceLoc{file, 0}, std::string("recording field '") + field + "' is not binary");
-  const auto& b = j.get_binary();
-  if (b.size() % sizeof(T)) throw InputError(SourceLoc{file, 0}, std::string("recording field '") + field + "' has a bad size");
-  std::vector<T> out(b.size() / sizeof(T));
-  if (!out.empty()) std::memcpy(out.data(), b.data(), b.size());
-  return out;
-}
-
 // A contact's body or geometry index as stored (a double): a whole number in int's range, or the
 // recording is corrupt (a plain cast of NaN or 1e300 to int is undefined behaviour).
 int storedIndex(double value, const std::string& file) {
@@ -53,7 +37,7 @@ int padCells(const json& pad, const std::string& file) {
 }
 
 json headerJson(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
-                const json& extra) {
+                const json& extra, const std::optional<ControlStreamHeader>& control) {
   json h;
   h["format"] = "graspsim-recording";
   h["version"] = 1;
@@ -75,16 +59,18 @@ json headerJson(const SceneModel& model, const TactileSystem* tactile, double dt
     }
   }
   h["meta"] = extra.is_object() ? extra : json::object();
+  if (control) h["control"] = controlHeaderItem(*control);
   return h;
 }
 }  // namespace
 
 RecordingWriter::RecordingWriter(const std::string& path, const SceneModel& model, const TactileSystem* tactile,
-                                 double dt, const std::string& engine, const json& extra)
+                                 double dt, const std::string& engine, const json& extra,
+                                 const std::optional<ControlStreamHeader>& control)
     : path_(path) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw StorageError("cannot create recording '" + path + "': " + std::strerror(errno));
-  writeItem(json::to_cbor(headerJson(model, tactile, dt, engine, extra)));
+  writeItem(json::to_cbor(headerJson(model, tactile, dt, engine, extra, control)));
 }
 
 RecordingWriter::~RecordingWriter() {
@@ -136,13 +122,14 @@ json recordingFrameItem(const RecordedFrame& f) {
   for (const auto& pad : f.tactile) tactile.insert(tactile.end(), pad.begin(), pad.end());
   json j;
   j["t"] = f.time;
-  j["poses"] = pack(poses.data(), poses.size());
-  j["q"] = pack(f.q.data(), f.q.size());
-  j["qd"] = pack(f.qd.data(), f.qd.size());
-  j["tau"] = pack(f.tau.data(), f.tau.size());
-  j["contacts"] = pack(contacts.data(), contacts.size());
-  j["tactile"] = pack(tactile.data(), tactile.size());
+  j["poses"] = packRecordingArray(poses.data(), poses.size());
+  j["q"] = packRecordingArray(f.q.data(), f.q.size());
+  j["qd"] = packRecordingArray(f.qd.data(), f.qd.size());
+  j["tau"] = packRecordingArray(f.tau.data(), f.tau.size());
+  j["contacts"] = packRecordingArray(contacts.data(), contacts.size());
+  j["tactile"] = packRecordingArray(tactile.data(), tactile.size());
   j["tactile_force"] = f.tactile_force;
+  if (!f.control.empty()) j["control"] = controlSamplesItem(f.control);
   return j;
 }
 
@@ -154,19 +141,19 @@ void RecordingWriter::write(const RecordedFrame& f) {
 RecordedFrame frameFromRecordingItem(const json& j, const std::vector<int>& pad_cells, const std::string& path) {
   RecordedFrame f;
   f.time = j.at("t").get<double>();
-  const auto poses = unpack<double>(j.at("poses"), path, "poses");
+  const auto poses = unpackRecordingArray<double>(j.at("poses"), path, "poses");
   for (size_t k = 0; k + 7 <= poses.size(); k += 7) {
     const Quat q(poses[k + 3], poses[k + 4], poses[k + 5], poses[k + 6]);
     f.X_WB.push_back(makePose(Vec3(poses[k], poses[k + 1], poses[k + 2]), q.toRotationMatrix()));
   }
   auto vec = [&](const char* field) {
-    const auto v = unpack<double>(j.at(field), path, field);
+    const auto v = unpackRecordingArray<double>(j.at(field), path, field);
     return VecX(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size())));
   };
   f.q = vec("q");
   f.qd = vec("qd");
   f.tau = vec("tau");
-  const auto c = unpack<double>(j.at("contacts"), path, "contacts");
+  const auto c = unpackRecordingArray<double>(j.at("contacts"), path, "contacts");
   for (size_t k = 0; k + kContactFields <= c.size(); k += kContactFields) {
     Contact ct;
     ct.body_a = storedIndex(c[k], path), ct.body_b = storedIndex(c[k + 1], path);
@@ -178,7 +165,7 @@ RecordedFrame frameFromRecordingItem(const json& j, const std::vector<int>& pad_
     ct.friction_W = Vec3(c[k + 12], c[k + 13], c[k + 14]);
     f.contacts.push_back(ct);
   }
-  const auto t = unpack<float>(j.at("tactile"), path, "tactile");
+  const auto t = unpackRecordingArray<float>(j.at("tactile"), path, "tactile");
   size_t off = 0;
   for (int cells : pad_cells) {
     if (off + cells > t.size()) break;
@@ -219,11 +206,17 @@ Recording readItems(const std::string& path) {
     if (first) {
       if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
       for (const auto& pad : j.at("tactile")) pad_cells.push_back(padCells(pad, path));
+      if (j.contains("control")) rec.control = controlHeaderFromItem(j.at("control"), path);
       rec.header = std::make_shared<json>(std::move(j));
       first = false;
       continue;
     }
     rec.frames.push_back(frameFromRecordingItem(j, pad_cells, path));
+    if (j.contains("control")) {
+      if (!rec.control) throw InputError(SourceLoc{path, 0}, "recording frame has a control block but the header declares none");
+      rec.frames.back().control = controlSamplesFromItem(j.at("control"), static_cast<int>(rec.header->at("joints").size()),
+                                                         static_cast<int>(pad_cells.size()), *rec.control, path);
+    }
   }
   if (!rec.header) throw InputError(SourceLoc{path, 0}, "recording has no header");
   return rec;

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,30 @@ namespace graspsim {
 class Simulator;
 class TactileSystem;
 
+// The controller's stream (docs/recording-format.md, "Control stream"): every control update of a
+// grasp controller since the previous frame, with what it read and what it commanded, so a
+// controller can be replayed against the recording. Flat arrays, sample-major.
+struct ControlSamples {
+  static constexpr int kUpdate = 0;  // kind: one control period of the controller
+  static constexpr int kStart = 1;   // kind: the controller started from this reading
+  static constexpr int kPadFields = 8;  // per pad: frame time [s], total force [N], centroid_W (3) [m], normal_W (3)
+  std::vector<int> kind;         // (n)
+  std::vector<double> time;      // (n) [s] of the joint reading
+  std::vector<double> q, qd;     // (n x njoint) joint reading [rad | m], [rad/s | m/s]
+  std::vector<double> tactile;   // (n x npad x kPadFields) the pads' latest frames, header order
+  std::vector<double> target;    // (n x ncommanded x 2) q target [rad], qd target [rad/s] after the sample
+  size_t size() const { return time.size(); }
+  bool empty() const { return time.empty(); }
+  void clear();
+};
+
+// The header's description of the control stream: the commanded joints and their servo gains.
+struct ControlStreamHeader {
+  double period = 0;                 // [s] control period
+  std::vector<std::string> joints;   // commanded joints, the order of ControlSamples::target
+  std::vector<double> kp, kd;        // [N m/rad], [N m s/rad] their PD gains
+};
+
 struct RecordedFrame {
   double time = 0;                 // [s]
   std::vector<Pose> X_WB;          // (nbody) body frame poses in the world
@@ -27,6 +52,7 @@ struct RecordedFrame {
   ContactList contacts;            // with forces
   std::vector<std::vector<float>> tactile;  // per pad (header order): rows*cols pressures [Pa]
   std::vector<double> tactile_force;        // per pad: total normal force [N]
+  ControlSamples control;                   // control updates since the previous frame (often none)
 };
 
 // What a recording stores of the simulation's current state (also what live viewers receive).
@@ -36,8 +62,9 @@ class RecordingWriter {
  public:
   // Creates/truncates `path` and writes the header. `extra` (a JSON object) is stored in the
   // header under "meta" (engine name, seed, trial id, ...).
+  // `control`, when given, declares the control stream that frames may carry.
   RecordingWriter(const std::string& path, const SceneModel& model, const TactileSystem* tactile, double dt,
-                  const std::string& engine, const nlohmann::json& extra);
+                  const std::string& engine, const nlohmann::json& extra, const std::optional<ControlStreamHeader>& control = std::nullopt);
   ~RecordingWriter();
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;
@@ -56,6 +83,7 @@ class RecordingWriter {
 
 struct Recording {
   std::shared_ptr<nlohmann::json> header;  // the header object
+  std::optional<ControlStreamHeader> control;  // the header's control stream, if it declares one
   std::vector<RecordedFrame> frames;
   bool truncated = false;  // the last item was incomplete (a run that died while writing)
 };

@@ -17,4 +17,12 @@ nlohmann::json recordingFrameItem(const RecordedFrame& frame);
 // errors (InputError).
 RecordedFrame frameFromRecordingItem(const nlohmann::json& item, const std::vector<int>& pad_cells, const std::string& path);
 
+// The control stream's header entry and a frame's "control" block (core/sim/control_stream.cc).
+nlohmann::json controlHeaderItem(const ControlStreamHeader& header);
+ControlStreamHeader controlHeaderFromItem(const nlohmann::json& item, const std::string& path);
+nlohmann::json controlSamplesItem(const ControlSamples& samples);
+// Checks every array's size against the header: njoint joints, npad pads, the header's commanded joints.
+ControlSamples controlSamplesFromItem(const nlohmann::json& item, int njoint, int npad, const ControlStreamHeader& header,
+                                      const std::string& path);
+
 }  // namespace graspsim

@@ -25,8 +25,9 @@ ClosingMotion::ClosingMotion(const HandModel& hand, const TactileControlParams& 
   }
 }
 
-void ClosingMotion::start(const SimState& state, const PdController& pd) {
+void ClosingMotion::start(const HandInterface& io) {
   const SceneModel& m = hand_.model();
+  const SimState& state = io.reading();
   const int n = hand_.numFingers();
   // The pads' outward normals from forward kinematics (the sensor frames), not from any reading.
   std::vector<Vec2> h(n, Vec2::Zero());
@@ -40,7 +41,7 @@ void ClosingMotion::start(const SimState& state, const PdController& pd) {
   }
   share_ = balancedShares(h);
   auto lead = [&](int joint, double share) {
-    const double kp = std::max(1e-9, pd.gains(joint).kp);
+    const double kp = std::max(1e-9, io.positionGain(joint));
     return std::min(p_.squeeze_lead, share * p_.grip_effort * m.joints[joint].limits.effort / kp);
   };
   prox_lead_.resize(n);
@@ -73,10 +74,10 @@ bool ClosingMotion::allBlocked(const SimState& state) const {
   return true;
 }
 
-void ClosingMotion::command(PdController& pd) const {
+void ClosingMotion::command(HandInterface& io) const {
   for (int i = 0; i < hand_.numFingers(); ++i) {
-    pd.setReference(proximal_[i], q_prox_ref_[i]);
-    pd.setReference(distal_[i], q_dist_ref_[i]);
+    io.commandJoint(proximal_[i], q_prox_ref_[i]);
+    io.commandJoint(distal_[i], q_dist_ref_[i]);
   }
 }
 

@@ -10,8 +10,8 @@
 
 #include <vector>
 
-#include "core/control/pd_controller.h"
 #include "core/scene/state.h"
+#include "grasp/control/hand_interface.h"
 #include "grasp/control/tactile_control_params.h"
 #include "grasp/planning/hand_model.h"
 
@@ -21,8 +21,9 @@ class ClosingMotion {
  public:
   ClosingMotion(const HandModel& hand, const TactileControlParams& params);
 
-  // The references from the current joints, the shares from the pads' current normals.
-  void start(const SimState& state, const PdController& pd);
+  // The references from the current joints, the shares from the pads' current normals, the squeeze
+  // leads from the joints' position gains.
+  void start(const HandInterface& hand);
   // One control period of closing for finger i's proximal (and, with `distal`, distal) joint.
   void advance(const SimState& state, double dt, int finger, bool distal);
   // Every finger joint has stopped with its reference at its squeeze lead: everything the hand can
@@ -33,8 +34,8 @@ class ClosingMotion {
   double distalReference(int finger) const { return q_dist_ref_[finger]; }
   void setDistalReference(int finger, double q) { q_dist_ref_[finger] = q; }
   const std::vector<double>& shares() const { return share_; }
-  // Writes every finger joint's reference into the PD controller.
-  void command(PdController& pd) const;
+  // Commands every finger joint's reference to the hand.
+  void command(HandInterface& hand) const;
 
  private:
   bool blocked(const SimState& state, int joint, double lead, double ref) const;

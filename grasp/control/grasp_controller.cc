@@ -16,12 +16,6 @@ const char* graspPhaseName(GraspPhase p) {
   return "?";
 }
 
-const TactileFrame* TactileSystemReadings::frame(int sensor) const {
-  if (sensor < 0 || sensor >= static_cast<int>(model_.sensors.size())) return nullptr;
-  const TactileArray* array = tactile_.find(model_.sensors[sensor].name);
-  return array ? &array->frame() : nullptr;
-}
-
 namespace {
 
 // Case 1: keep closing after the touch. Joint states only; it is done when every finger joint has
@@ -31,22 +25,23 @@ class ClosingController : public GraspController {
   ClosingController(const HandModel& hand, const TactileControlParams& params)
       : hand_(hand), p_(params), motion_(hand, params) {}
 
-  void start(const SimState& state, const PdController& pd) override {
-    motion_.start(state, pd);
+  void start(const HandInterface& hand) override {
+    motion_.start(hand);
     phase_ = GraspPhase::Closing;
     elapsed_ = blocked_for_ = 0;
   }
 
   // Once finished, the references stay where they are (the PD keeps squeezing through the lift
   // and hold), as for the tactile controller.
-  void update(const SimState& state, double dt, PdController& pd) override {
+  void update(HandInterface& hand, double dt) override {
     if (finished()) return;
+    const SimState& state = hand.reading();
     elapsed_ += dt;
     for (int i = 0; i < hand_.numFingers(); ++i) motion_.advance(state, dt, i, true);
     blocked_for_ = motion_.allBlocked(state) ? blocked_for_ + dt : 0.0;
     if (blocked_for_ >= p_.stopped_time) phase_ = GraspPhase::Done;
     else if (elapsed_ > p_.timeout) phase_ = GraspPhase::TimedOut;
-    motion_.command(pd);
+    motion_.command(hand);
   }
 
   GraspPhase phase() const override { return phase_; }
@@ -61,7 +56,7 @@ class ClosingController : public GraspController {
 
 }  // namespace
 
-std::unique_ptr<GraspController> makeGraspController(const HandModel& hand, const TactileReadings& tactile,
+std::unique_ptr<GraspController> makeGraspController(const HandModel& hand, const TactileInterface& tactile,
                                                      const TactileControlParams& params) {
   params.validate();
   if (!params.usesTactile()) return std::make_unique<ClosingController>(hand, params);

@@ -6,9 +6,9 @@
 
 #include <memory>
 
-#include "core/control/pd_controller.h"
-#include "core/sensors/tactile_array.h"
+#include "grasp/control/hand_interface.h"
 #include "grasp/control/tactile_control_params.h"
+#include "grasp/control/tactile_interface.h"
 #include "grasp/planning/hand_model.h"
 
 namespace graspsim {
@@ -19,35 +19,17 @@ const char* graspPhaseName(GraspPhase p);
 class GraspController {
  public:
   virtual ~GraspController() = default;
-  // Start closing from the current state (phi and the approach's pre-shape as they are).
-  virtual void start(const SimState& state, const PdController& pd) = 0;
-  // One control period: sets the finger joints' PD references. dt: the control period [s].
-  virtual void update(const SimState& state, double dt, PdController& pd) = 0;
+  // Start closing from the hand's current reading (phi and the approach's pre-shape as they are).
+  virtual void start(const HandInterface& hand) = 0;
+  // One control period: reads the hand (and, with eq. 5, the pads) and commands the finger
+  // joints' targets. dt: the control period [s].
+  virtual void update(HandInterface& hand, double dt) = 0;
   virtual GraspPhase phase() const = 0;
   bool finished() const { return phase() == GraspPhase::Done || phase() == GraspPhase::TimedOut; }
 };
 
-// What a controller may read of the tactile arrays: the current frame of a pad, by the model's
-// sensor index (null when the scene has no such array).
-class TactileReadings {
- public:
-  virtual ~TactileReadings() = default;
-  virtual const TactileFrame* frame(int sensor) const = 0;
-};
-
-// The readings of a TactileSystem (the trial's arrays).
-class TactileSystemReadings : public TactileReadings {
- public:
-  TactileSystemReadings(const SceneModel& model, const TactileSystem& tactile) : model_(model), tactile_(tactile) {}
-  const TactileFrame* frame(int sensor) const override;
-
- private:
-  const SceneModel& model_;
-  const TactileSystem& tactile_;
-};
-
 // The controller for `params` (validated): case 1 (no weights) never receives `tactile`.
-std::unique_ptr<GraspController> makeGraspController(const HandModel& hand, const TactileReadings& tactile,
+std::unique_ptr<GraspController> makeGraspController(const HandModel& hand, const TactileInterface& tactile,
                                                      const TactileControlParams& params);
 
 }  // namespace graspsim

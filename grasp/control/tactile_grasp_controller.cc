@@ -5,7 +5,7 @@
 
 namespace graspsim {
 
-TactileGraspController::TactileGraspController(const HandModel& hand, const TactileReadings& tactile,
+TactileGraspController::TactileGraspController(const HandModel& hand, const TactileInterface& tactile,
                                                TactileControlParams params)
     : hand_(hand), tactile_(tactile), p_(params), motion_(hand, params) {
   p_.validate();
@@ -15,22 +15,23 @@ TactileGraspController::TactileGraspController(const HandModel& hand, const Tact
   }
 }
 
-void TactileGraspController::start(const SimState& state, const PdController& pd) {
-  motion_.start(state, pd);
+void TactileGraspController::start(const HandInterface& hand) {
+  motion_.start(hand);
   phase_ = GraspPhase::Closing;
   touched_.assign(hand_.numFingers(), false);
   elapsed_ = stopped_for_ = 0;
   estimate_ = Estimate{};
 }
 
-void TactileGraspController::update(const SimState& state, double dt, PdController& pd) {
+void TactileGraspController::update(HandInterface& hand, double dt) {
   if (finished()) return;
+  const SimState& state = hand.reading();
   elapsed_ += dt;
   readTactile(state);
   if (phase_ == GraspPhase::Controlling) updateControlling(state, dt);
   else updateClosing(state, dt);
   if (!finished() && elapsed_ > p_.timeout) phase_ = GraspPhase::TimedOut;
-  motion_.command(pd);
+  motion_.command(hand);
 }
 
 void TactileGraspController::updateClosing(const SimState& state, double dt) {

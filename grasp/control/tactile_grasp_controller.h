@@ -18,10 +18,10 @@ namespace graspsim {
 
 class TactileGraspController : public GraspController {
  public:
-  TactileGraspController(const HandModel& hand, const TactileReadings& tactile, TactileControlParams params);
+  TactileGraspController(const HandModel& hand, const TactileInterface& tactile, TactileControlParams params);
 
-  void start(const SimState& state, const PdController& pd) override;
-  void update(const SimState& state, double dt, PdController& pd) override;
+  void start(const HandInterface& hand) override;
+  void update(HandInterface& hand, double dt) override;
   GraspPhase phase() const override { return phase_; }
 
   // What the controller saw in its last update (for recordings and reports).
@@ -47,7 +47,7 @@ class TactileGraspController : public GraspController {
   double fingerTilt(const SimState& state, int finger) const;
 
   const HandModel& hand_;
-  const TactileReadings& tactile_;
+  const TactileInterface& tactile_;
   TactileControlParams p_;
   ClosingMotion motion_;
   GraspPhase phase_ = GraspPhase::Closing;

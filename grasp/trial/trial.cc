@@ -102,8 +102,7 @@ TrialStop runDynamicPhases(TrialSimulation& ts, const TrialSetup& setup, const T
   };
   if (!approachPhase(ts, setup, cfg, place.path)) return stopped(times.approach);
   times.approach = clock.lap();
-  const TactileSystemReadings tactile(ts.sim().model(), ts.tactile());
-  const std::unique_ptr<GraspController> grasp = makeGraspController(setup.hand, tactile, cfg.control);
+  const std::unique_ptr<GraspController> grasp = makeGraspController(setup.hand, ts.tactile(), cfg.control);
   GraspController& controller = *grasp;
   if (!closePhase(ts, controller, cfg)) return stopped(times.close);
   times.close = clock.lap();
@@ -165,6 +164,7 @@ TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, co
 
   TrialSimulation ts(setup, cfg, place.start, r.trial, out_dir, wall_start);
   const TrialStop stop = runDynamicPhases(ts, setup, cfg, place, clock, r);
+  ts.finishRecording();
   r.instants.first_touch = ts.firstTouch();
   return writer.finish(r, stop);
 }

@@ -164,9 +164,13 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
       sim_(setup.scene.model, cfg.physics, start),
       tactile_(*setup.scene.model),
       pd_(PdController::forDevice(*setup.scene.model, setup.hand.device(), PdGains{}, cfg.control_period)),
-      recording_((fs::path(out_dir) / "recording.gsrec").string(), *setup.scene.model, &tactile_, sim_.dt(), cfg.engine,
-                 recordingMeta(setup.scene, cfg, trial_id, out_dir)),
       loop_(sim_, pd_, &tactile_, LoopTiming{cfg.control_period, cfg.record_rate}, [this] { record(); }),
+      hand_(sim_, pd_),
+      arm_(sim_, setup.arm, setup.scene.model->frame(cfg.planner.arm_flange)),
+      tactile_io_(*setup.scene.model, tactile_),
+      commanded_(setup.scene.model->devices[setup.hand.device()].dofs),
+      recording_((fs::path(out_dir) / "recording.gsrec").string(), *setup.scene.model, &tactile_, sim_.dt(), cfg.engine,
+                 recordingMeta(setup.scene, cfg, trial_id, out_dir), controlStreamHeader()),
       wall_start_(wall_start) {
   pd_.holdCurrent(sim_.state());
   record();
@@ -176,10 +180,53 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
   });
 }
 
+ControlStreamHeader TrialSimulation::controlStreamHeader() const {
+  ControlStreamHeader h;
+  h.period = loop_.controlPeriod();
+  for (int j : commanded_) {
+    h.joints.push_back(sim_.model().joints[j].name);
+    h.kp.push_back(pd_.gains(j).kp);
+    h.kd.push_back(pd_.gains(j).kd);
+  }
+  return h;
+}
+
 void TrialSimulation::record() {
-  const RecordedFrame frame = captureFrame(sim_, &tactile_);
+  RecordedFrame frame = captureFrame(sim_, &tactile_);
+  frame.control = control_log_;
+  control_log_.clear();  // keeps its capacity: logging a control period allocates nothing
   recording_.write(frame);
+  frame.control.clear();  // live viewers get the frame without the controller's stream
   if (cfg_.on_frame) cfg_.on_frame(trial_id_, frame);
+}
+
+void TrialSimulation::finishRecording() {
+  if (!control_log_.empty()) record();
+}
+
+void TrialSimulation::logControl(int kind) {
+  ControlSamples& c = control_log_;
+  const SimState& s = hand_.reading();
+  c.kind.push_back(kind);
+  c.time.push_back(s.time);
+  c.q.insert(c.q.end(), s.q.data(), s.q.data() + s.q.size());
+  c.qd.insert(c.qd.end(), s.qd.data(), s.qd.data() + s.qd.size());
+  for (const TactileArray& a : tactile_.arrays()) {
+    const TactileFrame& f = a.frame();
+    c.tactile.insert(c.tactile.end(), {f.time, f.total_force, f.centroid_W.x(), f.centroid_W.y(), f.centroid_W.z(),
+                                       f.normal_W.x(), f.normal_W.y(), f.normal_W.z()});
+  }
+  for (int j : commanded_) c.target.insert(c.target.end(), {pd_.reference(j), pd_.velocityReference(j)});
+}
+
+void TrialSimulation::startController(GraspController& controller) {
+  controller.start(hand_);
+  logControl(ControlSamples::kStart);
+}
+
+void TrialSimulation::updateController(GraspController& controller) {
+  controller.update(hand_, loop_.controlPeriod());
+  logControl(ControlSamples::kUpdate);
 }
 
 bool TrialSimulation::run(double duration, const SteppingLoop::Control& control, const SteppingLoop::Check& done) {
@@ -199,11 +246,6 @@ bool TrialSimulation::handTouchesObject() const {
   return false;
 }
 
-void TrialSimulation::commandArm(const VecX& q, const VecX& qd) {
-  const Device& arm = sim_.model().devices[setup_.arm];
-  for (size_t k = 0; k < arm.dofs.size(); ++k) sim_.commandKinematicJoint(arm.dofs[k], q[k], qd[k]);
-}
-
 // ---------------------------------------------------------------------------------------------
 // The dynamic phases
 
@@ -219,30 +261,29 @@ bool approachPhase(TrialSimulation& ts, const TrialSetup& setup, const TrialConf
   VecX q, qd;
   return ts.run(approach.duration() + kApproachSettleTime, [&](double t) {
     approach.sample(t, q, qd);
-    ts.commandArm(q, qd);
+    ts.arm().moveJoints(q, qd);
   });
 }
 
 bool closePhase(TrialSimulation& ts, GraspController& controller, const TrialConfig& cfg) {
-  controller.start(ts.sim().state(), ts.pd());
-  const double dtc = ts.controlPeriod();
-  return ts.run(cfg.control.timeout + kCloseTimeMargin, [&](double) { controller.update(ts.sim().state(), dtc, ts.pd()); },
+  ts.startController(controller);
+  return ts.run(cfg.control.timeout + kCloseTimeMargin, [&](double) { ts.updateController(controller); },
                 [&] { return controller.finished(); });
 }
 
 LiftPath planLift(const TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg) {
   const SceneModel& m = ts.sim().model();
   const int flange = m.frame(cfg.planner.arm_flange);
-  const Pose X_flange0 = ts.sim().state().X_WF[flange];
+  const Pose X_flange0 = ts.arm().flangePose();
   LiftPath lift;
-  lift.waypoints.push_back(deviceDofs(m, ts.sim().state(), setup.arm));
+  lift.waypoints.push_back(ts.arm().jointPositions());
   const int pieces = std::max(1, static_cast<int>(std::ceil(cfg.lift_height / kLiftWaypointSpacing)));
   IkOptions ik;
   ik.seed = cfg.seed;
   for (int k = 1; k <= pieces; ++k) {
     Pose target = X_flange0;
     target.translation().z() += cfg.lift_height * k / pieces;
-    const IkResult res = solveIk(m, ts.sim().state(), setup.arm, flange, target, lift.waypoints.back(), ik);
+    const IkResult res = solveIk(m, ts.arm().reading(), setup.arm, flange, target, lift.waypoints.back(), ik);
     if (!res.success) break;
     lift.waypoints.push_back(res.q);
   }
@@ -266,20 +307,18 @@ std::optional<TrialStop> liftUnreachableStop(const LiftPath& lift) {
 
 bool liftPhase(TrialSimulation& ts, GraspController& controller, const LiftPath& lift) {
   const auto& w = lift.waypoints;
-  const double dtc = ts.controlPeriod();
   return ts.run(lift.piece_time * (w.size() - 1), [&](double t) {
     const double s = std::min(t / lift.piece_time, double(w.size() - 1) - 1e-9);
     const size_t i = static_cast<size_t>(s);
     const double frac = s - i;
-    ts.commandArm((1 - frac) * w[i] + frac * w[i + 1], (w[i + 1] - w[i]) / lift.piece_time);
-    controller.update(ts.sim().state(), dtc, ts.pd());
+    ts.arm().moveJoints((1 - frac) * w[i] + frac * w[i + 1], (w[i + 1] - w[i]) / lift.piece_time);
+    ts.updateController(controller);
   });
 }
 
 bool holdPhase(TrialSimulation& ts, GraspController& controller, const LiftPath& lift, const TrialConfig& cfg) {
-  ts.commandArm(lift.waypoints.back(), VecX::Zero(lift.waypoints.back().size()));
-  const double dtc = ts.controlPeriod();
-  return ts.run(cfg.hold_time, [&](double) { controller.update(ts.sim().state(), dtc, ts.pd()); });
+  ts.arm().moveJoints(lift.waypoints.back(), VecX::Zero(lift.waypoints.back().size()));
+  return ts.run(cfg.hold_time, [&](double) { ts.updateController(controller); });
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -10,6 +10,7 @@
 #include "core/collision/collision_world.h"
 #include "core/sim/stepping_loop.h"
 #include "grasp/control/grasp_controller.h"
+#include "grasp/control/sim_robot.h"
 #include "grasp/planning/approach_planner.h"
 #include "grasp/planning/hand_model.h"
 #include "grasp/results/trial_result.h"
@@ -63,8 +64,10 @@ struct Placement {
 };
 Placement placePhase(const TrialSetup& setup, const TrialConfig& cfg, const PlanResult& plan, const SimState& home);
 
-// The dynamic part of a trial: simulator, tactile arrays, PD control of the hand, the recording
-// (recording.gsrec, and cfg.on_frame) and the events seen while stepping.
+// The dynamic part of a trial: simulator, tactile arrays, PD control of the hand, the robot
+// interfaces over them (the phases command the arm and run the grasp controller through these
+// only), the recording (recording.gsrec with the controller's stream, and cfg.on_frame) and the
+// events seen while stepping.
 class TrialSimulation {
  public:
   // wall_start [s, steady clock]: when the trial began; cfg.wall_timeout counts from it.
@@ -78,16 +81,24 @@ class TrialSimulation {
 
   Simulator& sim() { return sim_; }
   const Simulator& sim() const { return sim_; }
-  TactileSystem& tactile() { return tactile_; }
-  PdController& pd() { return pd_; }
+  HandInterface& hand() { return hand_; }
+  ArmInterface& arm() { return arm_; }
+  const ArmInterface& arm() const { return arm_; }
+  const TactileInterface& tactile() const { return tactile_io_; }
   double controlPeriod() const { return loop_.controlPeriod(); }  // [s] as rounded to steps
   double firstTouch() const { return first_touch_; }             // [s], -1 before any touch
   bool handTouchesObject() const;
-  // The arm's kinematic joints to q with velocity qd.
-  void commandArm(const VecX& q, const VecX& qd);
+  // The grasp controller started, or run for one control period, on the hand and pads; both go
+  // into the recording's control stream (what it read, what it commanded).
+  void startController(GraspController& controller);
+  void updateController(GraspController& controller);
+  // Writes a last frame when control samples are waiting for one (call when the run is over).
+  void finishRecording();
 
  private:
   void record();
+  void logControl(int kind);
+  ControlStreamHeader controlStreamHeader() const;
 
   const TrialSetup& setup_;
   const TrialConfig& cfg_;
@@ -95,8 +106,13 @@ class TrialSimulation {
   Simulator sim_;
   TactileSystem tactile_;
   PdController pd_;
-  RecordingWriter recording_;
   SteppingLoop loop_;
+  SimHand hand_;
+  SimArm arm_;
+  SimTactile tactile_io_;
+  std::vector<int> commanded_;  // the hand's actuated joints (the control stream's targets)
+  ControlSamples control_log_;  // control samples not yet in a recorded frame
+  RecordingWriter recording_;
   double wall_start_;           // [s] steady clock when the trial began
   double first_touch_ = -1;     // [s]
   LoopEnd last_end_ = LoopEnd::Elapsed;

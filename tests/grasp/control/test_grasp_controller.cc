@@ -12,15 +12,16 @@
 #include "core/io/scene_xml.h"
 #include "core/sim/stepping_loop.h"
 #include "grasp/control/grasp_controller.h"
+#include "grasp/control/sim_robot.h"
 #include "grasp/trial/trial_config.h"
 
 namespace graspsim {
 namespace {
 
 // Passes the real readings on and counts the calls.
-class CountingReadings : public TactileReadings {
+class CountingReadings : public TactileInterface {
  public:
-  explicit CountingReadings(const TactileReadings& real) : real_(real) {}
+  explicit CountingReadings(const TactileInterface& real) : real_(real) {}
   const TactileFrame* frame(int sensor) const override {
     ++reads;
     return real_.frame(sensor);
@@ -28,11 +29,11 @@ class CountingReadings : public TactileReadings {
   mutable int reads = 0;
 
  private:
-  const TactileReadings& real_;
+  const TactileInterface& real_;
 };
 
 // Every pad pressed hard, at a NaN centroid: any controller that used it would show it.
-class GarbageReadings : public TactileReadings {
+class GarbageReadings : public TactileInterface {
  public:
   GarbageReadings() {
     frame_.total_force = 1e6;
@@ -52,23 +53,24 @@ struct ClosingRun {
 
 // The hand of the robot cell (arm at its zero pose, nothing to grasp) closing under the case's
 // controller for `seconds` on ODE; `readings` null: the trial's own (the tactile system's).
-ClosingRun closeHand(int case_id, const TactileReadings* readings, double seconds = 1.5) {
+ClosingRun closeHand(int case_id, const TactileInterface* readings, double seconds = 1.5) {
   SceneModelPtr model = loadScene(std::string(GRASPSIM_ASSET_DIR) + "/scenes/robot_cell.xml");
   const HandModel hand(model);
   PhysicsConfig physics;
   physics.engine = "ode";
   Simulator sim(model, physics, makeInitialState(*model));
   TactileSystem tactile(*model);
-  const TactileSystemReadings real(*model, tactile);
+  const SimTactile real(*model, tactile);
   constexpr double kPeriod = 0.001;
   PdController pd = PdController::forDevice(*model, hand.device(), PdGains{}, kPeriod);
   pd.holdCurrent(sim.state());
   SteppingLoop loop(sim, pd, &tactile, LoopTiming{kPeriod, 0});
   const std::unique_ptr<GraspController> controller = makeGraspController(hand, readings ? *readings : real, controlCase(case_id));
-  controller->start(sim.state(), pd);
+  SimHand hand_io(sim, pd);
+  controller->start(hand_io);
   ClosingRun run;
   loop.run(seconds, [&](double) {
-    controller->update(sim.state(), loop.controlPeriod(), pd);
+    controller->update(hand_io, loop.controlPeriod());
     for (int i = 0; i < hand.numFingers(); ++i)
       for (int joint : {hand.proximalJoint(i), hand.distalJoint(i)}) run.references.push_back(pd.reference(joint));
   });
@@ -79,7 +81,7 @@ ClosingRun closeHand(int case_id, const TactileReadings* readings, double second
 TEST(GraspController, CaseOneNeverReadsTactileData) {
   SceneModelPtr model = loadScene(std::string(GRASPSIM_ASSET_DIR) + "/scenes/robot_cell.xml");
   const TactileSystem tactile(*model);
-  const TactileSystemReadings real(*model, tactile);
+  const SimTactile real(*model, tactile);
   const CountingReadings counting(real);
   const ClosingRun run = closeHand(1, &counting);
   EXPECT_EQ(counting.reads, 0);
@@ -101,7 +103,7 @@ TEST(GraspController, CaseOneCommandsDoNotDependOnTactileData) {
 TEST(GraspController, CaseTwoReadsThePadsSoTheCountingSourceWouldSeeACaseOneRead) {
   SceneModelPtr model = loadScene(std::string(GRASPSIM_ASSET_DIR) + "/scenes/robot_cell.xml");
   const TactileSystem tactile(*model);
-  const TactileSystemReadings real(*model, tactile);
+  const SimTactile real(*model, tactile);
   const CountingReadings counting(real);
   closeHand(2, &counting, 0.2);
   EXPECT_GT(counting.reads, 0);
