@@ -67,6 +67,7 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_resume.sh $<TARGET_FILE:graspsim> ode)
   add_test(NAME cli.search_resume.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_resume.sh $<TARGET_FILE:graspsim>)
   add_test(NAME cli.trial_damaged_mesh.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_intake.sh $<TARGET_FILE:graspsim> ode)
+  add_test(NAME cli.replay.ode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay.sh $<TARGET_FILE:graspsim> ode)
   # Faults a campaign survives (campaign_faults.sh), and SIGKILLs at random moments (a short run of
   # scripts/campaign_kill_test.sh; the full 20 kills run by hand).
   foreach(scenario lock crash hang diskfull)
