@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -29,6 +30,9 @@ void addObjectOptions(CLI::App* cmd, ObjectSource& object);
 void addAllowPathOption(CLI::App* cmd, std::vector<std::string>& dirs);
 // How commands load the scene files named on their command line: `allowed` and assetDir() may be read.
 SceneLoadOptions sceneLoadOptions(const std::vector<std::string>& allowed);
+
+// One NAME=NUMBER argument of `option` (--set, --move): InputError "expected <form>, got '<item>'".
+std::pair<std::string, double> parseNameValue(const std::string& item, const char* option, const char* form);
 
 Runner addValidateCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);

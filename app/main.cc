@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/io/text_parse.h"
 #include "app/commands.h"
 
 namespace graspsim::cli {
@@ -25,6 +26,14 @@ SceneLoadOptions sceneLoadOptions(const std::vector<std::string>& allowed) {
   options.allowed_dirs.push_back(assetDir());
   options.allowed_dirs.insert(options.allowed_dirs.end(), allowed.begin(), allowed.end());
   return options;
+}
+
+std::pair<std::string, double> parseNameValue(const std::string& item, const char* option, const char* form) {
+  const auto eq = item.find('=');
+  double v = 0;
+  if (eq == std::string::npos || !parseDouble(item.substr(eq + 1), v).empty())
+    throw InputError(SourceLoc{option, 0}, std::string("expected ") + form + ", got '" + item + "'");
+  return {item.substr(0, eq), v};
 }
 
 }  // namespace graspsim::cli

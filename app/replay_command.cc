@@ -9,7 +9,6 @@
 
 #include "app/commands.h"
 #include "core/common/error.h"
-#include "core/io/text_parse.h"
 #include "grasp/trial/trial_replay.h"
 
 namespace graspsim::cli {
@@ -25,13 +24,7 @@ struct ReplayArgs {
 
 std::vector<std::pair<std::string, double>> parseParameterSets(const std::vector<std::string>& items) {
   std::vector<std::pair<std::string, double>> out;
-  for (const auto& item : items) {
-    const auto eq = item.find('=');
-    double v = 0;
-    if (eq == std::string::npos || !parseDouble(item.substr(eq + 1), v).empty())
-      throw InputError(SourceLoc{"--set", 0}, "expected NAME=VALUE (a control parameter), got '" + item + "'");
-    out.emplace_back(item.substr(0, eq), v);
-  }
+  for (const auto& item : items) out.push_back(parseNameValue(item, "--set", "NAME=VALUE (a control parameter)"));
   return out;
 }
 

@@ -12,7 +12,6 @@
 #include "core/control/pd_controller.h"
 #include "core/control/velocity_ramp.h"
 #include "core/io/scene_xml.h"
-#include "core/io/text_parse.h"
 #include "core/kinematics/forward.h"
 #include "core/sensors/tactile_array.h"
 #include "core/sim/recording.h"
@@ -34,12 +33,9 @@ struct SimOptions {
 std::map<int, double> parseAssignments(const SceneModel& model, const std::vector<std::string>& items, const char* option) {
   std::map<int, double> out;
   for (const auto& item : items) {
-    const auto eq = item.find('=');
-    double v = 0;
-    if (eq == std::string::npos || !parseDouble(item.substr(eq + 1), v).empty())
-      throw InputError(SourceLoc{option, 0}, "expected JOINT=VALUE, got '" + item + "'");
-    const int j = model.findJoint(item.substr(0, eq));
-    if (j < 0) throw InputError(SourceLoc{option, 0}, "no joint named '" + item.substr(0, eq) + "'");
+    const auto [name, v] = parseNameValue(item, option, "JOINT=VALUE");
+    const int j = model.findJoint(name);
+    if (j < 0) throw InputError(SourceLoc{option, 0}, "no joint named '" + name + "'");
     const JointLimits& L = model.joints[j].limits;
     if (v < L.lower || v > L.upper)
       throw InputError(SourceLoc{option, 0}, "'" + item + "' is outside the joint's limits [" + std::to_string(L.lower) +
