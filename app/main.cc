@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/io/text_parse.h"
 #include "app/commands.h"
 
 namespace graspsim::cli {
@@ -22,6 +23,14 @@ void addAllowPathOption(CLI::App* cmd, std::vector<std::string>& dirs) {
 
 SceneLoadOptions sceneLoadOptions(const std::vector<std::string>& allowed) {
   return sceneLoadOptionsAllowing(assetDir(), allowed);
+}
+
+std::pair<std::string, double> parseNameValue(const std::string& item, const char* option, const char* form) {
+  const auto eq = item.find('=');
+  double v = 0;
+  if (eq == std::string::npos || !parseDouble(item.substr(eq + 1), v).empty())
+    throw InputError(SourceLoc{option, 0}, std::string("expected ") + form + ", got '" + item + "'");
+  return {item.substr(0, eq), v};
 }
 
 }  // namespace graspsim::cli
@@ -54,6 +63,7 @@ int main(int argc, char** argv) {
   add(cli::addReportCommand);
   add(cli::addExportCommand);
   add(cli::addImportCommand);
+  add(cli::addReplayCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
