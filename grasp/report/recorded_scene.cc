@@ -40,7 +40,7 @@ BodySpec meshObject(const std::string& name, const std::string& mesh_file, doubl
   b.kind = BodyKind::Kinematic;
   b.loc = SourceLoc{mesh_file, 0};
   GeometrySpec g;
-  g.shape = MeshShape{std::make_shared<const TriMesh>(std::move(mesh)), mesh_file};
+  g.shape = MeshShape{std::make_shared<const TriMesh>(std::move(mesh)), mesh_file, nullptr, {}};
   g.color = Rgba{0.95f, 0.35f, 0.05f, 1.0f};
   g.loc = b.loc;
   b.geometries.push_back(std::move(g));
