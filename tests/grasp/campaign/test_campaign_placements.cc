@@ -9,6 +9,7 @@
 
 #include "core/common/error.h"
 #include "grasp/campaign/campaign.h"
+#include "tests/grasp/campaign/campaign_file_errors.h"
 #include "grasp/campaign/summary_tables.h"
 
 namespace graspsim {
@@ -16,15 +17,6 @@ namespace {
 
 using json = nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string errorOf(const json& j) {
-  try {
-    campaignFromJson(j, "c.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(CampaignPlacements, ACountGivesOneTrialPerPlacementWithItsIndexInTheId) {
   const CampaignConfig c = campaignFromJson(json{{"objects", {"block"}}, {"supports", {0}}, {"cases", {1, 2}}, {"placements", 3}}, "t");
@@ -64,12 +56,12 @@ TEST(CampaignPlacements, ARegionIsReadAndRoundTrips) {
 }
 
 TEST(CampaignPlacements, BadValuesAreNamed) {
-  EXPECT_NE(errorOf({{"placements", 0}}).find("placements"), std::string::npos);
-  EXPECT_NE(errorOf({{"placements", "two"}}).find("placements"), std::string::npos);
-  EXPECT_NE(errorOf({{"placements", {{"count", 2}, {"x", {0.1}}}}}).find("placements.x"), std::string::npos);
-  EXPECT_NE(errorOf({{"placements", {{"x", {0.1, -0.1}}}}}).find("'x' must be [low, high]"), std::string::npos);
-  EXPECT_NE(errorOf({{"placements", {{"yaw", {-4, 4}}}}}).find("full turn"), std::string::npos);
-  EXPECT_NE(errorOf({{"placements", {{"where", 1}}}}).find("unknown field 'where'"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"placements", 0}}).find("placements"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"placements", "two"}}).find("placements"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"placements", {{"count", 2}, {"x", {0.1}}}}}).find("placements.x"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"placements", {{"x", {0.1, -0.1}}}}}).find("'x' must be [low, high]"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"placements", {{"yaw", {-4, 4}}}}}).find("full turn"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"placements", {{"where", 1}}}}).find("unknown field 'where'"), std::string::npos);
 }
 
 TrialResult resultAt(int placement, int case_id, Outcome outcome, double t) {

@@ -10,6 +10,7 @@
 
 #include "core/common/error.h"
 #include "grasp/campaign/campaign.h"
+#include "tests/grasp/campaign/campaign_file_errors.h"
 #include "grasp/campaign/engine_comparison.h"
 #include "grasp/campaign/summary_tables.h"
 
@@ -18,15 +19,6 @@ namespace {
 
 using json = nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string errorOf(const json& j) {
-  try {
-    campaignFromJson(j, "c.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(EngineComparison, EnginesAreReadCheckedAndWrittenBack) {
   const CampaignConfig both = campaignFromJson(json{{"engines", {"ode", "bullet"}}}, "t");
@@ -40,9 +32,9 @@ TEST(EngineComparison, EnginesAreReadCheckedAndWrittenBack) {
   EXPECT_EQ(campaignToJson(one)["engine"], "ode");  // as manifests were before, so --resume matches
   EXPECT_FALSE(campaignToJson(one).contains("engines"));
 
-  EXPECT_NE(errorOf({{"engine", "ode"}, {"engines", {"ode"}}}).find("not both"), std::string::npos);
-  EXPECT_NE(errorOf({{"engines", json::array()}}).find("at least one"), std::string::npos);
-  EXPECT_NE(errorOf({{"engines", {"ode", "bullet", "ode"}}}).find("'ode' twice"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"engine", "ode"}, {"engines", {"ode"}}}).find("not both"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"engines", json::array()}}).find("at least one"), std::string::npos);
+  EXPECT_NE(campaignErrorOf({{"engines", {"ode", "bullet", "ode"}}}).find("'ode' twice"), std::string::npos);
 }
 
 TEST(EngineComparison, EveryTrialIsPlannedOnEachEngineNextToEachOther) {
