@@ -167,59 +167,65 @@ std::vector<std::string> objectNames(const std::string& asset_dir) {
   return names;
 }
 
+namespace {
+
+// A database object's bodies appended to the robot cell's; returns the object body's name.
+std::string addDatabaseObject(const std::string& asset_dir, const ObjectSource& source, const SceneLoadOptions& options,
+                              SceneSpec& spec) {
+  const auto names = databaseObjects(asset_dir);
+  if (std::find(names.begin(), names.end(), source.name) == names.end()) {
+    std::string list;
+    for (const auto& n : objectNames(asset_dir)) list += (list.empty() ? "" : ", ") + n;
+    throw InputError(SourceLoc{"--object", 0}, "no database or foreign object '" + source.name + "' (objects: " + list + ")");
+  }
+  const SceneSpec object = loadSceneSpecFile(asset_dir + "/objects/" + source.name + ".xml", options);
+  for (const auto& b : object.bodies) spec.bodies.push_back(b);
+  return source.name;
+}
+
+// A mesh object (a user's --mesh, or a foreign one) imported, repaired, scaled and stood on the
+// table centre as the rigid body "object"; the scale, shift and repair go into `scene`.
+std::string addMeshObject(const ObjectSource& source, SceneSpec& spec, ObjectScene& scene) {
+  ImportedMesh mesh = importRepairedMesh(source.mesh, SourceLoc{"--mesh", 0});
+  scene.mesh_scale = meshScale(source, mesh.surface);
+  mesh.scale(Vec3::Constant(scene.mesh_scale));
+  // Stand it on the table centre: lowest point at z = 0, bounding box centred on the z axis.
+  const Eigen::AlignedBox3d box = mesh.surface.bounds();
+  scene.mesh_shift = Vec3(-box.center().x(), -box.center().y(), -box.min().z());
+  mesh.transform(makePose(scene.mesh_shift));
+  scene.mesh_repair = mesh.repair;
+  BodySpec b;
+  b.name = "object";
+  b.kind = BodyKind::Rigid;
+  b.material = source.material;
+  b.density = source.density;
+  b.loc = SourceLoc{source.mesh, 0};
+  GeometrySpec g;
+  g.name = "shell";
+  g.shape = makeMeshShape(std::move(mesh), source.mesh);
+  g.color = Rgba{0.95f, 0.35f, 0.05f, 1.0f};  // bright for the camera
+  g.loc = b.loc;
+  b.geometries.push_back(std::move(g));
+  spec.bodies.push_back(std::move(b));
+  return "object";
+}
+
+}  // namespace
+
 ObjectScene buildObjectScene(const std::string& asset_dir, const ObjectSource& source) {
   if (const auto foreign = foreignMeshSource(asset_dir, source)) {
     ObjectScene scene = buildObjectScene(asset_dir, *foreign);
     scene.support_file = foreignSupportModesPath(asset_dir, source.name);
     return scene;
   }
-  Vec3 mesh_shift_out = Vec3::Zero();
-  double mesh_scale_out = 1.0;
-  MeshRepairReport repair_out;
-  const SceneLoadOptions options = objectSceneOptions(asset_dir, source);
-  SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml", options);
-  std::string body_name;
-  if (source.mesh.empty()) {
-    const auto names = databaseObjects(asset_dir);
-    if (std::find(names.begin(), names.end(), source.name) == names.end()) {
-      std::string list;
-      for (const auto& n : objectNames(asset_dir)) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(SourceLoc{"--object", 0}, "no database or foreign object '" + source.name + "' (objects: " + list + ")");
-    }
-    const SceneSpec object = loadSceneSpecFile(asset_dir + "/objects/" + source.name + ".xml", options);
-    for (const auto& b : object.bodies) spec.bodies.push_back(b);
-    body_name = source.name;
-  } else {
-    ImportedMesh mesh = importRepairedMesh(source.mesh, SourceLoc{"--mesh", 0});
-    mesh_scale_out = meshScale(source, mesh.surface);
-    mesh.scale(Vec3::Constant(mesh_scale_out));
-    // Stand it on the table centre: lowest point at z = 0, bounding box centred on the z axis.
-    const Eigen::AlignedBox3d box = mesh.surface.bounds();
-    const Vec3 shift(-box.center().x(), -box.center().y(), -box.min().z());
-    mesh.transform(makePose(shift));
-    repair_out = mesh.repair;
-    BodySpec b;
-    b.name = body_name = "object";
-    b.kind = BodyKind::Rigid;
-    b.material = source.material;
-    b.density = source.density;
-    b.loc = SourceLoc{source.mesh, 0};
-    mesh_shift_out = shift;
-    GeometrySpec g;
-    g.name = "shell";
-    g.shape = makeMeshShape(std::move(mesh), source.mesh);
-    g.color = Rgba{0.95f, 0.35f, 0.05f, 1.0f};  // bright for the camera
-    g.loc = b.loc;
-    b.geometries.push_back(std::move(g));
-    spec.bodies.push_back(std::move(b));
-  }
-  overrideObjectFriction(spec, body_name, source);
-  spec.name = "trial_" + source.label();
   ObjectScene scene;
   scene.source = source;
-  scene.mesh_shift = mesh_shift_out;
-  scene.mesh_scale = mesh_scale_out;
-  scene.mesh_repair = repair_out;
+  const SceneLoadOptions options = objectSceneOptions(asset_dir, source);
+  SceneSpec spec = loadSceneSpecFile(asset_dir + "/scenes/robot_cell.xml", options);
+  const std::string body_name =
+      source.mesh.empty() ? addDatabaseObject(asset_dir, source, options, spec) : addMeshObject(source, spec, scene);
+  overrideObjectFriction(spec, body_name, source);
+  spec.name = "trial_" + source.label();
   scene.model = compileScene(spec);
   scene.object_body = scene.model->body(body_name);
   if (source.mesh.empty()) scene.support_file = supportModesPath(asset_dir, source.name);
