@@ -79,7 +79,6 @@ EngineComparison compareEngines(const std::vector<TrialResult>& results) {
   std::map<std::string, std::map<int, std::vector<const TrialResult*>>> by_engine;
   for (const TrialResult& r : results) {
     CrossEngineTrial& t = by_key[trialKey(r)];
-    t.key = trialKey(r);
     if (t.label.empty()) t.label = labelWithoutEngine(r);
     t.runs[r.engine] = &r;  // a resumed trial's later line replaces its earlier one
     by_engine[r.engine][r.case_id].push_back(&r);

@@ -20,7 +20,6 @@ using TrialKey = std::tuple<std::string, int, int, int, uint64_t>;  // object, s
 
 // One trial as each engine ran it.
 struct CrossEngineTrial {
-  TrialKey key;
   std::string label;                                // "mug_s0_c1_p1_seed1": the trial id without the engine
   std::map<std::string, const TrialResult*> runs;   // engine -> its result
   bool agree() const;                               // every engine that ran it succeeded, or none did

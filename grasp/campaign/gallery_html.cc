@@ -16,6 +16,11 @@ std::string html(const std::string& s) {
   return o;
 }
 
+// The trial's report image as a thumbnail linking to the full picture (`id` already escaped).
+std::string reportThumb(const std::string& id) {
+  return "<a href=\"reports/" + id + ".png\"><img class=\"thumb\" src=\"reports/" + id + ".png\" alt=\"\"></a>";
+}
+
 // With several engines: each trial the engines disagree on, its reports in one row.
 void writeDisagreements(const EngineComparison& c, std::ostream& h) {
   const auto disagree = c.disagreements();
@@ -35,15 +40,13 @@ void writeDisagreements(const EngineComparison& c, std::ostream& h) {
         continue;
       }
       const TrialResult& r = *run->second;
-      const std::string id = html(r.trial);
-      h << "<td class=\"" << (r.succeeded() ? "success" : "fail") << "\">" << outcomeName(r.outcome) << "<br><a href=\"reports/"
-        << id << ".png\"><img class=\"thumb\" src=\"reports/" << id << ".png\" alt=\"\"></a></td>";
+      h << "<td class=\"" << (r.succeeded() ? "success" : "fail") << "\">" << outcomeName(r.outcome) << "<br>"
+        << reportThumb(html(r.trial)) << "</td>";
     }
     h << "</tr>\n";
   }
   h << "</table>\n<h2>All trials</h2>\n";
 }
-
 
 void writeHead(const SummaryTables& t, std::ostream& h) {
   h << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>graspsim campaign</title><style>"
@@ -63,8 +66,7 @@ void writeRow(const TrialResult& r, std::ostream& h) {
   h << "<tr class=\"" << (r.succeeded() ? "success" : "fail") << "\"><td>" << id << "</td><td>" << outcomeName(r.outcome)
     << "<br><small>" << html(r.detail) << "</small></td><td>" << metricText(r.f2d) << "</td><td>" << closure << "</td><td>"
     << metricText(qualityValue(r, &QualityRecord::epsilon)) << "</td><td>" << metricText(qualityValue(r, &QualityRecord::f))
-    << "</td><td>" << metricText(qualityValue(r, &QualityRecord::t)) << "</td><td><a href=\"reports/" << id
-    << ".png\"><img class=\"thumb\" src=\"reports/" << id << ".png\" alt=\"\"></a></td></tr>\n";
+    << "</td><td>" << metricText(qualityValue(r, &QualityRecord::t)) << "</td><td>" << reportThumb(id) << "</td></tr>\n";
 }
 
 }  // namespace
