@@ -31,7 +31,7 @@ target_link_libraries(graspsim_core
 # built first.
 file(GLOB GRASPSIM_MESH_IMPORTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_importer/*.cc)
 # Besides the pipe format it shares the mesh's plain data and topology count (mesh/tri_mesh.cc);
-# CGAL (header-only) is compiled in io/mesh_importer/mesh_repair.cc alone.
+# CGAL (header-only, slow to compile) is compiled in its repair and hull files alone.
 add_executable(graspsim_mesh_import ${GRASPSIM_MESH_IMPORTER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/io/mesh_wire.cc
                ${CMAKE_CURRENT_SOURCE_DIR}/mesh/tri_mesh.cc)
 set_target_properties(graspsim_mesh_import PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -24,11 +23,10 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
 
+#include "core/io/mesh_importer/canonical_hull.h"
+#include "core/io/mesh_importer/cgal_mesh.h"
 #include "core/mesh/tri_mesh.h"
 
 namespace graspsim::mesh_importer {
@@ -36,11 +34,6 @@ namespace graspsim::mesh_importer {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
-using Face = Mesh::Face_index;
-using Halfedge = Mesh::Halfedge_index;
 using Polygon = std::vector<std::size_t>;
 
 // A hole is filled when it has at most this many edges (hole filling is cubic in them) and its
@@ -223,11 +216,7 @@ void appendHull(const Mesh& mesh, const std::vector<std::vector<Face>>& open_par
   for (const auto& faces : open_parts)
     for (Face f : faces)
       for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) points.push_back(mesh.point(v));
-  Mesh hull;
-  CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  if (hull.number_of_faces() < 4) return;
-  PMP::triangulate_faces(hull);
-  appendFaces(hull, allFaces(hull), out);
+  appendCanonicalHull(std::move(points), out);
 }
 
 // Orientation, and the mass solid when some part is open.

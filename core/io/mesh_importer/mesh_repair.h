@@ -1,7 +1,7 @@
 // Repair of a mesh as files give it (duplicate vertices, degenerate triangles, split borders,
 // inconsistent winding, non-manifold edges and vertices, small holes) with CGAL's Polygon Mesh
-// Processing, and the closed solid its mass properties come from. The only translation unit that
-// includes CGAL (header-only and slow to compile); it runs in the import helper process only.
+// Processing, and the closed solid its mass properties come from. CGAL (header-only and slow to
+// compile) is included here and in canonical_hull.cc only; both run in the import helper process.
 #pragma once
 
 #include "core/io/mesh_wire.h"

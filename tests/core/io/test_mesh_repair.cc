@@ -213,6 +213,36 @@ TEST_F(MeshRepair, RepairIsDeterministic) {
   EXPECT_EQ(a.surface.triangles, b.surface.triangles);
 }
 
+// The import helper's output must not follow where malloc puts things: CGAL's hull triangulated
+// a flat facet by memory order, so another machine (or GLIBC_TUNABLES) gave other triangles and
+// other last bits of the mass. The helper is run under malloc settings that move its heap.
+TEST_F(MeshRepair, TheHullSolidIsTheSameWhereverMallocPutsThings) {
+  const std::vector<std::string> files = {write("tube64.off", test::offText(test::prism(0.05, 0.03, 64, false))),
+                                          std::string(GRASPSIM_ASSET_DIR) + "/objects/foreign/mushroom.off",
+                                          std::string(GRASPSIM_ASSET_DIR) + "/objects/foreign/spider.obj"};
+  const char* layouts[] = {"glibc.malloc.hugetlb=1", "glibc.malloc.hugetlb=0", "glibc.malloc.mmap_threshold=4096",
+                           "glibc.malloc.tcache_count=0"};
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
+    std::vector<ImportedMesh> runs;
+    for (const char* layout : layouts) {
+      ::setenv("GLIBC_TUNABLES", layout, 1);  // the helper inherits it (it adds its own only when unset)
+      runs.push_back(load(file));
+    }
+    ::unsetenv("GLIBC_TUNABLES");
+    ASSERT_TRUE(runs[0].mass_solid);
+    EXPECT_TRUE(analyzeTopology(*runs[0].mass_solid).closed());
+    for (std::size_t i = 1; i < runs.size(); ++i) {
+      SCOPED_TRACE(layouts[i]);
+      ASSERT_TRUE(runs[i].mass_solid);
+      EXPECT_EQ(runs[i].mass_solid->vertices, runs[0].mass_solid->vertices);
+      EXPECT_EQ(runs[i].mass_solid->triangles, runs[0].mass_solid->triangles);
+      EXPECT_EQ(runs[i].surface.vertices, runs[0].surface.vertices);
+      EXPECT_EQ(runs[i].surface.triangles, runs[0].surface.triangles);
+    }
+  }
+}
+
 // In a scene: a rigid body on an open mesh compiles with the hull's mass and says so; `fit`
 // scales the mesh to its largest extent; a flat open mesh is one error, without a second line.
 TEST_F(MeshRepair, SceneBodiesOnOpenMeshesGetTheHullsMassAndANote) {
