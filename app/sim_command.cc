@@ -24,7 +24,7 @@ namespace graspsim::cli {
 namespace {
 
 struct SimOptions {
-  std::string scene, out, engine = "bullet";
+  std::string scene, out, engine = kCommandDefaultEngine;
   double duration = 1.0, dt = 0.0005, record_rate = 100, control_period = 0.001;
   std::vector<std::string> set, move, allowed_dirs;
 };

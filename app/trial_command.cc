@@ -33,6 +33,7 @@ Runner addTrialCommand(CLI::App& app) {
                                           "and hold; writes DIR/result.json, plan.json, camera.png, recording.gsrec, "
                                           "report.png. Exit 0 on success, 1 for any other outcome.");
   auto o = std::make_shared<TrialOptions>();
+  o->config.engine = kCommandDefaultEngine;
   addObjectOptions(cmd, o->config.object);
   cmd->add_option("--support", o->config.support, "Support mode (0 = most probable resting pose)")->capture_default_str();
   cmd->add_option("--x", o->config.placement.x, "Object position on the table [m] (its centre of mass; 0 = table centre)")

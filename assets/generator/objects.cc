@@ -152,7 +152,8 @@ TriMesh sprayBottleHead() {
 
 TriMesh ball() { return uvSphere(0.035, 24, kAround); }
 
-TriMesh cerealBox() { return box({0.110, 0.055, 0.190}); }
+// 9.5 cm long, so that standing on its end it is no taller than the 10 cm the paper set is squashed to.
+TriMesh cerealBox() { return box({0.095, 0.055, 0.190}); }
 
 TriMesh block() { return chamferedBox({0.060, 0.060, 0.060}, 0.004); }
 
@@ -303,7 +304,7 @@ std::vector<ObjectRecipe> makeObjectDatabase() {
        {0.09, 0.92, 0.23}, {shell("bottle", bottle())}},
       {"soda_can", "small (250 ml) aluminium drinks can, full", "aluminum", 860, {0.92, 0.09, 0.09},
        {shell("soda_can", sodaCan())}},
-      {"cereal_box", "single-serve cereal box, 11 x 5.5 x 10 cm", "cardboard", 150, {0.92, 0.51, 0.09},
+      {"cereal_box", "single-serve cereal box, 9.5 x 5.5 x 10 cm", "cardboard", 150, {0.92, 0.51, 0.09},
        {shell("cereal_box", cerealBox())}},
       {"ball", "7 cm rubber ball", "rubber", 550, {0.09, 0.09, 0.92}, {shell("ball", ball())}},
       {"banana", "banana lying on its side, curved in the table plane, with five ridges", "plastic", 950,

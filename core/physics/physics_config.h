@@ -22,6 +22,12 @@ struct FailureBounds {
   double max_penetration = 0.02;     // [m]
 };
 
+// The engine single commands (`graspsim trial`, `sim`, the Python module) use unless told: the
+// fastest of the three on a database trial (soda can, case 1, measured side by side: ODE 13 s,
+// MuJoCo 27 s, Bullet 62 s wall; docs/performance.md). The library's own default below stays
+// Bullet, which its tests were written against.
+inline constexpr const char* kCommandDefaultEngine = "ode";
+
 struct PhysicsConfig {
   std::string engine = "bullet";  // a registered engine: "bullet", "mujoco" or "ode" (availableEngines())
   double dt = 0.0005;              // [s] physics step

@@ -162,7 +162,7 @@ void bindSimulator(py::module_& m) {
                        const std::map<std::string, double>& joint_positions) {
              return std::make_unique<PySimulator>(scene, SimulatorOptions{engine, dt, control_period, joint_positions});
            }),
-           py::arg("scene"), py::arg("engine") = "bullet", py::arg("dt") = 0.0005, py::arg("control_period") = 0.001,
+           py::arg("scene"), py::arg("engine") = kCommandDefaultEngine, py::arg("dt") = 0.0005, py::arg("control_period") = 0.001,
            py::arg("joint_positions") = std::map<std::string, double>{},
            "engine: bullet, ode or mujoco (graspsim.engines()); dt [s] physics step; control_period [s]; "
            "joint_positions: initial q by joint name [rad | m]")

@@ -20,7 +20,7 @@
 namespace graspsim::python {
 
 struct SimulatorOptions {
-  std::string engine = "bullet";
+  std::string engine = kCommandDefaultEngine;
   double dt = 0.0005;              // [s] physics step
   double control_period = 0.001;   // [s] PD control period
   std::map<std::string, double> joint_positions;  // initial q by joint name [rad | m]

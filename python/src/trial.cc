@@ -31,7 +31,7 @@ namespace {
 
 struct TrialArgs {
   int case_id = 1;
-  std::string engine = "bullet", height_source;
+  std::string engine = kCommandDefaultEngine, height_source;
   std::optional<double> friction, grip_friction;
   bool write_report = false;
 };
@@ -67,7 +67,7 @@ void bindTrial(py::module_& m) {
           return runTrialFor(ObjectArgs{object, mesh, scale, fit, support, x, y, yaw, seed},
                              TrialArgs{case_id, engine, height_source, friction, grip_friction, write_report}, out);
         },
-        py::arg("out"), py::kw_only(), GRASPSIM_PY_OBJECT_ARGS, py::arg("case") = 1, py::arg("engine") = "bullet",
+        py::arg("out"), py::kw_only(), GRASPSIM_PY_OBJECT_ARGS, py::arg("case") = 1, py::arg("engine") = kCommandDefaultEngine,
         py::arg("friction") = py::none(), py::arg("grip_friction") = py::none(), py::arg("height_source") = "",
         py::arg("write_report") = false,
         "One full trial, as `graspsim trial`: writes result.json, plan.json, camera.png, scene.xml, recording.gsrec "

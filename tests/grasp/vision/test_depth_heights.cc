@@ -78,10 +78,9 @@ TEST(DepthHeights, MeasuredTopMatchesTheTrueTopOnAndOffTheOpticalAxis) {
 TEST(DepthHeights, BlindLimitsAreTheDatabaseSetsExtremeTops) {
   const DatabaseHeights paper = databaseHeights(kAssets, "paper");
   const DatabaseHeights full = databaseHeights(kAssets, "full_size");
-  // Paper objects are squashed to 10 cm as generated, but the cereal box (11 x 5.5 x 10 cm) standing on
-  // its end, its third distinct mode, is 11 cm tall.
-  EXPECT_DOUBLE_EQ(paper.zmax, 0.11) << paper.highest;
-  EXPECT_NE(paper.highest.find("cereal_box"), std::string::npos) << paper.highest;
+  // Paper objects are squashed to 10 cm as generated and no longer than that (the cereal box is
+  // 9.5 cm long), so no resting pose is taller: above 0.10 m the SDH reaches no touch height.
+  EXPECT_DOUBLE_EQ(paper.zmax, 0.10) << paper.highest;
   EXPECT_GT(paper.zmin, PlannerConfig{}.h_touch) << "the blind touch height stays below every paper object";
   EXPECT_LT(paper.zmin, 0.05) << paper.lowest;
   EXPECT_DOUBLE_EQ(full.zmax, 0.25) << full.highest;  // the 1 l bottle and the cereal box standing
