@@ -133,14 +133,14 @@ async function keysStepFrames({ browser, url, trials }) {
   await page.close();
 }
 
-const getJson = async (url) => (await fetch(url)).json();
+export const getJson = async (url) => (await fetch(url)).json();
 
 // result.json's instant [s] of trial `id`.
-const instantOf = async (url, id, instant) =>
+export const instantOf = async (url, id, instant) =>
   (await getJson(`${url}api/trials/${encodeURIComponent(id)}`)).result.instants[instant];
 
 // Every recorded frame within 50 ms of t, from the server.
-const framesAround = async (url, id, t) =>
+export const framesAround = async (url, id, t) =>
   (await getJson(`${url}api/trials/${encodeURIComponent(id)}/frames?from=${t - 0.05}&to=${t + 0.05}`)).frames;
 
 // The viewer shows trial `id` at time t: the timeline, the label, and the recorded frame
@@ -163,7 +163,7 @@ async function openAndWait(page, url, id) {
 
 // Waits until trial `id` (null: whichever the viewer opens) shows a frame, and with allFrames
 // until all its frames are loaded.
-async function waitForTrial(page, id, allFrames = true) {
+export async function waitForTrial(page, id, allFrames = true) {
   await waitForState(page, ([want, all]) => {
     const s = window.graspsimViewer?.state;
     return (want === null || s?.trial === want) && s?.sceneLoaded && s.frameTime !== null && (s.framesLoaded || !all);
@@ -172,10 +172,10 @@ async function waitForTrial(page, id, allFrames = true) {
 }
 
 // Two animation frames: the one that renders the shown frame has run.
-const nextRender = (page) =>
+export const nextRender = (page) =>
   page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
 
-const stats = (page) => page.evaluate(() => window.graspsimViewer.stats());
+export const stats = (page) => page.evaluate(() => window.graspsimViewer.stats());
 
 async function showInstant(page, instant) {
   await page.locator(`.marker[data-instant="${instant}"]`).click();

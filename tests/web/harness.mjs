@@ -3,7 +3,7 @@
 // driven by playwright-core. Every missing prerequisite fails with a message saying what to
 // install: CI installs all of them (scripts/setup.sh), so a skip would hide a broken setup.
 import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -48,6 +48,19 @@ export function run(cmd, args, what) {
     throw new Error(`${what} failed (${r.error?.message ?? `exit ${r.status}`}):\n${r.stdout}\n${r.stderr}`);
   }
   return r;
+}
+
+// Writes a small campaign file (JSON, read like the YAML ones: docs/campaign-format.md) into dir.
+export function writeCampaignFile(dir, campaign) {
+  const file = join(dir, `${campaign.name}.json`);
+  writeFileSync(file, JSON.stringify(campaign));
+  return file;
+}
+
+// Runs a campaign file to its end (one job) into outDir; returns outDir.
+export function runCampaign(graspsim, file, outDir) {
+  run(graspsim, ['run', file, '--out', outDir, '--jobs', '1'], 'graspsim run');
+  return outDir;
 }
 
 export function buildViewer(outDir) {

@@ -3,13 +3,13 @@
 // tactile heatmaps at the grasp, and survive a trial without a recording. Run by CTest
 // (tests/web/CMakeLists.txt) with node's test runner.
 import assert from 'node:assert/strict';
-import { cpSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { cpSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
 import {
-  artifactsDir, buildViewer, launchBrowser, makeTempDir, repo, requirePrerequisites, run, startServer, startServing,
-  waitForState, watchErrors,
+  artifactsDir, buildViewer, launchBrowser, makeTempDir, repo, requirePrerequisites, run, runCampaign, startServer,
+  startServing, waitForState, watchErrors, writeCampaignFile,
 } from './harness.mjs';
 import { describeCampaignViewer } from './campaign-viewer.mjs';
 import { expectInspectorMatchesPlan, measurePlayback } from './inspector.mjs';
@@ -260,7 +260,7 @@ describe('viewer on a live campaign (graspsim run --serve)', () => {
     // Four short block trials (about 3 s each): the page is up while the first ones run. The
     // finished campaign is the fixture of the campaign tests below (a directory named
     // "campaign", as `graspsim run` users often call it).
-    campaignFile = writeCampaignFile();
+    campaignFile = writeLiveCampaign();
     const live = await startServing(graspsim, ['run', campaignFile, '--out', join(work, 'campaign'), '--jobs', '1', '--serve', '--web', webRoot]);
     servers.push(live);
     const page = await browser.newPage();
@@ -319,21 +319,17 @@ async function expectNamedTrialKept(url, livePage) {
   await page.close();
 }
 
-function writeCampaignFile() {
-  const file = join(work, 'campaign.json');
-  writeFileSync(file, JSON.stringify({
+function writeLiveCampaign() {
+  return writeCampaignFile(work, {
     name: 'web-live', objects: ['block'], supports: [0], cases: [1, 2], seeds: [1, 2], engine: 'ode', reports: false,
-  }));
-  return file;
+  });
 }
 
 // The finished 4-trial campaign of the live test; run here (not served) when that test did not
 // run or did not finish it.
 function finishedCampaign() {
   if (campaignDir) return campaignDir;
-  const dir = join(work, 'campaign-offline', 'campaign');
-  run(graspsim, ['run', campaignFile ?? writeCampaignFile(), '--out', dir, '--jobs', '1'], 'graspsim run');
-  campaignDir = dir;
+  campaignDir = runCampaign(graspsim, campaignFile ?? writeLiveCampaign(), join(work, 'campaign-offline', 'campaign'));
   return dir;
 }
 

@@ -1,7 +1,10 @@
 // Boot: read what the server serves (/api/campaign, /api/trials), build the panels, open a trial
 // (the one named in the URL hash at the time it names, else the running one, else the first
 // success, else the first), and follow the live stream when the campaign is live. Any uncaught
-// failure ends up as a visible message.
+// failure ends up as a visible message. With several engines, a trial can be shown on two of them
+// side by side (side-by-side.js): from the engine list by its title, a row's ⇆, an "Engines
+// disagree" row, or the URL (#trial=…&engines=ode,mujoco&t=…).
+import { showDisagreements } from './disagreements.js';
 import { api } from './api.js';
 import { ApproachInspector } from './approach-inspector.js';
 import { showSource } from './header.js';
@@ -10,6 +13,7 @@ import { Messages } from './messages.js';
 import { Playback } from './playback.js';
 import { readResult, RUNNING, SUCCESS } from './results.js';
 import { SceneView } from './scene-view.js';
+import { SideBySide } from './side-by-side.js';
 import { TactilePanel } from './tactile.js';
 import { TrialList } from './trial-list.js';
 import { TrialView } from './trial-view.js';
@@ -18,10 +22,12 @@ import { readHash, throttled, writeHash } from './url-state.js';
 const $ = (id) => document.getElementById(id);
 const messages = new Messages($('messages'));
 
-// The panels, wired together; returns {view, list, playback, sceneView, inspector}.
-function buildPanels(onSelect) {
+// The panels, wired together; returns {view, list, playback, sceneView, inspector, sideBySide}.
+// onSelect(id): a trial picked in the list; onCompare(id, engines or null): shown side by side.
+function buildPanels(onSelect, onCompare) {
   const sceneView = makeSceneView();
   let view = null;
+  let sideBySide = null;
   const inspector = new ApproachInspector({
     dom: { show: $('show-plan3d'), prev: $('candidate-prev'), next: $('candidate-next'), chosen: $('candidate-chosen'),
       rank: $('candidate-rank'), info: $('candidate-info') },
@@ -30,14 +36,15 @@ function buildPanels(onSelect) {
     requestRender: () => sceneView.requestRender?.(),
     onSelect: (c) => view?.showSelectedInPlan(c),
   });
-  const rememberTime = throttled(() => view.id && writeHash(view.id, playback.enabled ? playback.t : null));
+  const rememberTime = throttled(() => view.id && writeHash(view.id, playback.enabled ? playback.t : null, sideBySide.engines));
   const playback = new Playback({
     play: $('play'), slider: $('timeline'), label: $('time-label'), speed: $('speed'), markers: $('markers'),
     onTime: (t) => {
       view.showTime(t);
+      sideBySide.showTime(t);
       rememberTime();
     },
-    onStep: (step) => view.stepFrame(step),
+    onStep: (step) => (sideBySide.active ? sideBySide.step(step) : view.stepFrame(step)),
     onPlaying: (on) => sceneView.setPlaying?.(on),
   });
   view = new TrialView({
@@ -49,8 +56,15 @@ function buildPanels(onSelect) {
     },
     sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages, inspector,
   });
-  const list = new TrialList({ table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'), onSelect });
-  return { view, list, playback, sceneView, inspector };
+  const list = new TrialList({ table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'), onSelect,
+    onCompare: (id) => onCompare(id, list.runs.defaultPair(id)) });
+  sideBySide = new SideBySide({
+    dom: { panel: $('views3d'), right: $('view3d-b'), leftLabel: $('view3d-label'), rightLabel: $('view3d-b-label'),
+      compare: $('compare-engine'), compareBox: $('compare-box'),
+      optionBoxes: [$('show-contacts'), $('show-forces'), $('show-pads'), $('force-scale')] },
+    view, sceneView, playback, messages, onCompare: (engines) => onCompare(view.id, engines),
+  });
+  return { view, list, playback, sceneView, inspector, sideBySide };
 }
 
 function makeSceneView() {
@@ -60,13 +74,13 @@ function makeSceneView() {
     // No WebGL (old browser, GPU blocklisted): everything else still works.
     messages.set('app:webgl', `3D view unavailable: ${e.message}`, 'error');
     const noop = () => {};
-    return { setScene: () => [], clear: noop, showFrame: noop, objectOnScreen: () => null, stats: () => null };
+    return { setScene: () => [], clear: noop, showFrame: noop, objectOnScreen: () => null, stats: () => null, controls: null };
   }
 }
 
 // The test and console hook (read-only, documented in web/README.md): what is loaded, where the
 // object is drawn, and what the renderer holds.
-function exposeHook({ view, playback, sceneView, inspector }) {
+function exposeHook({ view, playback, sceneView, inspector, sideBySide }) {
   window.graspsimViewer = {
     get state() {
       const { detail, result, ...state } = view.state;
@@ -78,28 +92,49 @@ function exposeHook({ view, playback, sceneView, inspector }) {
     // The approach inspector: {selectedRank, count, visible, markers [{rank, position}], hits,
     // ghosts, volumeEdgeVertices} as drawn in 3D.
     inspector: () => inspector.inspect(),
+    // Two engines side by side: [left, right] {engine, trial, outcome, time [s] (the timeline's
+    // time it shows), frameTime [s], objectPose [x, y, z, qw, qx, qy, qz], framesLoaded}, or null.
+    sideBySide: () => sideBySide.inspect(),
     // Where the time of showing frames goes, summed since the last reset [ms]: {frames (3D
     // renders), renderMs (three.js render calls), poseMs (posing the 3D view), showMs (posing and
     // the heatmaps), calls, triangles (of the last render)}.
     renderTiming: (reset = false) => ({ ...(sceneView.timing?.(reset) ?? {}), showMs: view.takeShowMs(reset) }),
     // {geometries, textures, programs, objects, contactPool} of the 3D view (null without WebGL),
     // frames: frames held, heatmaps: tactile canvases on the page.
+    // Side by side, geometries and textures count both views' renderers (companion: the right's).
     stats: () => ({
-      ...(sceneView.stats() ?? {}),
+      ...sumStats(sceneView.stats(), sideBySide.stats()),
       frames: view.frames.length,
       heatmaps: document.querySelectorAll('#tactile canvas.pad').length,
     }),
   };
 }
 
+// The trial view's renderer counts plus the side-by-side companion's geometries and textures.
+function sumStats(own, companion) {
+  if (!own || !companion) return { ...(own ?? {}), companion };
+  return { ...own, geometries: own.geometries + companion.geometries, textures: own.textures + companion.textures, companion };
+}
+
 async function boot() {
   let liveId = null;
-  const open = (id, time = null) => {
-    panels.list.select(id);
-    writeHash(id, time);
-    return panels.view.open(id, { live: id === liveId, time });
+  const panels = buildPanels((id) => open(id), (id, engines) => open(id, panels.playback.enabled ? panels.playback.t : null, engines));
+  // Opens trial `id` at `time` [s]; with engines [left, right], its runs on both side by side. Going
+  // into or out of side by side keeps the trial view's run when it stays on the left.
+  const open = (id, time = null, engines = null) => {
+    const { view, list, sideBySide, playback } = panels;
+    const pair = engines ? list.runs.pair(id, engines) : null;
+    const shown = pair?.[0].trial ?? id;
+    const keep = shown === view.id && !view.state.live && (pair !== null || sideBySide.active);
+    list.select(shown);
+    writeHash(shown, time, pair ? engines : null);
+    sideBySide.show(pair);
+    const opened = keep ? Promise.resolve() : view.open(shown, { live: shown === liveId, time });
+    if (keep && time !== null && playback.enabled) playback.seek(time);
+    sideBySide.offerEngines(list.runs, shown);
+    if (engines && !pair) messages.set('pair', `${id} was not run on both ${engines.join(' and ')}: shown alone`, 'warn');
+    return opened;
   };
-  const panels = buildPanels((id) => open(id));
   exposeHook(panels);
 
   const campaign = await api.campaign().catch((e) => {
@@ -108,6 +143,8 @@ async function boot() {
   });
   showSource({ sourceName: $('source-name'), liveBadge: $('live-badge'), followBox: $('follow-box'),
     summaryLine: $('summary-line'), summaryImage: $('summary-image') }, campaign);
+  showDisagreements({ panel: $('disagree-panel'), count: $('disagree-count'), table: $('disagree-list') },
+    campaign?.summary, (id, engines) => open(id, null, engines));
   const trials = (await refreshTrials(panels.list)).map(readResult).filter((t) => t?.trial);
   const running = trials.find((t) => t.outcome === RUNNING);
   const wanted = readHash();
@@ -120,18 +157,18 @@ async function boot() {
   }
   followHashEdits(panels, open);
   const first = named ?? running ?? trials.find((t) => t.outcome === SUCCESS) ?? trials[0];
-  if (first) await open(first.trial, first === named ? wanted.t : null);
+  if (first) await open(first.trial, first === named ? wanted.t : null, first === named ? wanted.engines : null);
   else $('trial-title').textContent = 'no trials yet';
 }
 
-// A hash the user types or a link within the page: another trial opens at its time; the same
-// trial moves to the time.
-function followHashEdits({ view, playback }, open) {
+// A hash the user types or a link within the page: another trial (or pair of engines) opens at
+// its time; the same one moves to the time.
+function followHashEdits({ view, playback, sideBySide }, open) {
   window.addEventListener('hashchange', (e) => {
     // The event's own URL: by the time it is handled, writeHash may have replaced location's.
-    const { trial, t } = readHash(new URL(e.newURL).hash);
+    const { trial, t, engines } = readHash(new URL(e.newURL).hash);
     if (!trial) return;
-    if (trial !== view.id) open(trial, t);
+    if (trial !== view.id || String(engines) !== String(sideBySide.engines)) open(trial, t, engines);
     else if (t !== null && playback.enabled) playback.seek(t);
   });
 }

@@ -14,6 +14,7 @@ export class Playback {
     Object.assign(this, { playButton: play, slider, label, speedSelect: speed, markerBox: markers, onTime, onStep, onPlaying });
     this.t = 0;
     this.tEnd = 0;
+    this.ranges = new Map(); // key → tEnd [s] of each recording shown (setRange)
     this.playing = false;
     slider.addEventListener('input', () => this.seek(Number(slider.value)));
     play.addEventListener('click', () => this.toggle());
@@ -48,9 +49,13 @@ export class Playback {
     }
   }
 
-  // Sets the time range [0, tEnd]; keeps the current time when it still fits.
-  setRange(tEnd) {
-    this.tEnd = Math.max(0, tEnd || 0);
+  // Sets the time range [0, tEnd] of one recording shown (key: 'trial', or 'companion' for the
+  // second engine side by side; null tEnd: no longer shown): the timeline spans the longest.
+  // Keeps the current time when it still fits.
+  setRange(tEnd, key = 'trial') {
+    if (tEnd === null) this.ranges.delete(key);
+    else this.ranges.set(key, Math.max(0, tEnd || 0));
+    this.tEnd = Math.max(0, ...this.ranges.values());
     this.slider.max = String(this.tEnd);
     if (this.t > this.tEnd) this.t = this.tEnd;
     this.slider.value = String(this.t);

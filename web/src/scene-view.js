@@ -12,7 +12,9 @@ import { PadCells } from './pad-cells.js';
 import { PlanLayer } from './plan-layer.js';
 
 export class SceneView {
-  constructor(container) {
+  // sharedCamera: another SceneView whose camera (and orbit target) this one uses, so both show
+  // the same viewpoint (two engines side by side); an orbit in either redraws both.
+  constructor(container, { canvasId = 'view3d-canvas', sharedCamera = null } = {}) {
     this.container = container;
     // preserveDrawingBuffer: the canvas keeps its last image, so screenshots and pixel reads
     // (tests, "save image as") see what the user sees.
@@ -25,13 +27,9 @@ export class SceneView {
     this.renderer.setPixelRatio(this.fullPixelRatio);
     this.renderer.shadowMap.enabled = !this.software;
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
-    this.renderer.domElement.id = 'view3d-canvas';
+    this.renderer.domElement.id = canvasId;
     container.append(this.renderer.domElement);
-
-    this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 50);
-    this.camera.up.set(0, 0, 1);
-    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.addEventListener('change', () => this.requestRender());
+    this.makeCamera(sharedCamera);
 
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xdfe3e8);
@@ -46,8 +44,42 @@ export class SceneView {
     this.spent = { frames: 0, renderMs: 0, poseMs: 0 }; // see timing()
     this.retired = []; // the last scene's body groups, disposed once the next scene is drawn
 
-    new ResizeObserver(() => this.resize()).observe(container);
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(container);
     this.resize();
+  }
+
+  // Its own camera, or the shared one's camera and orbit target (then the shared view frames it).
+  makeCamera(shared) {
+    this.camera = shared?.camera ?? new THREE.PerspectiveCamera(40, 1, 0.01, 50);
+    this.camera.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.addEventListener('change', () => this.requestRender());
+    this.ownsCamera = !shared;
+    if (!shared) return;
+    this.controls.target = shared.controls.target;
+    const redrawShared = () => shared.requestRender();
+    const redrawThis = () => this.requestRender();
+    this.controls.addEventListener('change', redrawShared);
+    shared.controls.addEventListener('change', redrawThis);
+    this.unshare = () => shared.controls.removeEventListener('change', redrawThis);
+  }
+
+  // Frees everything this view holds (its bodies, contact pool, plan layer, the WebGL context)
+  // and takes its canvas off the page; the view is unusable afterwards.
+  destroy() {
+    this.destroyed = true;
+    this.unshare?.();
+    this.resizeObserver.disconnect();
+    this.controls.dispose();
+    this.clear();
+    this.scene.traverse((o) => o.isLight && o.dispose?.());
+    disposeTree(this.scene);
+    // Held outside the scene graph while the pool or the plan is empty.
+    for (const g of [this.contacts.pointGeometry, this.contacts.shaftGeometry, this.contacts.headGeometry, this.planLayer.sphere]) g.dispose();
+    this.renderer.dispose();
+    this.renderer.forceContextLoss();
+    this.renderer.domElement.remove();
   }
 
   addLights() {
@@ -160,7 +192,7 @@ export class SceneView {
     this.root.visible = true;
     this.contacts.show(frame.contacts ?? [], this.objectIndex, options);
     this.padCells?.show(frame.tactile, options.pads);
-    if (!this.framed) this.frameCamera(poses[this.objectIndex]);
+    if (!this.framed && this.ownsCamera) this.frameCamera(poses[this.objectIndex]);
     this.spent.poseMs += performance.now() - t0;
     this.requestRender();
   }
@@ -195,6 +227,7 @@ export class SceneView {
     this.pending = true;
     requestAnimationFrame(() => {
       this.pending = false;
+      if (this.destroyed) return;
       const t0 = performance.now();
       this.renderer.render(this.scene, this.camera);
       this.spent.renderMs += performance.now() - t0;

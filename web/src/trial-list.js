@@ -1,15 +1,20 @@
 // The trial list: one row per trial of /api/trials (id, object, support, case, outcome), a filter
 // by outcome, and selection. Rows are rebuilt from data on every update (a campaign has at most a
-// few hundred trials), keeping the selection and the filter.
+// few hundred trials), keeping the selection and the filter. In a campaign on several engines
+// (docs/engine-comparison.md) a row's ⇆ opens the trial side by side with its run on the next
+// engine (onCompare(id)); `runs` groups the runs of each trial.
+import { EngineRuns } from './engine-runs.js';
 import { el, outcomeBadge } from './format.js';
 import { readResult } from './results.js';
 
 export class TrialList {
-  constructor({ table, filter, count, onSelect }) {
+  constructor({ table, filter, count, onSelect, onCompare }) {
     this.body = table.querySelector('tbody');
     this.filter = filter;
     this.count = count;
     this.onSelect = onSelect;
+    this.onCompare = onCompare;
+    this.runs = new EngineRuns();
     this.trials = [];
     this.selected = null;
     filter.addEventListener('change', () => this.render());
@@ -18,6 +23,7 @@ export class TrialList {
   // trials: /api/trials (result lines with their id; the running trial by id only).
   setTrials(trials) {
     this.trials = (Array.isArray(trials) ? trials : []).map(readResult).filter((t) => t?.trial);
+    this.runs.setTrials(this.trials);
     this.updateFilterOptions();
     this.render();
   }
@@ -68,8 +74,21 @@ export class TrialList {
     for (const v of [t.object, t.support, t.caseId]) r.append(el('td', '', v ?? '—'));
     const outcome = el('td');
     outcome.append(outcomeBadge(t.outcome));
+    if (this.runs.defaultPair(t.trial)) outcome.append(this.compareButton(t.trial));
     r.append(outcome);
     r.addEventListener('click', () => this.onSelect(t.trial));
     return r;
+  }
+
+  compareButton(id) {
+    const [own, other] = this.runs.defaultPair(id);
+    const b = el('button', 'compare-button', '⇆');
+    b.type = 'button';
+    b.title = `${own} and ${other} side by side`;
+    b.addEventListener('click', (e) => {
+      e.stopPropagation(); // not also a plain selection of the row
+      this.onCompare?.(id);
+    });
+    return b;
   }
 }

@@ -223,6 +223,7 @@ export class TrialView {
   // shown is drawn again only with redraw (the view options changed): while frames load, most
   // chunks bring no nearer frame, and a 3D render can cost a few hundred ms without a GPU.
   showTime(t, { redraw = false } = {}) {
+    this.shownTime = t;
     const frame = this.frames.at(t);
     if (frame === this.currentFrame && !redraw) return;
     this.currentFrame = frame;

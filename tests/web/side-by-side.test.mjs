@@ -1,0 +1,217 @@
+// Two engines side by side in the browser viewer: a one-trial campaign (the block, support 0,
+// case 1) run on ODE and MuJoCo, served by `graspsim serve`. The URL, the trial list's ⇆ and the
+// engine list by the title open both runs in two canvases on one timeline; each view shows its
+// own recording's frame at the timeline's time (a shorter one holds its last frame), the
+// frame-stepping keys and play drive both, and leaving the mode gives back the companion view's
+// GPU objects. Run by CTest (web.sidebyside) with node's test runner.
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import {
+  artifactsDir, buildViewer, launchBrowser, makeTempDir, requirePrerequisites, runCampaign, startServer, waitForState,
+  watchErrors, writeCampaignFile,
+} from './harness.mjs';
+import { framesAround, getJson, nextRender, stats, waitForTrial } from './campaign-viewer.mjs';
+import { cpSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+
+const POSE_TOLERANCE = 1e-9; // [m] the pose shown is the recording's own, as the server sends it
+const ENGINES = ['ode', 'mujoco'];
+
+let work, browser, server, page, errors;
+const ctx = {}; // graspsim, webRoot, dir (the campaign), url, ids {ode, mujoco}, results, scenes
+
+before(async () => {
+  const graspsim = requirePrerequisites();
+  work = makeTempDir('graspsim-web-sbs-');
+  const webRoot = buildViewer(join(work, 'dist'));
+  Object.assign(ctx, { graspsim, webRoot });
+  const file = writeCampaignFile(work, {
+    name: 'web-engines', objects: ['block'], supports: [0], cases: [1], seeds: [1], engines: ENGINES, reports: false,
+  });
+  const dir = runCampaign(graspsim, file, join(work, 'campaign'));
+  ctx.dir = dir;
+  server = await startServer(graspsim, dir, webRoot);
+  ctx.url = server.url;
+  const listed = await getJson(`${ctx.url}api/trials`);
+  ctx.ids = Object.fromEntries(ENGINES.map((e) => [e, listed.find((t) => t.engine === e)?.id]));
+  ctx.results = {};
+  ctx.scenes = {};
+  for (const e of ENGINES) {
+    ctx.results[e] = (await getJson(`${ctx.url}api/trials/${ctx.ids[e]}`)).result;
+    ctx.scenes[e] = await getJson(`${ctx.url}api/trials/${ctx.ids[e]}/scene`);
+  }
+  browser = await launchBrowser();
+  page = await browser.newPage();
+  errors = watchErrors(page);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+const sideBySide = () => page.evaluate(() => window.graspsimViewer.sideBySide());
+const sliderTime = () => page.locator('#timeline').evaluate((el) => Number(el.value));
+
+async function waitForBothViews() {
+  await waitForState(page, () => {
+    const views = window.graspsimViewer.sideBySide();
+    return views?.every((v) => v.framesLoaded && v.frameTime !== null);
+  }, 'both engines\' frames loaded side by side', null, { polling: 20 });
+  await nextRender(page);
+}
+
+// The slider as a user drags it: value set, input event fired.
+async function drag(t) {
+  await page.locator('#timeline').evaluate((el, to) => {
+    el.value = String(to);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  }, t);
+}
+
+// Each view shows the timeline's time and, of its own recording, the frame nearest to it (the
+// last one past its end), with the object where that frame has it.
+async function expectBothAt(t) {
+  const views = await sideBySide();
+  // The range input keeps its value as a string rounded in the last digit; the timeline's time is
+  // the exact number both views are given.
+  const slider = await sliderTime();
+  const time = await page.evaluate(() => window.graspsimViewer.state.time);
+  assert.ok(Math.abs(slider - t) < 1e-9 && Math.abs(time - slider) < 1e-9, `slider at ${slider}, timeline ${time}, for ${t}`);
+  for (const [k, engine] of ENGINES.entries()) {
+    const v = views[k];
+    assert.equal(v.engine, engine);
+    assert.equal(v.time, time, `${engine} view's time`);
+    const scene = ctx.scenes[engine];
+    const near = await framesAround(ctx.url, ctx.ids[engine], Math.min(t, scene.frames.t_end));
+    const want = near.reduce((best, f) => (Math.abs(f.t - t) < Math.abs(best.t - t) ? f : best));
+    assert.equal(v.frameTime, want.t, `${engine}: the recorded frame nearest to ${t}`);
+    const object = scene.bodies.findIndex((b) => b.name === 'block');
+    const error = Math.hypot(...v.objectPose.slice(0, 3).map((x, i) => x - want.poses[object][i]));
+    assert.ok(error <= POSE_TOLERANCE, `${engine}: object ${error} m from its recording at ${t}`);
+  }
+  return views;
+}
+
+describe('two engines side by side', () => {
+  let single; // renderer counts of the single view at the grasp
+
+  test('the URL opens the trial on ode and mujoco in two labelled canvases', async () => {
+    const { ode } = ctx.ids;
+    const grasp = ctx.results.ode.instants.grasp;
+    await page.goto(`${ctx.url}#trial=${ode}&t=${grasp}`);
+    await waitForTrial(page, ode);
+    single = await stats(page);
+    assert.equal(await page.locator('#views3d canvas').count(), 1);
+    await page.evaluate((h) => (location.hash = h), `#trial=${ode}&engines=${ENGINES.join(',')}&t=${grasp}`);
+    await waitForBothViews();
+    const canvases = await page.locator('#views3d canvas').evaluateAll((cs) => cs.map((c) => c.getBoundingClientRect().width));
+    assert.equal(canvases.length, 2, 'two canvases');
+    assert.ok(Math.abs(canvases[0] - canvases[1]) <= 4, `canvas widths ${canvases}`);
+    for (const [k, engine] of ENGINES.entries()) {
+      const label = await page.locator(k ? '#view3d-b-label' : '#view3d-label').innerText();
+      assert.equal(label, `${engine} ${ctx.results[engine].outcome}`);
+    }
+    await expectBothAt(grasp);
+    const inBoth = await stats(page);
+    console.log(`GPU objects: single view ${JSON.stringify(single)}; side by side ${JSON.stringify(inBoth)}`);
+    assert.ok(inBoth.companion.geometries > 0 && inBoth.geometries === single.geometries + inBoth.companion.geometries);
+  });
+
+  test('one timeline: both views at the slider\'s time, each at its own recording\'s pose', async () => {
+    const { instants } = ctx.results.ode;
+    const ends = ENGINES.map((e) => ctx.scenes[e].frames.t_end);
+    console.log(`recordings end at ${ends.join(' s and ')} s`);
+    const late = Math.max(...ends);
+    let lifted = null;
+    for (const t of [0.25, instants.first_touch, instants.after_lift, late]) {
+      await drag(t);
+      await nextRender(page);
+      const views = await expectBothAt(t);
+      if (t === instants.after_lift) lifted = views;
+    }
+    // The engines' runs differ: showing one recording twice would not pass above.
+    const apart = Math.hypot(...[0, 1, 2].map((i) => lifted[0].objectPose[i] - lifted[1].objectPose[i]));
+    console.log(`after the lift the engines hold the block ${(apart * 1000).toFixed(2)} mm apart`);
+    assert.ok(apart > 1e-7, `poses ${JSON.stringify(lifted.map((v) => v.objectPose))}`);
+  });
+
+  test('the frame keys and play move both views', async () => {
+    await drag(ctx.results.ode.instants.grasp);
+    for (const key of ['Period', 'Period', 'Comma', 'ArrowRight']) {
+      const before = await sliderTime();
+      await page.keyboard.press(key);
+      const t = await sliderTime();
+      assert.ok(key === 'Comma' ? t < before : t > before, `${key}: ${before} → ${t}`);
+      await expectBothAt(t);
+    }
+    const t0 = await sliderTime();
+    await page.locator('#play').click();
+    await page.waitForTimeout(400);
+    await page.locator('#play').click();
+    await nextRender(page);
+    const t1 = await sliderTime();
+    assert.ok(t1 > t0, `played from ${t0} to ${t1}`);
+    await expectBothAt(t1);
+  });
+
+  test('a screenshot of the two views at the grasp', async () => {
+    await drag(ctx.results.ode.instants.grasp);
+    await nextRender(page);
+    await page.waitForTimeout(200);
+    await page.screenshot({ path: join(artifactsDir(), 'web-viewer-side-by-side.png') });
+  });
+
+  test('leaving, and entering again from the trial list, gives back the companion\'s GPU objects', async () => {
+    const grasp = ctx.results.ode.instants.grasp;
+    for (let round = 0; round < 3; ++round) {
+      await page.locator('#compare-engine').selectOption('');
+      await waitForState(page, () => window.graspsimViewer.sideBySide() === null, 'side by side left');
+      await drag(grasp);
+      await nextRender(page);
+      const now = await stats(page);
+      assert.equal(await page.locator('#views3d canvas').count(), 1, 'one canvas');
+      assert.equal(now.geometries, single.geometries, `geometries after leaving (round ${round})`);
+      assert.equal(now.textures, single.textures, 'textures after leaving');
+      assert.match(await page.evaluate(() => location.hash), /^#trial=[^&]+&t=/, 'the URL without engines');
+      await page.locator('#trial-list tbody tr', { hasText: ctx.ids.ode }).locator('.compare-button').click();
+      await waitForBothViews();
+      assert.match(await page.evaluate(() => location.hash), /&engines=ode,mujoco/);
+    }
+    assert.equal(await page.locator('#disagree-panel').isVisible(), true);
+    assert.equal(await page.locator('#disagree-count').innerText(), '0 of 1 trials');
+    assert.deepEqual(errors, []);
+  });
+});
+
+// The tiny campaign's engines agree; this copy's summary.json says MuJoCo dropped the block (its
+// real runs otherwise, in summary.json's format of grasp/campaign/summary_json.cc), so that the
+// "Engines disagree" panel has a row to open.
+describe('an "Engines disagree" row', () => {
+  test('opens the run that succeeded and the one that failed side by side', async () => {
+    const dir = join(work, 'disagreeing', 'campaign');
+    cpSync(ctx.dir, dir, { recursive: true });
+    const summary = JSON.parse(readFileSync(join(dir, 'summary.json'), 'utf8'));
+    const runs = Object.fromEntries(ENGINES.map((e) => [e, { trial: ctx.ids[e], outcome: e === 'mujoco' ? 'object_dropped' : 'success' }]));
+    summary.engines.disagreements = [{ trial: 'block_s0_c1_seed1', agree: false, runs }];
+    writeFileSync(join(dir, 'summary.json'), JSON.stringify(summary));
+    const other = await startServer(ctx.graspsim, dir, ctx.webRoot);
+    try {
+      const p = await browser.newPage();
+      const pageErrors = watchErrors(p);
+      await p.goto(other.url);
+      const row = p.locator('#disagree-list tr[data-label="block_s0_c1_seed1"]');
+      assert.match(await row.innerText(), /mujoco\s+object_dropped\s+ode\s+success/);
+      await row.click();
+      await waitForState(p, () => window.graspsimViewer?.sideBySide()?.every((v) => v.framesLoaded), 'the row opened side by side');
+      const views = await p.evaluate(() => window.graspsimViewer.sideBySide());
+      assert.deepEqual(views.map((v) => v.trial), [ctx.ids.ode, ctx.ids.mujoco]);
+      assert.equal(await p.locator('#views3d canvas').count(), 2);
+      assert.deepEqual(pageErrors, []);
+      await p.close();
+    } finally {
+      await other.stop();
+    }
+  });
+});
