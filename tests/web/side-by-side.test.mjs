@@ -12,7 +12,7 @@ import {
   watchErrors, writeCampaignFile,
 } from './harness.mjs';
 import { framesAround, getJson, nextRender, stats, waitForTrial } from './campaign-viewer.mjs';
-import { cpSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { cpSync, readFileSync, rmSync, statSync, truncateSync, writeFileSync } from 'node:fs';
 
 const POSE_TOLERANCE = 1e-9; // [m] the pose shown is the recording's own, as the server sends it
 const ENGINES = ['ode', 'mujoco'];
@@ -111,7 +111,8 @@ describe('two engines side by side', () => {
     assert.ok(Math.abs(canvases[0] - canvases[1]) <= 4, `canvas widths ${canvases}`);
     for (const [k, engine] of ENGINES.entries()) {
       const label = await page.locator(k ? '#view3d-b-label' : '#view3d-label').innerText();
-      assert.equal(label, `${engine} ${ctx.results[engine].outcome}`);
+      const { outcome, metrics } = ctx.results[engine];
+      assert.equal(label, `${engine} ${outcome} ε ${metrics.epsilon.toFixed(3)} · slip ${(metrics.slip * 1000).toFixed(1)} mm`);
     }
     await expectBothAt(grasp);
     const inBoth = await stats(page);
@@ -163,6 +164,20 @@ describe('two engines side by side', () => {
     await page.screenshot({ path: join(artifactsDir(), 'web-viewer-side-by-side.png') });
   });
 
+  test('one camera: orbiting the right view turns the left one too', async () => {
+    const onScreen = () => page.evaluate(() => window.graspsimViewer.objectOnScreen());
+    const before = await onScreen();
+    const box = await page.locator('#view3d-b-canvas').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2, { steps: 5 });
+    await page.mouse.up();
+    await nextRender(page);
+    const after = await onScreen();
+    const moved = Math.hypot(after.x - before.x, after.y - before.y);
+    assert.ok(moved > 10, `the left view's object moved ${moved.toFixed(1)} px on screen`);
+  });
+
   test('leaving, and entering again from the trial list, gives back the companion\'s GPU objects', async () => {
     const grasp = ctx.results.ode.instants.grasp;
     for (let round = 0; round < 3; ++round) {
@@ -187,11 +202,15 @@ describe('two engines side by side', () => {
 
 // The tiny campaign's engines agree; this copy's summary.json says MuJoCo dropped the block (its
 // real runs otherwise, in summary.json's format of grasp/campaign/summary_json.cc), so that the
-// "Engines disagree" panel has a row to open.
+// "Engines disagree" panel has a row to open, and its MuJoCo recording is cut at 60 % of its bytes
+// (as a run that dies leaves it: docs/recording-format.md), so that its view is the shorter one.
 describe('an "Engines disagree" row', () => {
-  test('opens the run that succeeded and the one that failed side by side', async () => {
+  test('opens the run that succeeded and the one that failed side by side; the shorter holds its last frame', async () => {
     const dir = join(work, 'disagreeing', 'campaign');
     cpSync(ctx.dir, dir, { recursive: true });
+    for (const file of [join('trials', ctx.ids.mujoco, 'recording.gsrec'), join('recordings', `${ctx.ids.mujoco}.gsrec`)]) {
+      truncateSync(join(dir, file), Math.floor(statSync(join(dir, file)).size * 0.6));
+    }
     const summary = JSON.parse(readFileSync(join(dir, 'summary.json'), 'utf8'));
     const runs = Object.fromEntries(ENGINES.map((e) => [e, { trial: ctx.ids[e], outcome: e === 'mujoco' ? 'object_dropped' : 'success' }]));
     summary.engines.disagreements = [{ trial: 'block_s0_c1_seed1', agree: false, runs }];
@@ -208,6 +227,7 @@ describe('an "Engines disagree" row', () => {
       const views = await p.evaluate(() => window.graspsimViewer.sideBySide());
       assert.deepEqual(views.map((v) => v.trial), [ctx.ids.ode, ctx.ids.mujoco]);
       assert.equal(await p.locator('#views3d canvas').count(), 2);
+      await expectShorterHolds(p, other.url);
       assert.deepEqual(pageErrors, []);
       await p.close();
     } finally {
@@ -215,3 +235,23 @@ describe('an "Engines disagree" row', () => {
     }
   });
 });
+
+// Past the end of the cut MuJoCo recording, its view holds its last frame while ODE's goes on; the
+// timeline spans ODE's.
+async function expectShorterHolds(p, url) {
+  const [odeEnd, mujocoEnd] = await Promise.all(ENGINES.map(async (e) => (await getJson(`${url}api/trials/${ctx.ids[e]}/scene`)).frames.t_end));
+  console.log(`cut recordings end at ${odeEnd} s (ode) and ${mujocoEnd} s (mujoco)`);
+  assert.ok(mujocoEnd < odeEnd - 1, `mujoco's cut recording ends at ${mujocoEnd} s, ode's at ${odeEnd} s`);
+  assert.equal(Number(await p.locator('#timeline').getAttribute('max')), odeEnd);
+  const t = (mujocoEnd + odeEnd) / 2;
+  await p.locator('#timeline').evaluate((el, to) => {
+    el.value = String(to);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  }, t);
+  await nextRender(p);
+  const [ode, mujoco] = await p.evaluate(() => window.graspsimViewer.sideBySide());
+  const time = await p.evaluate(() => window.graspsimViewer.state.time);
+  assert.deepEqual([ode.time, mujoco.time], [time, time]);
+  assert.ok(Math.abs(ode.frameTime - t) < 0.01, `ode shows ${ode.frameTime} s at ${t} s`);
+  assert.equal(mujoco.frameTime, mujocoEnd, 'mujoco holds its last frame');
+}

@@ -12,7 +12,7 @@ export function labelWithoutEngine(id, engine) {
 
 export class EngineRuns {
   constructor() {
-    this.byLabel = new Map(); // label → Map engine → {trial, engine, outcome}
+    this.byLabel = new Map(); // label → Map engine → {trial, engine, outcome, metrics (readResult's)}
     this.labelOf = new Map(); // trial id → label
     this.engines = []; // every engine of the listed trials, sorted
   }
@@ -25,13 +25,13 @@ export class EngineRuns {
       const label = labelWithoutEngine(t.trial, t.engine);
       if (!label) continue;
       if (!this.byLabel.has(label)) this.byLabel.set(label, new Map());
-      this.byLabel.get(label).set(t.engine, { trial: t.trial, engine: t.engine, outcome: t.outcome });
+      this.byLabel.get(label).set(t.engine, { trial: t.trial, engine: t.engine, outcome: t.outcome, metrics: t.metrics });
       this.labelOf.set(t.trial, label);
     }
     this.engines = [...new Set(trials.map((t) => t.engine).filter(Boolean))].sort();
   }
 
-  // The runs of trial `id` on every engine ({trial, engine, outcome}, by engine order), [] if unknown.
+  // The runs of trial `id` on every engine ({trial, engine, outcome, metrics}, by engine order), [] if unknown.
   runsOf(id) {
     const runs = this.byLabel.get(this.labelOf.get(id));
     return runs ? this.engines.filter((e) => runs.has(e)).map((e) => runs.get(e)) : [];

@@ -6,8 +6,9 @@
 // Leaving the mode destroys the companion (its geometries, materials and WebGL context), so
 // memory is as before entering it.
 import { api } from './api.js';
+import { el, mm, num, outcomeBadge } from './format.js';
 import { FrameStore } from './frames.js';
-import { outcomeClass, parseTrialId } from './results.js';
+import { parseTrialId } from './results.js';
 import { SceneView } from './scene-view.js';
 
 // The right-hand view: one engine's run, loaded like the trial view's recording, without panels.
@@ -122,10 +123,9 @@ export class SideBySide {
   label(box, run) {
     box.hidden = !run;
     if (!run) return;
-    const badge = document.createElement('span');
-    badge.className = outcomeClass(run.outcome);
-    badge.textContent = run.outcome ?? 'no result';
-    box.replaceChildren(`${run.engine} `, badge);
+    // What a comparison of engines asks first (docs/engine-comparison.md): ε after the hold, slip.
+    const numbers = el('span', 'muted', ` ε ${num(run.metrics?.epsilon)} · slip ${mm(run.metrics?.slip)}`);
+    box.replaceChildren(`${run.engine} `, outcomeBadge(run.outcome), numbers);
   }
 
   // The engine list next to the trial's title: the other engines that ran trial `id`.
