@@ -169,6 +169,14 @@ export async function waitForState(page, check, what, arg = null, { timeout = 60
   }
 }
 
+// Moves the viewer's timeline to t [s] as a user drags it: value set, input event fired.
+export function dragTimeline(page, t) {
+  return page.locator('#timeline').evaluate((el, to) => {
+    el.value = String(to);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  }, t);
+}
+
 // The page's JS heap in use [bytes] after a full garbage collection (Chromium's DevTools
 // protocol: HeapProfiler.collectGarbage, Runtime.getHeapUsage).
 export async function heapUsedAfterGc(cdp) {

@@ -5,17 +5,20 @@
 // frame-stepping keys and play drive both, and leaving the mode gives back the companion view's
 // GPU objects. Run by CTest (web.sidebyside) with node's test runner.
 import assert from 'node:assert/strict';
+import { cpSync, readFileSync, rmSync, statSync, truncateSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
 import {
-  artifactsDir, buildViewer, launchBrowser, makeTempDir, requirePrerequisites, runCampaign, startServer, waitForState,
-  watchErrors, writeCampaignFile,
+  artifactsDir, buildViewer, dragTimeline, heapUsedAfterGc, launchBrowser, makeTempDir, requirePrerequisites, runCampaign, startServer,
+  waitForState, watchErrors, writeCampaignFile,
 } from './harness.mjs';
 import { framesAround, getJson, nextRender, stats, waitForTrial } from './campaign-viewer.mjs';
-import { cpSync, readFileSync, rmSync, statSync, truncateSync, writeFileSync } from 'node:fs';
 
 const POSE_TOLERANCE = 1e-9; // [m] the pose shown is the recording's own, as the server sends it
 const ENGINES = ['ode', 'mujoco'];
+// Growth of the JS heap allowed over two rounds into and out of side by side [bytes]: far below
+// the companion's scene and frames (several MB), above V8's own drift (as campaign-viewer.mjs).
+const HEAP_GROWTH_MAX = 1.5e6;
 
 let work, browser, server, page, errors;
 const ctx = {}; // graspsim, webRoot, dir (the campaign), url, ids {ode, mujoco}, results, scenes
@@ -62,13 +65,7 @@ async function waitForBothViews() {
   await nextRender(page);
 }
 
-// The slider as a user drags it: value set, input event fired.
-async function drag(t) {
-  await page.locator('#timeline').evaluate((el, to) => {
-    el.value = String(to);
-    el.dispatchEvent(new Event('input', { bubbles: true }));
-  }, t);
-}
+const drag = (t) => dragTimeline(page, t);
 
 // Each view shows the timeline's time and, of its own recording, the frame nearest to it (the
 // last one past its end), with the object where that frame has it.
@@ -178,9 +175,11 @@ describe('two engines side by side', () => {
     assert.ok(moved > 10, `the left view's object moved ${moved.toFixed(1)} px on screen`);
   });
 
-  test('leaving, and entering again from the trial list, gives back the companion\'s GPU objects', async () => {
+  test('leaving, and entering again from the trial list, gives back the companion\'s GPU objects and memory', async () => {
     const grasp = ctx.results.ode.instants.grasp;
-    for (let round = 0; round < 3; ++round) {
+    const cdp = await page.context().newCDPSession(page);
+    const heap = [];
+    for (let round = 0; round < 4; ++round) {
       await page.locator('#compare-engine').selectOption('');
       await waitForState(page, () => window.graspsimViewer.sideBySide() === null, 'side by side left');
       await drag(grasp);
@@ -190,10 +189,13 @@ describe('two engines side by side', () => {
       assert.equal(now.geometries, single.geometries, `geometries after leaving (round ${round})`);
       assert.equal(now.textures, single.textures, 'textures after leaving');
       assert.match(await page.evaluate(() => location.hash), /^#trial=[^&]+&t=/, 'the URL without engines');
+      heap.push(await heapUsedAfterGc(cdp));
       await page.locator('#trial-list tbody tr', { hasText: ctx.ids.ode }).locator('.compare-button').click();
       await waitForBothViews();
       assert.match(await page.evaluate(() => location.hash), /&engines=ode,mujoco/);
     }
+    console.log(`JS heap after leaving side by side, rounds 1-4: ${heap.map((b) => (b / 1e6).toFixed(2)).join(', ')} MB`);
+    assert.ok(heap[3] - heap[1] < HEAP_GROWTH_MAX, `the JS heap grew by ${heap[3] - heap[1]} bytes from round 2 to 4`);
     assert.equal(await page.locator('#disagree-panel').isVisible(), true);
     assert.equal(await page.locator('#disagree-count').innerText(), '0 of 1 trials');
     assert.deepEqual(errors, []);
@@ -244,10 +246,7 @@ async function expectShorterHolds(p, url) {
   assert.ok(mujocoEnd < odeEnd - 1, `mujoco's cut recording ends at ${mujocoEnd} s, ode's at ${odeEnd} s`);
   assert.equal(Number(await p.locator('#timeline').getAttribute('max')), odeEnd);
   const t = (mujocoEnd + odeEnd) / 2;
-  await p.locator('#timeline').evaluate((el, to) => {
-    el.value = String(to);
-    el.dispatchEvent(new Event('input', { bubbles: true }));
-  }, t);
+  await dragTimeline(p, t);
   await nextRender(p);
   const [ode, mujoco] = await p.evaluate(() => window.graspsimViewer.sideBySide());
   const time = await p.evaluate(() => window.graspsimViewer.state.time);

@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
 import {
-  artifactsDir, buildViewer, launchBrowser, makeTempDir, repo, requirePrerequisites, run, runCampaign, startServer,
+  artifactsDir, buildViewer, dragTimeline, launchBrowser, makeTempDir, repo, requirePrerequisites, run, runCampaign, startServer,
   startServing, waitForState, watchErrors, writeCampaignFile,
 } from './harness.mjs';
 import { describeCampaignViewer } from './campaign-viewer.mjs';
@@ -104,11 +104,7 @@ describe('viewer on a recorded trial', () => {
     const atGrasp = await viewAt(page);
     assert.match(atGrasp.label, new RegExp(`^t = ${grasp.toFixed(3)} `));
 
-    // The slider as a user drags it: value set, input event fired.
-    await page.locator('#timeline').evaluate((el, t) => {
-      el.value = String(t);
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-    }, afterLift);
+    await dragTimeline(page, afterLift);
     const lifted = await viewAt(page);
     assert.notEqual(lifted.label, atGrasp.label);
     assert.ok(Math.abs(lifted.frameTime - afterLift) < 0.02, `frame at ${lifted.frameTime} for ${afterLift}`);

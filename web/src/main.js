@@ -59,7 +59,7 @@ function buildPanels(onSelect, onCompare) {
   const list = new TrialList({ table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'), onSelect,
     onCompare: (id) => onCompare(id, list.runs.defaultPair(id)) });
   sideBySide = new SideBySide({
-    dom: { panel: $('views3d'), right: $('view3d-b'), leftLabel: $('view3d-label'), rightLabel: $('view3d-b-label'),
+    dom: { right: $('view3d-b'), leftLabel: $('view3d-label'), rightLabel: $('view3d-b-label'),
       compare: $('compare-engine'), compareBox: $('compare-box'),
       optionBoxes: [$('show-contacts'), $('show-forces'), $('show-pads'), $('force-scale')] },
     view, sceneView, playback, messages, onCompare: (engines) => onCompare(view.id, engines),

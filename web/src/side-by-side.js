@@ -75,7 +75,7 @@ function steppedTime(views, t, step) {
 }
 
 export class SideBySide {
-  // dom: {panel (both views' box), right (the companion's box), leftLabel, rightLabel, compare
+  // dom: {right (the companion's box), leftLabel, rightLabel, compare
   // (the engine list), compareBox, optionBoxes}; view: the TrialView; onCompare(engines or null).
   constructor({ dom, view, sceneView, playback, messages, onCompare }) {
     Object.assign(this, { dom, view, sceneView, playback, messages });
@@ -100,7 +100,6 @@ export class SideBySide {
     const same = pair && this.pair && pair[1].trial === this.pair[1].trial;
     this.pair = pair;
     if (!same) this.closeCompanion();
-    this.dom.panel.classList.toggle('side-by-side', !!pair);
     this.dom.right.hidden = !pair;
     this.label(this.dom.leftLabel, pair?.[0]);
     this.label(this.dom.rightLabel, pair?.[1]);
