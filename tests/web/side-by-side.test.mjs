@@ -13,6 +13,7 @@ import {
   waitForState, watchErrors, writeCampaignFile,
 } from './harness.mjs';
 import { framesAround, getJson, nextRender, stats, waitForTrial } from './campaign-viewer.mjs';
+import { measurePlayback } from './inspector.mjs';
 
 const POSE_TOLERANCE = 1e-9; // [m] the pose shown is the recording's own, as the server sends it
 const ENGINES = ['ode', 'mujoco'];
@@ -100,6 +101,8 @@ describe('two engines side by side', () => {
     await page.goto(`${ctx.url}#trial=${ode}&t=${grasp}`);
     await waitForTrial(page, ode);
     single = await stats(page);
+    ctx.singleFps = (await measurePlayback(page, 2000)).fps;
+    await dragTimeline(page, grasp);
     assert.equal(await page.locator('#views3d canvas').count(), 1);
     await page.evaluate((h) => (location.hash = h), `#trial=${ode}&engines=${ENGINES.join(',')}&t=${grasp}`);
     await waitForBothViews();
@@ -152,6 +155,10 @@ describe('two engines side by side', () => {
     const t1 = await sliderTime();
     assert.ok(t1 > t0, `played from ${t0} to ${t1}`);
     await expectBothAt(t1);
+    const r = await measurePlayback(page, 2000);
+    console.log(`playback: ${r.fps.toFixed(1)} fps side by side, ${ctx.singleFps.toFixed(1)} fps in one view (by requestAnimationFrame, software WebGL)`);
+    assert.ok(r.frames >= 3, `${r.frames} frames rendered while playing side by side`);
+    await expectBothAt(await sliderTime());
   });
 
   test('a screenshot of the two views at the grasp', async () => {

@@ -45,7 +45,10 @@ function buildPanels(onSelect, onCompare) {
       rememberTime();
     },
     onStep: (step) => (sideBySide.active ? sideBySide.step(step) : view.stepFrame(step)),
-    onPlaying: (on) => sceneView.setPlaying?.(on),
+    onPlaying: (on) => {
+      sceneView.setPlaying?.(on);
+      sideBySide.setPlaying(on);
+    },
   });
   view = new TrialView({
     dom: {

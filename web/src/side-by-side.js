@@ -108,6 +108,7 @@ export class SideBySide {
       container: this.dom.right, shared: this.sceneView, playback: this.playback, messages: this.messages,
       options: () => this.view.viewOptions(),
     });
+    if (this.playback.playing) this.companion.sceneView.setPlaying(true);
     this.companion.open(pair[1]);
   }
 
@@ -140,6 +141,11 @@ export class SideBySide {
 
   showTime(t, options) {
     this.companion?.showTime(t, options);
+  }
+
+  // Playback started or stopped: the right view's resolution follows the left's (SceneView.setPlaying).
+  setPlaying(on) {
+    this.companion?.sceneView.setPlaying(on);
   }
 
   // The frame-stepping keys while side by side: to the nearest recorded frame of either run.
