@@ -4,8 +4,9 @@
 # CI installs them through scripts/setup.sh, so a skip would hide a broken setup.
 find_program(GRASPSIM_NODE node)
 # web.viewer: about 60-100 s alone (a trial, a 4-trial live campaign, then that campaign served for
-# 50 trial switches and the URL/keys pages). web.sidebyside: about 40 s (a 1-trial campaign on ode
-# and mujoco shown side by side). The limits leave room for a parallel ctest on two cores.
+# 50 trial switches and the URL/keys pages). web.sidebyside: about 50-80 s alone (a 1-trial
+# campaign on ode and mujoco, 12 s of it, shown side by side). The limits leave room for a
+# parallel ctest on two busy cores.
 function(graspsim_web_test name script timeout)
   if(GRASPSIM_NODE)
     add_test(NAME ${name} COMMAND ${GRASPSIM_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/${script})
@@ -19,4 +20,4 @@ function(graspsim_web_test name script timeout)
     LABELS web)
 endfunction()
 graspsim_web_test(web.viewer viewer.test.mjs 300)
-graspsim_web_test(web.sidebyside side-by-side.test.mjs 180)
+graspsim_web_test(web.sidebyside side-by-side.test.mjs 300)

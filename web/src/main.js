@@ -60,7 +60,9 @@ function buildPanels(onSelect, onCompare) {
     sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages, inspector,
   });
   const list = new TrialList({ table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'), onSelect,
-    onCompare: (id) => onCompare(id, list.runs.defaultPair(id)) });
+    onCompare: (id) => onCompare(id, list.runs.defaultPair(id)),
+    // A live campaign's run on another engine may just have finished: offer it.
+    onTrials: () => view.id && sideBySide.offerEngines(list.runs, view.id) });
   sideBySide = new SideBySide({
     dom: { right: $('view3d-b'), leftLabel: $('view3d-label'), rightLabel: $('view3d-b-label'),
       compare: $('compare-engine'), compareBox: $('compare-box'),

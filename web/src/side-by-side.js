@@ -104,10 +104,16 @@ export class SideBySide {
     this.label(this.dom.leftLabel, pair?.[0]);
     this.label(this.dom.rightLabel, pair?.[1]);
     if (!pair || same) return;
-    this.companion = new CompanionView({
-      container: this.dom.right, shared: this.sceneView, playback: this.playback, messages: this.messages,
-      options: () => this.view.viewOptions(),
-    });
+    try {
+      this.companion = new CompanionView({
+        container: this.dom.right, shared: this.sceneView, playback: this.playback, messages: this.messages,
+        options: () => this.view.viewOptions(),
+      });
+    } catch (e) {
+      // No WebGL: the left view says so already; the rest of the page goes on.
+      this.messages.set('companion', `no 3D view for ${pair[1].engine}: ${e.message}`, 'error');
+      return;
+    }
     if (this.playback.playing) this.companion.sceneView.setPlaying(true);
     this.companion.open(pair[1]);
   }

@@ -8,12 +8,14 @@ import { el, outcomeBadge } from './format.js';
 import { readResult } from './results.js';
 
 export class TrialList {
-  constructor({ table, filter, count, onSelect, onCompare }) {
+  // onTrials(): the list (and its runs) changed.
+  constructor({ table, filter, count, onSelect, onCompare, onTrials }) {
     this.body = table.querySelector('tbody');
     this.filter = filter;
     this.count = count;
     this.onSelect = onSelect;
     this.onCompare = onCompare;
+    this.onTrials = onTrials;
     this.runs = new EngineRuns();
     this.trials = [];
     this.selected = null;
@@ -26,6 +28,7 @@ export class TrialList {
     this.runs.setTrials(this.trials);
     this.updateFilterOptions();
     this.render();
+    this.onTrials?.();
   }
 
   select(id) {
