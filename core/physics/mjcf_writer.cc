@@ -19,6 +19,9 @@ constexpr double kNoStop = 1e6;  // [rad]
 // Joint limits: as stiff as MuJoCo's integrator safety allows (time constant 2 dt, critically
 // damped), and like the contacts nearly rigid (impedance 0.99).
 constexpr double kLimitImpedance = 0.99;
+// Mimic couplings (q = gain q[mimic] + offset) are gears in the hand: rigid like the limits,
+// the same time constant 2 dt, critically damped, impedance 0.99 (README.md, "Coupled joints").
+constexpr double kCouplingImpedance = kLimitImpedance;
 // Contacts: MuJoCo's soft-constraint impedance d as a function of the penetration. Nearly rigid
 // (0.99) at the surface, where the constraint tracks the spring's reference dynamics and friction
 // sticks; softening to 0.5 at 1 mm and deeper, so that a deep overlap (a hand placed into an
@@ -76,6 +79,7 @@ class MjcfWriter {
     for (int b : layout_.roots) body(b);
     out_ << "</worldbody>\n";
     pairs();
+    equalities();
     out_ << "</mujoco>\n";
     result_.xml = out_.str();
     return std::move(result_);
@@ -85,11 +89,13 @@ class MjcfWriter {
   void header() {
     const double dt = config_.dt;
     // Contacts alive at once: a generous budget per rigid body; beyond it MuJoCo drops contacts
-    // and warns (the engine passes the warning on). Pyramid rows: 4 per contact, 1 per limit.
+    // and warns (the engine passes the warning on). Pyramid rows: 4 per contact, 1 per limit,
+    // 1 per coupling.
     const long rigid = std::count_if(model_.bodies.begin(), model_.bodies.end(),
                                      [](const Body& b) { return b.kind == BodyKind::Rigid; });
+    const long coupled = std::count_if(model_.joints.begin(), model_.joints.end(), [](const Joint& j) { return j.mimic >= 0; });
     const long ncon = std::clamp<long>(16 * rigid, 100, 1000);
-    const long njmax = 4 * ncon + static_cast<long>(model_.joints.size());
+    const long njmax = 4 * ncon + static_cast<long>(model_.joints.size()) + coupled;
     out_ << "<mujoco model=\"graspsim\">\n"
          << "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n"
          << "<option timestep=\"" << dt << "\" iterations=\"" << config_.solver_iterations << "\" gravity=\""
@@ -192,6 +198,26 @@ class MjcfWriter {
            << "\" gap=\"" << config_.contact.margin << "\"/>\n";
     }
     out_ << "</contact>\n";
+  }
+
+  // Every coupled joint whose follower and master are both MuJoCo joints (both move rigid bodies)
+  // as a joint equality: q_follower = offset + gain q_master (polycoef; both joints' qpos0 is 0).
+  // A coupling with a kinematic side is the program's to keep, not the engine's.
+  void equalities() {
+    const std::vector<int>& attached = layout_.articulation.joint_attachment;
+    std::ostringstream rows;
+    rows.precision(17);
+    rows.imbue(std::locale::classic());
+    for (size_t j = 0; j < model_.joints.size(); ++j) {
+      const Joint& joint = model_.joints[j];
+      if (joint.mimic < 0 || attached[j] < 0 || attached[joint.mimic] < 0) continue;
+      if (!std::isfinite(joint.gain) || !std::isfinite(joint.offset))
+        throw InputError(joint.loc, "joint '" + joint.name + "' needs a finite mimic gain and offset for the MuJoCo engine");
+      rows << "<joint joint1=\"" << mjJointName(static_cast<int>(j)) << "\" joint2=\"" << mjJointName(joint.mimic)
+           << "\" polycoef=\"" << joint.offset << " " << joint.gain << " 0 0 0\" solref=\"" << 2 * config_.dt
+           << " 1\" solimp=\"" << kCouplingImpedance << " " << kCouplingImpedance << " 0.001\"/>\n";
+    }
+    if (!rows.str().empty()) out_ << "<equality>\n" << rows.str() << "</equality>\n";
   }
 
   std::string vec(const Vec3& v) const {

@@ -25,12 +25,12 @@ namespace {
 
 using test::EngineRig;
 
-// The SDH on its side (fingers horizontal, so gravity swings them), a box and a mesh banana
-// above the table.
+// The SDH on its side (fingers horizontal and their proximal and distal axes too, so gravity
+// swings them down), a box and a mesh banana above the table.
 std::string exportScene() {
   const std::string assets = GRASPSIM_ASSET_DIR;
   return test::scene(std::string(test::kTable) + R"(
-    <frame name="mount" pos="0.3 0 0.3" rpy_deg="90 0 0"/>
+    <frame name="mount" pos="0.3 0 0.3" rpy_deg="0 90 0"/>
     <include file=")" + assets + R"(/robots/sdh.xml" parent="mount"/>
     <body name="box" kind="rigid" material="wood" pos="-0.3 0 0.2" rpy="0.3 0.2 0.1">
       <geom type="box" size="0.05 0.06 0.07"/>
@@ -118,6 +118,14 @@ TEST_F(MjcfExport, PlainMujocoHoldsTheMassesInertiasAndLimits) {
     ++limited;
   }
   EXPECT_EQ(limited, 8);
+  // The knuckle's mirror is geared to the knuckle: q_mirror = offset + gain q_knuckle.
+  ASSERT_EQ(m->neq, 1);
+  EXPECT_EQ(m->eq_type[0], mjEQ_JOINT);
+  const Joint& mirror = model_->joints[model_->joint("sdh_knuckle_mirror")];
+  EXPECT_EQ(m->eq_obj1id[0], mj_name2id(m.get(), mjOBJ_JOINT, mjJointName(model_->joint("sdh_knuckle_mirror")).c_str()));
+  EXPECT_EQ(m->eq_obj2id[0], mj_name2id(m.get(), mjOBJ_JOINT, mjJointName(mirror.mimic).c_str()));
+  EXPECT_EQ(m->eq_data[0 * mjNEQDATA + 0], mirror.offset);
+  EXPECT_EQ(m->eq_data[0 * mjNEQDATA + 1], mirror.gain);
 }
 
 // How far plain MuJoCo's state is from the engine's: COM positions of the rigid bodies, joint
@@ -126,6 +134,7 @@ struct Disagreement {
   double com = 0, angle = 0;  // [m], [rad]
   std::string body, joint;    // where it is largest
   double swing = 0;           // [rad] largest joint angle reached in plain MuJoCo
+  double coupling = 0;        // [rad] largest |q - (gain q_mimic + offset)| in plain MuJoCo
 };
 
 Disagreement compare(const SceneModel& model, const mjModel* m, mjData* d, const EngineRig& rig) {
@@ -145,6 +154,10 @@ Disagreement compare(const SceneModel& model, const mjModel* m, mjData* d, const
     const double difference = std::abs(rig.jointPosition(model.joints[j].name) - theirs);
     if (difference > out.angle) out.angle = difference, out.joint = model.joints[j].name;
     out.swing = std::max(out.swing, std::abs(theirs));
+    const Joint& joint = model.joints[j];
+    if (joint.mimic < 0) continue;
+    const int master = mj_name2id(m, mjOBJ_JOINT, mjJointName(joint.mimic).c_str());
+    out.coupling = std::max(out.coupling, std::abs(theirs - (joint.gain * d->qpos[m->jnt_qposadr[master]] + joint.offset)));
   }
   return out;
 }
@@ -167,6 +180,7 @@ TEST_F(MjcfExport, PlainMujocoSimulatesWhatTheMujocoEngineSimulates) {
   EXPECT_GT(swing.swing, 1.0) << "[rad] the fingers should have swung under gravity";
   EXPECT_LT(swing.com, 1e-6) << "[m] largest COM difference, of " << swing.body;
   EXPECT_LT(swing.angle, 1e-5) << "[rad] largest joint angle difference, of " << swing.joint;
+  EXPECT_LT(swing.coupling, 1e-3) << "[rad] the file's knuckle gear should hold in plain MuJoCo";
   // Then the fingers reach their stops and the objects hit the table: impacts amplify it, but
   // the two stay within a millimetre and a few milliradians.
   const Disagreement impact = run(100);
@@ -175,8 +189,8 @@ TEST_F(MjcfExport, PlainMujocoSimulatesWhatTheMujocoEngineSimulates) {
   EXPECT_LT(impact.com, 1e-3) << "[m] largest COM difference, of " << impact.body;
   EXPECT_LT(impact.angle, 5e-3) << "[rad] largest joint angle difference, of " << impact.joint;
   for (const auto& [t, x] : {std::pair{0.15, swing}, std::pair{0.2, impact}})
-    std::printf("after %.2f s: COM within %.3g m (%s), joints within %.3g rad (%s)\n", t, x.com, x.body.c_str(), x.angle,
-                x.joint.c_str());
+    std::printf("after %.2f s: COM within %.3g m (%s), joints within %.3g rad (%s), swing %.3g rad, coupling within %.3g rad\n",
+                t, x.com, x.body.c_str(), x.angle, x.joint.c_str(), x.swing, x.coupling);
 }
 
 #endif

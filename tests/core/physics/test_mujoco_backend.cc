@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <thread>
 
@@ -106,6 +107,38 @@ TEST_F(MujocoBackend, KinematicBodyCarriesAJointedRigidChild) {
   EXPECT_NEAR(mj.state("palm").X_WB.translation().x(), 0.2 * 1000 * dt, 1e-9);
   EXPECT_LT((mj.state("finger").X_WB.translation() - X_WJ.translation()).norm(), 1e-9);  // a tree: exact
   EXPECT_NEAR(mj.jointPosition("knuckle"), 0.0, 1e-3);
+}
+
+TEST_F(MujocoBackend, CoupledJointFollowsItsMasterThroughTheEqualityAlone) {
+  // Two fingers on a kinematic palm, no gravity; "follower" mimics "master" with a gain and an
+  // offset that are neither 1 nor 0 (so polycoef's order is checked). Only the master gets a
+  // torque: the follower has no controller, so only the engine's coupling can move it.
+  const double gain = -0.5, offset = 0.1;  // [rad/rad], [rad]
+  Mujoco mj(scene(std::string(test::kNoGravity) + R"(
+    <body name="palm" kind="kinematic" pos="0 0 0.5"><geom type="box" size="0.1 0.04 0.02"/>
+      <body name="master" kind="rigid" pos="-0.04 0 0.02" density="1000">
+        <joint name="master" type="revolute" axis="0 1 0" lower="-1.2" upper="1.2"/>
+        <geom type="capsule" radius="0.01" length="0.06" pos="0 0 0.04"/>
+      </body>
+      <body name="follower" kind="rigid" pos="0.04 0 0.02" density="1000">
+        <joint name="follower" type="revolute" axis="0 1 0" lower="-1.2" upper="1.2" mimic="master" gain=")" +
+                  std::to_string(gain) + "\" offset=\"" + std::to_string(offset) + R"("/>
+        <geom type="capsule" radius="0.01" length="0.06" pos="0 0 0.04"/>
+      </body>
+    </body>)"));
+  mj.sim().q[mj.model().joint("follower")] = offset;  // a start that keeps the coupling
+  mj.reset();
+  const int master = mj.body("master");
+  double worst = 0;  // [rad] largest coupling error over the run
+  for (int i = 0; i < 800; ++i) {  // 0.4 s
+    mj.input().torque_W[master] = 4e-4 * mj.jointAxis("master");  // [N m]
+    mj.step();
+    worst = std::max(worst, std::abs(mj.jointPosition("follower") - (gain * mj.jointPosition("master") + offset)));
+  }
+  EXPECT_GT(mj.jointPosition("master"), 0.3) << "[rad] the master should have turned";
+  EXPECT_LT(worst, 2e-3) << "[rad] the follower should follow gain * master + offset";
+  std::printf("master %.3f rad, follower %.3f rad, worst coupling error %.3g rad\n", mj.jointPosition("master"),
+              mj.jointPosition("follower"), worst);
 }
 
 TEST_F(MujocoBackend, JointedAndWeldedBodiesRoundTripTheirStates) {
