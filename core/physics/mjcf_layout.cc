@@ -49,6 +49,32 @@ void placeBodies(const SceneModel& model, MjLayout& layout) {
   }
 }
 
+// MuJoCo collides every mesh geom as its convex hull: a concave closed mesh of a rigid body
+// becomes its convex pieces, so a mug's handle keeps its hole. Fixed and kinematic bodies keep
+// their hulls (nothing in the scenes that move them is concave where it matters).
+void decomposeConcaveMeshes(const SceneModel& model, MjLayout& layout) {
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    layout.bodies[b].pieces.resize(body.geometries.size());
+    if (body.kind != BodyKind::Rigid) continue;
+    for (size_t k = 0; k < body.geometries.size(); ++k) {
+      const auto* mesh = std::get_if<MeshShape>(&body.geometries[k].shape);
+      if (!mesh || !mesh->mesh || !findMeshDefect(*mesh->mesh).empty()) continue;
+      std::vector<ConvexPiece> pieces = convexDecomposition(*mesh->mesh);
+      if (pieces.size() > 1) layout.bodies[b].pieces[k] = std::move(pieces);
+    }
+  }
+}
+
+// The collision units of a geometry: its pieces, or -1 for the geometry itself.
+std::vector<int> unitsOf(const MjLayout& layout, int body, int geom) {
+  const size_t n = layout.bodies[body].pieces[geom].size();
+  std::vector<int> units;
+  for (size_t i = 0; i < n; ++i) units.push_back(static_cast<int>(i));
+  if (units.empty()) units.push_back(-1);
+  return units;
+}
+
 void addPairs(const SceneModel& model, const PhysicsConfig& config, MjLayout& layout) {
   const int n = static_cast<int>(model.bodies.size());
   auto massOf = [&](int b) { return model.bodies[b].kind == BodyKind::Rigid ? model.bodies[b].mass.mass : 0.0; };
@@ -61,7 +87,9 @@ void addPairs(const SceneModel& model, const PhysicsConfig& config, MjLayout& la
       for (size_t ga = 0; ga < A.geometries.size(); ++ga)
         for (size_t gb = 0; gb < B.geometries.size(); ++gb) {
           const double mu = model.contact(A.geometries[ga].material, B.geometries[gb].material).friction;
-          layout.pairs.push_back({a, static_cast<int>(ga), b, static_cast<int>(gb), mu, spring});
+          const int ia = static_cast<int>(ga), ib = static_cast<int>(gb);
+          for (int pa : unitsOf(layout, a, ia))
+            for (int pb : unitsOf(layout, b, ib)) layout.pairs.push_back({a, ia, b, ib, pa, pb, mu, spring});
         }
     }
 }
@@ -87,6 +115,7 @@ MjLayout planMujocoLayout(const SceneModel& model, const PhysicsConfig& config) 
     const int parent = layout.bodies[b].parent;
     (parent < 0 ? layout.roots : layout.bodies[parent].children).push_back(static_cast<int>(b));
   }
+  decomposeConcaveMeshes(model, layout);
   addPairs(model, config, layout);
   return layout;
 }

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "core/mesh/convex_decomposition.h"
 #include "core/physics/articulation.h"
 #include "core/physics/contact_spring.h"
 #include "core/physics/physics_config.h"
@@ -34,12 +35,16 @@ struct MjBodyPlan {
   // floating frames at their declared poses).
   Pose X_PC = Pose::Identity();
   std::vector<int> children;  // graspsim bodies nested directly in this one, in model order
+  // (ngeom) the convex pieces MuJoCo collides a concave mesh geometry as (convexDecomposition,
+  // points in the geometry frame); empty: the geometry itself (a primitive or a convex mesh).
+  std::vector<std::vector<ConvexPiece>> pieces;
 };
 
 // A geometry pair MuJoCo may collide: an explicit <pair>, the only way contacts arise.
 struct MjPairPlan {
   int body_a = -1, geom_a = -1;  // graspsim body index and geometry index within it
   int body_b = -1, geom_b = -1;
+  int piece_a = -1, piece_b = -1;  // index into MjBodyPlan::pieces of the geometry, -1: the whole geometry
   double friction = 0;           // model.contact(material a, material b).friction
   ContactSpring spring;          // contactSpring() of the two bodies' masses
 };

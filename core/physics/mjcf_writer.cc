@@ -116,11 +116,22 @@ class MjcfWriter {
           throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": the mesh needs at least 4 triangles for the MuJoCo engine");
         const std::string defect = findMeshDefect(*mesh->mesh);
         if (!defect.empty()) throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": " + defect);
+        const std::vector<ConvexPiece>& pieces = layout_.bodies[b].pieces[k];
+        for (size_t i = 0; i < pieces.size(); ++i) piece(static_cast<int>(b), static_cast<int>(k), static_cast<int>(i));
+        if (!pieces.empty()) continue;
         const std::string name = "m" + std::to_string(b) + "_" + std::to_string(k);
         out_ << "<mesh name=\"" << name << "\" file=\"" << name << ".stl\"/>\n";
         result_.meshes.push_back({name + ".stl", binaryStl(*mesh->mesh)});
       }
     out_ << "</asset>\n";
+  }
+
+  // A convex piece as an inline mesh of its points: without faces MuJoCo uses their hull.
+  void piece(int b, int k, int i) {
+    out_ << "<mesh name=\"m" << b << "_" << k << "_" << i << "\" vertex=\"";
+    const std::vector<Vec3>& points = layout_.bodies[b].pieces[k][i].points;
+    for (size_t n = 0; n < points.size(); ++n) out_ << (n ? " " : "") << vec(points[n]);
+    out_ << "\"/>\n";
   }
 
   void body(int b) {
@@ -173,6 +184,11 @@ class MjcfWriter {
     if (!g.X_BG.matrix().allFinite())
       throw InputError(g.loc, geomLabel(body, k) + " has a non-finite pose");
     const Pose X_CG = layout_.bodies[b].X_BC.inverse() * g.X_BG;
+    const size_t pieces = layout_.bodies[b].pieces[k].size();
+    for (size_t i = 0; i < pieces; ++i)
+      out_ << "<geom name=\"" << mjGeomName(b, k, static_cast<int>(i)) << "\" " << placement(X_CG)
+           << " contype=\"0\" conaffinity=\"0\" type=\"mesh\" mesh=\"m" << b << "_" << k << "_" << i << "\"/>\n";
+    if (pieces > 0) return;
     out_ << "<geom name=\"" << mjGeomName(b, k) << "\" " << placement(X_CG) << " contype=\"0\" conaffinity=\"0\" ";
     if (std::holds_alternative<MeshShape>(g.shape)) {
       out_ << "type=\"mesh\" mesh=\"m" << b << "_" << k << "\"/>\n";
@@ -191,7 +207,8 @@ class MjcfWriter {
       // here the deep value) and multiplies by the impedance d: these factors make the reference
       // at the surface, where d = kSurfaceImpedance, exactly -k/m_eff r - c/m_eff v.
       const double m = p.spring.mass, scale = kDeepImpedance / kSurfaceImpedance;
-      out_ << "<pair geom1=\"" << mjGeomName(p.body_a, p.geom_a) << "\" geom2=\"" << mjGeomName(p.body_b, p.geom_b)
+      out_ << "<pair geom1=\"" << mjGeomName(p.body_a, p.geom_a, p.piece_a) << "\" geom2=\""
+           << mjGeomName(p.body_b, p.geom_b, p.piece_b)
            << "\" condim=\"3\" friction=\"" << p.friction << " " << p.friction << " 0 0 0\" solref=\""
            << -p.spring.stiffness / m * scale * scale << " " << -p.spring.damping / m * scale << "\" solimp=\""
            << kSurfaceImpedance << " " << kDeepImpedance << " " << kImpedanceWidth << "\" margin=\"" << config_.contact.margin
@@ -248,7 +265,9 @@ class MjcfWriter {
 }  // namespace
 
 std::string mjBodyName(int body) { return "b" + std::to_string(body); }
-std::string mjGeomName(int body, int geom) { return "g" + std::to_string(body) + "_" + std::to_string(geom); }
+std::string mjGeomName(int body, int geom, int piece) {
+  return "g" + std::to_string(body) + "_" + std::to_string(geom) + (piece < 0 ? "" : "_" + std::to_string(piece));
+}
 std::string mjJointName(int joint) { return "j" + std::to_string(joint); }
 
 Mjcf writeMjcf(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout, MjcfTarget target) {
@@ -262,7 +281,7 @@ Mjcf exportMjcf(const SceneModel& model, const PhysicsConfig& config) {
 void writeMjcfFiles(const Mjcf& mjcf, const std::string& xml_path) { writeExportFiles(xml_path, mjcf.xml, mjcf.meshes); }
 
 std::string explainMjNames(const SceneModel& model, const std::string& text) {
-  static const std::regex name(R"(\b([bgmjf])(\d+)(?:_(\d+))?\b)");
+  static const std::regex name(R"(\b([bgmjf])(\d+)(?:_(\d+))?(?:_\d+)?\b)");  // a piece's index needs no words
   std::string out;
   auto last = text.cbegin();
   for (std::sregex_iterator it(text.begin(), text.end(), name), end; it != end; ++it) {

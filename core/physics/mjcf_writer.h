@@ -20,9 +20,11 @@ constexpr double kKinematicMass = 1e6;     // [kg]
 constexpr double kKinematicInertia = 1e4;  // [kg m^2]
 
 // MuJoCo names of our objects: bodies "b<body>", geometries "g<body>_<geom>", their meshes
-// "m<body>_<geom>" (file "m<body>_<geom>.stl"), joints "j<joint>", free joints "f<body>".
+// "m<body>_<geom>" (file "m<body>_<geom>.stl"), joints "j<joint>", free joints "f<body>". A
+// concave mesh geometry's convex pieces (mjcf_layout.h) are "g<body>_<geom>_<piece>" with the
+// inline meshes "m<body>_<geom>_<piece>" (their points; MuJoCo hulls them).
 std::string mjBodyName(int body);
-std::string mjGeomName(int body, int geom);
+std::string mjGeomName(int body, int geom, int piece = -1);
 std::string mjJointName(int joint);
 
 using MjcfFile = ExportFile;  // a mesh: its name in the virtual file system (or beside the file)

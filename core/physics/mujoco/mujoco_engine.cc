@@ -92,9 +92,12 @@ void MujocoEngine::findIds() {
       id.nv = free ? 6 : 1;
     }
     for (size_t k = 0; k < sm.bodies[b].geometries.size(); ++k) {
-      const int g = mj_name2id(m, mjOBJ_GEOM, mjGeomName(static_cast<int>(b), static_cast<int>(k)).c_str());
-      GRASPSIM_CHECK(g >= 0, "MuJoCo model lacks a geometry of the scene");
-      geom_origin_[g] = {static_cast<int>(b), static_cast<int>(k)};
+      const int pieces = static_cast<int>(layout_.bodies[b].pieces[k].size());  // 0: the geometry is one geom
+      for (int i = pieces > 0 ? 0 : -1; i < pieces; ++i) {
+        const int g = mj_name2id(m, mjOBJ_GEOM, mjGeomName(static_cast<int>(b), static_cast<int>(k), i).c_str());
+        GRASPSIM_CHECK(g >= 0, "MuJoCo model lacks a geometry of the scene");
+        geom_origin_[g] = {static_cast<int>(b), static_cast<int>(k)};
+      }
     }
   }
 }

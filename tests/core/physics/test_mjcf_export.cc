@@ -26,7 +26,8 @@ namespace {
 using test::EngineRig;
 
 // The SDH on its side (fingers horizontal and their proximal and distal axes too, so gravity
-// swings them down), a box and a mesh banana above the table.
+// swings them down), a box, a mesh banana (concave: convex pieces) and a cereal box (convex: its
+// mesh file) above the table.
 std::string exportScene() {
   const std::string assets = GRASPSIM_ASSET_DIR;
   return test::scene(std::string(test::kTable) + R"(
@@ -35,7 +36,8 @@ std::string exportScene() {
     <body name="box" kind="rigid" material="wood" pos="-0.3 0 0.2" rpy="0.3 0.2 0.1">
       <geom type="box" size="0.05 0.06 0.07"/>
     </body>
-    <include file=")" + assets + R"(/objects/banana.xml" pos="0 0.3 0.1"/>)");
+    <include file=")" + assets + R"(/objects/banana.xml" pos="0 0.3 0.1"/>
+    <include file=")" + assets + R"(/objects/cereal_box.xml" pos="0 -0.3 0.1"/>)");
 }
 
 class MjcfExport : public test::TempDir {
@@ -53,7 +55,9 @@ class MjcfExport : public test::TempDir {
 
 TEST_F(MjcfExport, MeshesAreWrittenBesideTheModelAndNamedRelatively) {
   const Mjcf mjcf = exportMjcf(*model_, PhysicsConfig{});
-  ASSERT_FALSE(mjcf.meshes.empty());
+  ASSERT_EQ(mjcf.meshes.size(), 1u) << "the cereal box mesh; the banana's pieces are inline";
+  const std::string banana_piece = "<geom name=\"" + mjGeomName(model_->body("banana"), 0, 0) + "\"";
+  EXPECT_NE(mjcf.xml.find(banana_piece), std::string::npos) << "the concave banana should be written as convex pieces";
   for (const MjcfFile& f : mjcf.meshes) {
     EXPECT_EQ(f.name.find('/'), std::string::npos) << f.name;
     EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f.name)) << f.name;
@@ -106,7 +110,7 @@ TEST_F(MjcfExport, PlainMujocoHoldsTheMassesInertiasAndLimits) {
     std::sort(theirs.begin(), theirs.end());
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(theirs[k], ours[k], 1e-9 * ours[2]) << body.name;
   }
-  EXPECT_EQ(rigid, 10);     // 6 finger links, 2 rotating finger bases, the box and the banana
+  EXPECT_EQ(rigid, 11);     // 6 finger links, 2 rotating finger bases, the box, the banana and the box of cereal
   EXPECT_EQ(kinematic, 2);  // the palm and the thumb base
   int limited = 0;
   for (size_t j = 0; j < model_->joints.size(); ++j) {
