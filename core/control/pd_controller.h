@@ -1,7 +1,7 @@
 // PD joint position control with velocity feed-forward, effort-limited:
 //   tau = kp (q_ref - q) + kd (qd_ref - qd), clamped to the joint's effort limit.
-// Coupled (mimic) joints are driven too, towards gain * ref[master] + offset, because engines do
-// not gear them (core/physics/README.md).
+// Coupled (mimic) joints are driven too, towards gain * ref[master] + offset: ODE and Bullet do
+// not gear them, and where MuJoCo does the drive agrees with its gear (core/physics/README.md).
 #pragma once
 
 #include <vector>
