@@ -1,6 +1,6 @@
 // Concave meshes stay concave on every engine: the database mug's handle (a D-shaped tube) has a
-// hole a probe passes through without touching the mug, while the same probe pushed into the
-// handle's material touches it. MuJoCo collides every mesh geom as its convex hull, so this holds
+// hole a probe passes through without touching the mug, while a probe pushed into the handle's
+// material touches it; a probe inside the mug's cavity touches nothing either. MuJoCo collides every mesh geom as its convex hull, so this holds
 // there only through the convex decomposition of core/physics/mjcf_layout.h.
 #include <gtest/gtest.h>
 
@@ -109,9 +109,9 @@ void collect(const EngineRig& rig, ProbeContacts& out) {
   }
 }
 
-class MugHandle : public ::testing::TestWithParam<std::string> {};
+class HollowMug : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(MugHandle, ProbeThroughTheHoleTouchesNothing) {
+TEST_P(HollowMug, ProbeThroughTheHoleTouchesNothing) {
   const Vec3 start = holeCentre(databaseMug()) - Vec3(0, 0.03, 0), travel(0, 0.06, 0);  // [m] through the hole along y
   EngineRig rig(GetParam(), probeScene(start, kProbeRadius));
   const double margin = rig.engine().config().contact.margin;
@@ -132,7 +132,7 @@ TEST_P(MugHandle, ProbeThroughTheHoleTouchesNothing) {
   std::printf("%s: %zu probe contacts through the hole, deepest %.3g m\n", GetParam().c_str(), seen.points, seen.depth);
 }
 
-TEST_P(MugHandle, ProbeInTheHandlesMaterialTouchesIt) {
+TEST_P(HollowMug, ProbeInTheHandlesMaterialTouchesIt) {
   // Centred 1 mm outside the handle's outer surface: the probe overlaps the material by 2 mm
   // (from outside: a triangle-surface engine sees no contact from a centre behind the surface).
   const Vec3 at = handleOutside(databaseMug()) + Vec3(0.001, 0, 0);
@@ -147,9 +147,24 @@ TEST_P(MugHandle, ProbeInTheHandlesMaterialTouchesIt) {
               seen.points, seen.depth, seen.force);
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, MugHandle, ::testing::ValuesIn(availableEngines()),
+TEST_P(HollowMug, ProbeInTheCavityTouchesNothing) {
+  const Eigen::AlignedBox3d body = meshOf(databaseMug(), "body").bounds();
+  const Vec3 at(body.center().x(), body.center().y(), 0.05);  // [m] on the axis, halfway up the cavity
+  const double radius = 0.01;                                // [m] the cavity is 70 mm across
+  EngineRig rig(GetParam(), probeScene(at, radius));
+  ASSERT_GT(distanceToSurface(rig.model().bodies[rig.body("mug")], at), radius + 2 * rig.engine().config().contact.margin);
+  ProbeContacts seen;
+  for (int i = 0; i < 20; ++i) {
+    rig.step();
+    collect(rig, seen);
+  }
+  EXPECT_EQ(seen.points, 0u) << "deepest " << seen.depth << " m: the mug's cavity is filled";
+  std::printf("%s: %zu probe contacts in the cavity, deepest %.3g m\n", GetParam().c_str(), seen.points, seen.depth);
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, HollowMug, ::testing::ValuesIn(availableEngines()),
                          [](const auto& info) { return info.param; });
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(MugHandle);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(HollowMug);
 
 }  // namespace
 }  // namespace graspsim
