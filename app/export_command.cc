@@ -31,7 +31,7 @@ int runExport(const ExportOptions& o) {
     const Mjcf mjcf = exportMjcf(*model, config);
     writeMjcfFiles(mjcf, o.mjcf);
     std::cout << "wrote " << o.mjcf << " (MJCF, " << model->bodies.size() << " bodies, " << mjcf.meshes.size()
-              << " mesh files beside it)\n";
+              << " mesh files beside it, " << mjcf.convex_pieces << " convex pieces of concave meshes inline)\n";
   }
   if (!o.urdf.empty()) {
     const UrdfExport urdf = exportUrdf(*model);

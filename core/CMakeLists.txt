@@ -20,9 +20,11 @@ target_include_directories(graspsim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim>)
 # urdfdom (Debian's liburdfdom-dev) parses URDF robots for the scene reader (io/urdf_import.cc).
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# Qhull (as in grasp/) measures a mesh hull's volume: is it concave enough to cut (mesh/convex_decomposition.cc).
+find_package(Qhull REQUIRED CONFIG)
 target_link_libraries(graspsim_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE graspsim_warnings pugixml::pugixml fcl yaml-cpp PkgConfig::URDFDOM)
+  PRIVATE graspsim_warnings pugixml::pugixml fcl yaml-cpp PkgConfig::URDFDOM Qhull::qhull_r)
 
 # graspsim_mesh_import: the only program that runs assimp, as a process of its own under limits
 # (io/mesh_import.h says why). Built beside the graspsim executable (bin/), where importMesh looks

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <libqhull_r/qhull_ra.h>
 
 namespace graspsim {
 
@@ -127,6 +131,32 @@ std::vector<Cell> split(const Solid& solid, const Cell& cell, double min_extent)
   return best;
 }
 
+// The volume of the points' convex hull (Qhull); 0 when there is no 3D hull. Qhull's messages go
+// to a memory stream that is thrown away.
+double hullVolume(const std::vector<Vec3>& points) {
+  if (points.size() < 4) return 0;
+  std::vector<coordT> coords;
+  for (const Vec3& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  char* text = nullptr;
+  size_t text_size = 0;
+  FILE* messages = open_memstream(&text, &text_size);
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  qh_zero(qh, messages);
+  char options[] = "qhull Qt";
+  double volume = 0;
+  if (qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, messages) == 0) {
+    qh_getarea(qh, qh->facet_list);
+    volume = qh->totvol;
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  std::fclose(messages);
+  std::free(text);
+  return volume;
+}
+
 Solid solidOf(const TriMesh& mesh) {
   Solid solid{mesh, {}};
   const double orientation = solidProperties(mesh).volume < 0 ? -1.0 : 1.0;  // inside-out meshes point in
@@ -154,6 +184,8 @@ Cell wholeSolid(const Solid& solid) {
 
 std::vector<ConvexPiece> convexDecomposition(const TriMesh& mesh, const ConvexDecompositionLimits& limits) {
   if (mesh.triangles.empty() || !analyzeTopology(mesh).closed()) return {ConvexPiece{mesh.vertices, 0}};
+  const double solid_volume = std::abs(solidProperties(mesh).volume);
+  if (hullVolume(mesh.vertices) <= (1 + limits.hull_excess) * solid_volume) return {ConvexPiece{mesh.vertices, 0}};
   const Solid solid = solidOf(mesh);
   std::vector<Cell> cells{wholeSolid(solid)};
   std::vector<char> final(1, 0);  // a cell no split improves

@@ -2,7 +2,9 @@
 // (MuJoCo 2.2): a mug's handle as a row of pieces keeps its hole, its body as wall segments and a
 // floor keeps its cavity. No engine types here; the MuJoCo layout (core/physics/mjcf_layout.h) uses it.
 //
-// Method: axis-aligned bisection of the solid's bounding box, best first. A piece is the solid
+// Only a solid whose convex hull is more than `hull_excess` larger than itself is cut (Qhull
+// measures the hull): a mug, a cup, a handle, a banana; not a can whose hull only closes a shallow
+// recess in its lid. Method: axis-aligned bisection of the solid's bounding box, best first. A piece is the solid
 // inside one box cell, given by its points: the vertices of the surface triangles clipped to the
 // cell (Sutherland-Hodgman) and the cell's corners inside the solid (winding number), so the hull
 // of the points is exactly the hull of (solid ∩ cell) and the pieces' hulls cover the solid with
@@ -20,6 +22,7 @@
 namespace graspsim {
 
 struct ConvexDecompositionLimits {
+  double hull_excess = 0.1;   // a solid whose hull's volume is at most (1 + this) times its own stays one piece
   double concavity = 0.001;   // [m] a piece whose points lie at most this far in front of its surface counts as convex
   int max_pieces = 32;        // pieces at most (the most concave are split first)
   double min_extent = 1e-4;   // [m] a piece thinner than this along an axis (a sliver on a cell face) is dropped
@@ -31,7 +34,8 @@ struct ConvexPiece {
 };
 
 // The pieces of the solid a closed mesh bounds. One piece holding the mesh's vertices when the
-// mesh is convex within the tolerance, or open (an open surface bounds no solid to cut).
+// hull adds little (hull_excess), the mesh is convex within the tolerance, or open (an open surface
+// bounds no solid to cut).
 std::vector<ConvexPiece> convexDecomposition(const TriMesh& mesh, const ConvexDecompositionLimits& limits = {});
 
 }  // namespace graspsim

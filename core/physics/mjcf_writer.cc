@@ -132,6 +132,7 @@ class MjcfWriter {
     const std::vector<Vec3>& points = layout_.bodies[b].pieces[k][i].points;
     for (size_t n = 0; n < points.size(); ++n) out_ << (n ? " " : "") << vec(points[n]);
     out_ << "\"/>\n";
+    ++result_.convex_pieces;
   }
 
   void body(int b) {

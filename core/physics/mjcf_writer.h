@@ -32,6 +32,7 @@ using MjcfFile = ExportFile;  // a mesh: its name in the virtual file system (or
 struct Mjcf {
   std::string xml;             // the model
   std::vector<MjcfFile> meshes;  // binary STL files of the mesh geometries
+  size_t convex_pieces = 0;    // inline meshes in `xml`: the pieces of the concave mesh geometries
 };
 
 // Who loads the MJCF. The engine drives kinematic bodies itself: they are free bodies of

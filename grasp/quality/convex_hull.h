@@ -1,5 +1,6 @@
 // Convex hulls of point sets in 2…8 dimensions, for the wrench spaces (6D, 3D) and the support
-// poses (3D). The only door to Qhull: its messages never reach stdout/stderr, its errors never
+// poses (3D). grasp's only door to Qhull (core/mesh/convex_decomposition.cc only asks it for a
+// mesh hull's volume): its messages never reach stdout/stderr, its errors never
 // escape as crashes, and lower-dimensional inputs are detected before Qhull sees them.
 #pragma once
 

@@ -192,7 +192,7 @@ endforeach()
 set(EXPORTS ${CMAKE_BINARY_DIR}/artifacts/export)
 file(MAKE_DIRECTORY ${EXPORTS})
 add_test(NAME cli.export_mjcf
-         COMMAND ${EXPECT} 0 "wrote .*default.xml \\(MJCF, [0-9]+ bodies, [1-9][0-9]* mesh files beside it\\)" --
+         COMMAND ${EXPECT} 0 "wrote .*default.xml \\(MJCF, [0-9]+ bodies, [1-9][0-9]* mesh files beside it, [0-9]+ convex pieces of concave meshes inline\\)" --
                  $<TARGET_FILE:graspsim> export ${GRASPSIM_ASSET_DIR}/scenes/default.xml --mjcf ${EXPORTS}/default.xml)
 add_test(NAME cli.export_rejects.unknown_scene
          COMMAND ${EXPECT} 2 "cannot open scene file" -- $<TARGET_FILE:graspsim> export /nonexistent/scene.xml --mjcf ${EXPORTS}/x.xml)

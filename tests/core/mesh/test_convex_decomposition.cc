@@ -1,4 +1,5 @@
-// Convex decomposition (core/mesh/convex_decomposition.h): convex solids stay one piece, the
+// Convex decomposition (core/mesh/convex_decomposition.h): convex solids (and nearly convex ones)
+// stay one piece, the
 // database mug's handle and a notched block are cut into pieces that are each convex within the
 // tolerance, cover the solid's surface, stay off its hole, and come out the same bits every time.
 #include <gtest/gtest.h>
@@ -63,6 +64,12 @@ TEST(ConvexDecomposition, ConvexSolidsStayOnePieceOfTheirVertices) {
   ASSERT_EQ(pieces.size(), 1u);
   EXPECT_EQ(pieces[0].points, cube.vertices);
   EXPECT_LT(pieces[0].concavity, 1e-12);
+  // A can whose hull only closes the shallow recess of its lid adds too little to be cut.
+  const TriMesh can = databaseMesh("soda_can", "shell");
+  EXPECT_EQ(convexDecomposition(can).size(), 1u);
+  ConvexDecompositionLimits always;
+  always.hull_excess = 0;
+  EXPECT_GT(convexDecomposition(can, always).size(), 1u) << "with no excess allowed its recess is cut out";
 }
 
 TEST(ConvexDecomposition, HandlePiecesAreConvexCoverTheSurfaceAndLeaveTheHoleOpen) {
