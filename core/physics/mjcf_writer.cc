@@ -19,6 +19,9 @@ constexpr double kNoStop = 1e6;  // [rad]
 // Joint limits: as stiff as MuJoCo's integrator safety allows (time constant 2 dt, critically
 // damped), and like the contacts nearly rigid (impedance 0.99).
 constexpr double kLimitImpedance = 0.99;
+// Mimic couplings (q = gain q[mimic] + offset) are gears in the hand: rigid like the limits,
+// the same time constant 2 dt, critically damped, impedance 0.99 (README.md, "Coupled joints").
+constexpr double kCouplingImpedance = kLimitImpedance;
 // Contacts: MuJoCo's soft-constraint impedance d as a function of the penetration. Nearly rigid
 // (0.99) at the surface, where the constraint tracks the spring's reference dynamics and friction
 // sticks; softening to 0.5 at 1 mm and deeper, so that a deep overlap (a hand placed into an
@@ -76,6 +79,7 @@ class MjcfWriter {
     for (int b : layout_.roots) body(b);
     out_ << "</worldbody>\n";
     pairs();
+    equalities();
     out_ << "</mujoco>\n";
     result_.xml = out_.str();
     return std::move(result_);
@@ -85,11 +89,13 @@ class MjcfWriter {
   void header() {
     const double dt = config_.dt;
     // Contacts alive at once: a generous budget per rigid body; beyond it MuJoCo drops contacts
-    // and warns (the engine passes the warning on). Pyramid rows: 4 per contact, 1 per limit.
+    // and warns (the engine passes the warning on). Pyramid rows: 4 per contact, 1 per limit,
+    // 1 per coupling.
     const long rigid = std::count_if(model_.bodies.begin(), model_.bodies.end(),
                                      [](const Body& b) { return b.kind == BodyKind::Rigid; });
+    const long coupled = std::count_if(model_.joints.begin(), model_.joints.end(), [](const Joint& j) { return j.mimic >= 0; });
     const long ncon = std::clamp<long>(16 * rigid, 100, 1000);
-    const long njmax = 4 * ncon + static_cast<long>(model_.joints.size());
+    const long njmax = 4 * ncon + static_cast<long>(model_.joints.size()) + coupled;
     out_ << "<mujoco model=\"graspsim\">\n"
          << "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n"
          << "<option timestep=\"" << dt << "\" iterations=\"" << config_.solver_iterations << "\" gravity=\""
@@ -110,11 +116,23 @@ class MjcfWriter {
           throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": the mesh needs at least 4 triangles for the MuJoCo engine");
         const std::string defect = findMeshDefect(*mesh->mesh);
         if (!defect.empty()) throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": " + defect);
+        const std::vector<ConvexPiece>& pieces = layout_.bodies[b].pieces[k];
+        for (size_t i = 0; i < pieces.size(); ++i) piece(static_cast<int>(b), static_cast<int>(k), static_cast<int>(i));
+        if (!pieces.empty()) continue;
         const std::string name = "m" + std::to_string(b) + "_" + std::to_string(k);
         out_ << "<mesh name=\"" << name << "\" file=\"" << name << ".stl\"/>\n";
         result_.meshes.push_back({name + ".stl", binaryStl(*mesh->mesh)});
       }
     out_ << "</asset>\n";
+  }
+
+  // A convex piece as an inline mesh of its points: without faces MuJoCo uses their hull.
+  void piece(int b, int k, int i) {
+    out_ << "<mesh name=\"m" << b << "_" << k << "_" << i << "\" vertex=\"";
+    const std::vector<Vec3>& points = layout_.bodies[b].pieces[k][i].points;
+    for (size_t n = 0; n < points.size(); ++n) out_ << (n ? " " : "") << vec(points[n]);
+    out_ << "\"/>\n";
+    ++result_.convex_pieces;
   }
 
   void body(int b) {
@@ -167,6 +185,11 @@ class MjcfWriter {
     if (!g.X_BG.matrix().allFinite())
       throw InputError(g.loc, geomLabel(body, k) + " has a non-finite pose");
     const Pose X_CG = layout_.bodies[b].X_BC.inverse() * g.X_BG;
+    const size_t pieces = layout_.bodies[b].pieces[k].size();
+    for (size_t i = 0; i < pieces; ++i)
+      out_ << "<geom name=\"" << mjGeomName(b, k, static_cast<int>(i)) << "\" " << placement(X_CG)
+           << " contype=\"0\" conaffinity=\"0\" type=\"mesh\" mesh=\"m" << b << "_" << k << "_" << i << "\"/>\n";
+    if (pieces > 0) return;
     out_ << "<geom name=\"" << mjGeomName(b, k) << "\" " << placement(X_CG) << " contype=\"0\" conaffinity=\"0\" ";
     if (std::holds_alternative<MeshShape>(g.shape)) {
       out_ << "type=\"mesh\" mesh=\"m" << b << "_" << k << "\"/>\n";
@@ -185,13 +208,34 @@ class MjcfWriter {
       // here the deep value) and multiplies by the impedance d: these factors make the reference
       // at the surface, where d = kSurfaceImpedance, exactly -k/m_eff r - c/m_eff v.
       const double m = p.spring.mass, scale = kDeepImpedance / kSurfaceImpedance;
-      out_ << "<pair geom1=\"" << mjGeomName(p.body_a, p.geom_a) << "\" geom2=\"" << mjGeomName(p.body_b, p.geom_b)
+      out_ << "<pair geom1=\"" << mjGeomName(p.body_a, p.geom_a, p.piece_a) << "\" geom2=\""
+           << mjGeomName(p.body_b, p.geom_b, p.piece_b)
            << "\" condim=\"3\" friction=\"" << p.friction << " " << p.friction << " 0 0 0\" solref=\""
            << -p.spring.stiffness / m * scale * scale << " " << -p.spring.damping / m * scale << "\" solimp=\""
            << kSurfaceImpedance << " " << kDeepImpedance << " " << kImpedanceWidth << "\" margin=\"" << config_.contact.margin
            << "\" gap=\"" << config_.contact.margin << "\"/>\n";
     }
     out_ << "</contact>\n";
+  }
+
+  // Every coupled joint whose follower and master are both MuJoCo joints (both move rigid bodies)
+  // as a joint equality: q_follower = offset + gain q_master (polycoef; both joints' qpos0 is 0).
+  // A coupling with a kinematic side is the program's to keep, not the engine's.
+  void equalities() {
+    const std::vector<int>& attached = layout_.articulation.joint_attachment;
+    std::ostringstream rows;
+    rows.precision(17);
+    rows.imbue(std::locale::classic());
+    for (size_t j = 0; j < model_.joints.size(); ++j) {
+      const Joint& joint = model_.joints[j];
+      if (joint.mimic < 0 || attached[j] < 0 || attached[joint.mimic] < 0) continue;
+      if (!std::isfinite(joint.gain) || !std::isfinite(joint.offset))
+        throw InputError(joint.loc, "joint '" + joint.name + "' needs a finite mimic gain and offset for the MuJoCo engine");
+      rows << "<joint joint1=\"" << mjJointName(static_cast<int>(j)) << "\" joint2=\"" << mjJointName(joint.mimic)
+           << "\" polycoef=\"" << joint.offset << " " << joint.gain << " 0 0 0\" solref=\"" << 2 * config_.dt
+           << " 1\" solimp=\"" << kCouplingImpedance << " " << kCouplingImpedance << " 0.001\"/>\n";
+    }
+    if (!rows.str().empty()) out_ << "<equality>\n" << rows.str() << "</equality>\n";
   }
 
   std::string vec(const Vec3& v) const {
@@ -222,7 +266,9 @@ class MjcfWriter {
 }  // namespace
 
 std::string mjBodyName(int body) { return "b" + std::to_string(body); }
-std::string mjGeomName(int body, int geom) { return "g" + std::to_string(body) + "_" + std::to_string(geom); }
+std::string mjGeomName(int body, int geom, int piece) {
+  return "g" + std::to_string(body) + "_" + std::to_string(geom) + (piece < 0 ? "" : "_" + std::to_string(piece));
+}
 std::string mjJointName(int joint) { return "j" + std::to_string(joint); }
 
 Mjcf writeMjcf(const SceneModel& model, const PhysicsConfig& config, const MjLayout& layout, MjcfTarget target) {
@@ -236,7 +282,7 @@ Mjcf exportMjcf(const SceneModel& model, const PhysicsConfig& config) {
 void writeMjcfFiles(const Mjcf& mjcf, const std::string& xml_path) { writeExportFiles(xml_path, mjcf.xml, mjcf.meshes); }
 
 std::string explainMjNames(const SceneModel& model, const std::string& text) {
-  static const std::regex name(R"(\b([bgmjf])(\d+)(?:_(\d+))?\b)");
+  static const std::regex name(R"(\b([bgmjf])(\d+)(?:_(\d+))?(?:_\d+)?\b)");  // a piece's index needs no words
   std::string out;
   auto last = text.cbegin();
   for (std::sregex_iterator it(text.begin(), text.end(), name), end; it != end; ++it) {
