@@ -36,17 +36,7 @@ PlannerConfig plannerConfigFor(const PlanOptions& o) {
   config.seed = o.seed;
   config.threads = o.threads;
   config.volume = o.volume == "view_cone" ? BoundingVolumeKind::ViewCone : BoundingVolumeKind::Prism;
-  if (!o.config_file.empty()) {
-    std::ifstream in(o.config_file);
-    if (!in) throw InputError(SourceLoc{o.config_file, 0}, "cannot open planner config");
-    nlohmann::json j;
-    try {
-      in >> j;
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(SourceLoc{o.config_file, 0}, std::string("malformed JSON: ") + e.what());
-    }
-    plannerConfigFromJson(j, config, o.config_file);
-  }
+  if (!o.config_file.empty()) readPlannerConfigFile(o.config_file, config);
   if (!o.height_source.empty()) config.height_source = o.height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
   if (config.height_source == HeightSource::Blind)
     resolveDatabaseHeights(config, assetDir(), heightSetFor(assetDir(), o.object.name, !o.object.mesh.empty()));

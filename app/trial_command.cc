@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "core/physics/physics_engine.h"
+#include "grasp/planning/plan_json.h"
 #include "grasp/trial/object_scene.h"
 #include "grasp/trial/trial.h"
 #include "app/commands.h"
@@ -19,6 +20,7 @@ struct TrialOptions {
   bool no_report = false;
   ServeFlags serve;
   std::string height_source;  // "", "blind" or "depth"
+  std::string planner_config;  // a planner-parameters JSON file, or ""
 };
 }  // namespace
 
@@ -50,6 +52,7 @@ Runner addTrialCommand(CLI::App& app) {
   cmd->add_option("--engine", o->config.engine, "Physics engine: " + engineList())->capture_default_str();
   cmd->add_option("--seed", o->config.seed, "Seed (planner search, engine)")->capture_default_str();
   cmd->add_option("--threads", o->config.planner.threads, "Planner verification threads")->capture_default_str();
+  cmd->add_option("--config", o->planner_config, "Planner parameters as JSON, as for `plan --config` (docs/approach-objective.md)");
   cmd->add_option("--height-source", o->height_source, "Object heights for the planner: blind (database limits, the default) or depth (camera depth image)")
       ->check(CLI::IsMember({"blind", "depth"}));
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
@@ -66,6 +69,7 @@ Runner addTrialCommand(CLI::App& app) {
       c.control.b2 = o->b2.value_or(0);
       c.control.b3 = o->b3.value_or(0);
     }
+    if (!o->planner_config.empty()) readPlannerConfigFile(o->planner_config, c.planner);
     if (!o->height_source.empty())
       c.planner.height_source = o->height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
     c.write_report = !o->no_report;

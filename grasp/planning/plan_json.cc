@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 namespace graspsim {
@@ -215,6 +216,18 @@ json planToJson(const PlanResult& plan, const PlannerConfig& config) {
   j["arm_path"] = plan.arm_path;
   j["config"] = plannerConfigToJson(config);
   return j;
+}
+
+void readPlannerConfigFile(const std::string& path, PlannerConfig& config) {
+  std::ifstream in(path);
+  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open planner config");
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw InputError(SourceLoc{path, 0}, std::string("malformed JSON: ") + e.what());
+  }
+  plannerConfigFromJson(j, config, path);
 }
 
 }  // namespace graspsim

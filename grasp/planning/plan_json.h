@@ -16,5 +16,8 @@ nlohmann::json plannerConfigToJson(const PlannerConfig& c);
 // Reads the fields present in `j` (the object at `where`) over `config`, then validates it; unknown
 // keys and wrong types or values are an InputError naming the file and field.
 void plannerConfigFromJson(const nlohmann::json& j, PlannerConfig& config, const FieldPath& where);
+// The same from a JSON file (`plan --config`, `trial --config`); a file that cannot be opened or
+// parsed is an InputError naming it.
+void readPlannerConfigFile(const std::string& path, PlannerConfig& config);
 
 }  // namespace graspsim

@@ -42,7 +42,7 @@ void text(cv::Mat& m, const std::string& s, int x, int y, double scale = 0.5, cv
 
 render::ImageRGB8 drawPlanReport(const Perception& p, const PlanResult& plan, const std::string& title) {
   const int W = 640, H = 480, pad = 10, header = 40;
-  cv::Mat canvas(header + H + 90, 2 * W + 3 * pad, CV_8UC3, cv::Scalar(245, 245, 245));
+  cv::Mat canvas(header + H + 104, 2 * W + 3 * pad, CV_8UC3, cv::Scalar(245, 245, 245));
   text(canvas, title, pad, 27, 0.7);
 
   // Left: the camera image with the sub-pixel outline.
@@ -105,12 +105,15 @@ render::ImageRGB8 drawPlanReport(const Perception& p, const PlanResult& plan, co
   } else {
     text(canvas, "no collision-free, reachable approach found", 2 * pad + W, header + H + 20, 0.45, {0, 0, 200});
   }
-  std::snprintf(buf, sizeof buf, "%d sampled (%d miss the boundary), %d verified: %zu accepted, %d collide, %d unreachable, %.2f s",
-                plan.evaluated, plan.missed_boundary, plan.verified, plan.ranked.size(), plan.rejected_collision,
-                plan.rejected_unreachable, plan.seconds);
-  text(canvas, buf, pad, header + H + 42, 0.45);
+  // Two lines: one would run into the right column's text.
+  std::snprintf(buf, sizeof buf, "%d sampled (%d miss the boundary), %d verified in %.2f s:", plan.evaluated,
+                plan.missed_boundary, plan.verified, plan.seconds);
+  text(canvas, buf, pad, header + H + 40, 0.45);
+  std::snprintf(buf, sizeof buf, "%zu accepted, %d collide, %d unreachable", plan.ranked.size(), plan.rejected_collision,
+                plan.rejected_unreachable);
+  text(canvas, buf, pad, header + H + 60, 0.45);
   text(canvas, "dots: accepted candidates (blue = low f2D, red = high); x: best rejected; arrows: chosen fingers' closing paths, green: touch points and normals",
-       pad, header + H + 70, 0.42, {80, 80, 80});
+       pad, header + H + 88, 0.42, {80, 80, 80});
   return fromMat(canvas);
 }
 

@@ -100,9 +100,12 @@ describe('two engines side by side', () => {
     const grasp = ctx.results.ode.instants.grasp;
     await page.goto(`${ctx.url}#trial=${ode}&t=${grasp}`);
     await waitForTrial(page, ode);
-    single = await stats(page);
     ctx.singleFps = (await measurePlayback(page, 2000)).fps;
-    await dragTimeline(page, grasp);
+    await drag(grasp);
+    await nextRender(page);
+    // Counted as the rounds below count after leaving: at the grasp, drawn (objects that were
+    // never drawn, such as force arrows before the first touch, are not uploaded yet).
+    single = await stats(page);
     assert.equal(await page.locator('#views3d canvas').count(), 1);
     await page.evaluate((h) => (location.hash = h), `#trial=${ode}&engines=${ENGINES.join(',')}&t=${grasp}`);
     await waitForBothViews();
@@ -186,14 +189,23 @@ describe('two engines side by side', () => {
     const grasp = ctx.results.ode.instants.grasp;
     const cdp = await page.context().newCDPSession(page);
     const heap = [];
+    const leftOwn = []; // the left view's own geometries just before leaving, per round
     for (let round = 0; round < 4; ++round) {
+      await drag(grasp);
+      await nextRender(page);
+      const both = await stats(page);
+      leftOwn.push(both.geometries - both.companion.geometries);
       await page.locator('#compare-engine').selectOption('');
       await waitForState(page, () => window.graspsimViewer.sideBySide() === null, 'side by side left');
       await drag(grasp);
       await nextRender(page);
       const now = await stats(page);
       assert.equal(await page.locator('#views3d canvas').count(), 1, 'one canvas');
-      assert.equal(now.geometries, single.geometries, `geometries after leaving (round ${round})`);
+      // Everything the companion uploaded is released; the left view keeps what it had (its pools
+      // may have grown since the single-view count above, when later frames were drawn).
+      assert.equal(now.geometries, leftOwn[round], `geometries after leaving (round ${round})`);
+      assert.equal(leftOwn[round], leftOwn[0], `the left view's geometries do not grow (round ${round})`);
+      assert.ok(now.geometries <= single.geometries + 2, `${now.geometries} geometries after leaving, ${single.geometries} before entering`);
       assert.equal(now.textures, single.textures, 'textures after leaving');
       assert.match(await page.evaluate(() => location.hash), /^#trial=[^&]+&t=/, 'the URL without engines');
       heap.push(await heapUsedAfterGc(cdp));

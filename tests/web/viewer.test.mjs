@@ -3,7 +3,7 @@
 // tactile heatmaps at the grasp, and survive a trial without a recording. Run by CTest
 // (tests/web/CMakeLists.txt) with node's test runner.
 import assert from 'node:assert/strict';
-import { cpSync, readFileSync, rmSync } from 'node:fs';
+import { cpSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, describe, test } from 'node:test';
@@ -23,7 +23,11 @@ before(async () => {
   work = makeTempDir('graspsim-web-');
   webRoot = buildViewer(join(work, 'dist'));
   trialDir = join(work, 'trial');
-  run(graspsim, ['trial', '--object', 'block', '--engine', 'ode', '--out', trialDir], 'graspsim trial');
+  // A blind volume 1 cm taller than the paper set's (0.10 m) makes the planner reject candidates
+  // for collisions too, which the approach inspector must show; the block is still grasped.
+  const planner = join(work, 'planner.json');
+  writeFileSync(planner, JSON.stringify({ zmax: 0.11 }));
+  run(graspsim, ['trial', '--object', 'block', '--engine', 'ode', '--config', planner, '--out', trialDir], 'graspsim trial');
   browser = await launchBrowser();
 });
 
