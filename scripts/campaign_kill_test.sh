@@ -1,45 +1,145 @@
 #!/usr/bin/env bash
-# campaign_kill_test.sh BIN KILLS [short|quick|CAMPAIGN_FILE] [MAX_DELAY]
-# Runs a campaign once uninterrupted, then again SIGKILLed KILLS times at random moments (each
-# after 0.2..MAX_DELAY s, default 8 s; a run that ends first does not count as a kill), resumed
-# after each kill, and resumed to its end; the two results.jsonl must hold the same results trial
-# for trial (wall_seconds and phase_seconds aside). `short` is a two-trial campaign for ctest;
-# `quick` is assets/campaigns/quick.yaml. Prints the kills survived and where they landed.
+# campaign_kill_test.sh [--seed N] [--jobs N] [--keep DIR] BIN KILLS [short|quick|CAMPAIGN_FILE]
+#
+# Runs a campaign once uninterrupted (the reference, timed: T seconds), then again in a second
+# directory that is SIGKILLed KILLS times and resumed with --resume after each kill, and resumed
+# to its end. The kill moments are drawn (seeded: --seed, default 1) uniformly over the reference
+# run's time line, sorted: kill i lands about u_i seconds into the campaign, counted as the
+# reference time of the trials already finished plus the time the resumed run has been going; so
+# the kills are spread from the start (planning the campaign) to its last trial, and the killed
+# directory does not finish before its last kill. `short` is a two-trial campaign for ctest;
+# `quick` is assets/campaigns/quick.yaml.
+#
+# The killed run must end with the reference's results: results.jsonl equal byte for byte once
+# the only fields that differ between identical runs are removed, `wall_seconds` and
+# `phase_seconds` (wall-clock times; docs/results-format.md), and, with more than one job, once
+# its lines are sorted (workers finish in an order of their own); no trial twice, no torn line;
+# every recording, plan.json, scene.xml and camera.png identical byte for byte. Prints where each
+# kill landed: the results on disk and, per trial in flight, the phase its folder shows.
 set -euo pipefail
-bin=$1; kills=$2; which=${3:-quick}; max_delay=${4:-8}
+seed=1; jobs=2; keep=
+while [[ ${1:-} == --* ]]; do
+  case $1 in
+    --seed) seed=$2 ;;
+    --jobs) jobs=$2 ;;
+    --keep) keep=$2 ;;
+    *) echo "unknown option $1" >&2; exit 2 ;;
+  esac
+  shift 2
+done
+[[ $# -ge 2 ]] || { sed -n 2,2p "$0" >&2; exit 2; }
+bin=$1; kills=$2; which=${3:-quick}
 here=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+work=$(mktemp -d)
+[[ -n $keep ]] && work=$keep && rm -rf "$work" && mkdir -p "$work"
+[[ -n $keep ]] || trap 'rm -rf "$work"' EXIT
 case $which in
   short) campaign=$work/short.json
          echo '{"name": "kill-test", "objects": ["block"], "supports": [0], "cases": [1, 2], "engine": "ode", "reports": false}' > "$campaign" ;;
   quick) campaign=$here/assets/campaigns/quick.yaml ;;
   *) campaign=$which ;;
 esac
-canon() { sed -E 's/"phase_seconds":\{[^}]*\},?//; s/"wall_seconds":[^,}]*//' "$1/results.jsonl" | sort; }
-"$bin" run "$campaign" --out "$work/ref" --jobs 2 --quiet > /dev/null 2>&1 || true
-planned=$(grep -c '"id"' "$work/ref/manifest.json" || true)
-killed=0; runs=0; at=()
-while [ $killed -lt "$kills" ]; do
-  resume=(); [ -d "$work/k" ] && resume=(--resume)
-  "$bin" run "$campaign" --out "$work/k" --jobs 2 --quiet "${resume[@]}" > /dev/null 2>>"$work/log" &
-  pid=$!; runs=$((runs + 1))
-  delay=$(awk -v m="$max_delay" -v s=$RANDOM 'BEGIN { srand(s); printf "%.2f", 0.2 + rand() * (m - 0.2) }')
+
+now() { date +%s.%N; }
+results_in() { [[ -f $1/results.jsonl ]] && wc -l < "$1/results.jsonl" || echo 0; }
+run_campaign() {  # DIR [--resume]: one run in the background; its pid in $pid
+  "$bin" run "$campaign" --out "$1" --jobs "$jobs" --quiet "${@:2}" > /dev/null 2>> "$work/log" &
+  pid=$!
+}
+
+# The phase a trial folder shows: each phase leaves its file (grasp/trial/trial.cc).
+trial_phase() {
+  local d=$1
+  if [[ -f $d/report.png ]]; then echo "handing-over"
+  elif [[ -f $d/result.json ]]; then echo "report"
+  elif [[ -f $d/recording.gsrec ]]; then echo "dynamics"
+  elif [[ -f $d/plan.json ]]; then echo "place"
+  elif [[ -f $d/camera.png ]]; then echo "plan"
+  elif [[ -f $d/scene.xml ]]; then echo "perceive"
+  else echo "setup"; fi
+}
+
+# Where a run killed in DIR stopped: the campaign's own phase, or its trials in flight (folders
+# made by this run, marked by the file MARK, whose result line is not in results.jsonl).
+kill_landing() {
+  local dir=$1 mark=$2 flight=() d id
+  if [[ ! $dir/manifest.json -nt $mark ]]; then echo "campaign-start"; return; fi
+  for d in "$dir"/trials/*/; do
+    [[ -d $d && $d -nt $mark ]] || continue
+    id=$(basename "$d")
+    grep -q "\"trial\":\"$id\"" "$dir/results.jsonl" 2>/dev/null && continue
+    flight+=("$id:$(trial_phase "$d")")
+  done
+  if [[ ${#flight[@]} -gt 0 ]]; then (IFS=,; echo "${flight[*]}")
+  elif [[ $(results_in "$dir") -eq $planned ]]; then echo "summary"
+  else echo "between-trials"; fi
+}
+
+# COUNT sorted moments [s], uniform over the reference time line (0, T): kill_moments T SEED COUNT.
+kill_moments() {
+  awk -v t="$1" -v s="$2" -v n="$3" 'BEGIN { srand(s); for (i = 0; i < n; ++i) printf "%.2f\n", rand() * t }' | sort -g
+}
+
+# Both runs write into the same path ($work/k; the reference is moved to $work/ref once done):
+# recordings name their scene file by its absolute path.
+t0=$(now)
+"$bin" run "$campaign" --out "$work/k" --jobs "$jobs" --quiet > /dev/null 2>> "$work/log" || true
+mv "$work/k" "$work/ref"
+ref_seconds=$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')
+planned=$(jq '.trials | length' "$work/ref/manifest.json")
+
+killed=0; dir_kills=0; runs=0; restarts=0; landed=()
+t1=$(now)
+mapfile -t moments < <(kill_moments "$ref_seconds" "$seed" "$kills")
+i=0
+while [[ $killed -lt $kills ]]; do
+  u=${moments[i]}
+  # The reference time of the trials already finished; the kill comes when the rest reaches u.
+  banked=$(awk -v t="$ref_seconds" -v k="$(results_in "$work/k")" -v n="$planned" 'BEGIN { print t * k / n }')
+  delay=$(awk -v u="$u" -v b="$banked" 'BEGIN { d = u - b; printf "%.2f", d < 0.2 ? 0.2 : d }')
+  resume=(); [[ -d $work/k ]] && resume=(--resume)
+  touch "$work/mark"; sleep 0.01
+  run_campaign "$work/k" "${resume[@]}"; runs=$((runs + 1))
   sleep "$delay"
-  if kill -9 $pid 2>/dev/null; then
-    killed=$((killed + 1))
-    at+=("${delay}s/$( [ -f "$work/k/results.jsonl" ] && wc -l < "$work/k/results.jsonl" || echo 0)")
+  if kill -9 "$pid" 2>/dev/null; then
+    wait "$pid" 2>/dev/null || true
+    killed=$((killed + 1)); dir_kills=$((dir_kills + 1)); i=$((i + 1))
+    landed+=("u=${u}s after=${delay}s results=$(results_in "$work/k") $(kill_landing "$work/k" "$work/mark")")
+  else
+    wait "$pid" 2>/dev/null || true
+    # It finished before its kill: the directory starts over with new moments for the kills
+    # still to come, so every kill lands in a live run.
+    restarts=$((restarts + 1)); dir_kills=0; rm -rf "$work/k"; landed+=("(finished before its kill: started over)")
+    mapfile -t moments < <(kill_moments "$ref_seconds" "$((seed + restarts))" "$((kills - killed))")
+    i=0
   fi
-  wait $pid 2>/dev/null || true
-  # A campaign that finished before its kill starts over, so every kill lands in a live run.
-  if [ -s "$work/k/summary.json" ] && [ "$killed" -lt "$kills" ]; then rm -rf "$work/k"; fi
 done
-"$bin" run "$campaign" --out "$work/k" --jobs 2 --resume --quiet > /dev/null 2>>"$work/log" || true
-n=$(wc -l < "$work/k/results.jsonl")
-[ "$n" -eq "$(wc -l < "$work/ref/results.jsonl")" ] || { echo "killed+resumed: $n results, uninterrupted: $(wc -l < "$work/ref/results.jsonl")"; exit 1; }
+run_campaign "$work/k" --resume; runs=$((runs + 1)); wait "$pid" || true
+kill_seconds=$(awk -v a="$t1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')
+
+# Comparison with the reference.
+canon() {
+  sed -E 's/"phase_seconds":\{[^}]*\},//; s/,"wall_seconds":[^,}]*//' "$1/results.jsonl" | { [[ $jobs -gt 1 ]] && sort || cat; }
+}
+n=$(results_in "$work/k")
+[[ $n -eq $(results_in "$work/ref") && $n -eq $planned ]] ||
+  { echo "killed+resumed: $n results, uninterrupted: $(results_in "$work/ref"), planned: $planned"; exit 1; }
 if ! diff <(canon "$work/ref") <(canon "$work/k") > "$work/diff"; then
   echo "killed + resumed differs from the uninterrupted run:"; head -c 3000 "$work/diff"; exit 1
 fi
 dups=$(grep -o '"trial":"[^"]*"' "$work/k/results.jsonl" | sort | uniq -d)
-[ -z "$dups" ] || { echo "trials with more than one result line: $dups"; exit 1; }
-echo "campaign_kill_test: $killed SIGKILLs survived over $runs runs; $n results identical to the uninterrupted run"
-echo "kills (after s / results on disk): ${at[*]}"
+[[ -z $dups ]] || { echo "trials with more than one result line: $dups"; exit 1; }
+files=0
+for f in "$work"/ref/recordings/*.gsrec "$work"/ref/trials/*/{plan.json,scene.xml,camera.png}; do
+  [[ -f $f ]] || continue
+  cmp -s "$f" "$work/k/${f#"$work"/ref/}" || { echo "differs from the uninterrupted run: ${f#"$work"/ref/}"; exit 1; }
+  files=$((files + 1))
+done
+[[ -s $work/k/summary.json ]] || { echo "no summary.json after the last resume"; exit 1; }
+
+echo "campaign_kill_test (seed $seed, --jobs $jobs): $killed SIGKILLs survived over $runs runs" \
+     "($restarts started over after finishing before their kill; the final directory took $dir_kills); $n results identical to the uninterrupted run" \
+     "(wall_seconds, phase_seconds aside), $files recordings/plans/scenes/camera images identical byte for byte"
+echo "uninterrupted run ${ref_seconds} s; killed and resumed runs ${kill_seconds} s in all"
+echo "kills (moment on the reference time line, time into that run, results on disk, trials in flight:phase):"
+printf '  %s\n' "${landed[@]}"

@@ -89,7 +89,7 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_engines.sh $<TARGET_FILE:graspsim> ${GRASPSIM_BUILT_ENGINES})
   set_tests_properties(cli.campaign_engines PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED")
   add_test(NAME cli.campaign_kill_resume.ode
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short 12)
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short)
   set_tests_properties(cli.campaign_kill_resume.ode PROPERTIES TIMEOUT 300)
 endif()
 add_test(NAME cli.run_bad_yaml_campaign
