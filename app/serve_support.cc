@@ -1,5 +1,7 @@
 #include "app/serve_support.h"
 
+#include "app/commands.h"
+
 #include <pthread.h>
 #include <signal.h>
 
@@ -78,6 +80,7 @@ std::unique_ptr<viewer::ViewerServer> startViewer(const std::string& dir, const 
   o.port = flags.port;
   const char* env = std::getenv("GRASPSIM_WEB");
   o.web_root = !flags.web.empty() ? flags.web : env ? env : GRASPSIM_WEB_DIR;
+  o.scene_dirs = {assetDir()};  // the trials' scene.xml include the robot cell from the assets they ran with
   auto server = std::make_unique<viewer::ViewerServer>(viewer::ResultDirectory(dir, layout, trial_id), o, live);
   server->start();
   if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "core/sim/recording.h"
@@ -311,6 +312,42 @@ TEST_F(ViewerServerTest, BoundToLoopbackItIsNotReachableOnOtherAddresses) {
     c.set_connection_timeout(1, 0);
     EXPECT_FALSE(c.Get("/api/trials")) << "reachable on " << ip;
   }
+}
+
+// A trial that ran with assets other than the bundled ones ($GRASPSIM_ASSETS): its scene.xml
+// includes the robot cell and the object from them, so the server shows its scene only when
+// told that directory (ServerOptions::scene_dirs, which the CLI sets to its asset directory).
+TEST_F(ViewerServerTest, SceneIncludesFromTheAssetDirectoryItIsGiven) {
+  const fs::path root = tempDir("moved_assets");
+  const fs::path assets = root / "assets", trial = root / "trial";
+  fs::copy(GRASPSIM_ASSET_DIR, assets, fs::copy_options::recursive);
+  fs::copy(*trial_dir_, trial, fs::copy_options::recursive);
+  std::ifstream in(trial / "scene.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), {});
+  const std::string bundled = GRASPSIM_ASSET_DIR;
+  ASSERT_NE(xml.find(bundled), std::string::npos) << xml;
+  for (size_t at; (at = xml.find(bundled)) != std::string::npos;) xml.replace(at, bundled.size(), assets.string());
+  std::ofstream(trial / "scene.xml") << xml;
+  for (const bool given : {false, true}) {
+    ServerOptions o;
+    o.port = 0;
+    if (given) o.scene_dirs = {assets.string()};
+    ViewerServer server(ResultDirectory(trial.string()), o);
+    server.start();
+    httplib::Client c("127.0.0.1", server.port());
+    c.set_read_timeout(20, 0);
+    const auto res = c.Get(("/api/trials/" + *id_ + "/scene").c_str());
+    ASSERT_TRUE(res);
+    if (given) {
+      EXPECT_EQ(res->status, 200) << res->body;
+      EXPECT_EQ(json::parse(res->body).at("bodies").size(), getJson("/api/trials/" + *id_ + "/scene").at("bodies").size());
+    } else {
+      EXPECT_EQ(res->status, 422) << res->body;
+      EXPECT_NE(res->body.find("outside the directories this scene may read from"), std::string::npos) << res->body;
+    }
+    server.stop();
+  }
+  fs::remove_all(root);
 }
 
 TEST(ViewerServerCampaign, ServesTheSummaryImageAndDescribesTheRunningTrialFromTheManifest) {

@@ -3,11 +3,14 @@
 #include <algorithm>
 
 #include "core/common/error.h"
-#include "core/io/scene_xml.h"
 
 namespace graspsim::viewer {
 
 namespace fs = std::filesystem;
+
+TrialCache::TrialCache(const ResultDirectory& results, const std::vector<std::string>& scene_dirs) : results_(results) {
+  for (const std::string& dir : scene_dirs) scene_load_.allowed_dirs.push_back(dir);
+}
 
 bool TrialCache::get(const std::string& id, std::shared_ptr<const Recording>& rec, SceneModelPtr* model) {
   const auto path = results_.trialFile(id, "recording");
@@ -32,7 +35,7 @@ bool TrialCache::get(const std::string& id, std::shared_ptr<const Recording>& re
   if (model && !entry.model) {
     const auto scene = results_.trialFile(id, "scene");
     if (!scene) throw InputError(SourceLoc{id, 0}, "the trial has no scene.xml");
-    entry.model = loadScene(*scene);
+    entry.model = loadScene(*scene, scene_load_);
   }
   store(id, entry);
   rec = entry.recording;

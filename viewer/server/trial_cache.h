@@ -10,6 +10,7 @@
 #include <mutex>
 #include <string>
 
+#include "core/io/scene_xml.h"
 #include "core/scene/model.h"
 #include "core/sim/recording.h"
 #include "viewer/server/result_directory.h"
@@ -18,7 +19,8 @@ namespace graspsim::viewer {
 
 class TrialCache {
  public:
-  explicit TrialCache(const ResultDirectory& results) : results_(results) {}
+  // Scenes may include from the bundled assets and from `scene_dirs`.
+  TrialCache(const ResultDirectory& results, const std::vector<std::string>& scene_dirs);
 
   // The trial's recording and, when `model` is given, its scene model. False when the trial has
   // no recording; throws InputError when a file is unreadable.
@@ -38,6 +40,7 @@ class TrialCache {
   void store(const std::string& id, const Entry& entry);
 
   const ResultDirectory& results_;
+  SceneLoadOptions scene_load_;
   std::mutex mutex_;
   std::map<std::string, Entry> entries_;
   std::uint64_t clock_ = 0;

@@ -50,7 +50,7 @@ struct ViewerServer::Impl {
   std::thread thread;
   std::map<std::string, std::string> static_files;  // URL path -> file, listed once at start-up
   std::atomic<int> stream_clients{0};
-  TrialCache cache{results};
+  TrialCache cache{results, options.scene_dirs};  // after `options`, which it reads
 
   Impl(ResultDirectory r, ServerOptions o, LiveChannel* l)
       : results(std::move(r)), options(std::move(o)), live(l ? l : &own_live), live_source(l != nullptr) {}

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "viewer/server/live_channel.h"
 #include "viewer/server/result_directory.h"
@@ -24,6 +25,9 @@ struct ServerOptions {
   std::size_t max_connections_per_client = 32;  // per remote address
   std::size_t max_queued_requests = 64;  // waiting for a worker; 503 beyond
   double head_timeout_s = 5;  // [s] for a whole request head; an idle kept-alive connection closes then too
+  // Where a trial's scene.xml may include from besides the bundled assets: the asset directory
+  // the trials ran with (the CLI passes its own, e.g. $GRASPSIM_ASSETS).
+  std::vector<std::string> scene_dirs;
 };
 
 class ViewerServer {
