@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# campaign_kill_test.sh [--seed N] [--jobs N] [--keep DIR] BIN KILLS [short|quick|CAMPAIGN_FILE]
+# campaign_kill_test.sh [--seed N] [--jobs N] [--keep DIR [--reuse-reference]] BIN KILLS [short|quick|CAMPAIGN_FILE]
 #
-# Runs a campaign once uninterrupted (the reference, timed: T seconds), then again in a second
-# directory that is SIGKILLed KILLS times and resumed with --resume after each kill, and resumed
-# to its end. The kill moments are drawn (seeded: --seed, default 1) uniformly over the reference
-# run's time line, sorted: kill i lands about u_i seconds into the campaign, counted as the
-# reference time of the trials already finished plus the time the resumed run has been going; so
-# the kills are spread from the start (planning the campaign) to its last trial, and the killed
-# directory does not finish before its last kill. `short` is a two-trial campaign for ctest;
-# `quick` is assets/campaigns/quick.yaml.
+# Runs a campaign once uninterrupted (the reference), then again in a second directory that is
+# SIGKILLed KILLS times and resumed with --resume after each kill, and resumed to its end. The
+# kill moments are drawn (seeded: --seed, default 1) uniformly over the reference's time line,
+# sorted. Moment u, at which the reference had written k result lines (the last one at t_k),
+# becomes: once the resumed run has k result lines, u - t_k seconds more. So the kills are spread
+# from the start (planning the campaign) to its last trial whatever the machine's load, and the
+# killed directory does not finish before its last kill. The reference's time line is its trials'
+# wall times replayed over the jobs in plan order, as the campaign hands them out. --keep keeps
+# the work directory; --reuse-reference then takes the reference an earlier run left in it.
+# `short` is a two-trial campaign for ctest; `quick` is assets/campaigns/quick.yaml.
 #
 # The killed run must end with the reference's results: results.jsonl equal byte for byte once
 # the only fields that differ between identical runs are removed, `wall_seconds` and
@@ -17,21 +19,25 @@
 # every recording, plan.json, scene.xml and camera.png identical byte for byte. Prints where each
 # kill landed: the results on disk and, per trial in flight, the phase its folder shows.
 set -euo pipefail
-seed=1; jobs=2; keep=
+seed=1; jobs=2; keep=; reuse=0
 while [[ ${1:-} == --* ]]; do
   case $1 in
-    --seed) seed=$2 ;;
-    --jobs) jobs=$2 ;;
-    --keep) keep=$2 ;;
+    --seed) seed=$2; shift ;;
+    --jobs) jobs=$2; shift ;;
+    --keep) keep=$2; shift ;;
+    --reuse-reference) reuse=1 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
-  shift 2
+  shift
 done
 [[ $# -ge 2 ]] || { sed -n 2,2p "$0" >&2; exit 2; }
 bin=$1; kills=$2; which=${3:-quick}
 here=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
-[[ -n $keep ]] && work=$keep && rm -rf "$work" && mkdir -p "$work"
+if [[ -n $keep ]]; then
+  work=$keep; mkdir -p "$work"; rm -rf "$work/k"
+  [[ $reuse -eq 1 && -s $work/ref/summary.json ]] || { reuse=0; rm -rf "$work/ref"; }
+fi
 [[ -n $keep ]] || trap 'rm -rf "$work"' EXIT
 case $which in
   short) campaign=$work/short.json
@@ -75,6 +81,20 @@ kill_landing() {
   else echo "between-trials"; fi
 }
 
+# The reference's time line: when each of its result lines came [s], from its trials' wall times
+# handed to `jobs` workers in plan order, each to the first one free.
+ref_timeline() {
+  jq -r --argjson wall "$(jq -s 'map({(.trial): .wall_seconds}) | add' "$1/results.jsonl")" '.trials[].id | $wall[.]' \
+      "$1/manifest.json" |
+    awk -v j="$jobs" '{ w = 0; for (i = 1; i < j; ++i) if (free[i] + 0 < free[w] + 0) w = i; free[w] += $1; print free[w] }' |
+    sort -g
+}
+
+# "k e" for moment U: the reference had k result lines then, the last e seconds before.
+kill_target() {
+  printf '%s\n' "${ref_done[@]}" | awk -v u="$1" '$1 <= u { k++; last = $1 } END { printf "%d %.2f\n", k, u - last }'
+}
+
 # COUNT sorted moments [s], uniform over the reference time line (0, T): kill_moments T SEED COUNT.
 kill_moments() {
   awk -v t="$1" -v s="$2" -v n="$3" 'BEGIN { srand(s); for (i = 0; i < n; ++i) printf "%.2f\n", rand() * t }' | sort -g
@@ -82,11 +102,16 @@ kill_moments() {
 
 # Both runs write into the same path ($work/k; the reference is moved to $work/ref once done):
 # recordings name their scene file by its absolute path.
-t0=$(now)
-"$bin" run "$campaign" --out "$work/k" --jobs "$jobs" --quiet > /dev/null 2>> "$work/log" || true
-mv "$work/k" "$work/ref"
-ref_seconds=$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')
+ref_wall="reused"
+if [[ $reuse -eq 0 ]]; then
+  t0=$(now)
+  "$bin" run "$campaign" --out "$work/k" --jobs "$jobs" --quiet > /dev/null 2>> "$work/log" || true
+  mv "$work/k" "$work/ref"
+  ref_wall=$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.1f s", b - a }')
+fi
 planned=$(jq '.trials | length' "$work/ref/manifest.json")
+mapfile -t ref_done < <(ref_timeline "$work/ref")
+ref_seconds=${ref_done[-1]}
 
 killed=0; dir_kills=0; runs=0; restarts=0; landed=()
 t1=$(now)
@@ -94,17 +119,16 @@ mapfile -t moments < <(kill_moments "$ref_seconds" "$seed" "$kills")
 i=0
 while [[ $killed -lt $kills ]]; do
   u=${moments[i]}
-  # The reference time of the trials already finished; the kill comes when the rest reaches u.
-  banked=$(awk -v t="$ref_seconds" -v k="$(results_in "$work/k")" -v n="$planned" 'BEGIN { print t * k / n }')
-  delay=$(awk -v u="$u" -v b="$banked" 'BEGIN { d = u - b; printf "%.2f", d < 0.2 ? 0.2 : d }')
+  read -r k e < <(kill_target "$u")
   resume=(); [[ -d $work/k ]] && resume=(--resume)
   touch "$work/mark"; sleep 0.01
   run_campaign "$work/k" "${resume[@]}"; runs=$((runs + 1))
-  sleep "$delay"
+  while [[ $(results_in "$work/k") -lt $k ]] && kill -0 "$pid" 2> /dev/null; do sleep 0.2; done
+  sleep "$e"
   if kill -9 "$pid" 2>/dev/null; then
     wait "$pid" 2>/dev/null || true
     killed=$((killed + 1)); dir_kills=$((dir_kills + 1)); i=$((i + 1))
-    landed+=("u=${u}s after=${delay}s results=$(results_in "$work/k") $(kill_landing "$work/k" "$work/mark")")
+    landed+=("u=${u}s (${k} results + ${e}s) results=$(results_in "$work/k") $(kill_landing "$work/k" "$work/mark")")
   else
     wait "$pid" 2>/dev/null || true
     # It finished before its kill: the directory starts over with new moments for the kills
@@ -140,6 +164,6 @@ done
 echo "campaign_kill_test (seed $seed, --jobs $jobs): $killed SIGKILLs survived over $runs runs" \
      "($restarts started over after finishing before their kill; the final directory took $dir_kills); $n results identical to the uninterrupted run" \
      "(wall_seconds, phase_seconds aside), $files recordings/plans/scenes/camera images identical byte for byte"
-echo "uninterrupted run ${ref_seconds} s; killed and resumed runs ${kill_seconds} s in all"
-echo "kills (moment on the reference time line, time into that run, results on disk, trials in flight:phase):"
+echo "uninterrupted run: ${ref_wall} (its trials' wall times over $jobs jobs: ${ref_seconds} s); killed and resumed runs ${kill_seconds} s in all"
+echo "kills (moment on the reference time line, as results + seconds, results on disk, trials in flight:phase):"
 printf '  %s\n' "${landed[@]}"

@@ -5,6 +5,7 @@
 #                                            (all tests, or those matching CTEST_REGEX)
 #   scripts/sanitize.sh tsan [CTEST_REGEX]   TSan (build-tsan/): the threaded parts, campaign
 #                                            workers (graspsim run --jobs 2) and the viewer server
+#                                            (without a regex also sanitizers/campaign_and_viewer.sh)
 #   scripts/sanitize.sh ci                   ASan + UBSan on the subset scripts/test.sh runs in CI
 #                                            (build-asan-ci/, no physics engine; see below)
 # Every sanitizer report goes to a file under BUILD/sanitizer-reports/ (besides ending the program
@@ -39,9 +40,11 @@ case $mode in
     nice cmake --build $B -j"$jobs"
     ctest --test-dir $B --output-on-failure -j"$jobs" ${regex:+-R "$regex"} || status=1 ;;
   tsan)
-    nice cmake --build $B -j"$jobs" --target graspsim test_viewer
+    nice cmake --build $B -j"$jobs" --target graspsim graspsim_mesh_import test_viewer
     ctest --test-dir $B --output-on-failure -j"$jobs" \
-      -R "${regex:-^cli\.campaign_resume|^(HostileClientsTest|FrontTest|ViewerServer|ViewerServerTest|ViewerServerCampaign)\.}" || status=1 ;;
+      -R "${regex:-^cli\.campaign_resume|^(HostileClientsTest|FrontTest|ViewerServer|ViewerServerTest|ViewerServerCampaign)\.}" || status=1
+    # A campaign with --jobs 2 and the live viewer under requests, then `serve` under more.
+    [[ -n $regex ]] || nice -n 19 scripts/sanitizers/campaign_and_viewer.sh "$B/bin/graspsim" "$here/$B/threads-under-load" || status=1 ;;
   ci)
     # The readers of untrusted input, which need only core: test_core_io (scenes, meshes through
     # the helper process, config files, durable writes, the child process runner) and the fuzz
