@@ -81,6 +81,8 @@ void writeDepthPng(const std::string& path, const ImageDepth& depth) {
   write(path, mm);
 }
 
+void prepareImageCodecs() { static_cast<void>(cv::haveImageWriter(".png")); }
+
 std::vector<std::uint8_t> encodePng(const ImageRGB8& image) {
   checkShape(image, "a PNG in memory");
   std::vector<std::uint8_t> bytes;

@@ -21,6 +21,11 @@ void writeDepthPng(const std::string& path, const ImageDepth& depth);
 
 // The PNG file's bytes in memory (for HTTP responses and reports).
 std::vector<std::uint8_t> encodePng(const ImageRGB8& image);
+// OpenCV builds its registry of image codecs lazily, at the first image read or written. A
+// program that encodes images on several threads calls this before it starts them, so that the
+// registry is built, and seen built, before any of them uses it (ThreadSanitizer reported the
+// viewer's request threads and the main thread otherwise).
+void prepareImageCodecs();
 
 // Throw InputError naming the path when it is missing, not an image, or of the wrong kind
 // (readDepthPng needs a 16-bit single-channel PNG).
