@@ -16,7 +16,8 @@
 # the only fields that differ between identical runs are removed, `wall_seconds` and
 # `phase_seconds` (wall-clock times; docs/results-format.md), and, with more than one job, once
 # its lines are sorted (workers finish in an order of their own); no trial twice, no torn line;
-# every recording, plan.json, scene.xml and camera.png identical byte for byte. Prints where each
+# every recording, scene.xml and camera.png identical byte for byte, and plan.json too once the
+# planner's wall-clock figures (`seconds`, `verified_per_second`) are taken out. Prints where each
 # kill landed: the results on disk and, per trial in flight, the phase its folder shows.
 set -euo pipefail
 seed=1; jobs=2; keep=; reuse=0
@@ -129,6 +130,7 @@ while [[ $killed -lt $kills ]]; do
     wait "$pid" 2>/dev/null || true
     killed=$((killed + 1)); dir_kills=$((dir_kills + 1)); i=$((i + 1))
     landed+=("u=${u}s (${k} results + ${e}s) results=$(results_in "$work/k") $(kill_landing "$work/k" "$work/mark")")
+    echo "kill $killed: ${landed[-1]}"
   else
     wait "$pid" 2>/dev/null || true
     # It finished before its kill: the directory starts over with new moments for the kills
@@ -153,10 +155,17 @@ if ! diff <(canon "$work/ref") <(canon "$work/k") > "$work/diff"; then
 fi
 dups=$(grep -o '"trial":"[^"]*"' "$work/k/results.jsonl" | sort | uniq -d)
 [[ -z $dups ]] || { echo "trials with more than one result line: $dups"; exit 1; }
+# plan.json less the planner's wall-clock figures (`seconds`, `verified_per_second`).
+same_file() {
+  case $1 in
+    *plan.json) cmp -s <(jq -c 'del(.seconds, .verified_per_second)' "$1") <(jq -c 'del(.seconds, .verified_per_second)' "$2") ;;
+    *) cmp -s "$1" "$2" ;;
+  esac
+}
 files=0
 for f in "$work"/ref/recordings/*.gsrec "$work"/ref/trials/*/{plan.json,scene.xml,camera.png}; do
   [[ -f $f ]] || continue
-  cmp -s "$f" "$work/k/${f#"$work"/ref/}" || { echo "differs from the uninterrupted run: ${f#"$work"/ref/}"; exit 1; }
+  same_file "$f" "$work/k/${f#"$work"/ref/}" || { echo "differs from the uninterrupted run: ${f#"$work"/ref/}"; exit 1; }
   files=$((files + 1))
 done
 [[ -s $work/k/summary.json ]] || { echo "no summary.json after the last resume"; exit 1; }
