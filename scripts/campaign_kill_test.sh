@@ -114,6 +114,37 @@ planned=$(jq '.trials | length' "$work/ref/manifest.json")
 mapfile -t ref_done < <(ref_timeline "$work/ref")
 ref_seconds=${ref_done[-1]}
 
+# Comparison with the reference.
+canon() {
+  sed -E 's/"phase_seconds":\{[^}]*\},//; s/,"wall_seconds":[^,}]*//' "$1/results.jsonl" | { [[ $jobs -gt 1 ]] && sort || cat; }
+}
+# plan.json less the planner's wall-clock figures (`seconds`, `verified_per_second`).
+same_file() {
+  case $1 in
+    *plan.json) cmp -s <(jq -c 'del(.seconds, .verified_per_second)' "$1") <(jq -c 'del(.seconds, .verified_per_second)' "$2") ;;
+    *) cmp -s "$1" "$2" ;;
+  esac
+}
+# DIR, a killed and resumed directory that ran to its end, against the reference ($n, $files).
+compare_with_reference() {
+  local d=$1
+  n=$(results_in "$d")
+  [[ $n -eq $(results_in "$work/ref") && $n -eq $planned ]] ||
+    { echo "killed+resumed: $n results, uninterrupted: $(results_in "$work/ref"), planned: $planned"; exit 1; }
+  if ! diff <(canon "$work/ref") <(canon "$d") > "$work/diff"; then
+    echo "killed + resumed differs from the uninterrupted run:"; head -c 3000 "$work/diff"; exit 1
+  fi
+  dups=$(grep -o '"trial":"[^"]*"' "$d/results.jsonl" | sort | uniq -d)
+  [[ -z $dups ]] || { echo "trials with more than one result line: $dups"; exit 1; }
+  files=0
+  for f in "$work"/ref/recordings/*.gsrec "$work"/ref/trials/*/{plan.json,scene.xml,camera.png}; do
+    [[ -f $f ]] || continue
+    same_file "$f" "$d/${f#"$work"/ref/}" || { echo "differs from the uninterrupted run: ${f#"$work"/ref/}"; exit 1; }
+    files=$((files + 1))
+  done
+  [[ -s $d/summary.json ]] || { echo "no summary.json after the last resume"; exit 1; }
+}
+
 killed=0; dir_kills=0; runs=0; restarts=0; landed=()
 t1=$(now)
 mapfile -t moments < <(kill_moments "$ref_seconds" "$seed" "$kills")
@@ -135,6 +166,7 @@ while [[ $killed -lt $kills ]]; do
     wait "$pid" 2>/dev/null || true
     # It finished before its kill: the directory starts over with new moments for the kills
     # still to come, so every kill lands in a live run.
+    compare_with_reference "$work/k"; echo "finished before kill $((killed + 1)): its $dir_kills kills compared, identical; started over"
     restarts=$((restarts + 1)); dir_kills=0; rm -rf "$work/k"; landed+=("(finished before its kill: started over)")
     mapfile -t moments < <(kill_moments "$ref_seconds" "$((seed + restarts))" "$((kills - killed))")
     i=0
@@ -143,32 +175,7 @@ done
 run_campaign "$work/k" --resume; runs=$((runs + 1)); wait "$pid" || true
 kill_seconds=$(awk -v a="$t1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')
 
-# Comparison with the reference.
-canon() {
-  sed -E 's/"phase_seconds":\{[^}]*\},//; s/,"wall_seconds":[^,}]*//' "$1/results.jsonl" | { [[ $jobs -gt 1 ]] && sort || cat; }
-}
-n=$(results_in "$work/k")
-[[ $n -eq $(results_in "$work/ref") && $n -eq $planned ]] ||
-  { echo "killed+resumed: $n results, uninterrupted: $(results_in "$work/ref"), planned: $planned"; exit 1; }
-if ! diff <(canon "$work/ref") <(canon "$work/k") > "$work/diff"; then
-  echo "killed + resumed differs from the uninterrupted run:"; head -c 3000 "$work/diff"; exit 1
-fi
-dups=$(grep -o '"trial":"[^"]*"' "$work/k/results.jsonl" | sort | uniq -d)
-[[ -z $dups ]] || { echo "trials with more than one result line: $dups"; exit 1; }
-# plan.json less the planner's wall-clock figures (`seconds`, `verified_per_second`).
-same_file() {
-  case $1 in
-    *plan.json) cmp -s <(jq -c 'del(.seconds, .verified_per_second)' "$1") <(jq -c 'del(.seconds, .verified_per_second)' "$2") ;;
-    *) cmp -s "$1" "$2" ;;
-  esac
-}
-files=0
-for f in "$work"/ref/recordings/*.gsrec "$work"/ref/trials/*/{plan.json,scene.xml,camera.png}; do
-  [[ -f $f ]] || continue
-  same_file "$f" "$work/k/${f#"$work"/ref/}" || { echo "differs from the uninterrupted run: ${f#"$work"/ref/}"; exit 1; }
-  files=$((files + 1))
-done
-[[ -s $work/k/summary.json ]] || { echo "no summary.json after the last resume"; exit 1; }
+compare_with_reference "$work/k"
 
 echo "campaign_kill_test (seed $seed, --jobs $jobs): $killed SIGKILLs survived over $runs runs" \
      "($restarts started over after finishing before their kill; the final directory took $dir_kills); $n results identical to the uninterrupted run" \
