@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
+
+#include "core/io/config_file.h"
 
 namespace graspsim {
 
@@ -219,15 +220,7 @@ json planToJson(const PlanResult& plan, const PlannerConfig& config) {
 }
 
 void readPlannerConfigFile(const std::string& path, PlannerConfig& config) {
-  std::ifstream in(path);
-  if (!in) throw InputError(SourceLoc{path, 0}, "cannot open planner config");
-  json j;
-  try {
-    in >> j;
-  } catch (const json::exception& e) {
-    throw InputError(SourceLoc{path, 0}, std::string("malformed JSON: ") + e.what());
-  }
-  plannerConfigFromJson(j, config, path);
+  plannerConfigFromJson(readConfigFile(path, "planner config"), config, path);
 }
 
 }  // namespace graspsim

@@ -16,8 +16,8 @@ nlohmann::json plannerConfigToJson(const PlannerConfig& c);
 // Reads the fields present in `j` (the object at `where`) over `config`, then validates it; unknown
 // keys and wrong types or values are an InputError naming the file and field.
 void plannerConfigFromJson(const nlohmann::json& j, PlannerConfig& config, const FieldPath& where);
-// The same from a JSON file (`plan --config`, `trial --config`); a file that cannot be opened or
-// parsed is an InputError naming it.
+// The same from a JSON or YAML file (`plan --config`, `trial --config`; core/io/config_file.h): a
+// file that cannot be opened or parsed is an InputError naming it (and the line).
 void readPlannerConfigFile(const std::string& path, PlannerConfig& config);
 
 }  // namespace graspsim

@@ -92,6 +92,13 @@ if("ode" IN_LIST GRASPSIM_BUILT_ENGINES)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign_kill_test.sh $<TARGET_FILE:graspsim> 3 short)
   set_tests_properties(cli.campaign_kill_resume.ode PROPERTIES TIMEOUT 300)
 endif()
+# `trial --config` and `plan --config` read planner keys through one reader; a bad value names the file and field.
+foreach(command trial plan)
+  add_test(NAME cli.${command}_bad_planner_config
+           COMMAND ${EXPECT} 2 "bad_planner.json: volume: expected \"prism\" or \"view_cone\"" -- $<TARGET_FILE:graspsim>
+                   ${command} --object block --config ${CMAKE_CURRENT_SOURCE_DIR}/bad_planner.json
+                   --out ${CMAKE_BINARY_DIR}/artifacts/bad_planner_${command})
+endforeach()
 add_test(NAME cli.run_bad_yaml_campaign
          COMMAND ${EXPECT} 2 "bad_campaign.yaml:4: .*malformed YAML" -- $<TARGET_FILE:graspsim> run
                  ${CMAKE_CURRENT_SOURCE_DIR}/bad_campaign.yaml --out ${CMAKE_BINARY_DIR}/artifacts/bad_campaign)
