@@ -224,6 +224,8 @@ void drawMetricsPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     ImGui::PopStyleColor();
   }
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit;
+  // Rows closer than ImGui's default, so that the last instants fit in the panel.
+  ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(4, 1));
   if (ImGui::BeginTable("metrics", 2, flags)) {
     ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthFixed, 230);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
@@ -232,6 +234,7 @@ void drawMetricsPanel(const GuiFonts& fonts, const PixelRect& rect, const TrialD
     approachRows(fonts, data, chosen, instants);
     ImGui::EndTable();
   }
+  ImGui::PopStyleVar();
   endPanel();
 }
 
