@@ -1,14 +1,14 @@
-# OpenCV's core, imgproc and imgcodecs, the only modules graspsim uses (render/: PNG files and image
-# operations; grasp/vision/: segmentation), found one by one: imported targets opencv_core,
-# opencv_imgproc and opencv_imgcodecs (the names OpenCV's own package gives them) over Debian's
-# libopencv-{core,imgproc,imgcodecs}-dev. find_package(OpenCV) is not used: Debian ships
+# OpenCV's core and imgproc, the only modules graspsim uses (grasp/vision/: segmentation; grasp/report:
+# drawing), found one by one: imported targets opencv_core and opencv_imgproc (the names OpenCV's own
+# package gives them) over Debian's libopencv-{core,imgproc}-dev. Not imgcodecs: PNG files go through
+# libpng (render/png_codec.h), since imgcodecs loads ~140 more shared libraries into every process. find_package(OpenCV) is not used: Debian ships
 # OpenCVConfig.cmake only in libopencv-dev, which depends on every OpenCV module (VTK, Qt, GDAL, ...,
 # about 170 more packages on a fresh machine; docs/cluster.md, "A lean install").
 include_guard(GLOBAL)
 
 find_path(GRASPSIM_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED
           DOC "OpenCV 4 headers (Debian: libopencv-core-dev)")
-foreach(part core imgproc imgcodecs)
+foreach(part core imgproc)
   find_library(GRASPSIM_OPENCV_${part}_LIBRARY opencv_${part} REQUIRED DOC "OpenCV ${part} (Debian: libopencv-${part}-dev)")
   if(NOT EXISTS "${GRASPSIM_OPENCV_INCLUDE_DIR}/opencv2/${part}.hpp")
     message(FATAL_ERROR "OpenCV ${part}: ${GRASPSIM_OPENCV_INCLUDE_DIR}/opencv2/${part}.hpp is missing "
@@ -22,7 +22,6 @@ foreach(part core imgproc imgcodecs)
                           INTERFACE_INCLUDE_DIRECTORIES "${GRASPSIM_OPENCV_INCLUDE_DIR}")
   endif()
 endforeach()
-# imgproc and imgcodecs are built on core (their shared libraries link it themselves).
-set_property(TARGET opencv_imgproc opencv_imgcodecs APPEND PROPERTY INTERFACE_LINK_LIBRARIES opencv_core)
-message(STATUS "OpenCV parts: ${GRASPSIM_OPENCV_core_LIBRARY}, ${GRASPSIM_OPENCV_imgproc_LIBRARY}, "
-               "${GRASPSIM_OPENCV_imgcodecs_LIBRARY}")
+# imgproc is built on core (its shared library links it itself).
+set_property(TARGET opencv_imgproc APPEND PROPERTY INTERFACE_LINK_LIBRARIES opencv_core)
+message(STATUS "OpenCV parts: ${GRASPSIM_OPENCV_core_LIBRARY}, ${GRASPSIM_OPENCV_imgproc_LIBRARY}")

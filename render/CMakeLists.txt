@@ -1,9 +1,9 @@
 # graspsim_render: off-screen rendering (OSMesa), camera images, image files, and the Dear ImGui
 # drawing toolkit for report pictures (gui/). Depends on core only (never on grasp/ or viewer/).
-# OSMesa, GL and OpenCV stay PRIVATE: the public headers outside gui/ are plain C++ and Eigen, so
-# users of rendered images need neither GL nor OpenCV headers.
+# OSMesa, GL and libpng stay PRIVATE: the public headers outside gui/ are plain C++ and Eigen, so
+# users of rendered images need neither GL nor libpng headers.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-include(${PROJECT_SOURCE_DIR}/cmake/opencv_parts.cmake)  # opencv_core, opencv_imgcodecs, opencv_imgproc
+find_package(PNG REQUIRED)  # PNG files (png_codec.cc); Debian: libpng-dev
 
 # Dear ImGui draws the pictures of gui/. Private: gui/'s ImGui headers (imgui_offscreen.h,
 # gui_widgets.h, plot.h) are for .cc files of libraries that link Dear ImGui privately themselves.
@@ -14,4 +14,4 @@ file(GLOB GRASPSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(graspsim_render STATIC ${GRASPSIM_RENDER_SOURCES})
 target_link_libraries(graspsim_render
   PUBLIC graspsim_core
-  PRIVATE graspsim_warnings PkgConfig::OSMESA PkgConfig::IMGUI opencv_core opencv_imgcodecs opencv_imgproc)
+  PRIVATE graspsim_warnings PkgConfig::OSMESA PkgConfig::IMGUI PNG::PNG)

@@ -2,20 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "core/common/error.h"
 #include "core/io/durable_files.h"
+#include "render/png_codec.h"
 
 namespace graspsim::render {
 
 namespace {
+
+// A file larger than this is not one of graspsim's images (a 2048 x 2048 report is ~1 MB).
+constexpr std::uintmax_t kMaxPngFileBytes = 256u << 20;
 
 template <typename Pixel>
 void checkShape(const Image<Pixel>& image, const std::string& what) {
@@ -24,38 +27,46 @@ void checkShape(const Image<Pixel>& image, const std::string& what) {
   if (image.data.size() != static_cast<size_t>(image.width) * image.height)
     throw std::runtime_error("cannot write " + what + ": pixel count does not match " + std::to_string(image.width) +
                              "x" + std::to_string(image.height));
+  if (image.width > png::kMaxSide || image.height > png::kMaxSide)
+    throw std::runtime_error("cannot write " + what + ": larger than " + std::to_string(png::kMaxSide) + " pixels a side");
 }
 
-// OpenCV stores colour as BGR; our images are RGB.
-cv::Mat toBgr(const ImageRGB8& image) {
-  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<Rgb8*>(image.data.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  return bgr;
+png::RawImage rawRgb(const ImageRGB8& image) {
+  png::RawImage raw{image.width, image.height, png::Pixels::Rgb8, {}};
+  raw.bytes.resize(image.data.size() * sizeof(Rgb8));
+  std::memcpy(raw.bytes.data(), image.data.data(), raw.bytes.size());
+  return raw;
 }
 
 // Encoded in memory, then written by the one checked writer (core/io/durable_files.h): a full
 // disk is a StorageError naming the file, and a half-written image never replaces a whole one.
-void write(const std::string& path, const cv::Mat& mat) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+void write(const std::string& path, const png::RawImage& raw) {
+  const std::filesystem::path file(path);
+  const std::filesystem::path parent = file.parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     throw std::runtime_error("cannot write '" + path + "': folder '" + parent.string() + "' does not exist");
-  std::vector<uchar> encoded;
-  bool ok = false;
-  try {
-    ok = cv::imencode(std::filesystem::path(path).extension().string(), mat, encoded);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot write '" + path + "': " + e.what());
-  }
-  if (!ok) throw std::runtime_error("cannot write '" + path + "' (is the name a .png?)");
+  if (file.extension() != ".png") throw std::runtime_error("cannot write '" + path + "': images are written as .png files");
+  const std::vector<std::uint8_t> encoded = png::encode(raw);
   writeFileAtomically(path, std::string(encoded.begin(), encoded.end()));
 }
 
-cv::Mat read(const std::string& path, int flags) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(SourceLoc{path, 0}, "no such image file");
-  cv::Mat mat = cv::imread(path, flags);
-  if (mat.empty()) throw InputError(SourceLoc{path, 0}, "not a readable image");
-  return mat;
+std::string fileBytes(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(SourceLoc{path, 0}, "no such image file");
+  if (std::filesystem::file_size(path, ec) > kMaxPngFileBytes)
+    throw InputError(SourceLoc{path, 0}, "larger than any image graspsim reads (256 MiB)");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in) throw InputError(SourceLoc{path, 0}, "cannot be read");
+  return bytes.str();
+}
+
+png::RawImage read(const std::string& path, png::Pixels wanted) {
+  png::RawImage raw;
+  std::string why;
+  if (!png::decode(fileBytes(path), wanted, raw, why)) throw InputError(SourceLoc{path, 0}, "not a readable image: " + why);
+  return raw;
 }
 
 }  // namespace
@@ -70,45 +81,39 @@ float millimetresToDepth(std::uint16_t mm) { return mm == 0 ? kNoDepth : static_
 
 void writePng(const std::string& path, const ImageRGB8& image) {
   checkShape(image, "'" + path + "'");
-  write(path, toBgr(image));
+  write(path, rawRgb(image));
 }
 
 void writeDepthPng(const std::string& path, const ImageDepth& depth) {
   checkShape(depth, "'" + path + "'");
-  cv::Mat mm(depth.height, depth.width, CV_16UC1);
-  for (int v = 0; v < depth.height; ++v)
-    for (int u = 0; u < depth.width; ++u) mm.at<std::uint16_t>(v, u) = depthToMillimetres(depth.at(u, v));
-  write(path, mm);
+  png::RawImage raw{depth.width, depth.height, png::Pixels::Gray16, std::vector<std::uint8_t>(depth.data.size() * 2)};
+  for (size_t i = 0; i < depth.data.size(); ++i) {
+    const std::uint16_t mm = depthToMillimetres(depth.data[i]);
+    std::memcpy(raw.bytes.data() + 2 * i, &mm, 2);
+  }
+  write(path, raw);
 }
-
-void prepareImageCodecs() { static_cast<void>(cv::haveImageWriter(".png")); }
 
 std::vector<std::uint8_t> encodePng(const ImageRGB8& image) {
   checkShape(image, "a PNG in memory");
-  std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", toBgr(image), bytes)) throw std::runtime_error("PNG encoding failed");
-  return bytes;
+  return png::encode(rawRgb(image));
 }
 
 ImageRGB8 readPng(const std::string& path) {
-  cv::Mat bgr = read(path, cv::IMREAD_COLOR);
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  ImageRGB8 image(rgb.cols, rgb.rows);
-  for (int v = 0; v < rgb.rows; ++v) {
-    const auto* row = rgb.ptr<Rgb8>(v);
-    std::copy(row, row + rgb.cols, &image.at(0, v));
-  }
+  const png::RawImage raw = read(path, png::Pixels::Rgb8);
+  ImageRGB8 image(raw.width, raw.height);
+  std::memcpy(image.data.data(), raw.bytes.data(), raw.bytes.size());
   return image;
 }
 
 ImageDepth readDepthPng(const std::string& path) {
-  cv::Mat mm = read(path, cv::IMREAD_UNCHANGED);
-  if (mm.type() != CV_16UC1)
-    throw InputError(SourceLoc{path, 0}, "not a depth image (need a 16-bit single-channel PNG in millimetres)");
-  ImageDepth depth(mm.cols, mm.rows);
-  for (int v = 0; v < mm.rows; ++v)
-    for (int u = 0; u < mm.cols; ++u) depth.at(u, v) = millimetresToDepth(mm.at<std::uint16_t>(v, u));
+  const png::RawImage raw = read(path, png::Pixels::Gray16);
+  ImageDepth depth(raw.width, raw.height);
+  for (size_t i = 0; i < depth.data.size(); ++i) {
+    std::uint16_t mm = 0;
+    std::memcpy(&mm, raw.bytes.data() + 2 * i, 2);
+    depth.data[i] = millimetresToDepth(mm);
+  }
   return depth;
 }
 

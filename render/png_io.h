@@ -1,4 +1,4 @@
-// PNG files of plain images (OpenCV's encoder; deterministic for the same pixels).
+// PNG files of plain images (libpng, render/png_codec.h; deterministic for the same pixels).
 //
 // Depth PNGs are 16-bit greyscale in millimetres: value = round(depth [m] * 1000), so 1 mm
 // resolution up to 65.534 m; depths beyond that are stored as 65534. 0 means "no surface"
@@ -21,14 +21,9 @@ void writeDepthPng(const std::string& path, const ImageDepth& depth);
 
 // The PNG file's bytes in memory (for HTTP responses and reports).
 std::vector<std::uint8_t> encodePng(const ImageRGB8& image);
-// OpenCV builds its registry of image codecs lazily, at the first image read or written. A
-// program that encodes images on several threads calls this before it starts them, so that the
-// registry is built, and seen built, before any of them uses it (ThreadSanitizer reported the
-// viewer's request threads and the main thread otherwise).
-void prepareImageCodecs();
 
-// Throw InputError naming the path when it is missing, not an image, or of the wrong kind
-// (readDepthPng needs a 16-bit single-channel PNG).
+// Throw InputError naming the path when it is missing, not a PNG, damaged, larger than 16384
+// pixels a side, or of the wrong kind (readDepthPng needs a 16-bit single-channel PNG).
 ImageRGB8 readPng(const std::string& path);
 ImageDepth readDepthPng(const std::string& path);
 

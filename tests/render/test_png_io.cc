@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "core/common/error.h"
 #include "render/png_io.h"
@@ -20,7 +22,7 @@ TEST(PngIo, ColourRoundTripIsExactAndKeepsChannelOrder) {
   ImageRGB8 image(7, 5);
   for (int v = 0; v < 5; ++v)
     for (int u = 0; u < 7; ++u) image.at(u, v) = Rgb8{static_cast<std::uint8_t>(30 * u), static_cast<std::uint8_t>(40 * v), 200};
-  image.at(0, 0) = Rgb8{255, 0, 0};  // pure red must stay red (OpenCV is BGR inside)
+  image.at(0, 0) = Rgb8{255, 0, 0};  // pure red must stay red (no channel swap anywhere)
   const std::string path = tempPath("colour.png");
   writePng(path, image);
   const ImageRGB8 back = readPng(path);
@@ -61,6 +63,70 @@ TEST(PngIo, DepthIsSixteenBitMillimetresWithZeroForNothing) {
   EXPECT_THROW(readDepthPng(tempPath("not_depth.png")), InputError);
 }
 
+TEST(PngIo, EncodingIsDeterministic) {
+  ImageRGB8 image(64, 48);
+  for (int v = 0; v < 48; ++v)
+    for (int u = 0; u < 64; ++u) image.at(u, v) = Rgb8{static_cast<std::uint8_t>(u * v), static_cast<std::uint8_t>(u + v), 7};
+  EXPECT_EQ(encodePng(image), encodePng(image));
+}
+
+void writeBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// CRC-32 of PNG chunks (ISO 3309), bit by bit: an independent check of what libpng verifies.
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+std::string bigEndian(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+
+// A PNG signature and a valid IHDR chunk declaring width x height RGB pixels, and nothing else.
+std::string pngHeaderOnly(std::uint32_t width, std::uint32_t height) {
+  const std::string body = "IHDR" + bigEndian(width) + bigEndian(height) + std::string("\x08\x02\x00\x00\x00", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + bigEndian(13) + body + bigEndian(crc32(body));
+}
+
+void expectUnreadable(const std::string& path, const std::string& words) {
+  try {
+    readPng(path);
+    FAIL() << "expected an InputError for " << path;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find(words), std::string::npos) << what;
+  }
+}
+
+TEST(PngIo, DamagedHugeAndForeignFilesAreInputErrorsNamingTheFile) {
+  ImageRGB8 image(40, 30, Rgb8{9, 99, 199});
+  const auto whole = encodePng(image);
+  const std::string cut = tempPath("cut.png");
+  writeBytes(cut, std::string(whole.begin(), whole.begin() + whole.size() / 2));
+  expectUnreadable(cut, "PNG");
+
+  // 100000 x 100000 pixels would be 30 GB: refused from the header, before any pixel memory.
+  const std::string huge = tempPath("huge.png");
+  writeBytes(huge, pngHeaderOnly(100000, 100000));
+  expectUnreadable(huge, "limit");
+
+  // A valid header with no image data after it.
+  const std::string empty_data = tempPath("header_only.png");
+  writeBytes(empty_data, pngHeaderOnly(4, 4));
+  expectUnreadable(empty_data, "PNG");
+
+  const std::string text = tempPath("text.png");
+  writeBytes(text, "just some text, named like a picture\n");
+  expectUnreadable(text, "not a PNG file");
+}
+
 TEST(PngIo, ErrorsNameThePath) {
   ImageRGB8 image(2, 2);
   try {
@@ -71,6 +137,7 @@ TEST(PngIo, ErrorsNameThePath) {
   }
   EXPECT_THROW(readPng(tempPath("missing.png")), InputError);
   EXPECT_THROW(writePng(tempPath("empty.png"), ImageRGB8{}), std::runtime_error);
+  EXPECT_THROW(writePng(tempPath("picture.jpg"), image), std::runtime_error);  // only PNG files are written
 }
 
 }  // namespace

@@ -9,7 +9,6 @@
 
 #include "core/common/error.h"
 #include "grasp/results/result_json.h"
-#include "render/png_io.h"
 #include "viewer/server/connection_front.h"
 #include "viewer/server/loopback.h"
 #include "viewer/server/request_policy.h"
@@ -315,7 +314,6 @@ void ViewerServer::start() {
   if (s.options.port < 0 || s.options.port > 65535) throw InputError(SourceLoc{"--port", 0}, "must be in 0..65535");
   s.listStaticFiles();
   s.routes();
-  render::prepareImageCodecs();  // before the request threads, which encode PNGs
   port_ = s.server.bindListener(s.options.host, s.options.port);
   if (port_ <= 0)
     throw InputError(SourceLoc{s.options.host + ":" + std::to_string(s.options.port), 0},
