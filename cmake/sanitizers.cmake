@@ -24,8 +24,10 @@ if(_graspsim_sanitizers)
   if(NOT _graspsim_sanitizers MATCHES "^(address,undefined|undefined,address|address|undefined|thread)$")
     message(FATAL_ERROR "GRASPSIM_SANITIZE: '${_graspsim_sanitizers}' is none of address,undefined | thread")
   endif()
-  # Frame pointers and line tables make the reports readable.
-  add_compile_options(-fsanitize=${_graspsim_sanitizers} -fno-omit-frame-pointer -g)
+  # Frame pointers and line tables make the reports readable. Line tables only (-g1): a report's
+  # stack names file and line all the same, and full debug information of the CGAL mesh repair
+  # alone took 157 s instead of 99 s to compile (and 3 GB instead of 2.5 GB) on one core.
+  add_compile_options(-fsanitize=${_graspsim_sanitizers} -fno-omit-frame-pointer -g1)
   if(GRASPSIM_SANITIZE AND NOT GRASPSIM_FUZZ)
     # -O1 after the build type's -O3: what the sanitizers' authors advise, and with ASan's
     # instrumentation -O3 takes several times as long to compile (minutes for one file on CI's
