@@ -14,6 +14,7 @@ import {
 } from './harness.mjs';
 import { framesAround, getJson, nextRender, stats, waitForTrial } from './campaign-viewer.mjs';
 import { measurePlayback } from './inspector.mjs';
+import { expectPadsSideBySide, expectPanelsSingle, expectPlanShownOnce, expectResultsSideBySide } from './side-by-side-panels.mjs';
 
 const POSE_TOLERANCE = 1e-9; // [m] the pose shown is the recording's own, as the server sends it
 const ENGINES = ['ode', 'mujoco'];
@@ -141,6 +142,22 @@ describe('two engines side by side', () => {
     assert.ok(apart > 1e-7, `poses ${JSON.stringify(lifted.map((v) => v.objectPose))}`);
   });
 
+  test('the result, plan and tactile panels show both runs, the pads at the timeline\'s time', async () => {
+    await expectResultsSideBySide(page, ENGINES, ctx.results);
+    await expectPlanShownOnce(page, ENGINES);
+    const { instants } = ctx.results.ode;
+    for (const t of [instants.grasp, (instants.grasp + instants.after_lift) / 2]) {
+      await drag(t);
+      await nextRender(page);
+      await expectBothAt(t);
+      await expectPadsSideBySide(page, ctx, ENGINES);
+    }
+    // The side panels are taller than the page: each shot scrolls its panel into view.
+    await page.locator('#side-panels > .panel').nth(0).screenshot({ path: join(artifactsDir(), 'web-viewer-side-by-side-result.png') });
+    await page.locator('#side-panels > .panel').nth(1).screenshot({ path: join(artifactsDir(), 'web-viewer-side-by-side-plan.png') });
+    await page.locator('#tactile-panel').screenshot({ path: join(artifactsDir(), 'web-viewer-side-by-side-pads.png') });
+  });
+
   test('the frame keys and play move both views', async () => {
     await drag(ctx.results.ode.instants.grasp);
     for (const key of ['Period', 'Period', 'Comma', 'ArrowRight']) {
@@ -208,10 +225,12 @@ describe('two engines side by side', () => {
       assert.ok(now.geometries <= single.geometries + 2, `${now.geometries} geometries after leaving, ${single.geometries} before entering`);
       assert.equal(now.textures, single.textures, 'textures after leaving');
       assert.match(await page.evaluate(() => location.hash), /^#trial=[^&]+&t=/, 'the URL without engines');
+      await expectPanelsSingle(page);
       heap.push(await heapUsedAfterGc(cdp));
       await page.locator('#trial-list tbody tr', { hasText: ctx.ids.ode }).locator('.compare-button').click();
       await waitForBothViews();
       assert.match(await page.evaluate(() => location.hash), /&engines=ode,mujoco/);
+      await expectResultsSideBySide(page, ENGINES, ctx.results);
     }
     console.log(`JS heap after leaving side by side, rounds 1-4: ${heap.map((b) => (b / 1e6).toFixed(2)).join(', ')} MB`);
     assert.ok(heap[3] - heap[1] < HEAP_GROWTH_MAX, `the JS heap grew by ${heap[3] - heap[1]} bytes from round 2 to 4`);
@@ -221,10 +240,11 @@ describe('two engines side by side', () => {
   });
 });
 
-// The tiny campaign's engines agree; this copy's summary.json says MuJoCo dropped the block (its
-// real runs otherwise, in summary.json's format of grasp/campaign/summary_json.cc), so that the
-// "Engines disagree" panel has a row to open, and its MuJoCo recording is cut at 60 % of its bytes
-// (as a run that dies leaves it: docs/recording-format.md), so that its view is the shorter one.
+// The tiny campaign's engines agree; in this copy MuJoCo's run says it dropped the block: its
+// result.json, its results.jsonl line and summary.json (its real runs otherwise, in summary.json's
+// format of grasp/campaign/summary_json.cc), so that the "Engines disagree" panel has a row to
+// open and the result panel an outcome to mark, and its MuJoCo recording is cut at 60 % of its
+// bytes (as a run that dies leaves it: docs/recording-format.md), so that its view is the shorter one.
 describe('an "Engines disagree" row', () => {
   test('opens the run that succeeded and the one that failed side by side; the shorter holds its last frame', async () => {
     const dir = join(work, 'disagreeing', 'campaign');
@@ -236,6 +256,7 @@ describe('an "Engines disagree" row', () => {
     const runs = Object.fromEntries(ENGINES.map((e) => [e, { trial: ctx.ids[e], outcome: e === 'mujoco' ? 'object_dropped' : 'success' }]));
     summary.engines.disagreements = [{ trial: 'block_s0_c1_seed1', agree: false, runs }];
     writeFileSync(join(dir, 'summary.json'), JSON.stringify(summary));
+    const results = { ...ctx.results, mujoco: sayDropped(dir, ctx.ids.mujoco) };
     const other = await startServer(ctx.graspsim, dir, ctx.webRoot);
     try {
       const p = await browser.newPage();
@@ -248,6 +269,8 @@ describe('an "Engines disagree" row', () => {
       const views = await p.evaluate(() => window.graspsimViewer.sideBySide());
       assert.deepEqual(views.map((v) => v.trial), [ctx.ids.ode, ctx.ids.mujoco]);
       assert.equal(await p.locator('#views3d canvas').count(), 2);
+      await waitForState(p, () => document.querySelector('#metrics table.compare'), 'both results');
+      await expectResultsSideBySide(p, ENGINES, results);
       await expectShorterHolds(p, other.url);
       assert.deepEqual(pageErrors, []);
       await p.close();
@@ -256,6 +279,18 @@ describe('an "Engines disagree" row', () => {
     }
   });
 });
+
+// Rewrites trial `id`'s outcome in campaign `dir` (result.json and its results.jsonl line) as
+// object_dropped; returns the new result.json.
+function sayDropped(dir, id) {
+  const file = join(dir, 'trials', id, 'result.json');
+  const result = { ...JSON.parse(readFileSync(file, 'utf8')), outcome: 'object_dropped' };
+  writeFileSync(file, JSON.stringify(result));
+  const lines = readFileSync(join(dir, 'results.jsonl'), 'utf8').split('\n').filter(Boolean).map((l) => JSON.parse(l));
+  const rewritten = lines.map((l) => (l.trial === id ? { ...l, outcome: 'object_dropped' } : l));
+  writeFileSync(join(dir, 'results.jsonl'), rewritten.map((l) => JSON.stringify(l)).join('\n') + '\n');
+  return result;
+}
 
 // Past the end of the cut MuJoCo recording, its view holds its last frame while ODE's goes on; the
 // timeline spans ODE's.

@@ -330,7 +330,7 @@ function writeLiveCampaign() {
 function finishedCampaign() {
   if (campaignDir) return campaignDir;
   campaignDir = runCampaign(graspsim, campaignFile ?? writeLiveCampaign(), join(work, 'campaign-offline', 'campaign'));
-  return dir;
+  return campaignDir;
 }
 
 describeCampaignViewer(() => ({ browser, serve, campaignDir: finishedCampaign() }));

@@ -58,6 +58,7 @@ function buildPanels(onSelect, onCompare) {
       showPads: $('show-pads'), forceScale: $('force-scale'),
     },
     sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages, inspector,
+    onDetail: (id) => sideBySide?.leftDetail(id),
   });
   const list = new TrialList({ table: $('trial-list'), filter: $('outcome-filter'), count: $('trial-count'), onSelect,
     onCompare: (id) => onCompare(id, list.runs.defaultPair(id)),
@@ -66,10 +67,19 @@ function buildPanels(onSelect, onCompare) {
   sideBySide = new SideBySide({
     dom: { right: $('view3d-b'), leftLabel: $('view3d-label'), rightLabel: $('view3d-b-label'),
       compare: $('compare-engine'), compareBox: $('compare-box'),
-      optionBoxes: [$('show-contacts'), $('show-forces'), $('show-pads'), $('force-scale')] },
+      optionBoxes: [$('show-contacts'), $('show-forces'), $('show-pads'), $('force-scale')], panels: sideBySidePanelsDom() },
     view, sceneView, playback, messages, onCompare: (engines) => onCompare(view.id, engines),
   });
   return { view, list, playback, sceneView, inspector, sideBySide };
+}
+
+// Where side by side shows the right run's result, pads and the note on the shared plan.
+function sideBySidePanelsDom() {
+  return {
+    metrics: $('metrics'), planShared: $('plan-shared'), tactileTime: $('tactile-time'),
+    leftPads: { label: $('tactile-a-label'), engine: $('tactile-a-engine'), time: $('tactile-a-time') },
+    rightPads: { group: $('tactile-b-group'), engine: $('tactile-b-engine'), time: $('tactile-b-time'), container: $('tactile-b') },
+  };
 }
 
 function makeSceneView() {

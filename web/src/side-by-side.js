@@ -3,18 +3,21 @@
 // and WebGL canvas but through one shared camera, so both show the same viewpoint. One timeline
 // drives both: each view shows its own recording's frame nearest to the timeline's time, and a
 // view whose recording is shorter holds its last frame. The timeline spans the longer one.
-// Leaving the mode destroys the companion (its geometries, materials and WebGL context), so
-// memory is as before entering it.
+// The result, plan and tactile panels show both runs (side-by-side-panels.js). Leaving the mode
+// destroys the companion (its geometries, materials and WebGL context, its heatmaps), so memory
+// is as before entering it.
 import { api } from './api.js';
 import { el, mm, num, outcomeBadge } from './format.js';
 import { FrameStore } from './frames.js';
 import { parseTrialId } from './results.js';
 import { SceneView } from './scene-view.js';
+import { SideBySidePanels } from './side-by-side-panels.js';
 
-// The right-hand view: one engine's run, loaded like the trial view's recording, without panels.
+// The right-hand view: one engine's run, loaded like the trial view's recording, its heatmaps in
+// `tactile` (a TactilePanel); its result and plan go to onDetail(detail).
 class CompanionView {
-  constructor({ container, shared, playback, messages, options }) {
-    Object.assign(this, { playback, messages, options });
+  constructor({ container, shared, playback, messages, options, tactile, onDetail }) {
+    Object.assign(this, { playback, messages, options, tactile, onDetail });
     this.sceneView = new SceneView(container, { canvasId: 'view3d-b-canvas', sharedCamera: shared });
     this.frames = new FrameStore();
     this.currentFrame = null;
@@ -25,6 +28,11 @@ class CompanionView {
   // Loads the scene and frames of run {trial, engine, outcome}, showing the timeline's time.
   async open(run) {
     this.run = run;
+    api.trial(run.trial).then((detail) => !this.closed && this.onDetail(detail), (e) => {
+      if (this.closed) return;
+      this.messages.set('companion-detail', `could not load ${run.engine}'s result and plan: ${e.message}`, 'error');
+      this.onDetail(null);
+    });
     let scene;
     try {
       scene = await api.scene(run.trial);
@@ -34,6 +42,7 @@ class CompanionView {
     }
     if (this.closed) return;
     this.sceneView.setScene(scene, parseTrialId(run.trial)?.object ?? run.trial);
+    this.tactile.setPads(scene.pads ?? []);
     const info = { count: scene.frames?.count ?? 0, tEnd: scene.frames?.t_end ?? 0, dt: scene.dt };
     this.playback.setRange(info.tEnd, 'companion');
     try {
@@ -52,7 +61,9 @@ class CompanionView {
     const frame = this.frames.at(t);
     if (frame === this.currentFrame && !redraw) return;
     this.currentFrame = frame;
-    if (frame) this.sceneView.showFrame(frame, this.options());
+    if (!frame) return;
+    this.sceneView.showFrame(frame, this.options());
+    this.tactile.show(frame);
   }
 
   close() {
@@ -75,10 +86,12 @@ function steppedTime(views, t, step) {
 }
 
 export class SideBySide {
-  // dom: {right (the companion's box), leftLabel, rightLabel, compare
-  // (the engine list), compareBox, optionBoxes}; view: the TrialView; onCompare(engines or null).
+  // dom: {right (the companion's box), leftLabel, rightLabel, compare (the engine list),
+  // compareBox, optionBoxes, panels (SideBySidePanels' dom)}; view: the TrialView;
+  // onCompare(engines or null).
   constructor({ dom, view, sceneView, playback, messages, onCompare }) {
     Object.assign(this, { dom, view, sceneView, playback, messages });
+    this.panels = new SideBySidePanels({ dom: dom.panels, view });
     this.companion = null;
     this.pair = null; // [left run, right run] while side by side
     this.ownRun = null; // the trial view's run, as offerEngines() last saw it
@@ -103,11 +116,13 @@ export class SideBySide {
     this.dom.right.hidden = !pair;
     this.label(this.dom.leftLabel, pair?.[0]);
     this.label(this.dom.rightLabel, pair?.[1]);
+    this.panels.show(pair);
     if (!pair || same) return;
     try {
       this.companion = new CompanionView({
         container: this.dom.right, shared: this.sceneView, playback: this.playback, messages: this.messages,
-        options: () => this.view.viewOptions(),
+        options: () => this.view.viewOptions(), tactile: this.panels.rightTactile,
+        onDetail: (detail) => this.panels.rightDetail(pair[1].trial, detail),
       });
     } catch (e) {
       // No WebGL: the left view says so already; the rest of the page goes on.
@@ -124,6 +139,12 @@ export class SideBySide {
     this.companion = null;
     this.playback.setRange(null, 'companion');
     this.messages.remove('companion');
+    this.messages.remove('companion-detail');
+  }
+
+  // The trial view's run has its result and plan (TrialView's onDetail).
+  leftDetail(id) {
+    this.panels.leftDetail(id);
   }
 
   label(box, run) {
@@ -173,8 +194,10 @@ export class SideBySide {
     return [describe(this.pair[0], left, this.sceneView), describe(this.pair[1], this.companion, this.companion?.sceneView)];
   }
 
-  // {geometries, textures} the companion's renderer holds (null when not side by side).
+  // {geometries, textures, …} the companion's renderer holds and its heatmaps (tactile canvases),
+  // or null when not side by side.
   stats() {
-    return this.companion?.sceneView.stats() ?? null;
+    const own = this.companion?.sceneView.stats();
+    return own ? { ...own, heatmaps: this.panels.rightTactile.canvases.filter(Boolean).length } : null;
   }
 }

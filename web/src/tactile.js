@@ -24,9 +24,12 @@ function fingerStacks(pads) {
 }
 
 export class TactilePanel {
-  constructor(container, timeLabel) {
+  // timeLabel: where the shown frame's time is written; legend: with the colour bar and caption
+  // (the second engine's pads, side by side, share the first one's).
+  constructor(container, timeLabel, { legend = true } = {}) {
     this.container = container;
     this.timeLabel = timeLabel;
+    this.legend = legend;
     this.canvases = []; // by pad index
     this.forceLabels = [];
     this.pads = [];
@@ -59,12 +62,16 @@ export class TactilePanel {
       }
       row.append(column);
     }
-    row.append(colourBar());
-    row.append(el('p', 'caption tactile-caption',
-      'Cell pressure, 0–100 kPa on one scale for all pads (the reports\' colour map); each pad drawn ' +
-      'with the finger\'s base down and tip up, distal pad above proximal; N = the pad\'s total ' +
-      'normal force. The same colours are on the pads in 3D ("pad cells").'));
+    if (this.legend) row.append(colourBar(), legendCaption());
     this.container.replaceChildren(row);
+  }
+
+  // Writes the shown frame's time into `label` from now on (the old label is emptied).
+  setTimeLabel(label) {
+    if (label === this.timeLabel) return;
+    label.textContent = this.timeLabel.textContent;
+    this.timeLabel.textContent = '';
+    this.timeLabel = label;
   }
 
   showNote(text) {
@@ -104,6 +111,13 @@ export class TactilePanel {
       }
     }
   }
+}
+
+function legendCaption() {
+  return el('p', 'caption tactile-caption',
+    'Cell pressure, 0–100 kPa on one scale for all pads (the reports\' colour map); each pad drawn ' +
+    'with the finger\'s base down and tip up, distal pad above proximal; N = the pad\'s total ' +
+    'normal force. The same colours are on the pads in 3D ("pad cells").');
 }
 
 function colourBar() {

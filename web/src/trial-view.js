@@ -9,8 +9,9 @@ import { renderPlan } from './plan-view.js';
 import { outcomeClass, parseTrialId, readResult, RUNNING } from './results.js';
 
 export class TrialView {
-  constructor({ dom, sceneView, playback, tactile, messages, inspector }) {
-    Object.assign(this, { dom, sceneView, playback, tactile, messages, inspector });
+  // onDetail(id): the trial's result and plan have arrived (or failed to) and are shown.
+  constructor({ dom, sceneView, playback, tactile, messages, inspector, onDetail }) {
+    Object.assign(this, { dom, sceneView, playback, tactile, messages, inspector, onDetail });
     this.frames = new FrameStore();
     this.showMs = 0; // see takeShowMs()
     this.id = null;
@@ -63,6 +64,7 @@ export class TrialView {
     renderMetrics(this.dom.metrics, result);
     this.showPlan(detail?.plan ?? null);
     if (detail && !detail.plan && !live) this.messages.set('plan', 'no plan.json: the planner did not run or wrote nothing');
+    this.onDetail?.(id);
     this.playback.setMarkers(result?.instants);
 
     if (live && !files.recording) {
