@@ -19,3 +19,12 @@ export const cssColour = ([r, g, b]) => `rgb(${r}, ${g}, ${b})`;
 
 // The pressure scale of every heatmap in the viewer [Pa] (docs/http-api.md: 0–100 kPa).
 export const PRESSURE_MAX_PA = 100e3;
+
+// Whether two pads' cell pressures [Pa] are the same (a heatmap drawn for one needs no redraw for
+// the other); null or undefined stand for "no data" and equal only each other.
+export function samePressures(a, b) {
+  if (a === b) return true;
+  if (!Array.isArray(a) || !Array.isArray(b) || a.length !== b.length) return false;
+  for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) return false;
+  return true;
+}

@@ -57,8 +57,7 @@ export class ContactLayer {
   show(contacts, objectIndex, { contacts: showPoints, forces: showForces, forceScale }) {
     let np = 0;
     let na = 0;
-    const f = new THREE.Vector3();
-    const p = new THREE.Vector3();
+    const { f, p, ft, dir } = SCRATCH; // show() runs every frame: no vectors allocated per contact
     for (const c of contacts) {
       if (!Array.isArray(c.p) || c.p.length < 3) continue;
       p.fromArray(c.p);
@@ -66,13 +65,13 @@ export class ContactLayer {
       if (!showForces || !Array.isArray(c.n)) continue;
       // Force on b: fn·n + ft (docs/recording-format.md); on a, the opposite.
       f.fromArray(c.n).multiplyScalar(c.fn ?? 0);
-      if (Array.isArray(c.ft)) f.add(new THREE.Vector3().fromArray(c.ft));
+      if (Array.isArray(c.ft)) f.add(ft.fromArray(c.ft));
       const onObject = c.a === objectIndex || c.b === objectIndex;
       if (c.a === objectIndex) f.negate();
       const magnitude = f.length();
       if (magnitude < MIN_FORCE) continue;
       const length = (0.01 * magnitude) / (forceScale || 1);
-      const dir = f.clone().divideScalar(magnitude);
+      dir.copy(f).divideScalar(magnitude);
       this.arrow(na++).place(p, dir, length, onObject ? this.arrowMaterial : this.otherMaterial);
     }
     for (let i = np; i < this.points.length; ++i) this.points[i].visible = false;
@@ -125,3 +124,4 @@ class Arrow extends THREE.Group {
 }
 
 const Y = new THREE.Vector3(0, 1, 0);
+const SCRATCH = { f: new THREE.Vector3(), p: new THREE.Vector3(), ft: new THREE.Vector3(), dir: new THREE.Vector3() };

@@ -3,9 +3,10 @@
 // outward normal +z), lifted 0.4 mm off the pad so it does not flicker against the finger.
 import * as THREE from 'three';
 import { applyPose } from './geometry.js';
-import { magnitudeColour, PRESSURE_MAX_PA } from './colormap.js';
+import { magnitudeColour, PRESSURE_MAX_PA, samePressures } from './colormap.js';
 
 const LIFT = 0.0004;
+const CELL_COLOUR = new THREE.Color(); // scratch: show() runs every frame and keeps no colour
 
 export class PadCells {
   constructor(pads, bodyGroups) {
@@ -40,17 +41,19 @@ export class PadCells {
     }
   }
 
-  // tactile: frame.tactile (per pad, Pa); visible: draw the cells at all.
+  // tactile: frame.tactile (per pad, Pa); visible: draw the cells at all. A pad whose pressures
+  // are those it shows already is not recoloured (no colour buffer upload for it).
   show(tactile, visible) {
-    const colour = new THREE.Color();
     this.meshes.forEach((mesh, k) => {
       if (!mesh) return;
       mesh.visible = !!visible;
       const cells = tactile?.[k];
       if (!visible || !Array.isArray(cells) || cells.length !== mesh.count) return;
+      if (samePressures(mesh.userData.shown, cells)) return;
+      mesh.userData.shown = cells;
       for (let i = 0; i < mesh.count; ++i) {
         const [r, g, b] = magnitudeColour(cells[i] / PRESSURE_MAX_PA);
-        mesh.setColorAt(i, colour.setRGB(r / 255, g / 255, b / 255, THREE.SRGBColorSpace));
+        mesh.setColorAt(i, CELL_COLOUR.setRGB(r / 255, g / 255, b / 255, THREE.SRGBColorSpace));
       }
       mesh.instanceColor.needsUpdate = true;
     });

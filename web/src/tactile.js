@@ -1,7 +1,7 @@
 // The six tactile pads as heatmaps on canvases, drawn like report.png: grouped per finger, distal
 // pad above proximal, fingertip up (row i runs along the pad's x from base to tip), one colour
 // scale 0–100 kPa for all pads, the pad's total normal force underneath.
-import { cssColour, magnitudeColour, PRESSURE_MAX_PA } from './colormap.js';
+import { cssColour, magnitudeColour, PRESSURE_MAX_PA, samePressures } from './colormap.js';
 import { el } from './format.js';
 
 const CELL = 9; // px per cell
@@ -31,6 +31,7 @@ export class TactilePanel {
     this.timeLabel = timeLabel;
     this.legend = legend;
     this.canvases = []; // by pad index
+    this.drawn = new WeakMap(); // canvas → the pressures it shows (null: none)
     this.forceLabels = [];
     this.pads = [];
   }
@@ -87,20 +88,24 @@ export class TactilePanel {
     this.canvases = [];
   }
 
-  // frame: a recorded or live frame (may lack tactile arrays: pads are then drawn empty).
+  // frame: a recorded or live frame (may lack tactile arrays: pads are then drawn empty). A pad
+  // whose pressures and force are those already drawn is left as it is: while playing, most
+  // frames change few pads (none before the first touch), and every redraw costs a fill per cell
+  // and a relayout of the label.
   show(frame) {
     if (this.canvases.length === 0) return;
-    this.timeLabel.textContent = frame ? `t = ${frame.t.toFixed(3)} s` : '';
+    setText(this.timeLabel, frame ? `t = ${frame.t.toFixed(3)} s` : '');
     for (let i = 0; i < this.pads.length; ++i) {
       this.drawPad(i, frame?.tactile?.[i] ?? null);
       const f = frame?.tactile_force?.[i];
-      if (this.forceLabels[i]) this.forceLabels[i].textContent = Number.isFinite(f) ? `${f.toFixed(2)} N` : '– N';
+      if (this.forceLabels[i]) setText(this.forceLabels[i], Number.isFinite(f) ? `${f.toFixed(2)} N` : '– N');
     }
   }
 
   drawPad(index, pressures) {
     const canvas = this.canvases[index];
-    if (!canvas) return;
+    if (!canvas || (this.drawn.has(canvas) && samePressures(this.drawn.get(canvas), pressures))) return;
+    this.drawn.set(canvas, pressures);
     const { rows, cols } = this.pads[index];
     const g = canvas.getContext('2d');
     const ok = Array.isArray(pressures) && pressures.length === rows * cols;
@@ -111,6 +116,11 @@ export class TactilePanel {
       }
     }
   }
+}
+
+// Changing a text node relayouts its line: only when the text changes.
+function setText(node, text) {
+  if (node.textContent !== text) node.textContent = text;
 }
 
 function legendCaption() {
