@@ -14,6 +14,7 @@ import {
 import { describeCampaignViewer } from './campaign-viewer.mjs';
 import { expectInspectorMatchesPlan, measurePlayback } from './inspector.mjs';
 import { canvasStats, hueOf, padStats } from './pixels.mjs';
+import { tracePlayback } from './playback-trace.mjs';
 
 let graspsim, work, webRoot, trialDir, browser, campaignFile, campaignDir;
 const servers = [];
@@ -178,6 +179,14 @@ describe('viewer on a recorded trial', () => {
     // What the viewer itself does per frame must fit a 60 Hz frame; the frame rate also depends
     // on the software rasteriser's share of this machine's cores (see web/README.md, Performance).
     assert.ok(r.workMs < 1000 / 60, `${r.workMs} ms of main-thread work per frame`);
+    // Where the rest of a frame goes (measured apart: tracing slows the frames it records).
+    const trace = await tracePlayback(page, 2000);
+    const share = (x) => `${((100 * x) / Math.max(trace.mainBusy, 1e-9)).toFixed(0)} %`;
+    console.log(`traced playback, per frame over ${trace.frames} frames: renderer main thread busy ${trace.mainBusy.toFixed(1)} ms, ` +
+      `of it ${trace.readPixels.toFixed(1)} ms (${share(trace.readPixels)}) waiting for the WebGL frame's pixels (GLES2::ReadPixels) ` +
+      `and ${trace.animationFrame.toFixed(1)} ms (${share(trace.animationFrame)}) in the viewer's animation-frame callbacks; ` +
+      `GPU process rasterising WebGL ${trace.gpuWebgl.toFixed(1)} ms`);
+    assert.ok(trace.frames >= 3 && trace.mainBusy > 0, `a trace of ${trace.frames} frames`);
   });
 
   test('a screenshot; no console or page errors', async () => {
