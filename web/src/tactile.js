@@ -1,7 +1,7 @@
 // The six tactile pads as heatmaps on canvases, drawn like report.png: grouped per finger, distal
 // pad above proximal, fingertip up (row i runs along the pad's x from base to tip), one colour
 // scale 0–100 kPa for all pads, the pad's total normal force underneath.
-import { cssColour, magnitudeColour, PRESSURE_MAX_PA } from './colormap.js';
+import { cssColour, magnitudeColour, PRESSURE_MAX_PA, samePressures } from './colormap.js';
 import { el } from './format.js';
 
 const CELL = 9; // px per cell
@@ -24,10 +24,14 @@ function fingerStacks(pads) {
 }
 
 export class TactilePanel {
-  constructor(container, timeLabel) {
+  // timeLabel: where the shown frame's time is written; legend: with the colour bar and caption
+  // (the second engine's pads, side by side, share the first one's).
+  constructor(container, timeLabel, { legend = true } = {}) {
     this.container = container;
     this.timeLabel = timeLabel;
+    this.legend = legend;
     this.canvases = []; // by pad index
+    this.drawn = new WeakMap(); // canvas → the pressures it shows (null: none)
     this.forceLabels = [];
     this.pads = [];
   }
@@ -59,12 +63,16 @@ export class TactilePanel {
       }
       row.append(column);
     }
-    row.append(colourBar());
-    row.append(el('p', 'caption tactile-caption',
-      'Cell pressure, 0–100 kPa on one scale for all pads (the reports\' colour map); each pad drawn ' +
-      'with the finger\'s base down and tip up, distal pad above proximal; N = the pad\'s total ' +
-      'normal force. The same colours are on the pads in 3D ("pad cells").'));
+    if (this.legend) row.append(colourBar(), legendCaption());
     this.container.replaceChildren(row);
+  }
+
+  // Writes the shown frame's time into `label` from now on (the old label is emptied).
+  setTimeLabel(label) {
+    if (label === this.timeLabel) return;
+    label.textContent = this.timeLabel.textContent;
+    this.timeLabel.textContent = '';
+    this.timeLabel = label;
   }
 
   showNote(text) {
@@ -80,20 +88,24 @@ export class TactilePanel {
     this.canvases = [];
   }
 
-  // frame: a recorded or live frame (may lack tactile arrays: pads are then drawn empty).
+  // frame: a recorded or live frame (may lack tactile arrays: pads are then drawn empty). A pad
+  // whose pressures and force are those already drawn is left as it is: while playing, most
+  // frames change few pads (none before the first touch), and every redraw costs a fill per cell
+  // and a relayout of the label.
   show(frame) {
     if (this.canvases.length === 0) return;
-    this.timeLabel.textContent = frame ? `t = ${frame.t.toFixed(3)} s` : '';
+    setText(this.timeLabel, frame ? `t = ${frame.t.toFixed(3)} s` : '');
     for (let i = 0; i < this.pads.length; ++i) {
       this.drawPad(i, frame?.tactile?.[i] ?? null);
       const f = frame?.tactile_force?.[i];
-      if (this.forceLabels[i]) this.forceLabels[i].textContent = Number.isFinite(f) ? `${f.toFixed(2)} N` : '– N';
+      if (this.forceLabels[i]) setText(this.forceLabels[i], Number.isFinite(f) ? `${f.toFixed(2)} N` : '– N');
     }
   }
 
   drawPad(index, pressures) {
     const canvas = this.canvases[index];
-    if (!canvas) return;
+    if (!canvas || (this.drawn.has(canvas) && samePressures(this.drawn.get(canvas), pressures))) return;
+    this.drawn.set(canvas, pressures);
     const { rows, cols } = this.pads[index];
     const g = canvas.getContext('2d');
     const ok = Array.isArray(pressures) && pressures.length === rows * cols;
@@ -104,6 +116,18 @@ export class TactilePanel {
       }
     }
   }
+}
+
+// Changing a text node relayouts its line: only when the text changes.
+function setText(node, text) {
+  if (node.textContent !== text) node.textContent = text;
+}
+
+function legendCaption() {
+  return el('p', 'caption tactile-caption',
+    'Cell pressure, 0–100 kPa on one scale for all pads (the reports\' colour map); each pad drawn ' +
+    'with the finger\'s base down and tip up, distal pad above proximal; N = the pad\'s total ' +
+    'normal force. The same colours are on the pads in 3D ("pad cells").');
 }
 
 function colourBar() {
