@@ -109,16 +109,18 @@ Approach ApproachPlanner::evaluate(double x, double y, double theta, double phi,
   return a;
 }
 
-namespace {
-// One worker's collision world: the robot plus the bounding volume as convex solid pieces.
-struct CheckWorld {
+// The collision world of the verifications: the robot plus the bounding volume as convex solid
+// pieces. Building it (FCL's bounding volume trees of every mesh) cost a tenth of a trial's CPU
+// when each candidate built its own; now plan() builds one, and each candidate checks in a copy,
+// which shares the immutable FCL geometry and starts from the same poses and broad phase, so a
+// verification does not depend on which candidates ran before it (or on the thread count).
+struct ApproachPlanner::CheckWorld {
   CollisionWorld world;
   BodySet hand, arm, obstacles, table;
   BodySet hand_but_tips, tips;  // the distal links touch the volume at the end of the closing
-  CheckWorld(SceneModelPtr model, const std::string& hand_device, const std::string& arm_device,
-             const BoundingVolume& volume)
+  CheckWorld(SceneModelPtr model, const HandModel& hand_model, const std::string& arm_device, const BoundingVolume& volume)
       : world(model) {
-    hand = BodySet::ofDevice(*model, hand_device);
+    hand = BodySet::ofDevice(*model, model->devices[hand_model.device()].name);
     arm = BodySet::ofDevice(*model, arm_device);
     for (size_t b = 0; b < model->bodies.size(); ++b)
       if (model->bodies[b].kind == BodyKind::Fixed) obstacles.addBody(static_cast<int>(b));
@@ -128,9 +130,14 @@ struct CheckWorld {
       obstacles.addExtra(world.addExtraGeometry("bounding_volume_" + std::to_string(k++),
                                                 MeshShape{std::make_shared<const TriMesh>(piece), "bounding volume"},
                                                 Pose::Identity(), ExtraMode::Convex));
+    hand_but_tips = hand;
+    for (int i = 0; i < hand_model.numFingers(); ++i) {
+      const int tip = model->frames[hand_model.distalFrame(i)].body;
+      tips.addBody(tip);
+      hand_but_tips.removeBody(tip);
+    }
   }
 };
-}  // namespace
 
 namespace {
 
@@ -140,7 +147,7 @@ struct Verification {
   const SceneModel& m;
   const HandModel& hand;
   const PlannerConfig& config;
-  CheckWorld& check;
+  ApproachPlanner::CheckWorld& check;
   Approach& a;
   SimState s;
   Pose X_grasp;
@@ -261,15 +268,15 @@ struct Verification {
 
 }  // namespace
 
-void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const {
-  CheckWorld check(model_, model_->devices[hand_.device()].name, config_.arm_device, volume);
+std::shared_ptr<const ApproachPlanner::CheckWorld> ApproachPlanner::checkWorld(const BoundingVolume& volume) const {
+  return std::make_shared<const CheckWorld>(model_, hand_, config_.arm_device, volume);
+}
+
+void ApproachPlanner::verify(Approach& a, const BoundingVolume& volume) const { verifyIn(*checkWorld(volume), a, volume); }
+
+void ApproachPlanner::verifyIn(const CheckWorld& world, Approach& a, const BoundingVolume& volume) const {
+  CheckWorld check = world;  // this candidate's poses; the geometry is shared
   const SceneModel& m = *model_;
-  check.hand_but_tips = check.hand;
-  for (int i = 0; i < hand_.numFingers(); ++i) {
-    const int tip = m.frames[hand_.distalFrame(i)].body;
-    check.tips.addBody(tip);
-    check.hand_but_tips.removeBody(tip);
-  }
   Verification v{m, hand_, config_, check, a, makeInitialState(m), HandModel::handDownPose(a.x, a.y, a.z, a.theta),
                  descentStartHeight(a, volume.zmax)};
   if (!v.closingAtTouch() || !v.descentIsFree() || !v.closingIsFree() || !v.armReachesFreely()) return;
@@ -331,7 +338,7 @@ std::vector<Approach> ApproachPlanner::sampleCandidates(const PlanResult& plan) 
   return candidates;
 }
 
-void ApproachPlanner::verifyInScoreOrder(std::vector<Approach>& candidates, PlanResult& result,
+void ApproachPlanner::verifyInScoreOrder(const CheckWorld& world, std::vector<Approach>& candidates, PlanResult& result,
                                          std::vector<Approach>& accepted, std::vector<Approach>& rejected) const {
   // Score order; the index breaks ties, so the order is deterministic.
   std::vector<int> order;
@@ -347,7 +354,7 @@ void ApproachPlanner::verifyInScoreOrder(std::vector<Approach>& candidates, Plan
     std::vector<std::thread> pool;
     for (int w = 0; w < workers; ++w)
       pool.emplace_back([&, w] {
-        for (size_t i = w; i < batch.size(); i += workers) verify(*batch[i], result.volume);
+        for (size_t i = w; i < batch.size(); i += workers) verifyIn(world, *batch[i], result.volume);
       });
     for (auto& t : pool) t.join();
   };
@@ -370,7 +377,7 @@ void ApproachPlanner::verifyInScoreOrder(std::vector<Approach>& candidates, Plan
   }
 }
 
-Approach ApproachPlanner::refine(Approach best, PlanResult& result) const {
+Approach ApproachPlanner::refine(const CheckWorld& world, Approach best, PlanResult& result) const {
   // Coordinate steps in (x, y, theta, phi, h) that shrink when no neighbour improves; every
   // improvement is verified. The touch height is a coordinate only when the band has a width.
   const PlanHeights& heights = result.heights;
@@ -386,7 +393,7 @@ Approach ApproachPlanner::refine(Approach best, PlanResult& result) const {
         p[4] = std::clamp(p[4], heights.touch_low, heights.touch_high);
         Approach trial = evaluate(p[0], p[1], p[2], p[3], p[4], result.volume);
         if (trial.status == CandidateStatus::MissedBoundary || trial.score >= best.score) continue;
-        verify(trial, result.volume);
+        verifyIn(world, trial, result.volume);
         ++result.verified;
         trial.refinement = true;
         result.verified_candidates.push_back(trial);
@@ -419,8 +426,9 @@ PlanResult ApproachPlanner::plan(const Contour2D& contour_in, const Vec3& camera
   std::vector<Approach> candidates = sampleCandidates(result);
   result.evaluated = static_cast<int>(candidates.size());
   std::vector<Approach> accepted, rejected;
-  verifyInScoreOrder(candidates, result, accepted, rejected);
-  if (!accepted.empty() && config_.refine_iterations > 0) accepted.push_back(refine(accepted.front(), result));
+  const std::shared_ptr<const CheckWorld> world = checkWorld(result.volume);
+  verifyInScoreOrder(*world, candidates, result, accepted, rejected);
+  if (!accepted.empty() && config_.refine_iterations > 0) accepted.push_back(refine(*world, accepted.front(), result));
   std::stable_sort(accepted.begin(), accepted.end(), [](const Approach& a, const Approach& b) { return a.score < b.score; });
   result.ranked = accepted;
   result.best_rejected = rejected;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -150,6 +151,10 @@ class ApproachPlanner {
   // Verify one candidate (exposed for tests): fills status, detail, z, closing and arm_q.
   void verify(Approach& a, const BoundingVolume& volume) const;
   const HandModel& hand() const { return hand_; }
+  // The collision world candidates are checked in (robot, fixed bodies, the volume's pieces), built
+  // once per plan; each verification works in a copy of it (approach_planner.cc says why). Opaque
+  // outside approach_planner.cc.
+  struct CheckWorld;
 
  private:
   // f2D on the volume's cross-section at the touch height h, and the eq. 1 score.
@@ -162,9 +167,11 @@ class ApproachPlanner {
   // The plan's stages: f2D on random samples; verification in score order (accepted and the first
   // rejected ones collected, counts in `result`); local refinement of the best accepted approach.
   std::vector<Approach> sampleCandidates(const PlanResult& plan) const;
-  void verifyInScoreOrder(std::vector<Approach>& candidates, PlanResult& result, std::vector<Approach>& accepted,
-                          std::vector<Approach>& rejected) const;
-  Approach refine(Approach best, PlanResult& result) const;
+  std::shared_ptr<const CheckWorld> checkWorld(const BoundingVolume& volume) const;
+  void verifyIn(const CheckWorld& world, Approach& a, const BoundingVolume& volume) const;
+  void verifyInScoreOrder(const CheckWorld& world, std::vector<Approach>& candidates, PlanResult& result,
+                          std::vector<Approach>& accepted, std::vector<Approach>& rejected) const;
+  Approach refine(const CheckWorld& world, Approach best, PlanResult& result) const;
 
   SceneModelPtr model_;
   PlannerConfig config_;
