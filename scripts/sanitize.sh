@@ -52,7 +52,8 @@ case $mode in
     # contacts file, the viewer's request head and policy). Measured cold time: docs/testing.md.
     targets=(test_core_io fuzz_scene_xml fuzz_mesh_import fuzz_mesh_checks fuzz_recording fuzz_contacts fuzz_viewer_request)
     nice cmake --build $B -j"$jobs" --target "${targets[@]}"
-    ctest --test-dir $B --output-on-failure -j"$jobs" -R "${regex:-^fuzz\.}" || status=1
+    # fuzz.campaign needs the grasp library (the engines): it runs in the asan mode, not here.
+    ctest --test-dir $B --output-on-failure -j"$jobs" -R "${regex:-^fuzz\.}" -E '^fuzz\.campaign$' || status=1
     "$B/tests/core/test_core_io" --gtest_brief=1 || status=1 ;;
 esac
 shopt -s nullglob

@@ -15,11 +15,21 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "core/common/sanitized_build.h"
 #include "core/io/mesh_importer/assimp_reader.h"
 #include "core/io/mesh_importer/collada_cycles.h"
 #include "core/io/mesh_importer/declared_sizes.h"
 #include "core/io/mesh_importer/mesh_repair.h"
 #include "core/io/mesh_wire.h"
+
+#ifdef GRASPSIM_ADDRESS_SANITIZED
+// This process is the boundary that contains a crash inside assimp (a Collada file nested
+// 100000 deep overflows its stack): the parent reports "mesh import crashed (SIGSEGV)". ASan
+// would catch that signal and exit 1 with a "stack-overflow" report instead, so in an ASan build
+// the helper leaves SIGSEGV and SIGBUS to the kernel, as in a release build. ASan still reports
+// every memory error it detects by instrumentation (those are not signals).
+extern "C" const char* __asan_default_options() { return "handle_segv=0:handle_sigbus=0"; }
+#endif
 
 namespace {
 
@@ -33,17 +43,7 @@ constexpr rlim_t kStackBytes = 8u << 20;
 // address-space limit would make every later allocation fail; in a sanitized build
 // (GRASPSIM_SANITIZE, GRASPSIM_FUZZ) the import runs without it (CPU, stack and wall-clock
 // limits still hold).
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = kSanitizedBuild;
 
 struct Args {
   std::string file;

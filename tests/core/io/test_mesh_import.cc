@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/common/sanitized_build.h"
 #include "core/io/mesh_import.h"
 #include "core/mesh/tri_mesh.h"
 #include "tests/core/io/temp_dir.h"
@@ -109,6 +110,7 @@ TEST_F(MeshImport, ACrashInsideAssimpIsAnInputErrorAndGraspsimGoesOn) {
 }
 
 TEST_F(MeshImport, RunningOutOfMemoryIsAnInputError) {
+  if (kSanitizedBuild) GTEST_SKIP() << "under a sanitizer the helper runs without its address-space limit (its shadow memory)";
   const std::string file = write("grid.obj", gridObj(300));  // 180000 triangles: fine with the default limit
   EXPECT_EQ(importMesh(file, SourceLoc{}).numTriangles(), 180000u);
   MeshImportLimits small;
