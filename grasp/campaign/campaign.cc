@@ -14,6 +14,7 @@
 #include "core/physics/physics_engine.h"
 #include "core/io/config_file.h"
 #include "core/io/strict_json.h"
+#include "grasp/campaign/campaign_heights.h"
 #include "grasp/campaign/campaign_modes.h"
 #include "core/io/durable_files.h"
 #include "grasp/campaign/result_store.h"
@@ -365,6 +366,7 @@ CampaignSummary runCampaign(const CampaignConfig& config, const std::string& ass
   json manifest = campaignManifest(config, planned);
   const std::vector<SkippedSupport> skipped = skippedSupports(config, asset_dir);
   manifest["skipped"] = skippedSupportsToJson(skipped);
+  if (json heights = campaignDatabaseHeights(planned, asset_dir); !heights.empty()) manifest["database_heights"] = heights;
   if (options.shard) manifest["shard"] = shardToJson(*options.shard, trials);
   store.begin(manifest, options.resume);
   const std::set<std::string> done = store.finishedIds();

@@ -19,6 +19,7 @@
 #include "core/io/durable_files.h"
 #include "core/sim/recording_items.h"
 #include "grasp/campaign/campaign.h"
+#include "grasp/campaign/campaign_heights.h"
 #include "grasp/results/result_json.h"
 #include "grasp/trial/trial.h"
 
@@ -97,12 +98,24 @@ std::vector<std::string> workerArguments(const WorkerJob& job) {
 
 // ------------------------------------------------------------------ the worker's side
 
-// The planned trial `id` of the campaign in dir/manifest.json, planned as the parent planned it.
+// The object of trial `id`, as the manifest's list of planned trials names it.
+std::string trialObject(const json& manifest, const std::string& id, const std::string& path) {
+  for (const json& t : manifest.at("trials"))
+    if (t.value("id", "") == id) return t.value("object", "");
+  throw std::runtime_error(path + ": the campaign plans no trial '" + id + "'");
+}
+
+// The planned trial `id` of the campaign in dir/manifest.json, planned as the parent planned it:
+// the campaign restricted to the trial's own object (a trial's plan depends only on its object,
+// support, placement index, case, seed and engine; planning the others would read their meshes),
+// with the database heights the parent computed.
 PlannedTrial plannedTrial(const std::string& dir, const std::string& id, const std::string& asset_dir) {
   const std::string path = (fs::path(dir) / "manifest.json").string();
   std::ifstream in(path);
   const json manifest = json::parse(in);
-  const CampaignConfig config = campaignFromJson(manifest.at("campaign"), FieldPath(path, "campaign"));
+  CampaignConfig config = campaignFromJson(manifest.at("campaign"), FieldPath(path, "campaign"));
+  config.objects = {trialObject(manifest, id, path)};
+  rememberManifestHeights(manifest, asset_dir, FieldPath(path));
   for (PlannedTrial& t : planTrials(config, asset_dir))
     if (t.id == id) return std::move(t);
   throw std::runtime_error(path + ": the campaign plans no trial '" + id + "'");

@@ -36,16 +36,48 @@ DatabaseHeights computeDatabaseHeights(const std::string& asset_dir, const std::
   return h;
 }
 
+// The process's heights per (asset_dir, set), computed here or remembered from another process.
+struct HeightsCache {
+  std::mutex mutex;
+  std::map<std::pair<std::string, std::string>, DatabaseHeights> heights;
+};
+
+HeightsCache& heightsCache() {
+  static HeightsCache cache;
+  return cache;
+}
+
 }  // namespace
 
 DatabaseHeights databaseHeights(const std::string& asset_dir, const std::string& set) {
-  static std::mutex mutex;
-  static std::map<std::pair<std::string, std::string>, DatabaseHeights> cache;
-  const std::lock_guard<std::mutex> lock(mutex);
+  HeightsCache& cache = heightsCache();
+  const std::lock_guard<std::mutex> lock(cache.mutex);
   const auto key = std::make_pair(asset_dir, set);
-  auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, computeDatabaseHeights(asset_dir, set)).first;
+  auto it = cache.heights.find(key);
+  if (it == cache.heights.end()) it = cache.heights.emplace(key, computeDatabaseHeights(asset_dir, set)).first;
   return it->second;
+}
+
+void rememberDatabaseHeights(const std::string& asset_dir, const std::string& set, const DatabaseHeights& heights) {
+  HeightsCache& cache = heightsCache();
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  cache.heights[std::make_pair(asset_dir, set)] = heights;
+}
+
+nlohmann::json databaseHeightsToJson(const DatabaseHeights& h) {
+  return {{"zmin", h.zmin}, {"zmax", h.zmax}, {"lowest", h.lowest}, {"highest", h.highest}};
+}
+
+DatabaseHeights databaseHeightsFromJson(const nlohmann::json& j, const FieldPath& where) {
+  FieldReader r(j, where);
+  DatabaseHeights h;
+  h.zmin = r.number("zmin", NumberRange::above(0));
+  h.zmax = r.number("zmax", NumberRange::above(0));
+  h.lowest = r.string("lowest");
+  h.highest = r.string("highest");
+  r.finish();
+  if (h.zmin > h.zmax) where.fail("zmin is above zmax");
+  return h;
 }
 
 std::string heightSetFor(const std::string& asset_dir, const std::string& object_name, bool is_mesh) {

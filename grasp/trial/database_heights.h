@@ -6,6 +6,9 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "core/io/strict_json.h"
 #include "grasp/planning/approach_planner.h"
 
 namespace graspsim {
@@ -21,6 +24,16 @@ struct DatabaseHeights {
 // Over the objects of `set` in `asset_dir`'s database. Computed once per (asset_dir, set) in a
 // process (a few hundred milliseconds), then cached. InputError for an empty set.
 DatabaseHeights databaseHeights(const std::string& asset_dir, const std::string& set);
+
+// Heights computed by another process of the same run: a campaign computes them once and writes
+// them into manifest.json, and each trial worker puts them into its own cache with this, instead
+// of importing every object of the set again for each trial. Later calls for (asset_dir, set) in
+// this process then return `heights`.
+void rememberDatabaseHeights(const std::string& asset_dir, const std::string& set, const DatabaseHeights& heights);
+// {"zmin": ..., "zmax": ..., "lowest": "...", "highest": "..."}: doubles exactly, so the worker
+// plans with the very bits the parent computed.
+nlohmann::json databaseHeightsToJson(const DatabaseHeights& heights);
+DatabaseHeights databaseHeightsFromJson(const nlohmann::json& j, const FieldPath& where);
 
 // The set whose heights a trial's blind planner uses: the object's own set for a database object,
 // the paper set for a user's mesh or a foreign object (the reproduction database).

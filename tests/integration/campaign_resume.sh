@@ -32,6 +32,9 @@ fi
 "$bin" run "$work/c.json" --out "$work/k" --jobs 2 --resume --quiet > /dev/null || true
 [ "$(wc -l < "$work/k/results.jsonl")" -eq 4 ] || { echo "resume did not give exactly 4 results"; exit 1; }
 diff <(canon "$work/j1") <(canon "$work/k") || { echo "killed + resumed differs from an uninterrupted run"; exit 1; }
+# The blind heights were computed once, by the campaign, and recorded for its workers.
+/usr/bin/python3 -c "import json,sys; h=json.load(open(sys.argv[1]))['database_heights']['paper']; sys.exit(0 if 0 < h['zmin'] < h['zmax'] else 1)" \
+  "$work/j1/manifest.json" || { echo "manifest.json lacks the paper set's database_heights"; exit 1; }
 grep -q "successes" "$work/k/summary.md" && [ -f "$work/k/index.html" ] || { echo "summary or gallery missing"; exit 1; }
 /usr/bin/python3 "$(dirname "$0")/../results/validate_results.py" "$work/j1" "$work/k" || { echo "results do not match the schema"; exit 1; }
 echo "campaign_resume: jobs 1 == jobs 2 == killed after $before and resumed (4 trials, $engine)"

@@ -92,6 +92,34 @@ TEST(DepthHeights, BlindLimitsAreTheDatabaseSetsExtremeTops) {
   EXPECT_EQ(given.zmin, paper.zmin);
 }
 
+TEST(DepthHeights, HeightsFromAnotherProcessAreUsedBitForBitAndCheckedWhenRead) {
+  // What a campaign writes into manifest.json and its trial workers read back.
+  const DatabaseHeights paper = databaseHeights(kAssets, "paper");
+  const nlohmann::json text = nlohmann::json::parse(databaseHeightsToJson(paper).dump());
+  const DatabaseHeights back = databaseHeightsFromJson(text, FieldPath("manifest.json", "database_heights.paper"));
+  EXPECT_EQ(back.zmin, paper.zmin);  // exactly: the workers plan with the parent's bits
+  EXPECT_EQ(back.zmax, paper.zmax);
+  EXPECT_EQ(back.lowest, paper.lowest);
+  EXPECT_EQ(back.highest, paper.highest);
+  // Remembered heights are answered without reading the database (this directory does not exist).
+  const std::string nowhere = "/nonexistent/graspsim-assets";
+  EXPECT_THROW(databaseHeights(nowhere, "paper"), std::exception);
+  rememberDatabaseHeights(nowhere, "paper", back);
+  EXPECT_EQ(databaseHeights(nowhere, "paper").zmax, paper.zmax);
+  // A damaged entry names its field.
+  nlohmann::json bad = text;
+  bad["zmax"] = "tall";
+  try {
+    databaseHeightsFromJson(bad, FieldPath("manifest.json", "database_heights.paper"));
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("database_heights.paper.zmax"), std::string::npos) << e.what();
+  }
+  bad = text;
+  bad["zmin"] = 0.5;
+  EXPECT_THROW(databaseHeightsFromJson(bad, FieldPath("manifest.json", "database_heights.paper")), InputError);
+}
+
 // The robot at the chosen approach's grasp pose (arm IK solution, hand in its pre-shape) touches
 // nothing of the real object.
 bool graspPoseIsFreeOfTheObject(const ObjectScene& scene, SimState s, const PlannerConfig& config, const Approach& a) {
