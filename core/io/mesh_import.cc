@@ -5,7 +5,12 @@
 #include <cctype>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "core/io/child_process.h"
 #include "core/io/mesh_wire.h"
@@ -114,6 +119,68 @@ ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& lim
   return std::move(r.mesh);
 }
 
+// Imports already made by this process. One process often imports the same file more than once
+// (a campaign worker sizes up its trial's object, then builds the trial's scene with it; a scene
+// may use one mesh for several bodies), and each import is a helper process, assimp and CGAL.
+// An entry holds the file's bytes and is used only when the file still has exactly those bytes
+// and the limits are the same, so it can never answer for another file or a changed one. Small
+// files only, and a bounded total.
+class ImportMemo {
+ public:
+  static constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+  static constexpr size_t kMaxTotalBytes = 64u << 20;
+
+  std::optional<ImportedMesh> find(const std::string& path, const std::string& bytes, const MeshImportLimits& limits) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (const Entry& e : entries_)
+      if (e.path == path && sameLimits(e.limits, limits) && e.bytes == bytes) return e.mesh;
+    return std::nullopt;
+  }
+
+  void remember(const std::string& path, std::string bytes, const MeshImportLimits& limits, const ImportedMesh& mesh) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    total_ += bytes.size() + meshBytes(mesh);
+    entries_.push_back({path, std::move(bytes), limits, mesh});
+    while (total_ > kMaxTotalBytes && !entries_.empty()) {  // the oldest go first
+      total_ -= entries_.front().bytes.size() + meshBytes(entries_.front().mesh);
+      entries_.erase(entries_.begin());
+    }
+  }
+
+ private:
+  struct Entry {
+    std::string path, bytes;
+    MeshImportLimits limits;
+    ImportedMesh mesh;
+  };
+  static bool sameLimits(const MeshImportLimits& a, const MeshImportLimits& b) {
+    return std::tie(a.max_file_bytes, a.max_triangles, a.max_vertices, a.max_memory_mib, a.max_cpu_seconds, a.timeout_seconds) ==
+           std::tie(b.max_file_bytes, b.max_triangles, b.max_vertices, b.max_memory_mib, b.max_cpu_seconds, b.timeout_seconds);
+  }
+  static size_t meshBytes(const ImportedMesh& m) {
+    auto of = [](const TriMesh& t) { return t.vertices.size() * sizeof(Vec3) + t.triangles.size() * sizeof(t.triangles[0]); };
+    return of(m.surface) + (m.mass_solid ? of(*m.mass_solid) : 0);
+  }
+  std::mutex mutex_;
+  std::vector<Entry> entries_;
+  size_t total_ = 0;
+};
+
+ImportMemo& importMemo() {
+  static ImportMemo memo;
+  return memo;
+}
+
+// The file's bytes when it is small enough to be remembered, else nothing.
+std::optional<std::string> memoBytes(const std::string& path, std::uintmax_t size) {
+  if (size > ImportMemo::kMaxFileBytes) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(static_cast<size_t>(size), '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
+    return std::nullopt;  // changed while being read: import it as it comes
+  return bytes;
+}
+
 }  // namespace
 
 std::string meshImporterPath() { return helperExecutablePath("graspsim_mesh_import", GRASPSIM_MESH_IMPORTER); }
@@ -144,10 +211,14 @@ ImportedMesh importRepairedMesh(const std::string& path, const SourceLoc& where,
   if (size == 0) fail("file is empty");
   if (size > limits.max_file_bytes) fail("file is larger than " + std::to_string(limits.max_file_bytes >> 20) + " MiB");
 
+  std::optional<std::string> bytes = memoBytes(path, size);
+  if (bytes)
+    if (std::optional<ImportedMesh> known = importMemo().find(path, *bytes, limits)) return std::move(*known);
   ImportedMesh mesh = importInHelper(path, limits, fail);
   if (auto defect = findMeshDefect(mesh.surface); !defect.empty()) fail(defect);
   if (mesh.mass_solid)
     if (auto defect = findMeshDefect(*mesh.mass_solid); !defect.empty()) fail("its mass solid: " + defect);
+  if (bytes) importMemo().remember(path, std::move(*bytes), limits, mesh);
   return mesh;
 }
 

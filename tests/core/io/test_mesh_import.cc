@@ -118,6 +118,21 @@ TEST_F(MeshImport, RunningOutOfMemoryIsAnInputError) {
   EXPECT_NE(importError(file, small).find("ran out of memory (limit 64 MiB)"), std::string::npos) << importError(file, small);
 }
 
+TEST_F(MeshImport, AFileImportedAgainGivesItsCurrentContentsNeverAStaleMesh) {
+  const std::string file = write("again.off", kTetrahedronOff);
+  const TriMesh first = importMesh(file, SourceLoc{});
+  const TriMesh second = importMesh(file, SourceLoc{});  // remembered by this process
+  EXPECT_EQ(second.vertices, first.vertices);
+  EXPECT_EQ(second.triangles, first.triangles);
+  // The same name, other contents (a unit square made of two triangles, then a bigger tetrahedron).
+  write("again.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+  EXPECT_EQ(importMesh(file, SourceLoc{}).numTriangles(), 2u);
+  write("again.off", "OFF\n4 4 0\n0 0 0\n2 0 0\n0 2 0\n0 0 2\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  const TriMesh bigger = importMesh(file, SourceLoc{});
+  ASSERT_EQ(bigger.numTriangles(), 4u);
+  EXPECT_DOUBLE_EQ(bigger.bounds().max().maxCoeff(), 2.0);
+}
+
 TEST_F(MeshImport, AnImportPastItsWallClockLimitIsStopped) {
   const std::string file = write("grid.obj", gridObj(300));
   MeshImportLimits hurried;
