@@ -30,6 +30,22 @@ void forwardKinematics(const SceneModel& model, SimState& state) {
   }
 }
 
+void forwardKinematics(const SceneModel& model, SimState& state, const std::vector<int>& frames) {
+  GRASPSIM_CHECK(state.X_WF.size() == model.frames.size(), "state does not match model (frames)");
+  state.X_WF[0] = Pose::Identity();
+  for (int i : frames) state.X_WF[i] = state.X_WF[model.frames[i].parent] * localPose(model, state, model.frames[i]);
+}
+
+std::vector<int> framesAbove(const SceneModel& model, const std::vector<int>& frames) {
+  std::vector<char> needed(model.frames.size(), 0);
+  for (int f : frames)
+    for (int i = f; i > 0 && !needed[i]; i = model.frames[i].parent) needed[i] = 1;
+  std::vector<int> out;
+  for (size_t i = 1; i < needed.size(); ++i)
+    if (needed[i]) out.push_back(static_cast<int>(i));
+  return out;
+}
+
 Pose framePose(const SceneModel& model, const SimState& state, int frame) {
   Pose X = Pose::Identity();
   for (int i = frame; i > 0; i = model.frames[i].parent) X = localPose(model, state, model.frames[i]) * X;

@@ -12,4 +12,8 @@ namespace graspsim {
 // state.X_WF to be current.
 std::vector<Twist> frameVelocities(const SceneModel& model, const SimState& state);
 
+// The same for `frames` only (as forwardKinematics() restricted to them takes them), into V
+// (nframe; the other entries are left as they are). Requires state.X_WF current for those frames.
+void frameVelocities(const SceneModel& model, const SimState& state, const std::vector<int>& frames, std::vector<Twist>& V);
+
 }  // namespace graspsim

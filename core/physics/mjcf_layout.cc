@@ -15,6 +15,26 @@ void checkRigidMass(const Body& body, const PrincipalFrame& pf) {
     throw InputError(body.loc, "rigid body '" + body.name + "' has an inertia that is not positive definite (MuJoCo engine)");
 }
 
+// A kinematic body that its frame welds (through welded frames only) to the world, or to a fixed
+// or kinematic body, can only move with that: nothing commands it on its own (a target other than
+// that follows from forward kinematics, as the Simulator computes them). It carries no degrees
+// of freedom then: static, or nested without joint in that body. Only one on a floating frame or
+// a joint, or welded to a rigid body, keeps the free heavy mount (README.md of the backend).
+void mountKinematicBody(const SceneModel& model, int b, MjBodyPlan& p) {
+  for (int f = model.bodies[b].frame; f > 0; f = model.frames[f].parent) {
+    const Frame& frame = model.frames[f];
+    if (frame.motion != FrameMotion::Welded) return;  // moves on its own: Free
+    const int owner = model.frames[frame.parent].body;
+    if (frame.parent > 0 && owner >= 0 && owner != b) {
+      if (model.bodies[owner].kind == BodyKind::Rigid) return;
+      p.mount = MjMount::Welded;
+      p.parent = owner;
+      return;
+    }
+  }
+  p.mount = MjMount::Static;
+}
+
 // Mount, parent and attachment of every body, from describeArticulation().
 void assignMounts(const SceneModel& model, MjLayout& layout) {
   for (size_t b = 0; b < model.bodies.size(); ++b) {
@@ -32,6 +52,8 @@ void assignMounts(const SceneModel& model, MjLayout& layout) {
     layout.bodies[w.child_body].mount = MjMount::Welded;
     layout.bodies[w.child_body].parent = w.parent_body;
   }
+  for (size_t b = 0; b < model.bodies.size(); ++b)
+    if (model.bodies[b].kind == BodyKind::Kinematic) mountKinematicBody(model, static_cast<int>(b), layout.bodies[b]);
 }
 
 // X_PC of every body: C in its MuJoCo parent's frame at the zero configuration.
@@ -40,6 +62,11 @@ void placeBodies(const SceneModel& model, MjLayout& layout) {
   std::vector<Pose> X_P_child(model.bodies.size(), Pose::Identity());  // child body frame in parent body frame
   for (const JointAttachment& a : art.joints) X_P_child[a.child_body] = a.X_PJ;
   for (const WeldAttachment& w : art.welds) X_P_child[w.child_body] = w.X_PC;
+  for (size_t b = 0; b < model.bodies.size(); ++b) {  // kinematic bodies nested by mountKinematicBody
+    const MjBodyPlan& p = layout.bodies[b];
+    if (model.bodies[b].kind == BodyKind::Kinematic && p.mount == MjMount::Welded)
+      X_P_child[b] = layout.X_WB_zero[p.parent].inverse() * layout.X_WB_zero[b];
+  }
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     MjBodyPlan& p = layout.bodies[b];
     const bool nested = p.mount == MjMount::Joint || p.mount == MjMount::Welded;

@@ -18,9 +18,11 @@ namespace graspsim {
 enum class MjMount {
   Static,  // a fixed body: a MuJoCo body of the world without joint, at its zero-configuration pose
   Free,    // a free joint at the top level: a rigid body with no joint or weld parent, or a kinematic
-           // body (driven through its velocity, with a huge mass: see README.md)
+           // body on a floating frame or a joint (driven through its velocity, with a huge mass:
+           // see README.md)
   Joint,   // nested in its parent's MuJoCo body through a hinge or slide joint
-  Welded,  // nested in its parent's MuJoCo body without joint
+  Welded,  // nested in its parent's MuJoCo body without joint (also a kinematic body whose frame is
+           // welded to a kinematic or fixed body's; one welded to the world is Static)
 };
 
 struct MjBodyPlan {

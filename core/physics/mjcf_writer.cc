@@ -168,11 +168,22 @@ class MjcfWriter {
   }
 
   // A kinematic body of a file for plain MuJoCo (MjcfTarget).
-  bool mocap(int b) const { return target_ == MjcfTarget::File && model_.bodies[b].kind == BodyKind::Kinematic; }
+  bool mocap(int b) const {
+    return target_ == MjcfTarget::File && model_.bodies[b].kind == BodyKind::Kinematic && layout_.bodies[b].mount == MjMount::Free;
+  }
+
+  // Whether MuJoCo moves body b: it or a body it is nested in has a joint.
+  bool carriesDofs(int b) const {
+    for (; b >= 0; b = layout_.bodies[b].parent) {
+      if (layout_.bodies[b].mount == MjMount::Joint) return true;
+      if (layout_.bodies[b].mount == MjMount::Free) return !mocap(b);
+    }
+    return false;
+  }
 
   void inertial(int b) {
     const Body& body = model_.bodies[b];
-    if (body.kind == BodyKind::Fixed || mocap(b)) return;  // static or mocap: no mass needed
+    if (body.kind == BodyKind::Fixed || (body.kind == BodyKind::Kinematic && !carriesDofs(b))) return;  // no mass needed
     const bool rigid = body.kind == BodyKind::Rigid;
     const Vec3 moments = rigid ? layout_.bodies[b].moments : Vec3::Constant(kKinematicInertia);
     out_ << "<inertial pos=\"0 0 0\" mass=\"" << (rigid ? body.mass.mass : kKinematicMass) << "\" diaginertia=\""

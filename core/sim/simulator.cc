@@ -34,6 +34,11 @@ void Simulator::init(const SimState& initial) {
     joint_is_kinematic_[j] = body >= 0 && m.bodies[body].kind == BodyKind::Kinematic;
   }
   input_.resize(m.bodies.size());
+  std::vector<int> kinematic_body_frames;
+  for (const Body& b : m.bodies)
+    if (b.kind == BodyKind::Kinematic) kinematic_body_frames.push_back(b.frame);
+  kinematic_frames_ = framesAbove(m, kinematic_body_frames);
+  next_ = state_;
   bodies_ = bodyStatesFromState(m, state_);
   engine_->setBodyStates(bodies_);
 }
@@ -67,8 +72,13 @@ void Simulator::setBodyState(int body, const BodyState& s) {
 
 void Simulator::prepareInput() {
   const SceneModel& m = *model_;
-  // Kinematic bodies: where the commands put them at the end of this step.
-  SimState next = state_;
+  // Kinematic bodies: where the commands put them at the end of this step (only the frames that
+  // carry them are placed: the step's hot path).
+  SimState& next = next_;
+  next.q = state_.q;
+  next.qd = state_.qd;
+  next.X_W_floating = state_.X_W_floating;
+  next.V_W_floating = state_.V_W_floating;
   for (size_t j = 0; j < m.joints.size(); ++j) {
     if (!joint_is_kinematic_[j]) continue;
     next.q[j] = kin_q_[j];
@@ -80,8 +90,9 @@ void Simulator::prepareInput() {
     next.V_W_floating[f.floating] = kin_twist_[f.floating];
   }
   applyCouplings(m, next);
-  forwardKinematics(m, next);
-  const std::vector<Twist> V = frameVelocities(m, next);
+  forwardKinematics(m, next, kinematic_frames_);
+  frameVelocities(m, next, kinematic_frames_, next_V_);
+  const std::vector<Twist>& V = next_V_;
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     if (m.bodies[b].kind != BodyKind::Kinematic) continue;
     input_.kinematic_target[b] = {next.X_WF[m.bodies[b].frame], V[m.bodies[b].frame]};

@@ -78,6 +78,9 @@ class Simulator {
   std::vector<Twist> kin_twist_;
   std::vector<char> joint_is_kinematic_;  // (njoint) child body is kinematic
   StepInput input_;
+  std::vector<int> kinematic_frames_;  // frames that place the kinematic bodies (framesAbove)
+  SimState next_;                      // scratch of prepareInput(): the commanded state of the step's end
+  std::vector<Twist> next_V_;          // (nframe) scratch: its frame velocities (kinematic_frames_ only)
   std::vector<BodyState> bodies_;
   ContactList contacts_;
   std::optional<SimulationFailure> failure_;

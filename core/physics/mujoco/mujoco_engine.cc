@@ -1,5 +1,6 @@
 #include "core/physics/mujoco/mujoco_engine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -71,7 +72,8 @@ MujocoEngine::MujocoEngine(SceneModelPtr model, const PhysicsConfig& config)
   poisoned_.assign(n, 0);
   qpos_before_.resize(mj_model_->nq);
   qvel_before_.resize(mj_model_->nv);
-  refreshKinematics();
+  qvel_forward_.resize(mj_model_->nv);
+  forwardGuarded();
 }
 
 void MujocoEngine::findIds() {
@@ -83,6 +85,7 @@ void MujocoEngine::findIds() {
     MjBodyIds& id = ids_[b];
     id.body = mj_name2id(m, mjOBJ_BODY, mjBodyName(static_cast<int>(b)).c_str());
     GRASPSIM_CHECK(id.body >= 0, "MuJoCo model lacks a body of the scene");
+    for (int i = id.body; i > 0 && !id.moves; i = m->body_parentid[i]) id.moves = m->body_dofnum[i] > 0;
     if (m->body_jntnum[id.body] > 0) {
       const int j = m->body_jntadr[id.body];
       const bool free = m->jnt_type[j] == mjJNT_FREE;
@@ -107,14 +110,18 @@ void MujocoEngine::findIds() {
 bool MujocoEngine::setBodyState(int b, const BodyState& s, const std::vector<BodyState>& all) {
   const MjBodyPlan& p = layout_.bodies[b];
   mjData* d = mj_data_.get();
-  if (p.mount == MjMount::Static || p.mount == MjMount::Welded) return true;
+  const bool kinematic = model().bodies[b].kind == BodyKind::Kinematic;
+  if (p.mount == MjMount::Static || p.mount == MjMount::Welded) {
+    if (kinematic && saneState(s)) kinematic_[b] = s;
+    return true;
+  }
   if (!saneState(s)) return false;
   if (p.mount == MjMount::Free) {
     Pose X_WC;
     Vec3 v_WC;
     comFromBody(p.X_BC, s, X_WC, v_WC);
     setFreeJoint(d->qpos + ids_[b].qpos, d->qvel + ids_[b].dof, X_WC, v_WC, s.V_WB.angular);
-    if (model().bodies[b].kind == BodyKind::Kinematic) kinematic_[b] = s;
+    if (kinematic) kinematic_[b] = s;
     return true;
   }
   const JointAttachment& a = layout_.articulation.joints[p.attachment];
@@ -136,14 +143,15 @@ void MujocoEngine::DoSetBodyStates(const std::vector<BodyState>& states) {
   poisoned_.assign(poisoned_.size(), 0);
   for (int b : treeOrder(layout_))
     if (!poisoned_[b] && !setBodyState(b, states[b], states)) poison(b);
-  refreshKinematics();
+  contacts_.clear();
+  forwardGuarded();
 }
 
 BodyState MujocoEngine::bodyState(int b) const {
   const MjBodyPlan& p = layout_.bodies[b];
   const mjData* d = mj_data_.get();
-  if (p.mount == MjMount::Static) return BodyState{layout_.X_WB_zero[b], Twist{}};
   if (model().bodies[b].kind == BodyKind::Kinematic) return kinematic_[b];
+  if (p.mount == MjMount::Static) return BodyState{layout_.X_WB_zero[b], Twist{}};
   if (p.mount == MjMount::Free) {
     const mjtNum* q = d->qpos + ids_[b].qpos;
     const mjtNum* v = d->qvel + ids_[b].dof;
@@ -191,10 +199,12 @@ void MujocoEngine::applyInputs(const StepInput& input) {
         poison(static_cast<int>(b));
         continue;
       }
-      const mjtNum* q = d->qpos + ids_[b].qpos + 3;
-      put(d->qvel + ids_[b].dof, t.V_WB.linear);
-      put(d->qvel + ids_[b].dof + 3, poseOf(q - 3, q).linear().transpose() * t.V_WB.angular);
-      put(xfrc, -kKinematicMass * model().gravity);
+      if (ids_[b].nv > 0) {  // its own free joint; a nested one moves with the body it is nested in
+        const mjtNum* q = d->qpos + ids_[b].qpos + 3;
+        put(d->qvel + ids_[b].dof, t.V_WB.linear);
+        put(d->qvel + ids_[b].dof + 3, poseOf(q - 3, q).linear().transpose() * t.V_WB.angular);
+      }
+      if (ids_[b].moves) put(xfrc, -kKinematicMass * model().gravity);  // a static one has no weight to carry
       put(xfrc + 3, Vec3::Zero());
     }
   }
@@ -219,17 +229,19 @@ void MujocoEngine::placeKinematicBodies(const StepInput& input) {
   for (size_t b = 0; b < ids_.size(); ++b) {
     if (model().bodies[b].kind != BodyKind::Kinematic || poisoned_[b]) continue;
     const BodyState& t = input.kinematic_target[b];
-    setFreeJoint(d->qpos + ids_[b].qpos, d->qvel + ids_[b].dof, t.X_WB, t.V_WB.linear, t.V_WB.angular);
+    if (ids_[b].nv > 0) setFreeJoint(d->qpos + ids_[b].qpos, d->qvel + ids_[b].dof, t.X_WB, t.V_WB.linear, t.V_WB.angular);
     kinematic_[b] = t;
   }
 }
 
 // MuJoCo answers a bad number by resetting the whole mjData and counting a warning: that step is
 // undone for every body (their states at its start are restored) and the body whose coordinate
-// was bad is poisoned. Too many contacts for the contact buffer is reported, once per engine.
-void MujocoEngine::checkWarnings() {
+// was bad is poisoned; true then. Too many contacts for the contact buffer is reported, once per
+// engine.
+bool MujocoEngine::checkWarnings() {
   const mjModel* m = mj_model_.get();
   mjData* d = mj_data_.get();
+  bool reset = false;
   for (int w : kResetWarnings) {
     if (d->warning[w].number == 0) continue;
     const int info = d->warning[w].lastinfo;  // the bad qpos (BADQPOS) or dof (the others) index
@@ -241,12 +253,14 @@ void MujocoEngine::checkWarnings() {
     mju_copy(d->qpos, qpos_before_.data(), m->nq);
     mju_copy(d->qvel, qvel_before_.data(), m->nv);
     d->warning[w].number = 0;
+    reset = true;
   }
   for (int w : {mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
     if (d->warning[w].number > 0 && warnings_[w]++ == 0)
       std::fprintf(stderr, "mujoco engine: %s; contacts beyond the buffer are dropped\n", mju_warningText(w, d->warning[w].lastinfo));
     d->warning[w].number = 0;
   }
+  return reset;
 }
 
 void MujocoEngine::checkRigidStates() {
@@ -261,12 +275,44 @@ void MujocoEngine::checkRigidStates() {
   }
 }
 
-// Positions, orientations and velocities of every MuJoCo body frame for the current qpos/qvel:
-// mj_step leaves them at the start of the step.
-void MujocoEngine::refreshKinematics() {
-  mj_kinematics(mj_model_.get(), mj_data_.get());
-  mj_comPos(mj_model_.get(), mj_data_.get());
-  mj_comVel(mj_model_.get(), mj_data_.get());
+// The first half of MuJoCo's next step for the current qpos/qvel (mj_step1: kinematics, collision,
+// constraints, velocity terms). It gives every MuJoCo body frame's pose and velocity the states
+// are read from (mj_step leaves them at the start of the step), and the next step then only does
+// the second half (mj_step2), so the tree's kinematics are computed once per step, not twice.
+// MuJoCo's checks of the coordinates run here; if they reset the data, the state of the step's
+// start is restored (checkWarnings) and the half step is redone on it.
+void MujocoEngine::forwardToNextStep() {
+  mj_step1(mj_model_.get(), mj_data_.get());
+  if (checkWarnings()) mj_step1(mj_model_.get(), mj_data_.get());
+  mju_copy(qvel_forward_.data(), mj_data_->qvel, mj_model_->nv);
+}
+
+void MujocoEngine::forwardGuarded() {
+  if (failed_) return;
+  try {
+    const MujocoErrorScope errors;
+    mju_copy(qpos_before_.data(), mj_data_->qpos, mj_model_->nq);  // what a reset by MuJoCo's checks restores
+    mju_copy(qvel_before_.data(), mj_data_->qvel, mj_model_->nv);
+    forwardToNextStep();
+  } catch (const MujocoFailure& e) {
+    fail(e);
+  }
+}
+
+void MujocoEngine::fail(const MujocoFailure& e) {
+  failed_ = true;  // the mjData may be half-stepped; it is never stepped again
+  contacts_.clear();
+  std::fprintf(stderr, "mujoco engine: %s; every state is NaN from now on\n", e.what());
+}
+
+// The second half of the step. The velocity terms of the first half are redone when the inputs
+// changed a velocity since (a kinematic body's new target velocity, a poisoned body frozen):
+// mj_fwdVelocity depends on positions and velocities only, so the step equals mj_step's.
+void MujocoEngine::finishStep() {
+  const mjModel* m = mj_model_.get();
+  mjData* d = mj_data_.get();
+  if (!std::equal(qvel_forward_.begin(), qvel_forward_.end(), d->qvel)) mj_fwdVelocity(m, d);
+  mj_step2(m, d);
 }
 
 void MujocoEngine::DoStep(const StepInput& input) {
@@ -278,20 +324,22 @@ void MujocoEngine::DoStep(const StepInput& input) {
     mju_copy(qvel_before_.data(), d->qvel, mj_model_->nv);
     applyInputs(input);
     freezePoisoned(false);
-    mj_step(mj_model_.get(), d);
+    finishStep();
     checkWarnings();
     checkRigidStates();
     freezePoisoned(true);
     placeKinematicBodies(input);
-    refreshKinematics();
+    // The step's contacts and forces, before the next half step replaces them.
+    contacts_.clear();
+    readMujocoContacts(mj_model_.get(), d, geom_origin_, contacts_);
+    forwardToNextStep();
   } catch (const MujocoFailure& e) {
-    failed_ = true;  // the mjData may be half-stepped; it is never stepped again
-    std::fprintf(stderr, "mujoco engine: %s; every state is NaN from now on\n", e.what());
+    fail(e);
   }
 }
 
 void MujocoEngine::DoGetContacts(ContactList& contacts) const {
-  if (!failed_) readMujocoContacts(mj_model_.get(), mj_data_.get(), geom_origin_, contacts);
+  if (!failed_) contacts.insert(contacts.end(), contacts_.begin(), contacts_.end());
 }
 
 EngineCapabilities MujocoEngine::DoCapabilities() const {

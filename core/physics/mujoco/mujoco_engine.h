@@ -20,6 +20,7 @@ struct MjBodyIds {
   int qpos = -1;  // address of its own joint's coordinates (free or hinge/slide), -1: none
   int dof = -1;   // address of its own joint's velocities, -1: none
   int nq = 0, nv = 0;
+  bool moves = false;  // it or a MuJoCo body it is nested in has degrees of freedom
 };
 
 // A MuJoCo geom's origin in the SceneModel.
@@ -44,11 +45,14 @@ class MujocoEngine final : public PhysicsEngine {
   BodyState bodyState(int b) const;
   void applyInputs(const StepInput& input);
   void placeKinematicBodies(const StepInput& input);
-  void checkWarnings();
+  bool checkWarnings();
   void checkRigidStates();
   void poison(int b);
   void freezePoisoned(bool after_step);
-  void refreshKinematics();
+  void forwardToNextStep();
+  void forwardGuarded();
+  void finishStep();
+  void fail(const MujocoFailure& e);
 
   MjLayout layout_;
   MjModelPtr mj_model_;
@@ -61,6 +65,8 @@ class MujocoEngine final : public PhysicsEngine {
   // setBodyStates(). MuJoCo itself would reset the whole mjData on a bad number, hiding it.
   std::vector<char> poisoned_;            // (nbody)
   std::vector<mjtNum> qpos_before_, qvel_before_;  // state at the start of the current step
+  std::vector<mjtNum> qvel_forward_;  // qvel the first half of the next step was computed with
+  ContactList contacts_;              // of the last step (its start), with the forces applied in it
   std::array<int, mjNWARNING> warnings_{};  // MuJoCo's warning counters as last seen
   bool failed_ = false;  // MuJoCo raised an error: every state is NaN from then on
 };

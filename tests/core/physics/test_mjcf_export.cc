@@ -65,6 +65,35 @@ TEST_F(MjcfExport, MeshesAreWrittenBesideTheModelAndNamedRelatively) {
   }
 }
 
+// A kinematic body carries degrees of freedom only if something can move it on its own: one on a
+// floating frame is free (driven through its velocity; a mocap body in a file), one welded to a
+// kinematic body is nested in it without joint, one welded to the world through frames is static.
+TEST(MjcfLayout, LayoutMountsKinematicBodiesByHowTheyCanMove) {
+  const SceneModelPtr model = loadSceneString(test::scene(R"(
+    <body name="carrier" kind="kinematic" pos="0 0 0.5"><geom type="box" size="0.1 0.1 0.02"/>
+      <body name="tool" kind="kinematic" pos="0 0 0.05"><geom type="sphere" radius="0.02"/></body>
+    </body>
+    <frame name="bracket_mount" pos="0.4 0 0.3" rpy_deg="0 90 0"/>
+    <body name="bracket" kind="kinematic" parent="bracket_mount"><geom type="box" size="0.05 0.05 0.05"/></body>)"),
+                                              "<test>");
+  const MjLayout layout = planMujocoLayout(*model, PhysicsConfig{});
+  const int carrier = model->body("carrier"), tool = model->body("tool"), bracket = model->body("bracket");
+  EXPECT_EQ(layout.bodies[carrier].mount, MjMount::Free);
+  EXPECT_EQ(layout.bodies[tool].mount, MjMount::Welded);
+  EXPECT_EQ(layout.bodies[tool].parent, carrier);
+  EXPECT_EQ(layout.bodies[bracket].mount, MjMount::Static);
+  // The nested tool sits where the scene puts it: its MuJoCo frame in the carrier's.
+  const Pose X_W_tool = layout.X_WB_zero[carrier] * layout.bodies[carrier].X_BC * layout.bodies[tool].X_PC;
+  EXPECT_LT((X_W_tool.matrix() - layout.X_WB_zero[tool].matrix()).norm(), 1e-12);
+  const Mjcf file = exportMjcf(*model, PhysicsConfig{});
+  const size_t mocaps = [&] {
+    size_t n = 0;
+    for (size_t at = file.xml.find("mocap=\"true\""); at != std::string::npos; at = file.xml.find("mocap=\"true\"", at + 1)) ++n;
+    return n;
+  }();
+  EXPECT_EQ(mocaps, 1u) << "only the carrier can move on its own";
+}
+
 TEST_F(MjcfExport, UnwritableDestinationIsAnInputErrorNamingTheFile) {
   const std::string bad = (dir_ / "missing_dir" / "scene.xml").string();
   try {
@@ -96,7 +125,12 @@ TEST_F(MjcfExport, PlainMujocoHoldsTheMassesInertiasAndLimits) {
     const int id = bodyId(m.get(), static_cast<int>(b));
     ASSERT_GE(id, 0) << body.name;
     if (body.kind == BodyKind::Kinematic) {
-      EXPECT_GE(m->body_mocapid[id], 0) << body.name << " should be a mocap body";
+      // Here the hand hangs on a welded mount: nothing can move it, so it carries no degrees of
+      // freedom (static, its thumb base nested in it). A kinematic body that could move (a
+      // floating frame or a joint) would be a mocap body (test LayoutMountsKinematicBodiesByHowTheyCanMove).
+      const int weld = m->body_weldid[id];
+      EXPECT_EQ(m->body_mocapid[id], -1) << body.name << " is fixed by the scene, no mocap body";
+      EXPECT_EQ(weld, 0) << body.name << " is fixed to the world by the scene";
       ++kinematic;
     }
     if (body.kind != BodyKind::Rigid) continue;
@@ -178,8 +212,9 @@ TEST_F(MjcfExport, PlainMujocoSimulatesWhatTheMujocoEngineSimulates) {
     rig.step(steps);
     return compare(*model_, m.get(), d.get(), rig);
   };
-  // 0.15 s of free swing and fall: the only difference in the model (the kinematic palm a mocap
-  // body here, a 10^6 kg body there) shows in the 7th significant digit at most.
+  // 0.15 s of free swing and fall: the two models are the same here (the hand's kinematic bodies
+  // are fixed by its welded mount: static in both); the difference shows in the 7th significant
+  // digit at most.
   const Disagreement swing = run(300);
   EXPECT_GT(swing.swing, 1.0) << "[rad] the fingers should have swung under gravity";
   EXPECT_LT(swing.com, 1e-6) << "[m] largest COM difference, of " << swing.body;
