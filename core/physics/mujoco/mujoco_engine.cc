@@ -73,6 +73,8 @@ MujocoEngine::MujocoEngine(SceneModelPtr model, const PhysicsConfig& config)
   qpos_before_.resize(mj_model_->nq);
   qvel_before_.resize(mj_model_->nv);
   qvel_forward_.resize(mj_model_->nv);
+  wrench_.assign(6 * mj_model_->nbody, 0.0);
+  spatial_.assign(6 * mj_model_->nbody, 0.0);
   forwardGuarded();
 }
 
@@ -179,20 +181,21 @@ void MujocoEngine::poison(int b) {
   }
 }
 
-// Wrenches of rigid bodies at their COM (MuJoCo's xfrc_applied acts at the body's COM, which is
-// C's origin); kinematic bodies move with their target velocity, their weight cancelled.
+// Wrenches of rigid bodies at their COM (C's origin); kinematic bodies move with their target
+// velocity, their weight cancelled. The wrenches become generalised forces (applyWrenches).
 void MujocoEngine::applyInputs(const StepInput& input) {
   mjData* d = mj_data_.get();
+  std::fill(wrench_.begin(), wrench_.end(), 0.0);
   for (size_t b = 0; b < ids_.size(); ++b) {
-    mjtNum* xfrc = d->xfrc_applied + 6 * ids_[b].body;
+    mjtNum* w = wrench_.data() + 6 * ids_[b].body;  // force, torque at the COM, world axes
     const BodyKind kind = model().bodies[b].kind;
     if (kind == BodyKind::Rigid && !poisoned_[b]) {
       if (!within(input.force_W[b], kMaxWrench) || !within(input.torque_W[b], kMaxWrench)) {
         poison(static_cast<int>(b));
         continue;
       }
-      put(xfrc, input.force_W[b]);
-      put(xfrc + 3, input.torque_W[b]);
+      put(w, input.force_W[b]);
+      put(w + 3, input.torque_W[b]);
     } else if (kind == BodyKind::Kinematic && !poisoned_[b]) {
       const BodyState& t = input.kinematic_target[b];
       if (!saneState(t)) {
@@ -204,10 +207,32 @@ void MujocoEngine::applyInputs(const StepInput& input) {
         put(d->qvel + ids_[b].dof, t.V_WB.linear);
         put(d->qvel + ids_[b].dof + 3, poseOf(q - 3, q).linear().transpose() * t.V_WB.angular);
       }
-      if (ids_[b].moves) put(xfrc, -kKinematicMass * model().gravity);  // a static one has no weight to carry
-      put(xfrc + 3, Vec3::Zero());
+      if (ids_[b].moves) put(w, -kKinematicMass * model().gravity);  // a static one has no weight to carry
     }
   }
+  applyWrenches();
+}
+
+// qfrc_applied = Σ J_bᵀ w_b over the bodies' wrenches, as MuJoCo's xfrc_applied would give, but in
+// one pass over the tree instead of a Jacobian per body: each wrench as a spatial force about its
+// tree's reference point (subtree_com of the root, where cdof is expressed), summed from the
+// leaves up, then projected on each dof's motion axis (cdof · force). Needs the first half step's
+// kinematics (forwardToNextStep), which is current here.
+void MujocoEngine::applyWrenches() {
+  const mjModel* m = mj_model_.get();
+  mjData* d = mj_data_.get();
+  for (int i = 1; i < m->nbody; ++i) {
+    mjtNum* w = wrench_.data() + 6 * i;
+    const Vec3 f(w[0], w[1], w[2]);
+    const Vec3 r = vec3(d->xipos + 3 * i) - vec3(d->subtree_com + 3 * m->body_rootid[i]);
+    put(spatial_.data() + 6 * i, Vec3(w[3], w[4], w[5]) + r.cross(f));  // torque about the point, then force
+    put(spatial_.data() + 6 * i + 3, f);
+  }
+  for (int i = m->nbody - 1; i > 0; --i) {
+    const int parent = m->body_parentid[i];
+    if (parent > 0) mju_addTo(spatial_.data() + 6 * parent, spatial_.data() + 6 * i, 6);
+  }
+  for (int j = 0; j < m->nv; ++j) d->qfrc_applied[j] = mju_dot(d->cdof + 6 * j, spatial_.data() + 6 * m->dof_bodyid[j], 6);
 }
 
 // Poisoned bodies stand still: no velocity or wrench into the step, their coordinates as before
@@ -217,8 +242,7 @@ void MujocoEngine::freezePoisoned(bool after_step) {
   for (size_t b = 0; b < ids_.size(); ++b) {
     if (!poisoned_[b]) continue;
     const MjBodyIds& id = ids_[b];
-    for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * id.body + k] = 0;
-    for (int k = 0; k < id.nv; ++k) d->qvel[id.dof + k] = 0;
+    for (int k = 0; k < id.nv; ++k) d->qvel[id.dof + k] = d->qfrc_applied[id.dof + k] = 0;
     if (after_step)
       for (int k = 0; k < id.nq; ++k) d->qpos[id.qpos + k] = qpos_before_[id.qpos + k];
   }

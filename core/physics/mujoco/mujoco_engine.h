@@ -44,6 +44,7 @@ class MujocoEngine final : public PhysicsEngine {
   bool setBodyState(int b, const BodyState& s, const std::vector<BodyState>& all);
   BodyState bodyState(int b) const;
   void applyInputs(const StepInput& input);
+  void applyWrenches();
   void placeKinematicBodies(const StepInput& input);
   bool checkWarnings();
   void checkRigidStates();
@@ -66,7 +67,10 @@ class MujocoEngine final : public PhysicsEngine {
   std::vector<char> poisoned_;            // (nbody)
   std::vector<mjtNum> qpos_before_, qvel_before_;  // state at the start of the current step
   std::vector<mjtNum> qvel_forward_;  // qvel the first half of the next step was computed with
-  ContactList contacts_;              // of the last step (its start), with the forces applied in it
+  ContactList contacts_;
+  // (6 MuJoCo nbody) scratch of applyInputs: each body's wrench at its COM (force, torque), and as
+  // a spatial force about its tree's reference point summed over its subtree (torque, force).
+  std::vector<mjtNum> wrench_, spatial_;              // of the last step (its start), with the forces applied in it
   std::array<int, mjNWARNING> warnings_{};  // MuJoCo's warning counters as last seen
   bool failed_ = false;  // MuJoCo raised an error: every state is NaN from then on
 };
