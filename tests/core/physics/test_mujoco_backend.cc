@@ -109,6 +109,39 @@ TEST_F(MujocoBackend, KinematicBodyCarriesAJointedRigidChild) {
   EXPECT_NEAR(mj.jointPosition("knuckle"), 0.0, 1e-3);
 }
 
+// Wrenches become generalised forces in one pass over the tree (applyWrenches): one step from rest
+// without gravity gives Newton–Euler's velocities for a free box (force and torque at its COM) and
+// for a hinged arm (a torque about its axis, the pair's other half on its fixed parent, and a force
+// at its COM 0.1 m from the axis).
+TEST_F(MujocoBackend, BodyWrenchesAccelerateFreeAndHingedBodiesAsNewtonEulerSays) {
+  Mujoco mj(scene(R"(<gravity value="0 0 0"/>
+    <body name="box" kind="rigid" pos="0 0 1" density="1000"><geom type="box" size="0.1 0.2 0.3"/></body>
+    <body name="base" kind="fixed" pos="1 0 1"><geom type="sphere" radius="0.01"/>
+      <body name="arm" kind="rigid" density="1000">
+        <joint name="hinge" type="revolute" axis="0 1 0" lower="-3" upper="3"/>
+        <geom type="box" size="0.02 0.02 0.2" pos="0 0 0.1"/>
+      </body>
+    </body>)"));
+  const double dt = mj.engine().config().dt;
+  const Vec3 force(1, 2, 3), torque(0.1, -0.2, 0.05);  // [N], [N m]
+  const double arm_torque = 0.05;                      // [N m] about the hinge (world y)
+  const Vec3 arm_force(0.3, 0, 0);                     // [N] at the arm's COM, 0.1 m above the hinge
+  mj.input().force_W[mj.body("box")] = force;
+  mj.input().torque_W[mj.body("box")] = torque;
+  mj.input().torque_W[mj.body("arm")] = Vec3(0, arm_torque, 0);
+  mj.input().force_W[mj.body("arm")] = arm_force;
+  mj.step();
+  const double m = 6.0;  // [kg] 1000 kg/m^3 * 0.1 * 0.2 * 0.3 m^3
+  const Vec3 I = m / 12 * Vec3(0.2 * 0.2 + 0.3 * 0.3, 0.1 * 0.1 + 0.3 * 0.3, 0.1 * 0.1 + 0.2 * 0.2);
+  const BodyState& box = mj.state("box");
+  EXPECT_LT((box.V_WB.linear - force / m * dt).norm(), 1e-12);
+  EXPECT_LT((box.V_WB.angular - torque.cwiseQuotient(I) * dt).norm(), 1e-9);
+  const double arm_m = 1000 * 0.02 * 0.02 * 0.2, arm_I = arm_m * (0.02 * 0.02 + 0.2 * 0.2) / 12 + arm_m * 0.1 * 0.1;
+  const double about_axis = arm_torque + 0.1 * arm_force.x();  // [N m] (0, 0, 0.1) x F, its y part
+  EXPECT_NEAR(mj.state("arm").V_WB.angular.y(), about_axis / arm_I * dt, 1e-9 * about_axis / arm_I * dt);
+  EXPECT_LT(std::abs(mj.state("arm").V_WB.angular.x()) + std::abs(mj.state("arm").V_WB.angular.z()), 1e-12);
+}
+
 TEST_F(MujocoBackend, CoupledJointFollowsItsMasterThroughTheEqualityAlone) {
   // Two fingers on a kinematic palm, no gravity; "follower" mimics "master" with a gain and an
   // offset that are neither 1 nor 0 (so polycoef's order is checked). Only the master gets a
