@@ -16,8 +16,11 @@ OdeMeshData::OdeMeshData(const TriMesh& mesh) {
   data_ = dGeomTriMeshDataCreate();
   dGeomTriMeshDataBuildDouble(data_, vertices_.data(), 3 * sizeof(dReal), static_cast<int>(mesh.vertices.size()),
                               indices_.data(), static_cast<int>(indices_.size()), 3 * sizeof(dTriIndex));
-  // Concave-edge flags let the capsule collider skip contacts on internal edges of the surface.
-  dGeomTriMeshDataPreprocess2(data_, 1U << dTRIDATAPREPROCESS_BUILD_CONCAVE_EDGES, nullptr);
+  // No dGeomTriMeshDataPreprocess2 concave-edge flags: with them ODE 0.16's capsule collider skips
+  // the separating axes of edges it marks concave, and at a concave surface's folds reports
+  // triangles a capsule does not touch, or touches by 1 mm, as 10-22 mm deep (measured on CGAL's
+  // cow: 390 N out of nowhere; tests/core/physics/test_capsule_mesh_contacts.cc). The flags are
+  // only an optimisation of that collider.
 }
 
 OdeMeshData::~OdeMeshData() { dGeomTriMeshDataDestroy(data_); }

@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/mesh/triangle_distance.h"
 #include "tests/core/physics/engine_rig.h"
 
 namespace graspsim {
@@ -45,27 +46,6 @@ Vec3 handleOutside(const Body& mug) {
   return Vec3(handle.max().x(), 0, handle.center().z());
 }
 
-// Ericson's closest point on triangle abc to p (Real-Time Collision Detection, 5.1.5).
-Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  const double denom = 1 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
 // Distance from p (mug frame) to the mug's surface, over every triangle of every mesh geometry.
 double distanceToSurface(const Body& mug, const Vec3& p) {
   double best = std::numeric_limits<double>::infinity();
@@ -73,7 +53,7 @@ double distanceToSurface(const Body& mug, const Vec3& p) {
     const TriMesh& m = *std::get<MeshShape>(g.shape).mesh;
     const Vec3 p_G = g.X_BG.inverse() * p;
     for (const auto& t : m.triangles)
-      best = std::min(best, (closestOnTriangle(p_G, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]) - p_G).norm());
+      best = std::min(best, (closestPointOnTriangle(p_G, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]) - p_G).norm());
   }
   return best;
 }
