@@ -57,27 +57,25 @@ double segmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, co
   return ((p0 + s * d1) - (q0 + t * d2)).norm();
 }
 
-namespace {
-
-// Does segment p0-p1 pierce triangle abc (Möller-Trumbore on the segment's parameter)?
-bool segmentPiercesTriangle(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 d = p1 - p0, e1 = b - a, e2 = c - a, h = d.cross(e2);
-  const double det = e1.dot(h);
-  if (std::abs(det) <= std::numeric_limits<double>::min()) return false;  // parallel: edges decide
-  const Vec3 s = p0 - a;
-  const double u = s.dot(h) / det;
-  if (u < 0 || u > 1) return false;
+double rayTriangleHit(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Vec3 e1 = b - a, e2 = c - a, p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-18) return kInf;  // parallel to the plane
+  const Vec3 s = o - a;
+  const double u = s.dot(p) / det;
+  if (u < 0 || u > 1) return kInf;
   const Vec3 q = s.cross(e1);
   const double v = d.dot(q) / det;
-  if (v < 0 || u + v > 1) return false;
+  if (v < 0 || u + v > 1) return kInf;
   const double t = e2.dot(q) / det;
-  return t >= 0 && t <= 1;
+  return t >= 0 ? t : kInf;
 }
 
-}  // namespace
-
 double segmentTriangleDistance(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b, const Vec3& c) {
-  if (segmentPiercesTriangle(p0, p1, a, b, c)) return 0;
+  // Piercing the triangle: the ray along the segment hits it within the segment's length
+  // (a segment parallel to the plane never does; the edges below decide then).
+  if (rayTriangleHit(p0, p1 - p0, a, b, c) <= 1) return 0;
   // Otherwise the closest pair has an end of the segment against the triangle, or lies between
   // the segment and one of the triangle's edges.
   double best = std::min((closestPointOnTriangle(p0, a, b, c) - p0).norm(), (closestPointOnTriangle(p1, a, b, c) - p1).norm());

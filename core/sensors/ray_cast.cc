@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/mesh/triangle_distance.h"
 #include "core/physics/contact.h"
 
 namespace graspsim {
@@ -58,20 +59,6 @@ double rayCylinder(const Vec3& o, const Vec3& d, double r, double h, bool caps) 
   return best;
 }
 
-double rayTriangle(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 e1 = b - a, e2 = c - a, p = d.cross(e2);
-  const double det = e1.dot(p);
-  if (std::abs(det) < 1e-18) return kInf;
-  const Vec3 s = o - a;
-  const double u = s.dot(p) / det;
-  if (u < 0 || u > 1) return kInf;
-  const Vec3 q = s.cross(e1);
-  const double v = d.dot(q) / det;
-  if (v < 0 || u + v > 1) return kInf;
-  const double t = e2.dot(q) / det;
-  return t >= 0 ? t : kInf;
-}
-
 double rayShape(const Shape& shape, const Vec3& o, const Vec3& d) {
   if (auto* b = std::get_if<BoxShape>(&shape)) return rayBox(o, d, b->size / 2);
   if (auto* s = std::get_if<SphereShape>(&shape)) return raySphere(o, d, Vec3::Zero(), s->radius);
@@ -84,7 +71,7 @@ double rayShape(const Shape& shape, const Vec3& o, const Vec3& d) {
     const Eigen::AlignedBox3d box = m->mesh->bounds();
     if (rayBox(o - box.center(), d, box.sizes() / 2 + Vec3::Constant(1e-9)) == kInf) return kInf;
     for (const auto& t : m->mesh->triangles)
-      best = std::min(best, rayTriangle(o, d, m->mesh->vertices[t[0]], m->mesh->vertices[t[1]], m->mesh->vertices[t[2]]));
+      best = std::min(best, rayTriangleHit(o, d, m->mesh->vertices[t[0]], m->mesh->vertices[t[1]], m->mesh->vertices[t[2]]));
     return best;
   }
   return kInf;

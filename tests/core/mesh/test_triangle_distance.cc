@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -62,6 +63,11 @@ TEST(TriangleDistance, KnownCases) {
   EXPECT_NEAR(segmentTriangleDistance(Vec3(0.1, 0.1, 0.3), Vec3(0.3, 0.2, 0.3), a, b, c), 0.3, 1e-15);
   EXPECT_NEAR(segmentTriangleDistance(Vec3(1, 1, -1), Vec3(1, 1, 1), a, b, c), std::sqrt(0.5), 1e-15);
   EXPECT_NEAR(segmentTriangleDistance(Vec3(-0.3, -0.4, 0), Vec3(-3, -4, 0), a, b, c), 0.5, 1e-15);
+  // A ray through the face from either side, one missing it, one parallel to it.
+  EXPECT_NEAR(rayTriangleHit(Vec3(0.2, 0.2, 2), Vec3(0, 0, -0.5), a, b, c), 4, 1e-15);
+  EXPECT_NEAR(rayTriangleHit(Vec3(0.2, 0.2, -1), Vec3(0, 0, 1), a, b, c), 1, 1e-15);
+  EXPECT_EQ(rayTriangleHit(Vec3(0.8, 0.8, 1), Vec3(0, 0, -1), a, b, c), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(rayTriangleHit(Vec3(0.2, 0.2, 1), Vec3(1, 0, 0), a, b, c), std::numeric_limits<double>::infinity());
   // Segments: crossing (0), skew lines 0.25 apart, parallel, a point.
   EXPECT_NEAR(segmentSegmentDistance(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0, 1, 0)), 0, 1e-15);
   EXPECT_NEAR(segmentSegmentDistance(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, 0.25), Vec3(0, 1, 0.25)), 0.25, 1e-15);
