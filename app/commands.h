@@ -49,6 +49,7 @@ Runner addServeCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
 Runner addImportCommand(CLI::App& app);
 Runner addReplayCommand(CLI::App& app);
+Runner addLiveCommand(CLI::App& app);
 // "bullet, ode": the engines compiled in, for --help texts.
 std::string engineList();
 

@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   add(cli::addExportCommand);
   add(cli::addImportCommand);
   add(cli::addReplayCommand);
+  add(cli::addLiveCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

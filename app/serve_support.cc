@@ -74,8 +74,10 @@ void InterruptWatcher::wait() {
 }
 
 std::unique_ptr<viewer::ViewerServer> startViewer(const std::string& dir, const ServeFlags& flags, viewer::LiveChannel* live,
-                                                  viewer::ResultDirectory::Layout layout, const std::string& trial_id) {
+                                                  viewer::ResultDirectory::Layout layout, const std::string& trial_id,
+                                                  std::shared_ptr<viewer::LiveControl> control) {
   viewer::ServerOptions o;
+  o.control = std::move(control);
   o.host = flags.host;
   o.port = flags.port;
   const char* env = std::getenv("GRASPSIM_WEB");

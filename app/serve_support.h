@@ -39,7 +39,8 @@ class InterruptWatcher {
 // Starts a server over `dir` (a campaign or trial directory) and prints its address.
 std::unique_ptr<viewer::ViewerServer> startViewer(const std::string& dir, const ServeFlags& flags, viewer::LiveChannel* live,
                                                   viewer::ResultDirectory::Layout layout = viewer::ResultDirectory::Layout::Detect,
-                                                  const std::string& trial_id = "");
+                                                  const std::string& trial_id = "",
+                                                  std::shared_ptr<viewer::LiveControl> control = nullptr);
 
 // `--serve` on a command that writes results: the viewer over its output directory while it runs,
 // the running trial streamed live, and serving on after the job until Ctrl+C.

@@ -36,8 +36,10 @@ int padCells(const json& pad, const std::string& file) {
   return rows * cols;
 }
 
-json headerJson(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
-                const json& extra, const std::optional<ControlStreamHeader>& control) {
+}  // namespace
+
+json recordingHeader(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
+                     const json& extra, const std::optional<ControlStreamHeader>& control) {
   json h;
   h["format"] = "graspsim-recording";
   h["version"] = 1;
@@ -62,15 +64,13 @@ json headerJson(const SceneModel& model, const TactileSystem* tactile, double dt
   if (control) h["control"] = controlHeaderItem(*control);
   return h;
 }
-}  // namespace
-
 RecordingWriter::RecordingWriter(const std::string& path, const SceneModel& model, const TactileSystem* tactile,
                                  double dt, const std::string& engine, const json& extra,
                                  const std::optional<ControlStreamHeader>& control)
     : path_(path) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw StorageError("cannot create recording '" + path + "': " + std::strerror(errno));
-  writeItem(json::to_cbor(headerJson(model, tactile, dt, engine, extra, control)));
+  writeItem(json::to_cbor(recordingHeader(model, tactile, dt, engine, extra, control)));
 }
 
 RecordingWriter::~RecordingWriter() {

@@ -58,6 +58,11 @@ struct RecordedFrame {
 // What a recording stores of the simulation's current state (also what live viewers receive).
 RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile);
 
+// The header item a RecordingWriter writes first (docs/recording-format.md): what a viewer needs to
+// draw frames of this model before (or without) a recording file, e.g. a live simulation's.
+nlohmann::json recordingHeader(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
+                               const nlohmann::json& extra, const std::optional<ControlStreamHeader>& control = std::nullopt);
+
 class RecordingWriter {
  public:
   // Creates/truncates `path` and writes the header. `extra` (a JSON object) is stored in the

@@ -157,7 +157,7 @@ class FrontTest : public ::testing::Test {
     port_ = ntohs(a.sin_port);
     front_ = std::make_unique<ConnectionFront>(
         listen_fd_, limits, [](RequestHead& h) { return admitRequest(h, true); },
-        [this](int fd, const RequestHead& head, bool last) { return answer(fd, head, last); });
+        [this](int fd, const RequestHead& head, const std::string&, bool last) { return answer(fd, head, last); });
     thread_ = std::thread([this] { front_->run(); });
   }
   void TearDown() override {

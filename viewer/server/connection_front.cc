@@ -187,6 +187,7 @@ void ConnectionFront::readInput(Connection& c) {
 }
 
 void ConnectionFront::advance(Connection& c) {
+  if (c.admitted) return awaitBody(c);
   std::optional<HeadError> error;
   const std::size_t length = c.scanner.scan(c.input, error);
   if (error) return refuse(c, *error);
@@ -195,18 +196,30 @@ void ConnectionFront::advance(Connection& c) {
   std::optional<RequestHead> head = parseHead(std::string_view(c.input).substr(0, length), why);
   if (!head) return refuse(c, why);
   if (auto refusal = admit_(*head)) return refuse(c, *refusal);
-  c.input.erase(0, length);  // what follows is the next request (pipelined): admitted requests have no body
+  c.input.erase(0, length);  // what follows is its body, then the next request (pipelined)
   c.scanner.reset();
-  dispatch(c, std::move(*head));
+  c.body_length = admittedBodyLength(*head);
+  c.admitted = std::move(head);
+  awaitBody(c);
 }
 
-void ConnectionFront::dispatch(Connection& c, RequestHead head) {
+// The admitted head's body, once all of it has arrived (within the request's deadline).
+void ConnectionFront::awaitBody(Connection& c) {
+  if (c.input.size() < c.body_length) return;
+  std::string body = c.input.substr(0, c.body_length);
+  c.input.erase(0, c.body_length);
+  RequestHead head = std::move(*c.admitted);
+  c.admitted.reset();
+  dispatch(c, std::move(head), std::move(body));
+}
+
+void ConnectionFront::dispatch(Connection& c, RequestHead head, std::string body) {
   const bool last = c.served + 1 >= limits_.max_requests_per_connection;
   const int fd = c.fd;
-  auto task = [this, fd, last, head = std::move(head)] {
+  auto task = [this, fd, last, head = std::move(head), body = std::move(body)] {
     bool keep = false;
     try {
-      keep = serve_(fd, head, last) && !last;
+      keep = serve_(fd, head, body, last) && !last;
     } catch (...) {  // out of memory, say: this connection ends, the server goes on
     }
     {
@@ -232,6 +245,7 @@ void ConnectionFront::closeGracefully(Connection& c) {
   ::shutdown(c.fd, SHUT_WR);
   c.state = State::Draining;
   c.input = std::string();
+  c.admitted.reset();
   c.deadline = Clock::now() + toDuration(limits_.linger_s);
 }
 
@@ -272,8 +286,8 @@ void ConnectionFront::expire() {
     if (c.state != State::Busy && c.deadline <= now) due.push_back(fd);
   for (const int fd : due) {
     Connection& c = connections_.at(fd);
-    if (c.state == State::Reading && !c.input.empty())
-      refuse(c, {408, "the request head did not arrive within " + secondsText(limits_.head_timeout_s)});
+    if (c.state == State::Reading && (!c.input.empty() || c.admitted))
+      refuse(c, {408, "the request did not arrive whole within " + secondsText(limits_.head_timeout_s)});
     else
       drop(fd);  // idle, or done draining
   }

@@ -6,8 +6,9 @@
 //
 // Bounds: connections in all and per client address (the oldest one still waiting for its head
 // makes room; when none is waiting, the new connection gets 503 and is closed), a queue of
-// admitted requests (503 beyond), one deadline per request head (408, or a quiet close when
-// nothing was sent), requests per connection. A refused request's connection is closed after its
+// admitted requests (503 beyond), one deadline per request head and its body (408, or a quiet close
+// when nothing was sent), requests per connection. Only an admitted head's declared body (a live
+// command's, bounded by the policy) is read, and only then. A refused request's connection is closed after its
 // answer: its unread input (a body, say) is drained for a moment and never parsed as a request.
 #pragma once
 
@@ -42,9 +43,10 @@ class ConnectionFront {
  public:
   // Decides on a parsed head, which it may rewrite; a refusal is answered and the connection closed.
   using Admit = std::function<std::optional<HeadError>(RequestHead&)>;
-  // Serves one admitted request on the socket `fd` (on a worker thread, bounding its own writes);
-  // true when the connection may carry another request. `last`: the connection closes after it.
-  using Serve = std::function<bool(int fd, const RequestHead& head, bool last)>;
+  // Serves one admitted request (its head and body) on the socket `fd` (on a worker thread,
+  // bounding its own writes); true when the connection may carry another request. `last`: the
+  // connection closes after it.
+  using Serve = std::function<bool(int fd, const RequestHead& head, const std::string& body, bool last)>;
 
   // `listen_fd`: a listening socket; the front makes it non-blocking but does not close it.
   ConnectionFront(int listen_fd, FrontLimits limits, Admit admit, Serve serve);
@@ -65,7 +67,9 @@ class ConnectionFront {
     Connection(int socket, std::string address, HeadLimits head) : fd(socket), client(std::move(address)), scanner(head) {}
     int fd;
     std::string client;  // remote address
-    std::string input;   // received and not yet served [bytes]; at most one head plus one read
+    std::string input;   // received and not yet served [bytes]; at most one head (or body) plus one read
+    std::optional<RequestHead> admitted;  // a head admitted with a body still arriving (admittedBodyLength)
+    std::size_t body_length = 0;          // [bytes] of that body
     HeadScanner scanner;
     State state = State::Reading;
     Clock::time_point waiting_since;  // for its current head: the oldest waiting one makes room
@@ -80,7 +84,8 @@ class ConnectionFront {
   int oldestWaiting(const std::string* client) const;  // a Draining one first; -1: none
   void readInput(Connection& c);
   void advance(Connection& c);
-  void dispatch(Connection& c, RequestHead head);
+  void awaitBody(Connection& c);
+  void dispatch(Connection& c, RequestHead head, std::string body);
   void refuse(Connection& c, const HeadError& why);
   void closeGracefully(Connection& c);
   void drain(Connection& c);

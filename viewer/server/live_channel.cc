@@ -44,6 +44,12 @@ void LiveChannel::trialFinished(const std::string& id, const std::string& result
   cv_.notify_all();
 }
 
+void LiveChannel::status(const std::string& status_line) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  latest_status_ = {++seq_, "status", status_line};
+  cv_.notify_all();
+}
+
 void LiveChannel::close() {
   std::lock_guard<std::mutex> lock(mutex_);
   closed_ = true;
@@ -71,7 +77,8 @@ LiveEvent LiveChannel::next(std::uint64_t after, double timeout_s) {
         first = &e;
         break;
       }
-    if (latest_frame_.seq > after && (!first || latest_frame_.seq < first->seq)) return &latest_frame_;
+    for (const LiveEvent* newest : {&latest_frame_, &latest_status_})
+      if (newest->seq > after && (!first || newest->seq < first->seq)) first = newest;
     return first;
   };
   cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return closed_ || pending() != nullptr; });

@@ -16,7 +16,7 @@ namespace graspsim::viewer {
 
 struct LiveEvent {
   std::uint64_t seq = 0;  // increasing; 0 = none
-  std::string name;       // "trial", "frame", "result"
+  std::string name;       // "trial", "frame", "result", "status"
   std::string data;       // one line of JSON
 };
 
@@ -27,6 +27,8 @@ class LiveChannel {
   void trialStarted(const std::string& id);
   void frame(const std::string& id, const RecordedFrame& frame);
   void trialFinished(const std::string& id, const std::string& result_line);
+  // A live simulation's status (one line of JSON, `graspsim live`): like frames, only the newest is kept.
+  void status(const std::string& status_line);
   void close();  // wakes every client; they end their streams
 
   // The client side: the next event after `after` (events of type trial/result are kept in order;
@@ -45,6 +47,7 @@ class LiveChannel {
   std::uint64_t seq_ = 0;
   std::deque<LiveEvent> events_;  // trial and result events, the last few
   LiveEvent latest_frame_;
+  LiveEvent latest_status_;
   std::string current_trial_;  // newest started (its frames are streamed)
   std::string running_;        // current_trial_ until it finishes
   double last_frame_time_ = -1e9;  // steady clock [s] of the last accepted frame

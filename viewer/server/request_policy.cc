@@ -45,9 +45,30 @@ std::optional<HeadError> checkHost(const RequestHead& head, bool loopback_only) 
   return std::nullopt;
 }
 
+std::string pathOf(const std::string& target) { return target.substr(0, target.find('?')); }
+
+// A command's body: exactly one Content-Length, no Transfer-Encoding, at most `max_body` bytes.
+std::optional<HeadError> checkCommandBody(const RequestHead& head, std::size_t max_body) {
+  const auto lengths = head.values("Content-Length");
+  if (!head.values("Transfer-Encoding").empty() || lengths.size() != 1 || !isDigits(lengths.front()))
+    return HeadError{411, "a live command is sent with one Content-Length (no Transfer-Encoding)"};
+  if (std::stoull(lengths.front()) > max_body)
+    return HeadError{413, "a live command is at most " + std::to_string(max_body) + " bytes"};
+  return std::nullopt;
+}
+
+std::optional<HeadError> admitCommand(RequestHead& head, bool loopback_only, CommandGate& commands) {
+  if (auto e = checkHost(head, loopback_only)) return e;
+  if (auto e = checkCommandBody(head, commands.policy().max_body)) return e;
+  if (auto e = commands.admit(head)) return e;
+  for (const char* name : {"Expect", "Range", "REMOTE_ADDR", "REMOTE_PORT", "LOCAL_ADDR", "LOCAL_PORT"}) head.remove(name);
+  return std::nullopt;
+}
+
 const char* reason(int status) {
   static const std::map<int, const char*> reasons = {
-      {400, "Bad Request"},      {403, "Forbidden"},         {405, "Method Not Allowed"},
+      {400, "Bad Request"},      {401, "Unauthorized"},      {403, "Forbidden"},  {405, "Method Not Allowed"},
+      {411, "Length Required"},  {415, "Unsupported Media Type"}, {429, "Too Many Requests"},
       {408, "Request Timeout"},  {413, "Content Too Large"}, {414, "URI Too Long"},
       {431, "Request Header Fields Too Large"}, {503, "Service Unavailable"}, {505, "HTTP Version Not Supported"}};
   const auto it = reasons.find(status);
@@ -56,14 +77,21 @@ const char* reason(int status) {
 
 }  // namespace
 
-std::optional<HeadError> admitRequest(RequestHead& head, bool loopback_only) {
-  if (head.method != "GET" && head.method != "HEAD") return HeadError{405, "only GET and HEAD are served"};
+std::optional<HeadError> admitRequest(RequestHead& head, bool loopback_only, CommandGate* commands) {
+  if (commands && head.method == "POST" && pathOf(head.target) == kCommandPath) return admitCommand(head, loopback_only, *commands);
+  if (head.method != "GET" && head.method != "HEAD")
+    return HeadError{405, commands ? "only GET and HEAD are served, and POST to " + std::string(kCommandPath) : "only GET and HEAD are served"};
   if (auto e = checkBody(head)) return e;
   if (auto e = checkHost(head, loopback_only)) return e;
   for (const char* name : {"Content-Length", "Expect", "REMOTE_ADDR", "REMOTE_PORT", "LOCAL_ADDR", "LOCAL_PORT"}) head.remove(name);
   const auto ranges = head.values("Range");
   if (ranges.size() != 1 || !isSingleByteRange(ranges.front())) head.remove("Range");
   return std::nullopt;
+}
+
+std::size_t admittedBodyLength(const RequestHead& head) {
+  const auto lengths = head.values("Content-Length");
+  return head.method == "POST" && lengths.size() == 1 && isDigits(lengths.front()) ? std::stoull(lengths.front()) : 0;
 }
 
 const std::vector<std::pair<std::string, std::string>>& securityHeaders() {
@@ -80,6 +108,7 @@ std::string refusalAnswer(const HeadError& refusal) {
   out += "Content-Type: application/json; charset=utf-8\r\nContent-Length: " + std::to_string(body.size()) + "\r\n";
   out += "Connection: close\r\n";
   if (refusal.status == 405) out += "Allow: GET, HEAD\r\n";
+  if (refusal.status == 429) out += "Retry-After: 1\r\n";
   for (const auto& [name, value] : securityHeaders()) out += name + ": " + value + "\r\n";
   return out + "\r\n" + body;
 }

@@ -51,6 +51,7 @@ struct ViewerServer::Impl {
   std::thread thread;
   std::map<std::string, std::string> static_files;  // URL path -> file, listed once at start-up
   std::atomic<int> stream_clients{0};
+  std::unique_ptr<CommandGate> gate;  // with options.control: who may send commands
   TrialCache cache{results, options.scene_dirs};  // after `options`, which it reads
 
   Impl(ResultDirectory r, ServerOptions o, LiveChannel* l)
@@ -91,6 +92,7 @@ struct ViewerServer::Impl {
     server.Get("/api/campaign", [this](const httplib::Request&, httplib::Response& res) {
       json j = results.campaign();
       j["live"] = live_source;
+      if (options.control) j["control"] = true;
       sendJson(res, j);
     });
     server.Get("/api/campaign/summary.png", [this](const httplib::Request&, httplib::Response& res) {
@@ -125,6 +127,9 @@ struct ViewerServer::Impl {
     }
     const std::string running = live->runningTrial();
     if (!running.empty() && !seen.count(running)) list.push_back(runningTrialEntry(running));
+    // A trial directory with a recording and no result (a `graspsim live` recording) is listed as recorded.
+    const std::string own = results.name();
+    if (list.empty() && !results.isCampaign() && results.trialFile(own, "recording")) list.push_back({{"id", own}, {"outcome", "recorded"}});
     sendJson(res, list);
   }
 
@@ -247,10 +252,27 @@ struct ViewerServer::Impl {
     });
   }
 
+  void addControlRoutes() {
+    if (!options.control) return;
+    const std::shared_ptr<LiveControl> control = options.control;
+    server.Post(kCommandPath, [control](const httplib::Request& req, httplib::Response& res) {
+      json command;
+      try {
+        command = json::parse(req.body);
+      } catch (const json::exception& e) {
+        return sendError(res, 400, std::string("the command is not JSON: ") + e.what());
+      }
+      const auto [status, answer] = control->execute(command);
+      sendJson(res, answer, status);
+    });
+    server.Get("/api/live/scene", [control](const httplib::Request&, httplib::Response& res) { sendJson(res, control->scene); });
+    server.Get("/api/live/status", [control](const httplib::Request&, httplib::Response& res) { sendJson(res, control->status()); });
+  }
+
   void addStaticRoute() {
     server.Get(R"(/.*)", [this](const httplib::Request& req, httplib::Response& res) {
       if (req.path.rfind("/api/", 0) == 0) return sendError(res, 404, "no such endpoint: " + req.path);
-      const std::string path = req.path == "/" ? "/index.html" : req.path;
+      const std::string path = req.path == "/" ? (options.control ? "/live.html" : "/index.html") : req.path;
       auto it = static_files.find(path);
       std::string body;
       if (it == static_files.end() || !readFile(it->second, body)) {
@@ -275,16 +297,19 @@ struct ViewerServer::Impl {
     return l;
   }
 
-  ConnectionFront::Admit admission() const {
-    return [loopback_only = isLoopbackAddress(options.host)](RequestHead& head) { return admitRequest(head, loopback_only); };
+  ConnectionFront::Admit admission() {
+    if (options.control) gate = std::make_unique<CommandGate>(options.control->policy);
+    return [loopback_only = isLoopbackAddress(options.host), gate = gate.get()](RequestHead& head) {
+      return admitRequest(head, loopback_only, gate);
+    };
   }
 
   // The live stream lasts as long as its client stays; every other answer is written within 30 s.
   ConnectionFront::Serve serving() {
-    return [this](int fd, const RequestHead& head, bool last) {
+    return [this](int fd, const RequestHead& head, const std::string& body, bool last) {
       WriteLimits limits;
       if (head.target.substr(0, head.target.find('?')) == "/api/live") limits.total_s = 0;
-      return server.serve(fd, head.serialize(), last, limits);
+      return server.serve(fd, head.serialize() + body, last, limits);
     };
   }
 
@@ -301,6 +326,7 @@ struct ViewerServer::Impl {
     addCampaignRoutes();
     addTrialRoutes();
     addLiveRoute();
+    addControlRoutes();
     addStaticRoute();  // last: it matches every path
   }
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "viewer/server/live_channel.h"
+#include "viewer/server/live_control.h"
 #include "viewer/server/result_directory.h"
 
 namespace graspsim::viewer {
@@ -28,6 +29,9 @@ struct ServerOptions {
   // Where a trial's scene.xml may include from besides the bundled assets: the asset directory
   // the trials ran with (the CLI passes its own, e.g. $GRASPSIM_ASSETS).
   std::vector<std::string> scene_dirs;
+  // A live simulation to drive (`graspsim live`): POST /api/live/command, GET /api/live/scene and
+  // /api/live/status; "/" is then the web root's live.html, the live control page.
+  std::shared_ptr<LiveControl> control;
 };
 
 class ViewerServer {

@@ -24,13 +24,17 @@ class TeleopSessionTest : public ::testing::Test {
     out_ = fs::temp_directory_path() / ("graspsim_teleop_" + std::to_string(::getpid()));
     fs::remove_all(out_);
     fs::create_directories(out_);
+    session_ = makeSession();
+  }
+  // The block in its most probable support mode, on ODE, recordings into out_.
+  std::unique_ptr<TeleopSession> makeSession() const {
     TrialConfig cfg;
     cfg.object.name = "block";
     cfg.engine = "ode";
     TeleopOptions o;
     o.physics.engine = "ode";
     o.out_dir = out_.string();
-    session_ = std::make_unique<TeleopSession>(teleopSceneForObject(cfg, GRASPSIM_ASSET_DIR, out_.string()), o);
+    return std::make_unique<TeleopSession>(teleopSceneForObject(cfg, GRASPSIM_ASSET_DIR, out_.string()), o);
   }
   void TearDown() override { fs::remove_all(out_); }
 
@@ -130,13 +134,7 @@ TEST_F(TeleopSessionTest, CloseGraspsLiftRaisesAndTheRecordingReadsBack) {
 }
 
 TEST_F(TeleopSessionTest, SameCommandsAtTheSameStepsGiveTheSameSimulation) {
-  TrialConfig cfg;
-  cfg.object.name = "block";
-  cfg.engine = "ode";
-  TeleopOptions o;
-  o.physics.engine = "ode";
-  o.out_dir = out_.string();
-  TeleopSession twin(teleopSceneForObject(cfg, GRASPSIM_ASSET_DIR, out_.string()), o);
+  const std::unique_ptr<TeleopSession> twin = makeSession();
   const auto drive = [](TeleopSession& s) {
     for (int i = 0; i < 400; ++i) {
       if (i == 50) s.apply(parseTeleopCommand(nlohmann::json{{"cmd", "move"}, {"dz", -0.03}}));
@@ -145,8 +143,8 @@ TEST_F(TeleopSessionTest, SameCommandsAtTheSameStepsGiveTheSameSimulation) {
     }
   };
   drive(*session_);
-  drive(twin);
-  EXPECT_EQ(session_->status().dump(), twin.status().dump());
+  drive(*twin);
+  EXPECT_EQ(session_->status().dump(), twin->status().dump());
 }
 
 }  // namespace
