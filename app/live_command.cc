@@ -1,6 +1,7 @@
 // graspsim live [SCENE] (--object NAME | --mesh FILE ...) [--engine E] [--out DIR] [--port P]: a live
 // simulation the browser drives (keyboard, gamepad), served on 127.0.0.1 only, its commands
 // carrying the per-run token printed in the URL (docs/http-api.md "Live control").
+#include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -64,6 +65,7 @@ json liveSceneJson(const TeleopSession& session, const std::string& engine) {
 // POST /api/live/command: the command parsed (400 when malformed), executed at the next step (422
 // with the reason when the simulation cannot), answered with the status after it.
 std::pair<int, json> executeCommand(TeleopRunner& runner, const json& body) {
+  const auto t0 = std::chrono::steady_clock::now();
   TeleopCommand command;
   try {
     command = parseTeleopCommand(body);
@@ -73,6 +75,8 @@ std::pair<int, json> executeCommand(TeleopRunner& runner, const json& body) {
   const TeleopReply reply = runner.execute(command);
   json answer{{"ok", reply.ok}, {"cmd", teleopVerbName(command.verb)}, {"detail", reply.detail}, {"status", runner.status()}};
   if (!reply.ok) answer["error"] = reply.error;
+  // [ms] from the parsed request to the answer: the wait for the next step boundary and the command itself.
+  answer["server_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return {reply.ok ? 200 : 422, answer};
 }
 

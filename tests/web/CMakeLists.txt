@@ -21,3 +21,5 @@ function(graspsim_web_test name script timeout)
 endfunction()
 graspsim_web_test(web.viewer viewer.test.mjs 300)
 graspsim_web_test(web.sidebyside side-by-side.test.mjs 300)
+# web.live: about 30-60 s alone (`graspsim live` driven from the page, its recording served).
+graspsim_web_test(web.live live.test.mjs 300)

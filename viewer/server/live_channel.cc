@@ -46,6 +46,9 @@ void LiveChannel::trialFinished(const std::string& id, const std::string& result
 
 void LiveChannel::status(const std::string& status_line) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const double t = now();
+  if (t - last_status_time_ < 1.0 / kMaxFrameRate) return;
+  last_status_time_ = t;
   latest_status_ = {++seq_, "status", status_line};
   cv_.notify_all();
 }

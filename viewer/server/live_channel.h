@@ -27,7 +27,8 @@ class LiveChannel {
   void trialStarted(const std::string& id);
   void frame(const std::string& id, const RecordedFrame& frame);
   void trialFinished(const std::string& id, const std::string& result_line);
-  // A live simulation's status (one line of JSON, `graspsim live`): like frames, only the newest is kept.
+  // A live simulation's status (one line of JSON, `graspsim live`): like frames, only the newest is
+  // kept, at most kMaxFrameRate per second.
   void status(const std::string& status_line);
   void close();  // wakes every client; they end their streams
 
@@ -51,6 +52,7 @@ class LiveChannel {
   std::string current_trial_;  // newest started (its frames are streamed)
   std::string running_;        // current_trial_ until it finishes
   double last_frame_time_ = -1e9;  // steady clock [s] of the last accepted frame
+  double last_status_time_ = -1e9;  // and status
   bool closed_ = false;
 };
 

@@ -19,6 +19,7 @@ if (!existsSync(join(three, 'build', 'three.module.js'))) {
 // Only what the app imports: three.module.js pulls in three.core.js; OrbitControls imports "three".
 const copies = [
   ['index.html', 'index.html'],
+  ['live.html', 'live.html'],
   ['style.css', 'style.css'],
   ['src', 'src'],
   ['node_modules/three/build/three.module.js', 'vendor/three.module.js'],

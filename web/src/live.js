@@ -1,10 +1,11 @@
 // The live stream of a running campaign or trial (/api/live, Server-Sent Events): `trial` {id}
 // when a trial starts, `frame` (a frame, newest wins) while it runs, `result` (its result line)
-// when it ends. EventSource reconnects by itself; the status callback tells the header.
+// when it ends; `status` (a live simulation's status, `graspsim live`) as it changes. EventSource
+// reconnects by itself; the onStatus callback tells the header how the connection is.
 import { api } from './api.js';
 
 export class LiveStream {
-  constructor({ onTrial, onFrame, onResult, onStatus }) {
+  constructor({ onTrial, onFrame, onResult, onStatus, onState = null }) {
     this.source = new EventSource(api.liveUrl);
     const parse = (handler) => (e) => {
       let data;
@@ -18,6 +19,7 @@ export class LiveStream {
     this.source.addEventListener('trial', parse(onTrial));
     this.source.addEventListener('frame', parse(onFrame));
     this.source.addEventListener('result', parse(onResult));
+    if (onState) this.source.addEventListener('status', parse(onState));
     this.source.onopen = () => onStatus('connected');
     this.source.onerror = () => onStatus(this.source.readyState === EventSource.CLOSED ? 'closed' : 'reconnecting');
   }

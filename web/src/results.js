@@ -5,7 +5,8 @@
 // renamed field is changed here once. The JSON itself is never rewritten.
 
 // Every outcome a trial can end with (grasp/trial/trial.cc finish(), grasp/campaign/campaign.cc
-// for invalid/crashed), plus the server's "running" for the trial in progress. group: the colour
+// for invalid/crashed), plus the server's "running" for the trial in progress and "recorded" for
+// a trial directory that holds only a recording (a `graspsim live` recording). group: the colour
 // class (green success, amber slipped, red failures of the grasp, grey for trials that never got
 // to grasp, blue while running); meaning: what the outcome says, for tooltips.
 export const OUTCOMES = Object.freeze({
@@ -22,6 +23,7 @@ export const OUTCOMES = Object.freeze({
   collision_initially: { group: 'none', meaning: 'the hand touches the object at the start of the approach' },
   invalid: { group: 'none', meaning: 'a bad configuration (the message is in detail)' },
   running: { group: 'running', meaning: 'the trial is running' },
+  recorded: { group: 'none', meaning: 'a recording without a trial result (graspsim live)' },
 });
 
 export const SUCCESS = 'success';

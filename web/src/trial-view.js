@@ -143,8 +143,8 @@ export class TrialView {
       return null;
     }
     if (this.token !== token) return null;
-    // A running trial has no result yet: its id starts with the object.
-    const object = this.state.result?.object ?? parseTrialId(id)?.object ?? id;
+    // A running trial has no result yet: its id starts with the object; a live recording's scene names it.
+    const object = this.state.result?.object ?? parseTrialId(id)?.object ?? scene.bodies?.[scene.object]?.name ?? id;
     let unknown;
     try {
       unknown = this.sceneView.setScene(scene, object);
