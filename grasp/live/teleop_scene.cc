@@ -37,6 +37,18 @@ void handAboveObject(const TeleopScene& s, SimState& state, double clearance) {
   if (ik.success) setDeviceDofs(m, state, s.arm, ik.q);
 }
 
+// The object of a scene file: its only free rigid body (a floating frame), -1 when there is none or several.
+int freeRigidBody(const SceneModel& m) {
+  int found = -1;
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    const Body& body = m.bodies[b];
+    if (body.kind != BodyKind::Rigid || m.frames[body.frame].motion != FrameMotion::Floating) continue;
+    if (found >= 0) return -1;
+    found = static_cast<int>(b);
+  }
+  return found;
+}
+
 }  // namespace
 
 TeleopScene teleopSceneForObject(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir,
@@ -62,7 +74,7 @@ TeleopScene teleopSceneFromFile(SceneModelPtr model, const std::string& scene_fi
   setDeviceDofs(m, start, arm, toVec(planner.arm_home));
   hand.setHandJoints(start, 0.0, std::vector<double>(hand.numFingers(), 0.0));
   forwardKinematics(m, start);
-  return {std::move(model), scene_file, -1, arm, flange, std::move(hand), std::move(start)};
+  return {std::move(model), scene_file, freeRigidBody(m), arm, flange, std::move(hand), std::move(start)};
 }
 
 }  // namespace graspsim

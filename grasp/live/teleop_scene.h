@@ -30,7 +30,8 @@ struct TeleopScene {
 TeleopScene teleopSceneForObject(const TrialConfig& cfg, const std::string& asset_dir, const std::string& out_dir,
                                  double clearance = 0.05);
 // Any scene file with the planner's arm and flange and the SDH (InputError naming what is missing);
-// the arm in the planner's home pose, every other joint and body as the scene declares.
+// the arm in the planner's home pose, every other joint and body as the scene declares; the object
+// is the scene's one free rigid body (none when it has several).
 TeleopScene teleopSceneFromFile(SceneModelPtr model, const std::string& scene_file, const PlannerConfig& planner);
 
 }  // namespace graspsim

@@ -116,11 +116,12 @@ TEST_F(TeleopSessionTest, CloseGraspsLiftRaisesAndTheRecordingReadsBack) {
   ASSERT_TRUE(command(R"({"cmd": "close"})").ok);
   for (double t = 0; t < 4 && session_->status()["controller"]["phase"] != "done"; t += 0.05) run(0.05);
   EXPECT_GE(session_->handObjectContacts(), 3) << session_->status().dump();
+  const double object_z_closed = session_->status()["object_z"];  // the squeeze may have shifted it
   const TeleopReply lift = command(R"({"cmd": "lift", "height": 0.05})");
   ASSERT_TRUE(lift.ok) << lift.error;
   runMove(5, 0.3);
   const double object_z1 = session_->status()["object_z"];
-  EXPECT_GT(object_z1 - object_z0, 0.04);
+  EXPECT_GT(object_z1 - object_z_closed, 0.04) << "the object rises with the hand";
   const TeleopReply stop = command(R"({"cmd": "record", "on": false})");
   ASSERT_TRUE(stop.ok);
   const fs::path dir = stop.detail["dir"].get<std::string>();
@@ -145,6 +146,20 @@ TEST_F(TeleopSessionTest, SameCommandsAtTheSameStepsGiveTheSameSimulation) {
   drive(*session_);
   drive(*twin);
   EXPECT_EQ(session_->status().dump(), twin->status().dump());
+}
+
+}  // namespace
+}  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+TEST(TeleopSceneFromFile, FindsTheArmTheHandAndTheOneFreeBody) {
+  const std::string file = std::string(GRASPSIM_ASSET_DIR) + "/scenes/object_block.xml";
+  const TeleopScene s = teleopSceneFromFile(loadScene(file, sceneLoadOptionsAllowing(GRASPSIM_ASSET_DIR, {})), file, PlannerConfig{});
+  ASSERT_GE(s.object, 0);
+  EXPECT_EQ(s.model->bodies[s.object].name, "block");
+  EXPECT_EQ(s.model->devices[s.arm].name, "lwa3");
 }
 
 }  // namespace
