@@ -57,7 +57,8 @@ graspsim_fuzz_target(recording LIBS graspsim_core SEEDS ${GRASPSIM_FUZZ_DIR}/see
 # does not wait for the whole grasp library.
 set(VIEWER_SERVER ${PROJECT_SOURCE_DIR}/viewer/server)
 graspsim_fuzz_target(viewer_request LIBS nlohmann_json::nlohmann_json SEEDS ${GRASPSIM_FUZZ_DIR}/seeds/viewer_request
-  SOURCES ${VIEWER_SERVER}/request_head.cc ${VIEWER_SERVER}/request_policy.cc ${VIEWER_SERVER}/loopback.cc)
+  SOURCES ${VIEWER_SERVER}/request_head.cc ${VIEWER_SERVER}/request_policy.cc ${VIEWER_SERVER}/loopback.cc
+          ${VIEWER_SERVER}/command_gate.cc)
 graspsim_fuzz_target(contacts LIBS graspsim_core CHOICES .json .yaml SEEDS ${GRASPSIM_TESTS_DIR}/grasp/quality/fixtures
   SOURCES ${PROJECT_SOURCE_DIR}/grasp/quality/contacts_file.cc)
 file(GLOB CAMPAIGN_FILES ${GRASPSIM_ASSET_DIR}/campaigns/*.yaml ${GRASPSIM_TESTS_DIR}/integration/*.yaml)
