@@ -236,7 +236,9 @@ describe('results.js reads result.json', () => {
     const sentence = doc.slice(doc.indexOf('Outcomes:')).split('\n\n')[0].replace(/\([^)]*\)/g, ''); // no asides
     const listed = [...sentence.matchAll(/`([a-z_]+)`/g)].map((m) => m[1]);
     assert.ok(listed.length >= 11, `outcomes found in the doc: ${listed}`);
-    assert.deepEqual(Object.keys(OUTCOMES).sort(), [...listed, 'running'].sort());
+    // Besides the outcomes, two states of the trial list: a trial still running, and a live session's
+    // recording (graspsim live), which has no result.
+    assert.deepEqual(Object.keys(OUTCOMES).sort(), [...listed, 'running', 'recorded'].sort());
   });
 });
 
