@@ -42,8 +42,7 @@ constexpr rlim_t kStackBytes = 8u << 20;
 // ASan and TSan reserve terabytes of address space for their shadow memory at start, so an
 // address-space limit would make every later allocation fail; in a sanitized build
 // (GRASPSIM_SANITIZE, GRASPSIM_FUZZ) the import runs without it (CPU, stack and wall-clock
-// limits still hold).
-constexpr bool kSanitized = kSanitizedBuild;
+// limits still hold): kSanitizedBuild (core/common/sanitized_build.h).
 
 struct Args {
   std::string file;
@@ -65,7 +64,7 @@ void limitThisProcess(const Args& a) {
   const rlimit cpu{static_cast<rlim_t>(a.max_cpu_seconds), static_cast<rlim_t>(a.max_cpu_seconds + 1)};
   const rlimit stack{kStackBytes, kStackBytes};
   const rlimit core{0, 0};
-  if (!kSanitized) setrlimit(RLIMIT_AS, &memory);
+  if (!kSanitizedBuild) setrlimit(RLIMIT_AS, &memory);
   setrlimit(RLIMIT_CPU, &cpu);
   setrlimit(RLIMIT_STACK, &stack);
   setrlimit(RLIMIT_CORE, &core);
