@@ -4,7 +4,9 @@
 // is on disk and plays in the normal viewer (`graspsim serve` of its directory). A pose the arm
 // cannot take is refused with its reason on the page. Pages elsewhere (another origin, even one
 // that knows the token) and requests without the token are refused, and change nothing. Run by
-// CTest (web.live) with node's test runner.
+// CTest (web.live) with node's test runner. Headless Chromium has no gamepad device, so a scripted
+// one stands in for the Gamepad API (navigator.getGamepads), which the page polls every frame as it
+// would a real pad: the sticks and buttons then go through the page's own mapping.
 import assert from 'node:assert/strict';
 import { existsSync, rmSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -33,8 +35,20 @@ before(async () => {
   ctx.base = live.url;
   browser = await launchBrowser();
   page = await browser.newPage();
+  await page.addInitScript(installScriptedGamepad);
   errors = watchErrors(page);
 });
+
+// In the page, before its scripts: a standard-mapping pad, disconnected until a test connects it
+// (window.testGamepad: set its axes and buttons' pressed).
+function installScriptedGamepad() {
+  const pad = {
+    id: 'scripted test pad (standard)', index: 0, connected: false, mapping: 'standard', timestamp: 0,
+    axes: [0, 0, 0, 0], buttons: Array.from({ length: 17 }, () => ({ pressed: false, touched: false, value: 0 })),
+  };
+  window.testGamepad = pad;
+  Object.defineProperty(navigator, 'getGamepads', { configurable: true, value: () => [pad.connected ? pad : null] });
+}
 
 after(async () => {
   await browser?.close();
@@ -117,6 +131,52 @@ describe('graspsim live in the browser', () => {
     assert.equal(reply.httpStatus, 422);
     assert.match(reply.error, /would hit 'table'|unreachable/);
     assert.match(await page.locator('#reply').textContent(), /would hit|unreachable/);
+  });
+
+  test('a gamepad drives it too: the right stick lowers the palm, A closes the hand, B opens it', async () => {
+    assert.equal((await press('Backspace')).ok, true, 'reset');
+    await stillAndSettled();
+    await page.evaluate(() => { window.testGamepad.connected = true; });
+    await page.waitForFunction(() => /gamepad: scripted test pad/.test(document.getElementById('gamepad').textContent), null, { timeout: 5000 });
+    const z0 = (await status()).palm[2];
+    const from = await replies();
+    // Right stick pulled fully down: one 1 cm move down per GAMEPAD.period while held, released
+    // from the page itself once 8 moves went out (8 cm: the open fingers around the block's middle).
+    await page.evaluate(async () => {
+      const live = window.graspsimLive.state, target = live.sent + 8;
+      window.testGamepad.axes[3] = 1;
+      await new Promise((ok) => {
+        const check = () => (live.sent >= target ? ok() : requestAnimationFrame(check));
+        requestAnimationFrame(check);
+      });
+      window.testGamepad.axes[3] = 0;
+    });
+    await page.waitForFunction(() => window.graspsimLive.state.sent === window.graspsimLive.state.replies.length, null, { timeout: 10000 });
+    const moves = (await page.evaluate((n) => window.graspsimLive.state.replies.slice(n), from)).filter((r) => r.command.cmd === 'move');
+    assert.ok(moves.length >= 8, `${moves.length} stick moves`);
+    for (const m of moves) {
+      assert.equal(m.ok, true, `stick move refused: ${m.error}`);
+      assert.ok(Math.abs(m.command.dz + KEY_STEP) < 1e-12 && m.command.dx === 0 && m.command.dy === 0, JSON.stringify(m.command));
+    }
+    await stillAndSettled();
+    await page.waitForTimeout(200);
+    const asked = moves.reduce((sum, m) => sum + m.command.dz, 0);
+    const z1 = (await status()).palm[2];
+    assert.ok(Math.abs(z1 - (z0 + asked)) < TOLERANCE, `palm from ${z0} to ${z1} m, the stick asked ${asked} m`);
+    const pressButton = async (index, cmd) => {
+      const n = await replies();
+      await page.evaluate((i) => { window.testGamepad.buttons[i].pressed = true; }, index);
+      await page.waitForFunction(({ n, cmd }) => window.graspsimLive.state.replies.slice(n).some((r) => r.command.cmd === cmd), { n, cmd }, { timeout: 10000 });
+      await page.evaluate((i) => { window.testGamepad.buttons[i].pressed = false; }, index);
+      const answered = (await page.evaluate((k) => window.graspsimLive.state.replies.slice(k), n)).filter((r) => r.command.cmd === cmd);
+      assert.equal(answered.length, 1, `one ${cmd} per press, not one per polled frame`);
+      assert.equal(answered[0].ok, true, `${cmd}: ${answered[0].error}`);
+    };
+    await pressButton(0, 'close');
+    await waitForStatus(() => window.graspsimLive.state.status.contacts >= 3, 'the fingers closed on the object (gamepad A)');
+    await pressButton(1, 'open');
+    await waitForStatus(() => window.graspsimLive.state.status.contacts === 0, 'the fingers opened (gamepad B)');
+    await page.evaluate(() => { window.testGamepad.connected = false; });
   });
 
   test('the recording plays in the normal viewer', async () => {
