@@ -93,6 +93,27 @@ void decomposeConcaveMeshes(const SceneModel& model, MjLayout& layout) {
   }
 }
 
+// A rigid body's boxes become one convex piece each, their eight corners: MuJoCo 2.2.2's analytic
+// box-box collider can report, for two boxes nearly face to face, a phantom point as deep as a
+// box is long (the lying tube: two pad boxes 1.4 mm apart "penetrating" by 47 mm, which the
+// solver would answer by throwing the fingers apart). Every pair that can touch has a rigid body,
+// so no pair is left to that collider; as hulls, boxes go through MuJoCo's general convex one.
+void boxesAsHulls(const SceneModel& model, MjLayout& layout) {
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    if (body.kind != BodyKind::Rigid) continue;
+    for (size_t k = 0; k < body.geometries.size(); ++k) {
+      const auto* box = std::get_if<BoxShape>(&body.geometries[k].shape);
+      if (!box || !box->size.allFinite() || !(box->size.minCoeff() > 0)) continue;  // the writer rejects bad sizes
+      ConvexPiece corners;
+      for (int i = 0; i < 8; ++i)
+        corners.points.push_back(0.5 * Vec3(i & 1 ? box->size.x() : -box->size.x(), i & 2 ? box->size.y() : -box->size.y(),
+                                            i & 4 ? box->size.z() : -box->size.z()));
+      layout.bodies[b].pieces[k] = {corners};
+    }
+  }
+}
+
 // The collision units of a geometry: its pieces, or -1 for the geometry itself.
 std::vector<int> unitsOf(const MjLayout& layout, int body, int geom) {
   const size_t n = layout.bodies[body].pieces[geom].size();
@@ -143,6 +164,7 @@ MjLayout planMujocoLayout(const SceneModel& model, const PhysicsConfig& config) 
     (parent < 0 ? layout.roots : layout.bodies[parent].children).push_back(static_cast<int>(b));
   }
   decomposeConcaveMeshes(model, layout);
+  boxesAsHulls(model, layout);
   addPairs(model, config, layout);
   return layout;
 }

@@ -109,6 +109,8 @@ class MjcfWriter {
     for (size_t b = 0; b < model_.bodies.size(); ++b)
       for (size_t k = 0; k < model_.bodies[b].geometries.size(); ++k) {
         const Geometry& g = model_.bodies[b].geometries[k];
+        const std::vector<ConvexPiece>& pieces = layout_.bodies[b].pieces[k];  // a concave mesh's, or a box's hull
+        for (size_t i = 0; i < pieces.size(); ++i) piece(static_cast<int>(b), static_cast<int>(k), static_cast<int>(i));
         const auto* mesh = std::get_if<MeshShape>(&g.shape);
         if (!mesh) continue;
         const Body& body = model_.bodies[b];
@@ -116,8 +118,6 @@ class MjcfWriter {
           throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": the mesh needs at least 4 triangles for the MuJoCo engine");
         const std::string defect = findMeshDefect(*mesh->mesh);
         if (!defect.empty()) throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": " + defect);
-        const std::vector<ConvexPiece>& pieces = layout_.bodies[b].pieces[k];
-        for (size_t i = 0; i < pieces.size(); ++i) piece(static_cast<int>(b), static_cast<int>(k), static_cast<int>(i));
         if (!pieces.empty()) continue;
         const std::string name = "m" + std::to_string(b) + "_" + std::to_string(k);
         out_ << "<mesh name=\"" << name << "\" file=\"" << name << ".stl\"/>\n";
