@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <thread>
@@ -206,6 +207,60 @@ TEST_F(MujocoBackend, MeshBodiesRestOnTheTableOnTheirHulls) {
     for (const Contact& c : mj.contacts()) normal += c.normal_force;
     EXPECT_NEAR(normal, mj.weight("obj"), 0.02 * mj.weight("obj"));
     EXPECT_GE(mj.contacts().size(), 3u) << "multi-point convex collision must support the hull";
+  }
+}
+
+// How far two boxes (half extents h, centres and axes in the world) overlap along their least
+// separating axis (separating-axis theorem: 15 axes); negative: the gap between them [m].
+double boxOverlap(const Vec3& h, const Pose& A, const Pose& B) {
+  std::vector<Vec3> axes;
+  for (int i = 0; i < 3; ++i) axes.push_back(A.linear().col(i)), axes.push_back(B.linear().col(i));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 n = A.linear().col(i).cross(B.linear().col(j));
+      if (n.norm() > 1e-9) axes.push_back(n.normalized());
+    }
+  double least = std::numeric_limits<double>::infinity();
+  for (const Vec3& n : axes) {
+    double reach = 0;
+    for (int k = 0; k < 3; ++k) reach += h[k] * (std::abs(A.linear().col(k).dot(n)) + std::abs(B.linear().col(k).dot(n)));
+    least = std::min(least, reach - std::abs((B.translation() - A.translation()).dot(n)));
+  }
+  return least;
+}
+
+TEST_F(MujocoBackend, BoxesNearlyFaceToFaceGetTheirTrueDepthAndNoPhantomPoint) {
+  // Two rigid pad-sized boxes at the relative pose the SDH's f1 and thumb distal pads had over the
+  // lying tube, moved `approach` closer along the line of their centres. MuJoCo 2.2.2's analytic
+  // box-box collider gave a phantom point 17.7 mm deep at 0.5 mm (the boxes 0.91 mm apart) and
+  // half the true depth at 3 mm; the engine collides a rigid body's boxes as hulls instead.
+  const Vec3 size(0.0148, 0.024, 0.0442), offset(0.009593493219743985, -0.028537165312765, 0.026816992509230905);
+  const Vec3 rpy(-1.4262903438025463, 0.7867672147898584, 1.1269064018983703);
+  for (const double approach : {0.0005, 0.003}) {
+    SCOPED_TRACE(approach);
+    const Pose A = makePose(Vec3(0, 0, 0.3), Vec3(0, 0, 0));
+    const Pose B = makePose(A.translation() + offset - approach * offset.normalized(), rpy);
+    const auto pos = [](const Pose& X) {
+      char out[200];
+      std::snprintf(out, sizeof out, "%.17g %.17g %.17g", X.translation().x(), X.translation().y(), X.translation().z());
+      return std::string(out);
+    };
+    char rpy_text[200];
+    std::snprintf(rpy_text, sizeof rpy_text, "%.17g %.17g %.17g", rpy.x(), rpy.y(), rpy.z());
+    const std::string box = R"(<geom type="box" size="0.0148 0.024 0.0442"/></body>)";
+    Mujoco mj(scene(std::string(test::kNoGravity) + R"(<body name="a" kind="rigid" material="rubber" density="1000" pos=")" +
+                    pos(A) + "\">" + box + R"(<body name="b" kind="rigid" material="rubber" density="1000" pos=")" + pos(B) +
+                    "\" rpy=\"" + rpy_text + "\">" + box));
+    mj.step(1);
+    double deepest = 0;
+    for (const Contact& c : mj.contacts()) deepest = std::max(deepest, c.depth);
+    const double overlap = boxOverlap(0.5 * size, A, B);
+    if (overlap < 0) {
+      EXPECT_EQ(deepest, 0) << "the boxes are " << -overlap << " m apart";
+    } else {
+      EXPECT_GT(deepest, 0.75 * overlap) << "exact overlap " << overlap << " m";
+      EXPECT_LT(deepest, 1.4 * overlap) << "exact overlap " << overlap << " m";  // the convex collider's depth is not the least one
+    }
   }
 }
 
