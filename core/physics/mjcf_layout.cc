@@ -93,25 +93,25 @@ void decomposeConcaveMeshes(const SceneModel& model, MjLayout& layout) {
   }
 }
 
-// A rigid body's boxes become one convex piece each, their eight corners: MuJoCo 2.2.2's analytic
-// box-box collider can report, for two boxes nearly face to face, a phantom point as deep as a
-// box is long (the lying tube: two pad boxes 1.4 mm apart "penetrating" by 47 mm, which the
-// solver would answer by throwing the fingers apart). Every pair that can touch has a rigid body,
-// so no pair is left to that collider; as hulls, boxes go through MuJoCo's general convex one.
-void boxesAsHulls(const SceneModel& model, MjLayout& layout) {
+// A rigid body's boxes get a hull twin, the hull of their eight corners, for their pairs with
+// other boxes: MuJoCo 2.2.2's analytic box-box collider can report, for two boxes nearly face to
+// face, a phantom point as deep as a box is long (the lying tube: two pad boxes 1.4 mm apart
+// "penetrating" by 47 mm, which the solver would answer by throwing the fingers apart), and half
+// the true depth otherwise. Every pair that can touch has a rigid body, so no box-box pair is left
+// to that collider; the twin goes through MuJoCo's general convex one. A box's pairs with other
+// shapes keep the box and their analytic colliders (cheaper than the convex one).
+void boxesGetHullTwins(const SceneModel& model, MjLayout& layout) {
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
+    layout.bodies[b].box_hull.assign(body.geometries.size(), 0);
     if (body.kind != BodyKind::Rigid) continue;
-    for (size_t k = 0; k < body.geometries.size(); ++k) {
-      const auto* box = std::get_if<BoxShape>(&body.geometries[k].shape);
-      if (!box || !box->size.allFinite() || !(box->size.minCoeff() > 0)) continue;  // the writer rejects bad sizes
-      ConvexPiece corners;
-      for (int i = 0; i < 8; ++i)
-        corners.points.push_back(0.5 * Vec3(i & 1 ? box->size.x() : -box->size.x(), i & 2 ? box->size.y() : -box->size.y(),
-                                            i & 4 ? box->size.z() : -box->size.z()));
-      layout.bodies[b].pieces[k] = {corners};
-    }
+    for (size_t k = 0; k < body.geometries.size(); ++k)
+      layout.bodies[b].box_hull[k] = std::holds_alternative<BoxShape>(body.geometries[k].shape);
   }
+}
+
+bool isBox(const SceneModel& model, int body, int geom) {
+  return std::holds_alternative<BoxShape>(model.bodies[body].geometries[geom].shape);
 }
 
 // The collision units of a geometry: its pieces, or -1 for the geometry itself.
@@ -136,6 +136,11 @@ void addPairs(const SceneModel& model, const PhysicsConfig& config, MjLayout& la
         for (size_t gb = 0; gb < B.geometries.size(); ++gb) {
           const double mu = model.contact(A.geometries[ga].material, B.geometries[gb].material).friction;
           const int ia = static_cast<int>(ga), ib = static_cast<int>(gb);
+          if (isBox(model, a, ia) && isBox(model, b, ib)) {  // one side as its hull twin (boxesGetHullTwins)
+            const bool twin_a = layout.bodies[a].box_hull[ia];
+            layout.pairs.push_back({a, ia, b, ib, twin_a ? kBoxHull : -1, twin_a ? -1 : kBoxHull, mu, spring});
+            continue;
+          }
           for (int pa : unitsOf(layout, a, ia))
             for (int pb : unitsOf(layout, b, ib)) layout.pairs.push_back({a, ia, b, ib, pa, pb, mu, spring});
         }
@@ -164,7 +169,7 @@ MjLayout planMujocoLayout(const SceneModel& model, const PhysicsConfig& config) 
     (parent < 0 ? layout.roots : layout.bodies[parent].children).push_back(static_cast<int>(b));
   }
   decomposeConcaveMeshes(model, layout);
-  boxesAsHulls(model, layout);
+  boxesGetHullTwins(model, layout);
   addPairs(model, config, layout);
   return layout;
 }

@@ -40,13 +40,19 @@ struct MjBodyPlan {
   // (ngeom) the convex pieces MuJoCo collides a concave mesh geometry as (convexDecomposition,
   // points in the geometry frame); empty: the geometry itself (a primitive or a convex mesh).
   std::vector<std::vector<ConvexPiece>> pieces;
+  // (ngeom) 1: a rigid body's box that also has a hull twin, the hull of its eight corners
+  // (piece kBoxHull), which its pairs with other boxes use (boxesGetHullTwins, mjcf_layout.cc).
+  std::vector<char> box_hull;
 };
+
+// MjPairPlan::piece of a box's hull twin.
+constexpr int kBoxHull = -2;
 
 // A geometry pair MuJoCo may collide: an explicit <pair>, the only way contacts arise.
 struct MjPairPlan {
   int body_a = -1, geom_a = -1;  // graspsim body index and geometry index within it
   int body_b = -1, geom_b = -1;
-  int piece_a = -1, piece_b = -1;  // index into MjBodyPlan::pieces of the geometry, -1: the whole geometry
+  int piece_a = -1, piece_b = -1;  // index into MjBodyPlan::pieces of the geometry, -1: the whole geometry, kBoxHull: its hull twin
   double friction = 0;           // model.contact(material a, material b).friction
   ContactSpring spring;          // contactSpring() of the two bodies' masses
 };

@@ -109,8 +109,7 @@ class MjcfWriter {
     for (size_t b = 0; b < model_.bodies.size(); ++b)
       for (size_t k = 0; k < model_.bodies[b].geometries.size(); ++k) {
         const Geometry& g = model_.bodies[b].geometries[k];
-        const std::vector<ConvexPiece>& pieces = layout_.bodies[b].pieces[k];  // a concave mesh's, or a box's hull
-        for (size_t i = 0; i < pieces.size(); ++i) piece(static_cast<int>(b), static_cast<int>(k), static_cast<int>(i));
+        if (layout_.bodies[b].box_hull[k]) boxHull(static_cast<int>(b), static_cast<int>(k));
         const auto* mesh = std::get_if<MeshShape>(&g.shape);
         if (!mesh) continue;
         const Body& body = model_.bodies[b];
@@ -118,6 +117,8 @@ class MjcfWriter {
           throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": the mesh needs at least 4 triangles for the MuJoCo engine");
         const std::string defect = findMeshDefect(*mesh->mesh);
         if (!defect.empty()) throw InputError(g.loc, geomLabel(body, static_cast<int>(k)) + ": " + defect);
+        const std::vector<ConvexPiece>& pieces = layout_.bodies[b].pieces[k];
+        for (size_t i = 0; i < pieces.size(); ++i) piece(static_cast<int>(b), static_cast<int>(k), static_cast<int>(i));
         if (!pieces.empty()) continue;
         const std::string name = "m" + std::to_string(b) + "_" + std::to_string(k);
         out_ << "<mesh name=\"" << name << "\" file=\"" << name << ".stl\"/>\n";
@@ -134,6 +135,17 @@ class MjcfWriter {
     out_ << "\"/>\n";
     ++result_.convex_pieces;
   }
+
+  // A box's hull twin (mjcf_layout.h, box_hull): an inline mesh of its eight corners.
+  void boxHull(int b, int k) {
+    const Body& body = model_.bodies[b];
+    primitiveSize(body, k, body.geometries[k].shape);  // checks the sizes first
+    const Vec3 h = 0.5 * std::get<BoxShape>(body.geometries[k].shape).size;
+    out_ << "<mesh name=\"" << hullMeshName(b, k) << "\" vertex=\"";
+    for (int i = 0; i < 8; ++i) out_ << (i ? " " : "") << vec(Vec3(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z()));
+    out_ << "\"/>\n";
+  }
+  static std::string hullMeshName(int b, int k) { return "m" + std::to_string(b) + "_" + std::to_string(k) + "_hull"; }
 
   void body(int b) {
     const MjBodyPlan& p = layout_.bodies[b];
@@ -207,6 +219,9 @@ class MjcfWriter {
       return;
     }
     out_ << "type=\"" << shapeName(g.shape) << "\" size=\"" << primitiveSize(body, k, g.shape) << "\"/>\n";
+    if (layout_.bodies[b].box_hull[k])
+      out_ << "<geom name=\"" << mjGeomName(b, k, kBoxHull) << "\" " << placement(X_CG)
+           << " contype=\"0\" conaffinity=\"0\" type=\"mesh\" mesh=\"" << hullMeshName(b, k) << "\"/>\n";
   }
 
   // Every pair graspsim lets collide, with its friction and the contact spring per unit effective
@@ -278,7 +293,9 @@ class MjcfWriter {
 
 std::string mjBodyName(int body) { return "b" + std::to_string(body); }
 std::string mjGeomName(int body, int geom, int piece) {
-  return "g" + std::to_string(body) + "_" + std::to_string(geom) + (piece < 0 ? "" : "_" + std::to_string(piece));
+  const std::string base = "g" + std::to_string(body) + "_" + std::to_string(geom);
+  if (piece == kBoxHull) return base + "_hull";
+  return piece < 0 ? base : base + "_" + std::to_string(piece);
 }
 std::string mjJointName(int joint) { return "j" + std::to_string(joint); }
 

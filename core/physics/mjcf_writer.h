@@ -22,7 +22,8 @@ constexpr double kKinematicInertia = 1e4;  // [kg m^2]
 // MuJoCo names of our objects: bodies "b<body>", geometries "g<body>_<geom>", their meshes
 // "m<body>_<geom>" (file "m<body>_<geom>.stl"), joints "j<joint>", free joints "f<body>". A
 // concave mesh geometry's convex pieces (mjcf_layout.h) are "g<body>_<geom>_<piece>" with the
-// inline meshes "m<body>_<geom>_<piece>" (their points; MuJoCo hulls them).
+// inline meshes "m<body>_<geom>_<piece>" (their points; MuJoCo hulls them); a rigid body's box
+// also has its hull twin "g<body>_<geom>_hull" (mesh "m<body>_<geom>_hull"; piece kBoxHull).
 std::string mjBodyName(int body);
 std::string mjGeomName(int body, int geom, int piece = -1);
 std::string mjJointName(int joint);

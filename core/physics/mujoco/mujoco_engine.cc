@@ -103,6 +103,11 @@ void MujocoEngine::findIds() {
         GRASPSIM_CHECK(g >= 0, "MuJoCo model lacks a geometry of the scene");
         geom_origin_[g] = {static_cast<int>(b), static_cast<int>(k)};
       }
+      if (layout_.bodies[b].box_hull[k]) {  // its hull twin's contacts are the box's
+        const int g = mj_name2id(m, mjOBJ_GEOM, mjGeomName(static_cast<int>(b), static_cast<int>(k), kBoxHull).c_str());
+        GRASPSIM_CHECK(g >= 0, "MuJoCo model lacks a box's hull twin");
+        geom_origin_[g] = {static_cast<int>(b), static_cast<int>(k)};
+      }
     }
   }
 }
