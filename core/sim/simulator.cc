@@ -190,6 +190,10 @@ void Simulator::checkFailure() {
 
 bool Simulator::step() {
   if (failure_) return false;
+  if (engine_behind_) {
+    engine_->setBodyStates(bodies_);
+    engine_behind_ = false;
+  }
   prepareInput();
   engine_->step(input_);
   input_.clearWrenches();
@@ -198,6 +202,30 @@ bool Simulator::step() {
   readBack();
   checkFailure();
   return !failure_;
+}
+
+bool Simulator::stepWithoutDynamics() {
+  if (failure_) return false;
+  const SceneModel& m = *model_;
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    state_.q[j] = joint_is_kinematic_[j] ? kin_q_[j] : state_.q[j];
+    state_.qd[j] = joint_is_kinematic_[j] ? kin_qd_[j] : 0.0;
+  }
+  for (const auto& f : m.frames) {
+    if (f.motion != FrameMotion::Floating) continue;
+    const bool kinematic = m.bodies[f.body].kind == BodyKind::Kinematic;
+    if (kinematic) state_.X_W_floating[f.floating] = kin_pose_[f.floating];
+    state_.V_W_floating[f.floating] = kinematic ? kin_twist_[f.floating] : Twist{};
+  }
+  applyCouplings(m, state_);
+  state_.tau = tau_cmd_;
+  forwardKinematics(m, state_);
+  bodies_ = bodyStatesFromState(m, state_);
+  contacts_.clear();
+  engine_behind_ = true;
+  state_.time += config_.dt;  // the same running sum as step(): the same time stamps
+  ++steps_;
+  return true;
 }
 
 }  // namespace graspsim

@@ -53,6 +53,13 @@ class Simulator {
   // Advances one physics step. Returns false (and sets failure()) if the simulation blew up;
   // after a failure, further steps do nothing.
   bool step();
+  // Advances one step of simulated time without the engine, for the part of a motion where
+  // nothing can touch (the caller's to know, e.g. from a distance query): kinematic joints and
+  // poses take their commands, every other joint keeps its position at zero velocity, floating
+  // rigid bodies stay where they are, at rest, and there are no contacts. The engine's bodies are
+  // moved there before the next step(). Time and step count advance as step() advances them, so
+  // what follows runs on the same clock. False (doing nothing) after a failure.
+  bool stepWithoutDynamics();
   const std::optional<SimulationFailure>& failure() const { return failure_; }
 
   const ContactList& contacts() const { return contacts_; }
@@ -85,6 +92,7 @@ class Simulator {
   ContactList contacts_;
   std::optional<SimulationFailure> failure_;
   long steps_ = 0;
+  bool engine_behind_ = false;  // stepWithoutDynamics moved bodies_ but not yet the engine's bodies
 };
 
 }  // namespace graspsim

@@ -26,7 +26,9 @@ bool SteppingLoop::stepOnce(const Control& control, double t_phase, const Check&
     sim_.jointEfforts().setZero();
     pd_.computeEfforts(sim_.state(), sim_.jointEfforts());
   }
-  const bool ok = sim_.step();
+  const bool free = free_steps_ > 0;
+  if (free) --free_steps_;
+  const bool ok = free ? sim_.stepWithoutDynamics() : sim_.step();
   if (tactile_) tactile_->update(sim_.state(), sim_.contacts(), sim_.dt());
   if (record_ && (!ok || (record_every_ > 0 && sim_.stepCount() % record_every_ == 0))) record_();
   if (!ok) {

@@ -42,6 +42,11 @@ class SteppingLoop {
   LoopEnd run(double duration, const Control& control, const Check& done = {});
   // Exactly `steps` steps, or fewer when done() is true.
   LoopEnd runSteps(long steps, const Control& control, const Check& done = {});
+  // The next `steps` steps (of whatever run comes) advance without the physics
+  // (Simulator::stepWithoutDynamics): control, PD, tactile arrays (seeing no contacts), recording
+  // and checks run at their usual steps, so only the engine's work is left out. For the part of a
+  // motion the caller knows to be free of contacts.
+  void skipDynamicsFor(long steps) { free_steps_ = steps; }
 
   long controlEvery() const { return control_every_; }
   // Whether the step just taken was recorded (by the record rate).
@@ -60,6 +65,7 @@ class SteppingLoop {
   std::function<void()> observer_;
   long control_every_ = 1;
   long record_every_ = 0;  // 0: never
+  long free_steps_ = 0;    // steps still to take without the physics (skipDynamicsFor)
 };
 
 }  // namespace graspsim

@@ -39,6 +39,9 @@ void readTrialOverrides(const json& j, TrialConfig& c, const FieldPath& where) {
                   {"control_period", &c.control_period}, {"record_rate", &c.record_rate},
                   {"wall_timeout", &c.wall_timeout}, {"dt", &c.physics.dt},
                   {"contact_stiffness", &c.physics.contact.stiffness}});
+  c.free_space_kinematic = r.boolean("free_space_kinematic", c.free_space_kinematic);
+  c.physics.contact.max_contacts_per_pair =
+      r.integer("max_contacts_per_pair", c.physics.contact.max_contacts_per_pair, IntRange{1, 64});
   r.finish();
 }
 

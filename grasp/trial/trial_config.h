@@ -34,6 +34,9 @@ struct TrialConfig {
   PhysicsConfig physics;
   double control_period = 0.001;     // [s]
   double approach_speed = 0.5;       // fraction of the arm's joint speed limits on the approach path
+  // The approach's free-space part (until the robot nears anything it could touch) moved
+  // kinematically, without stepping the physics (grasp/trial/free_space.h; docs/method.md).
+  bool free_space_kinematic = true;
   double lift_height = 0.10;         // [m]
   double lift_speed = 0.05;          // [m/s]
   double hold_time = 1.0;            // [s]

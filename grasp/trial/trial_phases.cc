@@ -15,6 +15,7 @@
 #include "grasp/quality/wrench_space.h"
 #include "grasp/support/body_points.h"
 #include "grasp/trial/database_heights.h"
+#include "grasp/trial/free_space.h"
 #include "grasp/trial/object_fit.h"
 #include "render/png_io.h"
 
@@ -249,6 +250,18 @@ bool TrialSimulation::handTouchesObject() const {
 // ---------------------------------------------------------------------------------------------
 // The dynamic phases
 
+namespace {
+
+// The free-space check at the recording's frame period, against the engine's contact distance.
+FreeSpaceOptions freeSpaceOptions(const TrialConfig& cfg) {
+  FreeSpaceOptions o;
+  if (cfg.record_rate > 0) o.check_period = 1.0 / cfg.record_rate;
+  o.contact_margin = cfg.physics.contact.margin;
+  return o;
+}
+
+}  // namespace
+
 bool approachPhase(TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg, const std::vector<VecX>& path) {
   const SceneModel& m = ts.sim().model();
   const Device& arm = m.devices[setup.arm];
@@ -258,6 +271,8 @@ bool approachPhase(TrialSimulation& ts, const TrialSetup& setup, const TrialConf
     amax[k] = m.joints[arm.dofs[k]].limits.acceleration;
   }
   const JointTrajectory approach(path, vmax, amax, cfg.approach_speed);
+  if (cfg.free_space_kinematic)
+    ts.skipDynamicsFor(freeSpaceSteps(setup, ts.sim().state(), approach, ts.sim().dt(), freeSpaceOptions(cfg)));
   VecX q, qd;
   return ts.run(approach.duration() + kApproachSettleTime, [&](double t) {
     approach.sample(t, q, qd);

@@ -86,6 +86,8 @@ class TrialSimulation {
   const ArmInterface& arm() const { return arm_; }
   const TactileInterface& tactile() const { return tactile_io_; }
   double controlPeriod() const { return loop_.controlPeriod(); }  // [s] as rounded to steps
+  // The next `steps` steps of run() move the robot without the physics (SteppingLoop::skipDynamicsFor).
+  void skipDynamicsFor(long steps) { loop_.skipDynamicsFor(steps); }
   double firstTouch() const { return first_touch_; }             // [s], -1 before any touch
   bool handTouchesObject() const;
   // The grasp controller started, or run for one control period, on the hand and pads; both go
@@ -118,7 +120,9 @@ class TrialSimulation {
   LoopEnd last_end_ = LoopEnd::Elapsed;
 };
 
-// Approach: the arm follows `path` down to grasp height; the hand holds its pre-shape.
+// Approach: the arm follows `path` down to grasp height; the hand holds its pre-shape. With
+// cfg.free_space_kinematic the part before the robot nears anything it could touch
+// (freeSpaceSteps) is moved without the physics, the object resting at its support pose.
 bool approachPhase(TrialSimulation& ts, const TrialSetup& setup, const TrialConfig& cfg, const std::vector<VecX>& path);
 
 // Close: the tactile grasp controller closes the hand until the finger joints stop (or it times

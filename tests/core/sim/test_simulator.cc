@@ -164,6 +164,53 @@ TEST_P(SimulatorOn, SameGraspRunTwiceGivesBitIdenticalRecordings) {
   fs::remove_all(dir);
 }
 
+// The SDH under a kinematic slider (its palm lowered by a prismatic joint) above a box resting on
+// the table: steps without dynamics must move what is kinematic as the real steps do, keep the
+// clock bit for bit, leave the box where it rests, and hand over a state the engine continues
+// from without a jump.
+std::string sliderHandScene() {
+  return "<graspsim>\n"
+         "<body name='table' kind='fixed' material='wood'><geom type='box' size='0.6 0.6 0.04' pos='0 0 -0.02'/></body>\n"
+         "<body name='box' kind='rigid' density='500' pos='0.25 0 0.025'><geom type='box' size='0.05 0.05 0.05'/></body>\n"
+         "<body name='slider' kind='kinematic' pos='0 0 0.40' rpy='3.14159265358979 0 0' mass='1'>"
+         "<joint name='lower' type='prismatic' axis='0 0 1' lower='-0.5' upper='0.5' velocity='1' acceleration='4' effort='100'/>"
+         "<geom type='box' size='0.02 0.02 0.02'/><frame name='mount'/></body>\n"
+         "<include file='" + testing::assetDir() + "/robots/sdh.xml' parent='mount'/>\n</graspsim>\n";
+}
+
+TEST_P(SimulatorOn, StepsWithoutDynamicsMoveTheKinematicBodiesOnTheSameClock) {
+  auto model = loadSceneString(sliderHandScene());
+  const SceneModel& m = *model;
+  const int lower = m.joint("lower"), box = m.body("box"), palm = m.body("sdh_palm");
+  ControlledRun free_run(model, GetParam()), real_run(model, GetParam());
+  const Pose box_at_rest = free_run.sim.bodyStates()[box].X_WB;
+  // The palm descends at 0.1 m/s (the slider's axis points down after the flip): 0.2 s, 400 steps.
+  auto drive = [&](ControlledRun& run) {
+    return [&run, lower] { run.sim.commandKinematicJoint(lower, 0.1 * (run.sim.time() + run.sim.dt()), 0.1); };
+  };
+  SteppingLoop free_loop(free_run.sim, free_run.pd, &free_run.tactile, LoopTiming{0.001, 0});
+  free_loop.skipDynamicsFor(400);
+  ASSERT_EQ(free_loop.runSteps(400, [&](double) { drive(free_run)(); }), LoopEnd::Elapsed);
+  ASSERT_TRUE(real_run.run(0.2, drive(real_run)));
+  EXPECT_EQ(free_run.sim.time(), real_run.sim.time());  // the same running sum, bit for bit
+  EXPECT_EQ(free_run.sim.stepCount(), 400);
+  EXPECT_TRUE(free_run.sim.contacts().empty());
+  const Pose& X_free = free_run.sim.bodyStates()[palm].X_WB;
+  EXPECT_LT((X_free.translation() - real_run.sim.bodyStates()[palm].X_WB.translation()).norm(), 1e-9);
+  EXPECT_NEAR(X_free.translation().z(), 0.40 - 0.02, 1e-4) << "the palm went down 2 cm (to the last control period)";
+  EXPECT_TRUE(free_run.sim.bodyStates()[box].X_WB.isApprox(box_at_rest, 1e-12)) << "the box stays where it rests";
+  // Finger links ride with the palm: the palm's downward speed, their joints at rest.
+  const Vec3 v_tip = free_run.sim.bodyStates()[m.body("sdh_thumb_distal")].V_WB.linear;
+  EXPECT_NEAR(v_tip.z(), -0.1, 1e-9);
+  // The engine takes over from there: the next 0.2 s of real steps run without a jump.
+  ASSERT_TRUE(free_run.run(0.2, drive(free_run)));
+  ASSERT_TRUE(real_run.run(0.2, drive(real_run)));
+  EXPECT_LT((free_run.sim.bodyStates()[box].X_WB.translation() - box_at_rest.translation()).norm(), 5e-4);
+  const int thumb = m.joint("sdh_thumb_proximal_joint");
+  EXPECT_NEAR(free_run.sim.state().q[thumb], real_run.sim.state().q[thumb], 2e-3);
+  EXPECT_LT((free_run.sim.bodyStates()[palm].X_WB.translation() - real_run.sim.bodyStates()[palm].X_WB.translation()).norm(), 1e-9);
+}
+
 TEST_P(SimulatorOn, NanVelocityIsReportedAsSimulationFailure) {
   auto model = loadSceneString(handScene(
       "<body name='box' kind='rigid' density='500' pos='0.2 0.2 0.05'><geom type='box' size='0.1 0.1 0.1'/></body>"));
