@@ -18,6 +18,7 @@ struct TrialOptions {
   std::string out;
   std::optional<double> b1, b2, b3;
   bool no_report = false;
+  bool full_dynamics = false;  // --full-dynamics: no kinematic free-space approach
   ServeFlags serve;
   std::string height_source;  // "", "blind" or "depth"
   std::string planner_config;  // a planner-parameters JSON file, or ""
@@ -57,6 +58,8 @@ Runner addTrialCommand(CLI::App& app) {
       ->check(CLI::IsMember({"blind", "depth"}));
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
   cmd->add_flag("--no-report", o->no_report, "Skip the report PNG");
+  cmd->add_flag("--full-dynamics", o->full_dynamics,
+                "Step the physics for the whole approach (default: its free-space part is moved kinematically; docs/method.md)");
   addServeOptions(cmd, o->serve, true);
   return [o]() {
     TrialConfig c = o->config;
@@ -73,6 +76,7 @@ Runner addTrialCommand(CLI::App& app) {
     if (!o->height_source.empty())
       c.planner.height_source = o->height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
     c.write_report = !o->no_report;
+    c.free_space_kinematic = !o->full_dynamics;
     const std::string id = c.id.empty() ? c.defaultId() : c.id;
     auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Trial, id);
     if (session) {

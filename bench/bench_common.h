@@ -83,6 +83,7 @@ void runHandRows(const Options& o, std::vector<Row>& rows);  // engine rows of t
 void runCollisionGroup(const Options& o, std::vector<Row>& rows);
 void runTactileGroup(const Options& o, std::vector<Row>& rows);
 void runTrialGroup(const Options& o, std::vector<Row>& rows);
+void runContactGroup(const Options& o, std::vector<Row>& rows);  // contact points per pair against tactile fidelity
 void runViewerGroup(const Options& o, std::vector<Row>& rows);  // HTTP server: REST, SSE latency, step rate with clients
 
 }  // namespace graspsim::bench

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
     else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
     else if (a == "--only" && i + 1 < argc) o.only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|hand|collision|tactile|trial|viewer]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|hand|collision|tactile|trial|contacts|viewer]\n", argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
                 {"collision", runCollisionGroup},
                 {"tactile", runTactileGroup},
                 {"trial", runTrialGroup},
+                {"contacts", runContactGroup},
                 {"viewer", runViewerGroup}};
   const auto t0 = Clock::now();
   for (const Group& g : groups) {
