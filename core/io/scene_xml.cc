@@ -511,24 +511,38 @@ class SceneXmlReader {
       s.params = p;
     } else if (kind == std::string("tactile")) {
       s.kind = SensorKind::Tactile;
-      TactileParams p;
-      p.rows = el.integer("rows", p.rows);
-      p.cols = el.integer("cols", p.cols);
-      if (auto pitch = el.numbers("pitch", -1)) {
-        if (pitch->size() == 1) p.pitch_x = p.pitch_y = (*pitch)[0];
-        else if (pitch->size() == 2) p.pitch_x = (*pitch)[0], p.pitch_y = (*pitch)[1];
-        else el.attrError("pitch", "expected 1 or 2 numbers");
-      }
-      p.max_pressure = el.number("max_pressure", p.max_pressure);
-      p.tau = el.number("tau", p.tau);
-      p.frame_rate = el.number("frame_rate", p.frame_rate);
-      p.spread = el.number("spread", p.spread);
-      p.depth = el.number("depth", p.depth);
-      s.params = p;
+      s.params = readTactile(el);
     }
     el.finish();
     noChildren(f, n);
     if (kind) spec_.sensors.push_back(s);
+  }
+
+  // The tactile pad's attributes (docs/scene-format.md, the tactile row); ranges are checked when
+  // the scene compiles.
+  TactileParams readTactile(XmlElement& el) {
+    TactileParams p;
+    p.rows = el.integer("rows", p.rows);
+    p.cols = el.integer("cols", p.cols);
+    if (auto pitch = el.numbers("pitch", -1)) {
+      if (pitch->size() == 1) p.pitch_x = p.pitch_y = (*pitch)[0];
+      else if (pitch->size() == 2) p.pitch_x = (*pitch)[0], p.pitch_y = (*pitch)[1];
+      else el.attrError("pitch", "expected 1 or 2 numbers");
+    }
+    p.max_pressure = el.number("max_pressure", p.max_pressure);
+    p.tau = el.number("tau", p.tau);
+    p.frame_rate = el.number("frame_rate", p.frame_rate);
+    p.spread = el.number("spread", p.spread);
+    p.depth = el.number("depth", p.depth);
+    p.noise = el.number("noise", p.noise);
+    p.offset = el.number("offset", p.offset);
+    p.dead_fraction = el.number("dead_fraction", p.dead_fraction);
+    p.bits = el.integer("bits", p.bits);
+    p.threshold = el.number("threshold", p.threshold);
+    p.curvature_radius = el.number("curvature_radius", p.curvature_radius);
+    if (auto axis = el.choice("curvature_axis", {"x", "y"}))
+      p.curvature_axis = *axis == "x" ? TactileParams::Axis::X : TactileParams::Axis::Y;
+    return p;
   }
 
   CameraParams readCamera(XmlElement& el) {

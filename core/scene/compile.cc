@@ -506,7 +506,24 @@ class SceneCompiler {
       if (!std::isfinite(p->frame_rate) || p->frame_rate < 0) bad("frame_rate must be >= 0");
       if (!std::isfinite(p->spread) || p->spread < 0) bad("spread must be >= 0");
       if (!positiveFinite(p->depth)) bad("depth must be > 0");
+      checkTactileVariant(*p, bad);
     }
+  }
+
+  // The readings' imperfections and the curved pad (docs/scene-format.md, the tactile row).
+  template <class Bad>
+  static void checkTactileVariant(const TactileParams& p, const Bad& bad) {
+    if (!std::isfinite(p.noise) || p.noise < 0) bad("noise must be >= 0 Pa");
+    if (!std::isfinite(p.offset) || p.offset < 0) bad("offset must be >= 0 Pa");
+    if (!(p.dead_fraction >= 0 && p.dead_fraction <= 1)) bad("dead_fraction must be in [0, 1]");
+    if (p.bits < 0 || p.bits > 24) bad("bits must be in 0..24 (0: not quantised)");
+    if (!std::isfinite(p.threshold) || p.threshold < 0 || p.threshold >= p.max_pressure)
+      bad("threshold must be in [0, max_pressure)");
+    if (!std::isfinite(p.curvature_radius) || p.curvature_radius < 0) bad("curvature_radius must be >= 0 m (0: flat)");
+    // The cells must stay on the near half of the cylinder: the arc spans at most half a turn.
+    const double arc = p.curvature_axis == TactileParams::Axis::Y ? p.rows * p.pitch_x : p.cols * p.pitch_y;
+    if (p.curvature_radius > 0 && arc > kPi * p.curvature_radius)
+      bad("curvature_radius too small: the pad's arc (" + std::to_string(arc) + " m) exceeds half the cylinder's circumference");
   }
 
   const SceneSpec& spec_;

@@ -43,15 +43,30 @@ struct SwitchParams {
 
 // A Weiss-type tactile pad. Pad frame: origin at the pad centre on its sensing surface, z the
 // outward normal (towards what it touches), x along the rows' direction (the finger), y across.
-// Cell (i, j) centre: x = (i - (rows-1)/2) * pitch_x, y = (j - (cols-1)/2) * pitch_y.
+// Flat pad: cell (i, j) centre at x = (i - (rows-1)/2) * pitch_x, y = (j - (cols-1)/2) * pitch_y.
+// Curved pad (curvature_radius > 0): those are arc lengths on a cylinder touching the pad frame's
+// x-y plane at the origin (docs/scene-format.md gives the cell centres).
+// The defaults are an ideal Weiss DSA 9205 as on the SDH: 14 x 6 cells, flat, no noise, every step.
 struct TactileParams {
   int rows = 14, cols = 6;             // cells along x and along y
   double pitch_x = 0.0034, pitch_y = 0.0034;  // [m]
   double max_pressure = 250e3;         // [Pa] a cell saturates here
   double tau = 0.1;                    // [s] first-order low-pass time constant (0: none)
-  double frame_rate = 0;               // [Hz] output rate (0: every step)
+  double frame_rate = 0;               // [Hz] output rate (0: every step; the real DSA: <= 30)
   double spread = 0.0034;              // [m] std-dev of the elastic layer's point spread
   double depth = 0.008;                // [m] how far below the surface contacts still count
+  // The readings' imperfections (all 0: an ideal sensor). Random parts come from the pad's own
+  // stream (the run's seed with the sensor index), so a run is reproducible bit for bit.
+  double noise = 0;                    // [Pa] std-dev of each cell's additive Gaussian noise, per frame
+  double offset = 0;                   // [Pa] std-dev of each cell's fixed offset (drawn once per run)
+  double dead_fraction = 0;            // fraction of cells that always read 0 (drawn once per run)
+  int bits = 0;                        // readings in 2^bits - 1 steps up to max_pressure (0: continuous)
+  double threshold = 0;                // [Pa] readings below this read 0 (the driver's noise floor)
+  // Curved fingertip: the sensing surface is a cylinder of this radius (0: flat) whose axis runs
+  // along the pad's y (it bends along x, the rows: a fingertip) or along its x.
+  double curvature_radius = 0;         // [m]
+  enum class Axis { X, Y };
+  Axis curvature_axis = Axis::Y;
 };
 
 }  // namespace graspsim

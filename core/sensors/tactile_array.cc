@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <algorithm>
 #include <map>
 
 namespace graspsim {
@@ -16,12 +15,14 @@ double gaussianMass(double lo, double hi, double c, double sigma) {
 }
 }  // namespace
 
-TactileArray::TactileArray(const SceneModel& model, int sensor)
+TactileArray::TactileArray(const SceneModel& model, int sensor, uint64_t seed)
     : model_(model), sensor_(sensor), body_(model.sensors[sensor].body),
-      params_(std::get<TactileParams>(model.sensors[sensor].params)) {
+      params_(std::get<TactileParams>(model.sensors[sensor].params)), surface_(params_),
+      noise_(params_, seed, sensor) {
   const size_t n = static_cast<size_t>(params_.rows) * params_.cols;
   raw_force_.assign(n, 0.0);
   filtered_.assign(n, 0.0);
+  reading_.assign(n, 0.0);
   output_.rows = params_.rows;
   output_.cols = params_.cols;
   output_.pressure.assign(n, 0.0f);
@@ -30,6 +31,8 @@ TactileArray::TactileArray(const SceneModel& model, int sensor)
 void TactileArray::reset() {
   std::fill(raw_force_.begin(), raw_force_.end(), 0.0);
   std::fill(filtered_.begin(), filtered_.end(), 0.0);
+  std::fill(reading_.begin(), reading_.end(), 0.0);
+  noise_.reset();
   std::fill(output_.pressure.begin(), output_.pressure.end(), 0.0f);
   output_.total_force = 0;
   output_.active_cells = 0;
@@ -98,26 +101,26 @@ bool TactileArray::spreadPatch(const std::vector<std::pair<Eigen::Vector2d, doub
   return true;
 }
 
-void TactileArray::update(const SimState& state, const ContactList& contacts, double dt) {
-  const Sensor& s = model_.sensors[sensor_];
-  const Pose X_WP = state.X_WF[s.frame] * s.X_FS;
+void TactileArray::gatherLoads(const Pose& X_WP, const ContactList& contacts) {
   const Pose X_PW = X_WP.inverse();
   const Vec3 normal_W = X_WP.linear().col(2);
   std::fill(raw_force_.begin(), raw_force_.end(), 0.0);
   // Group the pad's pressing contacts by what they touch: a group of three or more points is the
   // engine's sampling of one contact patch, whose load we spread uniformly over the patch (the
   // points' convex hull); fewer points are point or line contacts, blurred by the elastic layer.
+  // On a curved pad both happen on the unrolled surface, each point pressing along its own normal.
   std::map<std::pair<int, int>, std::vector<std::pair<Eigen::Vector2d, double>>> groups;
   for (const Contact& c : contacts) {
     if (c.body_a != body_ && c.body_b != body_) continue;
     if (c.body_a == c.body_b) continue;
+    const SurfacePoint at = surface_.locate(X_PW * c.p_W);
+    const Vec3 n_W = surface_.curved() ? Vec3(X_WP.linear() * at.normal_P) : normal_W;
     const Vec3 F_pad = c.body_b == body_ ? c.force_on_b() : Vec3(-c.force_on_b());
-    const double pressing = -F_pad.dot(normal_W);  // a load pushes against the outward normal
+    const double pressing = -F_pad.dot(n_W);  // a load pushes against the outward normal
     if (!(pressing > 0)) continue;
-    const Vec3 p_P = X_PW * c.p_W;
-    if (std::abs(p_P.z()) > params_.depth) continue;  // on another face of the link
+    if (std::abs(at.height) > params_.depth) continue;  // on another face of the link
     const bool pad_is_b = c.body_b == body_;
-    groups[{pad_is_b ? c.body_a : c.body_b, pad_is_b ? c.geom_a : c.geom_b}].push_back({p_P.head<2>(), pressing});
+    groups[{pad_is_b ? c.body_a : c.body_b, pad_is_b ? c.geom_a : c.geom_b}].push_back({at.uv, pressing});
   }
   for (const auto& [key, points] : groups) {
     double total = 0;
@@ -125,6 +128,12 @@ void TactileArray::update(const SimState& state, const ContactList& contacts, do
     if (points.size() >= 3 && spreadPatch(points, total)) continue;
     for (const auto& pt : points) spread(Vec3(pt.first.x(), pt.first.y(), 0), pt.second);
   }
+}
+
+void TactileArray::update(const SimState& state, const ContactList& contacts, double dt) {
+  const Sensor& s = model_.sensors[sensor_];
+  const Pose X_WP = state.X_WF[s.frame] * s.X_FS;
+  gatherLoads(X_WP, contacts);
   // Pressure, clamped per cell, then the first-order low-pass y += a (x - y), a = dt / (tau + dt).
   const double area = cellArea();
   const double alpha = (params_.tau > 0 && !first_) ? dt / (params_.tau + dt) : 1.0;
@@ -144,12 +153,13 @@ void TactileArray::update(const SimState& state, const ContactList& contacts, do
 void TactileArray::finishFrame(const Pose& X_WP, double time) {
   const int R = params_.rows, C = params_.cols;
   const double area = cellArea();
+  noise_.read(filtered_, reading_);
   double total = 0;
   Vec3 weighted = Vec3::Zero();
   int active = 0;
   for (int i = 0; i < R; ++i) {
     for (int j = 0; j < C; ++j) {
-      const double p = filtered_[i * C + j];
+      const double p = reading_[i * C + j];
       output_.pressure[i * C + j] = static_cast<float>(p);
       total += p * area;
       weighted += p * Vec3((i - (R - 1) / 2.0) * params_.pitch_x, (j - (C - 1) / 2.0) * params_.pitch_y, 0);
@@ -158,15 +168,17 @@ void TactileArray::finishFrame(const Pose& X_WP, double time) {
   }
   output_.total_force = total;
   output_.active_cells = active;
-  output_.centroid_P = total > 0 ? Vec3(weighted * area / total) : Vec3::Zero();
+  const Vec3 centroid_uv = total > 0 ? Vec3(weighted * area / total) : Vec3::Zero();
+  output_.centroid_P = surface_.curved() ? surface_.point(centroid_uv.head<2>()) : centroid_uv;
   output_.centroid_W = X_WP * output_.centroid_P;
-  output_.normal_W = X_WP.linear().col(2);
+  output_.normal_W = surface_.curved() ? Vec3(X_WP.linear() * surface_.normal(centroid_uv.head<2>()))
+                                       : Vec3(X_WP.linear().col(2));
   output_.time = time;
 }
 
-TactileSystem::TactileSystem(const SceneModel& model) : model_(model) {
+TactileSystem::TactileSystem(const SceneModel& model, uint64_t seed) : model_(model) {
   for (size_t s = 0; s < model.sensors.size(); ++s)
-    if (model.sensors[s].kind == SensorKind::Tactile) arrays_.emplace_back(model, static_cast<int>(s));
+    if (model.sensors[s].kind == SensorKind::Tactile) arrays_.emplace_back(model, static_cast<int>(s), seed);
 }
 
 void TactileSystem::update(const SimState& state, const ContactList& contacts, double dt) {

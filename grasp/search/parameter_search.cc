@@ -14,6 +14,7 @@
 
 #include "core/common/error.h"
 #include "core/common/math.h"
+#include "core/common/portable_random.h"
 #include "core/io/config_file.h"
 #include "core/io/durable_files.h"
 #include "core/io/strict_json.h"
@@ -43,18 +44,6 @@ double toUnit(const SearchParameter& p, double v) {
   const double s = (v - p.lo) / (p.hi - p.lo);
   return p.log ? std::log1p(s * (kLogSpan - 1)) / std::log(kLogSpan) : s;
 }
-
-// Uniform and normal draws from mt19937_64's raw output with our own transforms, so a search seed
-// gives the same sets with any standard library.
-struct Rng {
-  std::mt19937_64 gen;
-  explicit Rng(uint64_t seed) : gen(seed) {}
-  double uniform() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
-  double normal() {  // Box-Muller
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
-  }
-};
 
 // Keeps u in [0, 1] by reflection at the bounds (a perturbation never sticks to a bound).
 double reflect(double u) {
@@ -385,7 +374,7 @@ class SearchRun {
   const SearchConfig& c_;
   std::string asset_dir_, dir_;
   SearchOptions o_;
-  Rng rng_;
+  PortableRng rng_;
   SearchOutcome out_;
   std::map<int, json> logged_;
   int total_ = 0;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/portable_random.h"
 #include "core/kinematics/forward.h"
 #include "grasp/support/body_points.h"
 #include "render/camera.h"
@@ -34,16 +35,10 @@ Eigen::AlignedBox3d worldBounds(const Geometry& g, const Pose& X_WB) {
 
 // 64-bit FNV-1a of the object's name, then splitmix64 over it with the seed and the index: a
 // stream seed that depends on nothing else.
-uint64_t splitmix(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 uint64_t placementStreamSeed(uint64_t seed, const std::string& object, int index) {
   uint64_t h = 0xCBF29CE484222325ull;
   for (unsigned char c : object) h = (h ^ c) * 0x100000001B3ull;
-  return splitmix(splitmix(h ^ splitmix(seed)) ^ static_cast<uint64_t>(index));
+  return splitmix64(splitmix64(h ^ splitmix64(seed)) ^ static_cast<uint64_t>(index));
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
       cfg_(cfg),
       trial_id_(trial_id),
       sim_(setup.scene.model, cfg.physics, start),
-      tactile_(*setup.scene.model),
+      tactile_(*setup.scene.model, cfg.seed),  // the pads' noise stream (ideal pads draw none)
       pd_(PdController::forDevice(*setup.scene.model, setup.hand.device(), PdGains{}, cfg.control_period)),
       loop_(sim_, pd_, &tactile_, LoopTiming{cfg.control_period, cfg.record_rate}, [this] { record(); }),
       hand_(sim_, pd_),

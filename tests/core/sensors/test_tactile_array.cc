@@ -2,32 +2,11 @@
 // saturation, low-pass and frame rate.
 #include <gtest/gtest.h>
 
-#include "core/io/scene_xml.h"
 #include "core/sensors/tactile_array.h"
+#include "tests/core/sensors/tactile_test_scene.h"
 
 namespace graspsim {
 namespace {
-
-// A pad on the top face of a fixed slab at z = 0 looking up (pad z = world z).
-SceneModelPtr padScene(const std::string& extra = "") {
-  return loadSceneString(R"(<graspsim>
-    <body name="slab" kind="kinematic">
-      <geom type="box" size="0.1 0.1 0.01" pos="0 0 -0.005"/>
-      <sensor name="pad" kind="tactile" rows="14" cols="6" pitch="0.0034" )" + extra + R"(/>
-    </body>
-    <body name="object" kind="rigid" density="1000" pos="0 0 0.02"><geom type="sphere" radius="0.02"/></body>
-  </graspsim>)");
-}
-
-Contact pressOnPad(const SceneModel& m, const Vec3& p_W, double force) {
-  Contact c;
-  c.body_a = m.body("slab");
-  c.body_b = m.body("object");
-  c.p_W = p_W;
-  c.n_W = Vec3::UnitZ();  // from the pad (a) towards the object (b)
-  c.normal_force = force;  // the pad pushes the object up, so the object presses the pad down
-  return c;
-}
 
 TEST(TactileArray, PointLoadIsConservedAndBlurred) {
   auto m = padScene("tau='0'");
