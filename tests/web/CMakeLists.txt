@@ -23,3 +23,5 @@ graspsim_web_test(web.viewer viewer.test.mjs 420)
 graspsim_web_test(web.sidebyside side-by-side.test.mjs 300)
 # web.live: about 30-60 s alone (`graspsim live` driven from the page, its recording served).
 graspsim_web_test(web.live live.test.mjs 300)
+# web.padgeometry: under a second (the 3D viewer's tactile cell layout, plain node, no browser).
+graspsim_web_test(web.padgeometry pad-geometry.test.mjs 60)

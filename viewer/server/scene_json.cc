@@ -44,6 +44,12 @@ json geometryJson(const Geometry& g) {
 
 std::vector<double> flat(const VecX& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
+// The pad's sensing surface, from the scene (the recording's header says only rows, cols, pitch).
+void addPadSurface(const TactileParams& p, json& pad) {
+  pad["curvature_radius"] = p.curvature_radius;
+  pad["curvature_axis"] = p.curvature_axis == TactileParams::Axis::X ? "x" : "y";
+}
+
 }  // namespace
 
 json sceneToJson(const SceneModel& m, const Recording& rec) {
@@ -87,6 +93,7 @@ json sceneToJson(const SceneModel& m, const Recording& rec) {
       const auto it = std::find(order.begin(), order.end(), sensor.body);
       pj["body"] = it == order.end() ? -1 : static_cast<int>(it - order.begin());
       pj["pose"] = poseJson(X_BS);
+      addPadSurface(std::get<TactileParams>(sensor.params), pj);
     }
     pads.push_back(std::move(pj));
   }

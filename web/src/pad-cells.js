@@ -1,9 +1,10 @@
 // The tactile pads as coloured cells on the hand in 3D: one instanced flat box per cell, in the
-// pad frame (docs/http-api.md: cell (i, j) centre at ((i − (rows−1)/2)·px, (j − (cols−1)/2)·py, 0),
-// outward normal +z), lifted 0.4 mm off the pad so it does not flicker against the finger.
+// pad frame, on the pad's flat or curved surface and turned to its normal there (pad-geometry.js,
+// docs/http-api.md), lifted 0.4 mm off the pad so it does not flicker against the finger.
 import * as THREE from 'three';
 import { applyPose } from './geometry.js';
 import { magnitudeColour, PRESSURE_MAX_PA, samePressures } from './colormap.js';
+import { cellPlacements } from './pad-geometry.js';
 
 const LIFT = 0.0004;
 const CELL_COLOUR = new THREE.Color(); // scratch: show() runs every frame and keeps no colour
@@ -24,13 +25,17 @@ export class PadCells {
       const cell = new THREE.BoxGeometry(px * 0.88, py * 0.88, 0.0003);
       const mesh = new THREE.InstancedMesh(cell, new THREE.MeshBasicMaterial(), rows * cols);
       const m = new THREE.Matrix4();
-      for (let i = 0; i < rows; ++i) {
-        for (let j = 0; j < cols; ++j) {
-          m.makeTranslation((i - (rows - 1) / 2) * px, (j - (cols - 1) / 2) * py, LIFT);
-          mesh.setMatrixAt(i * cols + j, m);
-          mesh.setColorAt(i * cols + j, colour.setRGB(0.27, 0.0, 0.33, THREE.SRGBColorSpace));
-        }
-      }
+      const q = new THREE.Quaternion();
+      const up = new THREE.Vector3(0, 0, 1);
+      const n = new THREE.Vector3();
+      const at = new THREE.Vector3();
+      const one = new THREE.Vector3(1, 1, 1);
+      cellPlacements(pad).forEach((cell, k) => {
+        n.fromArray(cell.n);
+        at.fromArray(cell.p).addScaledVector(n, LIFT);
+        mesh.setMatrixAt(k, m.compose(at, q.setFromUnitVectors(up, n), one));
+        mesh.setColorAt(k, colour.setRGB(0.27, 0.0, 0.33, THREE.SRGBColorSpace));
+      });
       const frame = new THREE.Group();
       frame.name = `${pad.name}_cells`;
       applyPose(frame, pad.pose);
