@@ -140,6 +140,8 @@ TEST_F(ViewerServerTest, SceneFollowsTheRecordingsBodyOrderAndPlacesThePads) {
   for (const json& p : s["pads"]) {
     ASSERT_GE(p["body"].get<int>(), 0) << p.dump();
     EXPECT_EQ(p["rows"].get<int>() * p["cols"].get<int>() > 0, true);
+    EXPECT_EQ(p.value("curvature_radius", -1.0), 0.0) << p.dump();  // the SDH's pads are flat
+    EXPECT_EQ(p.value("curvature_axis", ""), "y") << p.dump();
     EXPECT_NEAR(std::hypot(p["pose"]["q"][0].get<double>(), p["pose"]["q"][1].get<double>(), p["pose"]["q"][2].get<double>()) +
                     0 * p["pose"]["q"][3].get<double>(),
                 std::hypot(p["pose"]["q"][0].get<double>(), p["pose"]["q"][1].get<double>(), p["pose"]["q"][2].get<double>()), 1e-12);
