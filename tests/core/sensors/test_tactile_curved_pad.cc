@@ -58,10 +58,10 @@ TEST(CurvedPad, ContactAtArcLengthLandsInItsCell) {
 TEST(CurvedPad, BendingAlongYMapsColumnsByArcLength) {
   auto m = curvedPad("spread='0'", "x", "rows='6' cols='14' pitch='0.0034'");
   TactileSystem tactile(*m);
-  const double s = (11 - 6.5) * kPitch + 0.1 * kPitch;  // column 11 of 14
+  const double s = (12 - 6.5) * kPitch + 0.3 * kPitch;  // column 12 of 14 (its chord would say 11)
   const TactileFrame& f = pressOnce(tactile, *m, pressOnPad(*m, onArc(s, 0.004, 1), 1.0, normalAt(s, 1)));
   const int hit = int(std::max_element(f.pressure.begin(), f.pressure.end()) - f.pressure.begin());
-  EXPECT_EQ(hit, 4 * 14 + 11);  // x = 0.004 is in row 4 of 6 (centres at (i - 2.5) * pitch)
+  EXPECT_EQ(hit, 4 * 14 + 12);  // x = 0.004 is in row 4 of 6 (centres at (i - 2.5) * pitch)
 }
 
 TEST(CurvedPad, DepthIsMeasuredAlongTheLocalNormal) {
