@@ -74,6 +74,16 @@ JointRamp rampFor(const SceneModel& m, const SimState& initial, const std::map<i
   return r;
 }
 
+// DIR/scene.xml: the simulated scene by its absolute path, so `graspsim serve DIR` can draw the
+// recording (its include must lie where serve allows scene files: docs/http-api.md). Not written
+// for a path or name that would need XML escaping (rare; the recording is complete without it).
+void writeSceneReference(const std::string& scene, const std::string& name, const std::filesystem::path& to) {
+  const std::string file = std::filesystem::absolute(scene).lexically_normal().string();
+  if ((file + name).find_first_of("<>&\"") != std::string::npos) return;
+  std::ofstream out(to.string());
+  out << "<?xml version=\"1.0\"?>\n<graspsim name=\"" << name << "\">\n  <include file=\"" << file << "\"/>\n</graspsim>\n";
+}
+
 int runSim(const SimOptions& o) {
   namespace fs = std::filesystem;
   validateSimOptions(o);
@@ -93,13 +103,23 @@ int runSim(const SimOptions& o) {
   config.dt = o.dt;
   Simulator sim(model, config, initial);
   TactileSystem tactile(m);
+  SensorSampler sensors(m);
   PdController pd = PdController::forRigidDeviceJoints(m);
   pd.holdCurrent(sim.state());
 
   fs::create_directories(o.out);
+  writeSceneReference(o.scene, m.name, fs::path(o.out) / "scene.xml");
   nlohmann::json meta{{"command", "sim"}, {"scene", o.scene}, {"dt", o.dt}, {"control_period", o.control_period}};
   RecordingWriter rec((fs::path(o.out) / "recording.gsrec").string(), m, &tactile, o.dt, o.engine, meta);
-  rec.write(sim, &tactile);
+  const std::vector<int> sampled = sampledSensors(m);
+  std::map<std::string, int> sensor_samples;  // per sampled sensor: samples recorded
+  for (int s : sampled) sensor_samples[m.sensors[s].name] = 0;
+  auto record = [&] {
+    RecordedFrame frame = captureFrame(sim, &tactile, &sensors);
+    for (const SensorSample& s : frame.sensors) ++sensor_samples[m.sensors[sampled[s.sensor]].name];
+    rec.write(frame);
+  };
+  record();
 
   // Joints that --move ramps: kinematic ones are commanded directly, the others through PD.
   auto follow_ramp = [&](double t) {
@@ -113,10 +133,11 @@ int runSim(const SimOptions& o) {
     }
   };
   const auto wall0 = std::chrono::steady_clock::now();
-  SteppingLoop loop(sim, pd, &tactile, LoopTiming{o.control_period, o.record_rate}, [&] { rec.write(sim, &tactile); });
+  SteppingLoop loop(sim, pd, &tactile, LoopTiming{o.control_period, o.record_rate}, record);
+  loop.setSensorSampler(&sensors);
   const LoopEnd end = loop.runSteps(std::lround(o.duration / o.dt), follow_ramp);
   // The last state is always in the recording, whatever the record rate.
-  if (end != LoopEnd::Failed && !loop.recordedLastStep()) rec.write(sim, &tactile);
+  if (end != LoopEnd::Failed && !loop.recordedLastStep()) record();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   nlohmann::json summary{{"scene", o.scene},
@@ -126,6 +147,7 @@ int runSim(const SimOptions& o) {
                          {"simulated_time", sim.time()},
                          {"wall_time", wall},
                          {"frames", rec.framesWritten()},
+                         {"sensor_samples", sensor_samples},
                          {"status", sim.failure() ? "simulation_failure" : "ok"}};
   if (sim.failure()) summary["failure"] = {{"kind", sim.failure()->kind}, {"body", m.bodies[sim.failure()->body].name},
                                            {"step", sim.failure()->step}, {"message", sim.failure()->message}};

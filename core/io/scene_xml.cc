@@ -488,6 +488,7 @@ class SceneXmlReader {
       p.fov_y = el.number("fov_y", p.fov_y);
       p.min_range = el.number("min_range", p.min_range);
       p.max_range = el.number("max_range", p.max_range);
+      p.rate = el.number("rate", p.rate);
       s.params = p;
     } else if (kind == std::string("line_scanner")) {
       s.kind = SensorKind::LineScanner;
@@ -496,18 +497,21 @@ class SceneXmlReader {
       p.fov = el.number("fov", p.fov);
       p.min_range = el.number("min_range", p.min_range);
       p.max_range = el.number("max_range", p.max_range);
+      p.rate = el.number("rate", p.rate);
       s.params = p;
     } else if (kind == std::string("range1d")) {
       s.kind = SensorKind::Range1D;
       Range1DParams p;
       p.min_range = el.number("min_range", p.min_range);
       p.max_range = el.number("max_range", p.max_range);
+      p.rate = el.number("rate", p.rate);
       s.params = p;
     } else if (kind == std::string("switch")) {
       s.kind = SensorKind::Switch;
       SwitchParams p;
       p.target = el.text("target").value_or("");
       p.threshold = el.number("threshold", p.threshold);
+      p.rate = el.number("rate", p.rate);
       s.params = p;
     } else if (kind == std::string("tactile")) {
       s.kind = SensorKind::Tactile;

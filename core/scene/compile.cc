@@ -478,6 +478,9 @@ class SceneCompiler {
     auto range = [&](double lo, double hi) {
       if (!std::isfinite(lo) || !std::isfinite(hi) || lo < 0 || hi <= lo) bad("need 0 <= min_range < max_range");
     };
+    auto rate = [&](double hz) {
+      if (!positiveFinite(hz)) bad("rate must be finite and > 0 [Hz]");
+    };
     if (auto* c = std::get_if<CameraParams>(&s.params)) {
       if (c->width < 1 || c->height < 1 || c->width > 16384 || c->height > 16384) bad("width and height must be in 1..16384");
       if (!positiveFinite(c->fx) || !positiveFinite(c->fy)) bad("focal lengths must be > 0");
@@ -487,16 +490,20 @@ class SceneCompiler {
       if (p->width < 1 || p->height < 1 || p->width > 4096 || p->height > 4096) bad("width and height must be in 1..4096");
       if (!positiveFinite(p->fov_x) || !positiveFinite(p->fov_y) || p->fov_x >= kPi || p->fov_y >= kPi) bad("fields of view must be in (0, pi)");
       range(p->min_range, p->max_range);
+      rate(p->rate);
     } else if (auto* p = std::get_if<LineScannerParams>(&s.params)) {
       if (p->rays < 1 || p->rays > 100000) bad("rays must be in 1..100000");
       if (!positiveFinite(p->fov) || p->fov > 2 * kPi) bad("fov must be in (0, 2 pi]");
       range(p->min_range, p->max_range);
+      rate(p->rate);
     } else if (auto* p = std::get_if<Range1DParams>(&s.params)) {
       range(p->min_range, p->max_range);
+      rate(p->rate);
     } else if (auto* p = std::get_if<SwitchParams>(&s.params)) {
       if (s.body < 0) bad("a switch must be mounted on a body");
       if (!p->target.empty() && m().findBody(p->target) < 0) bad("unknown target body '" + p->target + "'");
       if (!std::isfinite(p->threshold) || p->threshold < 0) bad("threshold must be >= 0");
+      rate(p->rate);
     } else if (auto* p = std::get_if<TactileParams>(&s.params)) {
       if (s.body < 0) bad("a tactile array must be mounted on a body");
       if (p->rows < 1 || p->cols < 1 || p->rows > 1024 || p->cols > 1024) bad("rows and cols must be in 1..1024");

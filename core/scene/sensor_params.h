@@ -21,6 +21,7 @@ struct Scanner3DParams {
   int width = 160, height = 120;  // rays
   double fov_x = 1.0, fov_y = 0.75;  // full field of view [rad]
   double min_range = 0.05, max_range = 4.0;  // [m]
+  double rate = 10;  // [Hz] readings per simulated second
 };
 
 // Planar scanner: rays in the sensor's x-z plane, centred on +z.
@@ -28,17 +29,20 @@ struct LineScannerParams {
   int rays = 181;
   double fov = 3.14159265358979;  // full fan angle [rad]
   double min_range = 0.02, max_range = 4.0;  // [m]
+  double rate = 30;  // [Hz] readings per simulated second
 };
 
 // Single ray along +z.
 struct Range1DParams {
   double min_range = 0.0, max_range = 2.0;  // [m]
+  double rate = 100;  // [Hz] readings per simulated second
 };
 
 // On when the body it is mounted on touches anything (or only `target`, a body name).
 struct SwitchParams {
   std::string target;      // empty: any body
   double threshold = 0.0;  // [N] normal force above which the switch is on
+  double rate = 100;       // [Hz] readings per simulated second
 };
 
 // A Weiss-type tactile pad. Pad frame: origin at the pad centre on its sensing surface, z the

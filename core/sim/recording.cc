@@ -2,6 +2,7 @@
 #include "core/sim/recording_items.h"
 #include "core/sim/recording_arrays.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -18,6 +19,7 @@ namespace graspsim {
 using json = nlohmann::json;
 
 namespace {
+constexpr int kRecordingVersion = 2;  // 2: the sampled sensors ("sensors"); 1 reads as none
 constexpr int kContactFields = 15;  // a b geom_a geom_b p(3) n(3) depth normal_force friction(3)
 
 // A contact's body or geometry index as stored (a double): a whole number in int's range, or the
@@ -42,7 +44,7 @@ json recordingHeader(const SceneModel& model, const TactileSystem* tactile, doub
                      const json& extra, const std::optional<ControlStreamHeader>& control) {
   json h;
   h["format"] = "graspsim-recording";
-  h["version"] = 1;
+  h["version"] = kRecordingVersion;
   h["scene"] = model.name;
   h["source"] = model.source;
   h["engine"] = engine;
@@ -62,6 +64,7 @@ json recordingHeader(const SceneModel& model, const TactileSystem* tactile, doub
   }
   h["meta"] = extra.is_object() ? extra : json::object();
   if (control) h["control"] = controlHeaderItem(*control);
+  h["sensors"] = sensorHeaderItem(model);
   return h;
 }
 RecordingWriter::RecordingWriter(const std::string& path, const SceneModel& model, const TactileSystem* tactile,
@@ -87,8 +90,12 @@ void RecordingWriter::writeItem(const std::vector<std::uint8_t>& bytes) {
 
 void RecordingWriter::write(const Simulator& sim, const TactileSystem* tactile) { write(captureFrame(sim, tactile)); }
 
-RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile) {
+RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile, SensorSampler* sensors) {
   RecordedFrame f;
+  if (sensors) {
+    sensors->update(sim.state(), sim.contacts(), sim.time());
+    f.sensors = sensors->take();
+  }
   f.time = sim.time();
   for (const auto& b : sim.bodyStates()) f.X_WB.push_back(b.X_WB);
   f.q = sim.state().q;
@@ -130,6 +137,7 @@ json recordingFrameItem(const RecordedFrame& f) {
   j["tactile"] = packRecordingArray(tactile.data(), tactile.size());
   j["tactile_force"] = f.tactile_force;
   if (!f.control.empty()) j["control"] = controlSamplesItem(f.control);
+  if (!f.sensors.empty()) j["sensors"] = sensorSamplesItem(f.sensors);
   return j;
 }
 
@@ -205,6 +213,11 @@ Recording readItems(const std::string& path) {
     pos += n;
     if (first) {
       if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
+      const int version = j.value("version", 0);
+      if (version < 1 || version > kRecordingVersion)
+        throw InputError(SourceLoc{path, 0}, "recording version " + std::to_string(version) + " is not 1.." +
+                                                 std::to_string(kRecordingVersion));
+      if (j.contains("sensors")) rec.sensors = sensorHeaderFromItem(j.at("sensors"), path);
       for (const auto& pad : j.at("tactile")) pad_cells.push_back(padCells(pad, path));
       if (j.contains("control")) rec.control = controlHeaderFromItem(j.at("control"), path);
       rec.header = std::make_shared<json>(std::move(j));
@@ -217,11 +230,26 @@ Recording readItems(const std::string& path) {
       rec.frames.back().control = controlSamplesFromItem(j.at("control"), static_cast<int>(rec.header->at("joints").size()),
                                                          static_cast<int>(pad_cells.size()), *rec.control, path);
     }
+    if (j.contains("sensors")) rec.frames.back().sensors = sensorSamplesFromItem(j.at("sensors"), rec.sensors, path);
   }
   if (!rec.header) throw InputError(SourceLoc{path, 0}, "recording has no header");
   return rec;
 }
 }  // namespace
+
+std::vector<const SensorSample*> newestSensorSamples(const Recording& recording, int frame) {
+  std::vector<const SensorSample*> out(recording.sensors.size(), nullptr);
+  size_t missing = out.size();
+  for (int k = std::min(frame, static_cast<int>(recording.frames.size()) - 1); k >= 0 && missing > 0; --k) {
+    const auto& samples = recording.frames[static_cast<size_t>(k)].sensors;
+    for (auto it = samples.rbegin(); it != samples.rend(); ++it) {  // newest last within a frame
+      if (out[static_cast<size_t>(it->sensor)]) continue;
+      out[static_cast<size_t>(it->sensor)] = &*it;
+      --missing;
+    }
+  }
+  return out;
+}
 
 Recording readRecording(const std::string& path) {
   try {

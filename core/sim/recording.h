@@ -15,6 +15,7 @@
 
 #include "core/physics/contact.h"
 #include "core/scene/model.h"
+#include "core/sensors/sensor_sampler.h"
 
 namespace graspsim {
 
@@ -53,10 +54,24 @@ struct RecordedFrame {
   std::vector<std::vector<float>> tactile;  // per pad (header order): rows*cols pressures [Pa]
   std::vector<double> tactile_force;        // per pad: total normal force [N]
   ControlSamples control;                   // control updates since the previous frame (often none)
+  std::vector<SensorSample> sensors;        // range and switch sensor readings since the previous frame
+};
+
+// A sampled sensor as a recording header declares it ("sensors"): what a reader needs to check
+// the samples' sizes (and a viewer to draw them).
+struct RecordedSensor {
+  std::string name;
+  SensorKind kind = SensorKind::Range1D;
+  int rays = 0;        // line_scanner: ranges per sample
+  double fov = 0;      // line_scanner: full fan angle [rad] (ray i at -fov/2 + fov i/(rays-1) about +y)
+  int max_points = 0;  // scanner3d: width x height, the most hits a sample can hold
+  double max_range = 0;  // range sensors [m]
 };
 
 // What a recording stores of the simulation's current state (also what live viewers receive).
-RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile);
+// With `sensors`, it first reads the sensors due now, then moves every sample not yet recorded
+// into the frame.
+RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile, SensorSampler* sensors = nullptr);
 
 // The header item a RecordingWriter writes first (docs/recording-format.md): what a viewer needs to
 // draw frames of this model before (or without) a recording file, e.g. a live simulation's.
@@ -89,11 +104,16 @@ class RecordingWriter {
 struct Recording {
   std::shared_ptr<nlohmann::json> header;  // the header object
   std::optional<ControlStreamHeader> control;  // the header's control stream, if it declares one
+  std::vector<RecordedSensor> sensors;         // the header's sampled sensors (none before version 2)
   std::vector<RecordedFrame> frames;
   bool truncated = false;  // the last item was incomplete (a run that died while writing)
 };
 
 // Throws InputError naming the file on anything but a truncated tail.
 Recording readRecording(const std::string& path);
+
+// Per header sensor, its newest sample in frames 0..frame (null where none): frames hold only the
+// samples read since the previous frame.
+std::vector<const SensorSample*> newestSensorSamples(const Recording& recording, int frame);
 
 }  // namespace graspsim

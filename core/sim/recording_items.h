@@ -25,4 +25,12 @@ nlohmann::json controlSamplesItem(const ControlSamples& samples);
 ControlSamples controlSamplesFromItem(const nlohmann::json& item, int njoint, int npad, const ControlStreamHeader& header,
                                       const std::string& path);
 
+// The sampled sensors' header entry and a frame's "sensors" block (core/sim/sensor_stream.cc).
+nlohmann::json sensorHeaderItem(const SceneModel& model);
+std::vector<RecordedSensor> sensorHeaderFromItem(const nlohmann::json& item, const std::string& path);
+nlohmann::json sensorSamplesItem(const std::vector<SensorSample>& samples);
+// Checks each sample against the header's sensors: index, payload kind and size.
+std::vector<SensorSample> sensorSamplesFromItem(const nlohmann::json& item, const std::vector<RecordedSensor>& sensors,
+                                                const std::string& path);
+
 }  // namespace graspsim

@@ -28,6 +28,7 @@ bool SteppingLoop::stepOnce(const Control& control, double t_phase, const Check&
   }
   const bool ok = sim_.step();
   if (tactile_) tactile_->update(sim_.state(), sim_.contacts(), sim_.dt());
+  if (sensors_) sensors_->update(sim_.state(), sim_.contacts(), sim_.time());
   if (record_ && (!ok || (record_every_ > 0 && sim_.stepCount() % record_every_ == 0))) record_();
   if (!ok) {
     end = LoopEnd::Failed;

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "core/control/pd_controller.h"
+#include "core/sensors/sensor_sampler.h"
 #include "core/sensors/tactile_array.h"
 #include "core/sim/simulator.h"
 
@@ -35,6 +36,8 @@ class SteppingLoop {
 
   // Checked after every step: true ends the run as Stopped (after the step's frame is recorded).
   void setStopCheck(Check stop) { stop_ = std::move(stop); }
+  // Reads `sensors` (may be null) after every step at their own rates; captureFrame takes the samples.
+  void setSensorSampler(SensorSampler* sensors) { sensors_ = sensors; }
   // Called after every successful step, before done() (e.g. to note the first touch).
   void setStepObserver(std::function<void()> observer) { observer_ = std::move(observer); }
 
@@ -55,6 +58,7 @@ class SteppingLoop {
   Simulator& sim_;
   PdController& pd_;
   TactileSystem* tactile_;
+  SensorSampler* sensors_ = nullptr;
   std::function<void()> record_;
   Check stop_;
   std::function<void()> observer_;

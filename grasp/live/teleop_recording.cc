@@ -51,7 +51,7 @@ TeleopReply TeleopSession::record(bool on) {
   recording_ = std::make_unique<RecordingWriter>((dir / "recording.gsrec").string(), *scene_.model, &rig_->tactile, dt(),
                                                  options_.physics.engine, meta);
   recording_dir_ = dir.string();
-  recording_->write(captureFrame(rig_->sim, &rig_->tactile));  // starts where the robot is now
+  recording_->write(captureFrame(rig_->sim, &rig_->tactile, &rig_->sensors));  // starts where the robot is now
   r.detail = {{"dir", recording_dir_}};
   return r;
 }

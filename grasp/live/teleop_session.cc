@@ -65,7 +65,7 @@ void TeleopSession::control() {
 }
 
 void TeleopSession::onFrame() {
-  const RecordedFrame frame = captureFrame(rig_->sim, &rig_->tactile);
+  const RecordedFrame frame = captureFrame(rig_->sim, &rig_->tactile, &rig_->sensors);
   if (recording_) recording_->write(frame);
   if (frame_sink_) frame_sink_(frame);
 }

@@ -22,15 +22,18 @@ struct TeleopSession::Rig {
   Rig(const TeleopScene& s, const TeleopOptions& o, std::function<void()> record)
       : sim(s.model, o.physics, s.start),
         tactile(*s.model),
+        sensors(*s.model),
         pd(PdController::forDevice(*s.model, s.hand.device(), PdGains{}, o.control_period)),
         loop(sim, pd, &tactile, LoopTiming{o.control_period, o.record_rate}, std::move(record)),
         hand(sim, pd),
         arm(sim, s.arm, s.flange),
         tactile_io(*s.model, tactile) {
     pd.holdCurrent(sim.state());
+    loop.setSensorSampler(&sensors);
   }
   Simulator sim;
   TactileSystem tactile;
+  SensorSampler sensors;  // the scene's range and switch sensors, read at their rates
   PdController pd;
   SteppingLoop loop;
   SimHand hand;

@@ -9,6 +9,23 @@ namespace graspsim::report {
 
 using namespace render::gui;
 
+namespace {
+
+// The sensors' marks under the force arrows: rays cyan (grey: nothing within range), scan points
+// blue, switches green while on and grey while off, ringed so they show on any link colour.
+void drawSensorMarks(ImDrawList* draw, const ImVec2& p0, const SensorMarks& marks) {
+  auto at = [&](const Eigen::Vector2d& px) { return p0 + ImVec2(float(px.x() + 0.5), float(px.y() + 0.5)); };
+  for (const Eigen::Vector2d& p : marks.points) draw->AddRectFilled(at(p) - ImVec2(1, 1), at(p) + ImVec2(1, 1), IM_COL32(31, 119, 180, 200));
+  for (const auto& r : marks.rays)
+    draw->AddLine(at(r.from_px), at(r.to_px), r.hit ? IM_COL32(23, 190, 207, 230) : IM_COL32(150, 150, 150, 200), 1.5f);
+  for (const auto& s : marks.switches) {
+    draw->AddCircleFilled(at(s.at_px), 5.0f, s.on ? IM_COL32(44, 160, 44, 255) : IM_COL32(140, 140, 140, 255));
+    draw->AddCircle(at(s.at_px), 5.0f, kDrawingInk, 0, 1.5f);
+  }
+}
+
+}  // namespace
+
 void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::string& title, const Snapshot* shot,
                        ImTextureID image, double newtons_per_metre, const std::string& note) {
   beginPanel(fonts, title, "snapshot " + title, rect);
@@ -23,6 +40,7 @@ void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::
   const ImVec2 p1 = p0 + ImVec2(float(shot->image.width), float(shot->image.height));
   draw->AddImage(image, p0, p1);
   draw->PushClipRect(p0, p1, true);
+  drawSensorMarks(draw, p0, shot->sensors);
   for (const auto& a : shot->forces) {
     // Pixel centres are at +0.5 in picture units (render/camera.h).
     const ImVec2 tail = p0 + ImVec2(float(a.tail_px.x() + 0.5), float(a.tail_px.y() + 0.5));
@@ -36,6 +54,7 @@ void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::
     caption += format("   red: contact forces on the object, 1 cm = %.2g N", newtons_per_metre * 0.01);
   else
     caption += "   no hand-object contact";
+  if (!shot->sensors.empty()) caption += "   sensors: rays cyan, 3D scan blue, switches green on / grey off";
   draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x, p1.y + 3), kMutedInk, caption.c_str());
   endPanel();
 }

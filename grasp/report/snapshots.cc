@@ -99,6 +99,7 @@ SnapshotSet renderSnapshots(render::Renderer& renderer, const RecordedScene& sce
       if (head.depth <= 0 || tail.depth <= 0) continue;
       s.forces.push_back({Eigen::Vector2d(tail.u, tail.v), Eigen::Vector2d(head.u, head.v), force.norm()});
     }
+    s.sensors = projectSensorMarks(view, recording, i.frame);
     out.shots.push_back(std::move(s));
   }
   return out;

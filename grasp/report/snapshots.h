@@ -9,6 +9,7 @@
 
 #include "core/sim/recording.h"
 #include "grasp/report/recorded_scene.h"
+#include "grasp/report/sensor_marks.h"
 #include "grasp/report/trial_data.h"
 #include "render/image.h"
 #include "render/renderer.h"
@@ -25,6 +26,7 @@ struct Snapshot {
     double force = 0;                  // [N]
   };
   std::vector<Arrow> forces;  // hand-on-object contact forces (hand-on-anything without an object)
+  SensorMarks sensors;        // the scene's range and switch sensors at this frame (none in most trials)
 };
 
 struct SnapshotSet {

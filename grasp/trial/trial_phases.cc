@@ -163,6 +163,7 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
       trial_id_(trial_id),
       sim_(setup.scene.model, cfg.physics, start),
       tactile_(*setup.scene.model),
+      sensors_(*setup.scene.model),
       pd_(PdController::forDevice(*setup.scene.model, setup.hand.device(), PdGains{}, cfg.control_period)),
       loop_(sim_, pd_, &tactile_, LoopTiming{cfg.control_period, cfg.record_rate}, [this] { record(); }),
       hand_(sim_, pd_),
@@ -173,6 +174,7 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
                  recordingMeta(setup.scene, cfg, trial_id, out_dir), controlStreamHeader()),
       wall_start_(wall_start) {
   pd_.holdCurrent(sim_.state());
+  loop_.setSensorSampler(&sensors_);
   record();
   loop_.setStopCheck([this] { return wallClockNow() - wall_start_ > cfg_.wall_timeout; });
   loop_.setStepObserver([this] {
@@ -192,7 +194,7 @@ ControlStreamHeader TrialSimulation::controlStreamHeader() const {
 }
 
 void TrialSimulation::record() {
-  RecordedFrame frame = captureFrame(sim_, &tactile_);
+  RecordedFrame frame = captureFrame(sim_, &tactile_, &sensors_);
   frame.control = control_log_;
   control_log_.clear();  // keeps its capacity: logging a control period allocates nothing
   recording_.write(frame);

@@ -85,6 +85,7 @@ class TrialSimulation {
   ArmInterface& arm() { return arm_; }
   const ArmInterface& arm() const { return arm_; }
   const TactileInterface& tactile() const { return tactile_io_; }
+  const SensorSampler& sensors() const { return sensors_; }
   double controlPeriod() const { return loop_.controlPeriod(); }  // [s] as rounded to steps
   double firstTouch() const { return first_touch_; }             // [s], -1 before any touch
   bool handTouchesObject() const;
@@ -105,6 +106,7 @@ class TrialSimulation {
   std::string trial_id_;
   Simulator sim_;
   TactileSystem tactile_;
+  SensorSampler sensors_;  // the scene's range and switch sensors (none in the bundled trial scenes)
   PdController pd_;
   SteppingLoop loop_;
   SimHand hand_;

@@ -27,6 +27,7 @@ bad_scene(zero_size_geometry 3 "radius and length must be > 0")
 bad_scene(negative_friction 2 "friction must be >= 0")
 bad_scene(duplicate_name 3 "duplicate frame/body name 'a'")
 bad_scene(dangling_reference 2 "unknown parent 'b'")
+bad_scene(sensor_bad_rate 3 "sensor 'ranger': rate must be finite and > 0")
 add_test(NAME cli.validate_rejects.include_cycle
          COMMAND ${EXPECT} 2 "include_cycle_b.xml:2: include cycle" -- $<TARGET_FILE:graspsim> validate ${BAD}/include_cycle_a.xml)
 bad_scene(doctype_entity 2 "DOCTYPE")
@@ -231,3 +232,6 @@ bad_urdf(package_mesh 2 "names a ROS package")
 add_test(NAME cli.validate_rejects.urdf_include
          COMMAND ${EXPECT} 2 "negative_mass.urdf:4: link 'base': mass must be > 0" --
                  $<TARGET_FILE:graspsim> validate ${BAD}/includes_bad_urdf.xml --allow-path ${BAD_URDF})
+
+# `graspsim sim` records the bench's range, scan and switch sensors at their rates.
+add_test(NAME cli.sim_sensors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_sensors.sh $<TARGET_FILE:graspsim>)

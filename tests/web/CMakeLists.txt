@@ -23,3 +23,5 @@ graspsim_web_test(web.viewer viewer.test.mjs 420)
 graspsim_web_test(web.sidebyside side-by-side.test.mjs 300)
 # web.live: about 30-60 s alone (`graspsim live` driven from the page, its recording served).
 graspsim_web_test(web.live live.test.mjs 300)
+# web.sensors: about 20-40 s (a 2.5 s `graspsim sim` of the sensor bench, served and drawn).
+graspsim_web_test(web.sensors sensors.test.mjs 240)

@@ -91,10 +91,33 @@ json sceneToJson(const SceneModel& m, const Recording& rec) {
     pads.push_back(std::move(pj));
   }
   out["pads"] = std::move(pads);
+  out["sensors"] = header.value("sensors", json::array());  // the sampled sensors, recording order
   out["frames"] = {{"count", rec.frames.size()}, {"t_end", rec.frames.empty() ? 0.0 : rec.frames.back().time},
                    {"truncated", rec.truncated}};
   return out;
 }
+
+namespace {
+// A sensor sample as the viewer draws it: pose [x y z qw qx qy qz] and the kind's payload.
+json sensorSampleJson(const SensorSample& s) {
+  const Quat q(s.X_WS.linear());
+  const Vec3 p = s.X_WS.translation();
+  json j{{"t", s.time}, {"sensor", s.sensor}, {"kind", sensorKindName(s.kind)}, {"pose", {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}}};
+  switch (s.kind) {
+    case SensorKind::Range1D: j["range"] = std::isnan(s.range) ? json(nullptr) : json(s.range); break;
+    case SensorKind::LineScanner: j["ranges"] = s.ranges; break;  // NaN (no hit) becomes null
+    case SensorKind::Scanner3D: j["points"] = s.points; break;
+    case SensorKind::Switch: j["on"] = s.on; break;
+    default: break;
+  }
+  return j;
+}
+json sensorSamples(const std::vector<SensorSample>& samples) {
+  json out = json::array();
+  for (const SensorSample& s : samples) out.push_back(sensorSampleJson(s));
+  return out;
+}
+}  // namespace
 
 json frameToJson(const RecordedFrame& f) {
   json poses = json::array();
@@ -114,7 +137,7 @@ json frameToJson(const RecordedFrame& f) {
                         {"ft", {c.friction_W.x(), c.friction_W.y(), c.friction_W.z()}}});
   return {{"t", f.time},          {"poses", std::move(poses)}, {"q", flat(f.q)},
           {"qd", flat(f.qd)},     {"tau", flat(f.tau)},         {"contacts", std::move(contacts)},
-          {"tactile", f.tactile}, {"tactile_force", f.tactile_force}};
+          {"tactile", f.tactile}, {"tactile_force", f.tactile_force}, {"sensors", sensorSamples(f.sensors)}};
 }
 
 }  // namespace graspsim::viewer

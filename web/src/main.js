@@ -55,7 +55,7 @@ function buildPanels(onSelect, onCompare) {
       title: $('trial-title'), outcome: $('trial-outcome'), links: $('trial-links'), metrics: $('metrics'),
       planCanvas: $('plan-canvas'), planCaption: $('plan-caption'), framesStatus: $('frames-status'),
       viewEmpty: $('view3d-empty'), showContacts: $('show-contacts'), showForces: $('show-forces'),
-      showPads: $('show-pads'), forceScale: $('force-scale'),
+      showPads: $('show-pads'), showSensors: $('show-sensors'), forceScale: $('force-scale'),
     },
     sceneView, playback, tactile: new TactilePanel($('tactile'), $('tactile-time')), messages, inspector,
     onDetail: (id) => sideBySide?.leftDetail(id),
@@ -107,6 +107,10 @@ function exposeHook({ view, playback, sceneView, inspector, sideBySide }) {
     // The approach inspector: {selectedRank, count, visible, markers [{rank, position}], hits,
     // ghosts, volumeEdgeVertices} as drawn in 3D.
     inspector: () => inspector.inspect(),
+    // The range and switch sensors as drawn at the time shown: per sensor {name, kind, visible,
+    // t (of the sample drawn), points (scanner3d), rays (line_scanner hits), length [m] and hit
+    // (range1d), on and colour (switch)}.
+    sensors: () => sceneView.sensorLayer?.describe() ?? [],
     // Two engines side by side: [left, right] {engine, trial, outcome, time [s] (the timeline's
     // time it shows), frameTime [s], objectPose [x, y, z, qw, qx, qy, qz], framesLoaded}, or null.
     sideBySide: () => sideBySide.inspect(),

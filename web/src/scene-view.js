@@ -10,6 +10,7 @@ import { buildBodies, disposeTree, setWorldPose } from './geometry.js';
 import { ContactLayer } from './contacts.js';
 import { PadCells } from './pad-cells.js';
 import { PlanLayer } from './plan-layer.js';
+import { SensorLayer, newestSamples } from './sensor-layer.js';
 
 export class SceneView {
   // sharedCamera: another SceneView whose camera (and orbit target) this one uses, so both show
@@ -39,6 +40,7 @@ export class SceneView {
     this.scene.add(this.root);
     this.contacts = new ContactLayer(this.scene);
     this.planLayer = new PlanLayer(this.scene);
+    this.sensorLayer = new SensorLayer(this.scene);
     this.padCells = null;
     this.objectIndex = -1;
     this.spent = { frames: 0, renderMs: 0, poseMs: 0 }; // see timing()
@@ -73,6 +75,7 @@ export class SceneView {
     this.resizeObserver.disconnect();
     this.controls.dispose();
     this.clear();
+    this.sensorLayer.reset();
     this.scene.traverse((o) => o.isLight && o.dispose?.());
     disposeTree(this.scene);
     // Held outside the scene graph while the pool or the plan is empty.
@@ -103,6 +106,7 @@ export class SceneView {
     this.objectIndex = findObject(scene.bodies ?? [], objectName);
     this.contacts.setObjectColour(scene.bodies?.[this.objectIndex]?.geoms?.[0]?.color);
     this.padCells = new PadCells(scene.pads ?? [], groups);
+    this.sensorLayer.setSensors(scene.sensors ?? []);
     this.framed = false;
     this.fadeRobot(this.robotFaded);
     this.root.visible = false; // bodies sit at the origin until the first frame poses them
@@ -167,6 +171,7 @@ export class SceneView {
     this.bodies = [];
     this.padCells = null;
     this.contacts.reset();
+    this.sensorLayer.reset();
   }
 
   disposeRetired() {
@@ -183,7 +188,14 @@ export class SceneView {
     return { geometries, textures, programs: this.renderer.info.programs?.length ?? 0, objects, contactPool: this.contacts.pooled };
   }
 
+  // Sensors of the scene shown (the recording's sampled sensors).
+  get sensorCount() {
+    return this.sensorLayer.views.length;
+  }
+
   // Poses every body from a frame; the first posed frame also aims the camera at the object.
+  // options.sensorSamples: each sensor's newest sample at the frame (default: the frame's own);
+  // options.sensors: whether sensors are drawn (default true).
   showFrame(frame, options) {
     if (!frame) return;
     const t0 = performance.now();
@@ -192,6 +204,8 @@ export class SceneView {
     this.root.visible = true;
     this.contacts.show(frame.contacts ?? [], this.objectIndex, options);
     this.padCells?.show(frame.tactile, options.pads);
+    const samples = options.sensorSamples ?? newestSamples([frame], 0, this.sensorCount);
+    this.sensorLayer.show(samples, options.sensors !== false);
     if (!this.framed && this.ownsCamera) this.frameCamera(poses[this.objectIndex]);
     this.spent.poseMs += performance.now() - t0;
     this.requestRender();

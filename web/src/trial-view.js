@@ -7,6 +7,7 @@ import { FrameStore } from './frames.js';
 import { renderMetrics } from './metrics.js';
 import { renderPlan } from './plan-view.js';
 import { outcomeClass, parseTrialId, readResult, RUNNING } from './results.js';
+import { newestSamples } from './sensor-layer.js';
 
 export class TrialView {
   // onDetail(id): the trial's result and plan have arrived (or failed to) and are shown.
@@ -16,7 +17,7 @@ export class TrialView {
     this.showMs = 0; // see takeShowMs()
     this.id = null;
     this.state = { trial: null, framesLoaded: false, sceneLoaded: false, live: false };
-    for (const box of [dom.showContacts, dom.showForces, dom.showPads, dom.forceScale]) {
+    for (const box of [dom.showContacts, dom.showForces, dom.showPads, dom.showSensors, dom.forceScale]) {
       box.addEventListener('change', () => this.showTime(this.playback.t, { redraw: true }));
     }
   }
@@ -27,6 +28,7 @@ export class TrialView {
       contacts: d.showContacts.checked,
       forces: d.showForces.checked,
       pads: d.showPads.checked,
+      sensors: d.showSensors?.checked ?? true,
       forceScale: Number(d.forceScale.value) || 1,
     };
   }
@@ -231,7 +233,11 @@ export class TrialView {
     this.currentFrame = frame;
     if (!frame) return;
     const t0 = performance.now();
-    this.sceneView.showFrame(frame, this.viewOptions());
+    const options = this.viewOptions();
+    // Frames carry the samples read since the previous frame: each sensor's newest is further back.
+    const count = this.sceneView.sensorCount ?? 0;
+    if (count && options.sensors) options.sensorSamples = newestSamples(this.frames.frames, this.frames.indexAt(t), count);
+    this.sceneView.showFrame(frame, options);
     this.tactile.show(frame);
     this.showMs += performance.now() - t0;
   }
