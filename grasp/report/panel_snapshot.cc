@@ -41,6 +41,12 @@ void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::
   draw->AddImage(image, p0, p1);
   draw->PushClipRect(p0, p1, true);
   drawSensorMarks(draw, p0, shot->sensors);
+  if (!shot->sensors.empty()) {  // the legend in the picture's corner: the caption line is full
+    const char* legend = "sensors: cyan rays, blue scan points, switch green = on, grey = off";
+    const ImVec2 size = fonts.small->CalcTextSizeA(fonts.small->FontSize, 1e9f, 0, legend);
+    draw->AddRectFilled(p0 + ImVec2(3, 3), p0 + ImVec2(9, 7) + size, IM_COL32(255, 255, 255, 210));
+    draw->AddText(fonts.small, fonts.small->FontSize, p0 + ImVec2(6, 5), kTextInk, legend);
+  }
   for (const auto& a : shot->forces) {
     // Pixel centres are at +0.5 in picture units (render/camera.h).
     const ImVec2 tail = p0 + ImVec2(float(a.tail_px.x() + 0.5), float(a.tail_px.y() + 0.5));
@@ -54,7 +60,6 @@ void drawSnapshotPanel(const GuiFonts& fonts, const PixelRect& rect, const std::
     caption += format("   red: contact forces on the object, 1 cm = %.2g N", newtons_per_metre * 0.01);
   else
     caption += "   no hand-object contact";
-  if (!shot->sensors.empty()) caption += "   sensors: rays cyan, 3D scan blue, switches green on / grey off";
   draw->AddText(fonts.small, fonts.small->FontSize, ImVec2(at.x, p1.y + 3), kMutedInk, caption.c_str());
   endPanel();
 }
