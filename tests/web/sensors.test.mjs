@@ -104,6 +104,35 @@ describe('sensors drawn from a recording', () => {
     assert.ok(closed.some((d) => d.colour === SWITCH_ON), JSON.stringify(closed));
   });
 
+  // Playback with the sensors drawn and hidden: the frames drawn and the main-thread time per
+  // frame, logged for the notes (the frame-rate target is web.viewer's, on a trial).
+  test('playback with and without the sensors drawn', async () => {
+    const play = async () => page.evaluate(async () => {
+      const v = window.graspsimViewer;
+      const button = document.getElementById('play');
+      v.renderTiming(true);
+      button.click();
+      const start = performance.now();
+      let ticks = 0;
+      await new Promise((ok) => {
+        const tick = (t) => (++ticks, t - start < 1500 ? requestAnimationFrame(tick) : ok());
+        requestAnimationFrame(tick);
+      });
+      button.click();
+      const r = v.renderTiming(true);
+      const seconds = (performance.now() - start) / 1000;
+      return { fps: ticks / seconds, renders: r.frames / seconds, msPerFrame: (r.renderMs + r.showMs) / Math.max(1, r.frames) };
+    });
+    await drawnAt(0);
+    const shown = await play();
+    await page.locator('#show-sensors').uncheck();
+    await drawnAt(0);
+    const hidden = await play();
+    await page.locator('#show-sensors').check();
+    console.log(`playback, sensors drawn: ${JSON.stringify(shown)}; hidden: ${JSON.stringify(hidden)}`);
+    assert.ok(shown.renders > 0 && hidden.renders > 0);
+  });
+
   test('the sensors toggle hides and shows them', async () => {
     await page.locator('#show-sensors').uncheck();
     assert.ok((await page.evaluate(() => window.graspsimViewer.sensors())).every((d) => !d.visible));
