@@ -6,7 +6,9 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "core/io/scene_xml.h"
 #include "core/sim/recording.h"
@@ -153,6 +155,40 @@ TEST_F(TeleopSessionTest, SameCommandsAtTheSameStepsGiveTheSameSimulation) {
 
 namespace graspsim {
 namespace {
+
+// A live run samples the scene's sensors at their rate into its recording: a range sensor on the
+// palm, posed with the palm, looking down past the open fingers.
+TEST(TeleopSensors, APalmRangeSensorIsSampledAtItsRateIntoTheRecording) {
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_teleop_sensors_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = (dir / "scene.xml").string();
+  std::ofstream(file) << "<graspsim name='live_sensors'><include file='" << GRASPSIM_ASSET_DIR
+                      << "/scenes/object_block.xml'/><sensor name='palm_range' kind='range1d' parent='sdh_palm' "
+                         "pos='0 0 0.08' rate='50'/></graspsim>";
+  TeleopOptions o;
+  o.physics.engine = "ode";
+  o.out_dir = (dir / "live").string();
+  TeleopSession session(teleopSceneFromFile(loadScene(file, sceneLoadOptionsAllowing(GRASPSIM_ASSET_DIR, {})), file, PlannerConfig{}), o);
+  ASSERT_TRUE(session.apply(parseTeleopCommand(nlohmann::json::parse(R"({"cmd": "record", "on": true})"))).ok);
+  for (long i = 0; i < std::lround(0.4 / session.dt()); ++i) ASSERT_TRUE(session.step());
+  const TeleopReply stop = session.apply(parseTeleopCommand(nlohmann::json::parse(R"({"cmd": "record", "on": false})")));
+  ASSERT_TRUE(stop.ok);
+  const Recording rec = readRecording((fs::path(stop.detail["dir"].get<std::string>()) / "recording.gsrec").string());
+  ASSERT_EQ(rec.sensors.size(), 1u);
+  int samples = 0;
+  for (const RecordedFrame& f : rec.frames)
+    for (const SensorSample& x : f.sensors) {
+      ++samples;
+      // At the planner's home pose the palm is beyond the table's edge: nothing below within 2 m.
+      EXPECT_TRUE(std::isnan(x.range)) << x.range << " m at " << x.time;
+      const Pose want = session.palmPose() * makePose(Vec3(0, 0, 0.08), Mat3(Mat3::Identity()));  // the arm holds still
+      EXPECT_LT((x.X_WS.translation() - want.translation()).norm(), 1e-6) << x.time;
+      EXPECT_LT((x.X_WS.linear() - want.linear()).norm(), 1e-6) << x.time;
+    }
+  EXPECT_NEAR(samples, 0.4 * 50, 1.5);  // 50 Hz over 0.4 s of recording
+  fs::remove_all(dir);
+}
 
 TEST(TeleopSceneFromFile, FindsTheArmTheHandAndTheOneFreeBody) {
   const std::string file = std::string(GRASPSIM_ASSET_DIR) + "/scenes/object_block.xml";
