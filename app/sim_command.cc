@@ -74,6 +74,19 @@ JointRamp rampFor(const SceneModel& m, const SimState& initial, const std::map<i
   return r;
 }
 
+// Samples recorded per sampled sensor (summary.json's "sensor_samples", by sensor name).
+struct SensorCounts {
+  explicit SensorCounts(const SceneModel& m) : model(m), sampled(sampledSensors(m)) {
+    for (int s : sampled) per_sensor[m.sensors[s].name] = 0;
+  }
+  void add(const std::vector<SensorSample>& samples) {
+    for (const SensorSample& s : samples) ++per_sensor[model.sensors[sampled[s.sensor]].name];
+  }
+  const SceneModel& model;
+  std::vector<int> sampled;
+  std::map<std::string, int> per_sensor;
+};
+
 // DIR/scene.xml: the simulated scene by its absolute path, so `graspsim serve DIR` can draw the
 // recording (its include must lie where serve allows scene files: docs/http-api.md). Not written
 // for a path or name that would need XML escaping (rare; the recording is complete without it).
@@ -82,6 +95,24 @@ void writeSceneReference(const std::string& scene, const std::string& name, cons
   if ((file + name).find_first_of("<>&\"") != std::string::npos) return;
   std::ofstream out(to.string());
   out << "<?xml version=\"1.0\"?>\n<graspsim name=\"" << name << "\">\n  <include file=\"" << file << "\"/>\n</graspsim>\n";
+}
+
+// DIR/summary.json: what ran, how long it took, what was recorded, and how it ended.
+void writeSummary(const SimOptions& o, const Simulator& sim, double wall, size_t frames,
+                  const std::map<std::string, int>& sensor_samples) {
+  nlohmann::json summary{{"scene", o.scene},
+                         {"engine", o.engine},
+                         {"dt", o.dt},
+                         {"steps", sim.stepCount()},
+                         {"simulated_time", sim.time()},
+                         {"wall_time", wall},
+                         {"frames", frames},
+                         {"sensor_samples", sensor_samples},
+                         {"status", sim.failure() ? "simulation_failure" : "ok"}};
+  if (sim.failure())
+    summary["failure"] = {{"kind", sim.failure()->kind}, {"body", sim.model().bodies[sim.failure()->body].name},
+                          {"step", sim.failure()->step}, {"message", sim.failure()->message}};
+  std::ofstream((std::filesystem::path(o.out) / "summary.json").string()) << summary.dump(2) << "\n";
 }
 
 int runSim(const SimOptions& o) {
@@ -111,12 +142,10 @@ int runSim(const SimOptions& o) {
   writeSceneReference(o.scene, m.name, fs::path(o.out) / "scene.xml");
   nlohmann::json meta{{"command", "sim"}, {"scene", o.scene}, {"dt", o.dt}, {"control_period", o.control_period}};
   RecordingWriter rec((fs::path(o.out) / "recording.gsrec").string(), m, &tactile, o.dt, o.engine, meta);
-  const std::vector<int> sampled = sampledSensors(m);
-  std::map<std::string, int> sensor_samples;  // per sampled sensor: samples recorded
-  for (int s : sampled) sensor_samples[m.sensors[s].name] = 0;
+  SensorCounts sensor_samples(m);
   auto record = [&] {
     RecordedFrame frame = captureFrame(sim, &tactile, &sensors);
-    for (const SensorSample& s : frame.sensors) ++sensor_samples[m.sensors[sampled[s.sensor]].name];
+    sensor_samples.add(frame.sensors);
     rec.write(frame);
   };
   record();
@@ -140,18 +169,7 @@ int runSim(const SimOptions& o) {
   if (end != LoopEnd::Failed && !loop.recordedLastStep()) record();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
-  nlohmann::json summary{{"scene", o.scene},
-                         {"engine", o.engine},
-                         {"dt", o.dt},
-                         {"steps", sim.stepCount()},
-                         {"simulated_time", sim.time()},
-                         {"wall_time", wall},
-                         {"frames", rec.framesWritten()},
-                         {"sensor_samples", sensor_samples},
-                         {"status", sim.failure() ? "simulation_failure" : "ok"}};
-  if (sim.failure()) summary["failure"] = {{"kind", sim.failure()->kind}, {"body", m.bodies[sim.failure()->body].name},
-                                           {"step", sim.failure()->step}, {"message", sim.failure()->message}};
-  std::ofstream((fs::path(o.out) / "summary.json").string()) << summary.dump(2) << "\n";
+  writeSummary(o, sim, wall, rec.framesWritten(), sensor_samples.per_sensor);
   std::cout << "simulated " << sim.time() << " s of '" << m.name << "' on " << o.engine << " in " << wall << " s ("
             << sim.stepCount() << " steps); recording: " << rec.path() << "\n";
   if (sim.failure()) {
