@@ -30,6 +30,13 @@ export function newestSamples(frames, index, count) {
   return out;
 }
 
+// View options with each sensor's newest sample at time t from a FrameStore (frames carry only
+// the samples read since the previous frame), for SceneView.showFrame.
+export function withSensorSamples(options, store, t, count) {
+  if (!count || !options.sensors) return options;
+  return { ...options, sensorSamples: newestSamples(store.frames, store.indexAt(t), count) };
+}
+
 export class SensorLayer {
   constructor(scene) {
     this.group = new THREE.Group();

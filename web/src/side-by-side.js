@@ -11,6 +11,7 @@ import { el, mm, num, outcomeBadge } from './format.js';
 import { FrameStore } from './frames.js';
 import { parseTrialId } from './results.js';
 import { SceneView } from './scene-view.js';
+import { withSensorSamples } from './sensor-layer.js';
 import { SideBySidePanels } from './side-by-side-panels.js';
 
 // The right-hand view: one engine's run, loaded like the trial view's recording, its heatmaps in
@@ -62,7 +63,7 @@ class CompanionView {
     if (frame === this.currentFrame && !redraw) return;
     this.currentFrame = frame;
     if (!frame) return;
-    this.sceneView.showFrame(frame, this.options());
+    this.sceneView.showFrame(frame, withSensorSamples(this.options(), this.frames, t, this.sceneView.sensorCount));
     this.tactile.show(frame);
   }
 

@@ -7,7 +7,7 @@ import { FrameStore } from './frames.js';
 import { renderMetrics } from './metrics.js';
 import { renderPlan } from './plan-view.js';
 import { outcomeClass, parseTrialId, readResult, RUNNING } from './results.js';
-import { newestSamples } from './sensor-layer.js';
+import { withSensorSamples } from './sensor-layer.js';
 
 export class TrialView {
   // onDetail(id): the trial's result and plan have arrived (or failed to) and are shown.
@@ -233,11 +233,7 @@ export class TrialView {
     this.currentFrame = frame;
     if (!frame) return;
     const t0 = performance.now();
-    const options = this.viewOptions();
-    // Frames carry the samples read since the previous frame: each sensor's newest is further back.
-    const count = this.sceneView.sensorCount ?? 0;
-    if (count && options.sensors) options.sensorSamples = newestSamples(this.frames.frames, this.frames.indexAt(t), count);
-    this.sceneView.showFrame(frame, options);
+    this.sceneView.showFrame(frame, withSensorSamples(this.viewOptions(), this.frames, t, this.sceneView.sensorCount));
     this.tactile.show(frame);
     this.showMs += performance.now() - t0;
   }
