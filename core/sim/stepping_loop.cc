@@ -30,6 +30,7 @@ bool SteppingLoop::stepOnce(const Control& control, double t_phase, const Check&
   if (free) --free_steps_;
   const bool ok = free ? sim_.stepWithoutDynamics() : sim_.step();
   if (tactile_) tactile_->update(sim_.state(), sim_.contacts(), sim_.dt());
+  if (sensors_) sensors_->update(sim_.state(), sim_.contacts(), sim_.time());
   if (record_ && (!ok || (record_every_ > 0 && sim_.stepCount() % record_every_ == 0))) record_();
   if (!ok) {
     end = LoopEnd::Failed;

@@ -25,3 +25,5 @@ graspsim_web_test(web.sidebyside side-by-side.test.mjs 300)
 graspsim_web_test(web.live live.test.mjs 300)
 # web.padgeometry: under a second (the 3D viewer's tactile cell layout, plain node, no browser).
 graspsim_web_test(web.padgeometry pad-geometry.test.mjs 60)
+# web.sensors: about 20-40 s (a 2.5 s `graspsim sim` of the sensor bench, served and drawn).
+graspsim_web_test(web.sensors sensors.test.mjs 240)
