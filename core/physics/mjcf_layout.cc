@@ -94,12 +94,13 @@ void decomposeConcaveMeshes(const SceneModel& model, MjLayout& layout) {
 }
 
 // A rigid body's boxes get a hull twin, the hull of their eight corners, for their pairs with
-// other boxes: MuJoCo 2.2.2's analytic box-box collider can report, for two boxes nearly face to
-// face, a phantom point as deep as a box is long (the lying tube: two pad boxes 1.4 mm apart
-// "penetrating" by 47 mm, which the solver would answer by throwing the fingers apart), and half
-// the true depth otherwise. Every pair that can touch has a rigid body, so no box-box pair is left
-// to that collider; the twin goes through MuJoCo's general convex one. A box's pairs with other
-// shapes keep the box and their analytic colliders (cheaper than the convex one).
+// other rigid bodies' boxes: MuJoCo 2.2.2's analytic box-box collider can report, for two boxes
+// nearly face to face, a phantom point as deep as a box is long (the lying tube: two pad boxes
+// 1.4 mm apart "penetrating" by 47 mm, which the solver would answer by throwing the fingers
+// apart), and half the true depth otherwise; the twin goes through MuJoCo's general convex
+// collider instead. A box's other pairs keep the box and their analytic colliders: against a fixed
+// or kinematic box (the table, the palm) the convex collider made a soda-can trial's collision
+// ~50 % dearer, for contacts where the phantom has not been seen.
 void boxesGetHullTwins(const SceneModel& model, MjLayout& layout) {
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
@@ -136,9 +137,8 @@ void addPairs(const SceneModel& model, const PhysicsConfig& config, MjLayout& la
         for (size_t gb = 0; gb < B.geometries.size(); ++gb) {
           const double mu = model.contact(A.geometries[ga].material, B.geometries[gb].material).friction;
           const int ia = static_cast<int>(ga), ib = static_cast<int>(gb);
-          if (isBox(model, a, ia) && isBox(model, b, ib)) {  // one side as its hull twin (boxesGetHullTwins)
-            const bool twin_a = layout.bodies[a].box_hull[ia];
-            layout.pairs.push_back({a, ia, b, ib, twin_a ? kBoxHull : -1, twin_a ? -1 : kBoxHull, mu, spring});
+          if (isBox(model, a, ia) && isBox(model, b, ib) && A.kind == BodyKind::Rigid && B.kind == BodyKind::Rigid) {
+            layout.pairs.push_back({a, ia, b, ib, kBoxHull, -1, mu, spring});  // boxesGetHullTwins
             continue;
           }
           for (int pa : unitsOf(layout, a, ia))
