@@ -98,9 +98,9 @@ void decomposeConcaveMeshes(const SceneModel& model, MjLayout& layout) {
 // nearly face to face, a phantom point as deep as a box is long (the lying tube: two pad boxes
 // 1.4 mm apart "penetrating" by 47 mm, which the solver would answer by throwing the fingers
 // apart), and half the true depth otherwise; the twin goes through MuJoCo's general convex
-// collider instead. A box's other pairs keep the box and their analytic colliders: against a fixed
-// or kinematic box (the table, the palm) the convex collider made a soda-can trial's collision
-// ~50 % dearer, for contacts where the phantom has not been seen.
+// collider instead. A box's other pairs keep the box and their analytic colliders, which are
+// cheaper than the general convex one; that includes boxes against a fixed or kinematic body's box
+// (the table, the palm), where the phantom has not been seen in a trial.
 void boxesGetHullTwins(const SceneModel& model, MjLayout& layout) {
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
