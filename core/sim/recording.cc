@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -17,6 +18,16 @@
 namespace graspsim {
 
 using json = nlohmann::json;
+
+int recordedInt(const json& item, const char* field, int lo, int hi, const std::string& what, const std::string& path) {
+  const json& v = item.at(field);
+  if (!v.is_number_integer()) throw InputError(SourceLoc{path, 0}, "recording " + what + " is not an integer");
+  // Unsigned values beyond int64's range stay unsigned: compare them as such.
+  const bool above = v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi) : v.get<std::int64_t>() > hi;
+  if (above || (!v.is_number_unsigned() && v.get<std::int64_t>() < lo))
+    throw InputError(SourceLoc{path, 0}, "recording " + what + " is " + v.dump() + ", not in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v.get<int>();
+}
 
 namespace {
 constexpr int kRecordingVersion = 2;  // 2: the sampled sensors ("sensors"); 1 reads as none
@@ -32,10 +43,7 @@ int storedIndex(double value, const std::string& file) {
 
 // Cells of a tactile pad as the header declares it (rows x cols, each 1..1024).
 int padCells(const json& pad, const std::string& file) {
-  const int rows = pad.at("rows").get<int>(), cols = pad.at("cols").get<int>();
-  if (rows < 1 || rows > 1024 || cols < 1 || cols > 1024)
-    throw InputError(SourceLoc{file, 0}, "recording header declares a tactile pad of bad size");
-  return rows * cols;
+  return recordedInt(pad, "rows", 1, 1024, "tactile pad's 'rows'", file) * recordedInt(pad, "cols", 1, 1024, "tactile pad's 'cols'", file);
 }
 
 }  // namespace
@@ -213,7 +221,7 @@ Recording readItems(const std::string& path) {
     pos += n;
     if (first) {
       if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
-      const int version = j.value("version", 0);
+      const int version = j.contains("version") ? recordedInt(j, "version", 1, kRecordingVersion, "header field 'version'", path) : 0;
       if (version < 1 || version > kRecordingVersion)
         throw InputError(SourceLoc{path, 0}, "recording version " + std::to_string(version) + " is not 1.." +
                                                  std::to_string(kRecordingVersion));

@@ -12,6 +12,11 @@
 
 namespace graspsim {
 
+// An integer field of a recording item within [lo, hi]; anything else (a float such as 1e300 or
+// NaN, whose cast to int would be undefined behaviour, a string, a value out of range) is an
+// InputError naming `path` and `what` field it is (e.g. "sensor field 'rays'").
+int recordedInt(const nlohmann::json& item, const char* field, int lo, int hi, const std::string& what, const std::string& path);
+
 nlohmann::json recordingFrameItem(const RecordedFrame& frame);
 // `pad_cells`: rows*cols of each tactile pad in the header's order; `path` names the source in
 // errors (InputError).

@@ -36,14 +36,8 @@ json sensorEntry(const SceneModel& model, const Sensor& s) {
   throw InputError(SourceLoc{path, 0}, "recording " + what);
 }
 
-// An integer header field within [lo, hi], or the recording is refused.
 int boundedInt(const json& e, const char* field, int lo, int hi, const std::string& path) {
-  // An integer, or a cast of 1e300 to int would be undefined behaviour.
-  if (!e.at(field).is_number_integer()) refuse(path, std::string("sensor field '") + field + "' is not an integer");
-  const std::int64_t v = e.at(field).get<std::int64_t>();
-  if (v < lo || v > hi)
-    refuse(path, std::string("sensor field '") + field + "' is " + std::to_string(v) + ", not in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return static_cast<int>(v);
+  return recordedInt(e, field, lo, hi, std::string("sensor field '") + field + "'", path);
 }
 
 SensorKind kindFromName(const std::string& name, const std::string& path) {

@@ -102,21 +102,24 @@ TEST(SensorStream, EveryPayloadKindRoundTripsBitForBit) {
   EXPECT_TRUE(got[3].on);
 }
 
+// Writes `items` as a recording file: each a 4-byte little-endian length, then its CBOR.
+void writeItems(const std::filesystem::path& path, const std::vector<json>& items) {
+  std::ofstream out(path, std::ios::binary);
+  for (const json& item : items) {
+    const auto bytes = json::to_cbor(item);
+    const std::uint32_t n = static_cast<std::uint32_t>(bytes.size());
+    const char len[4] = {char(n), char(n >> 8), char(n >> 16), char(n >> 24)};
+    out.write(len, 4);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  }
+}
+
 TEST(SensorStream, AVersionOneRecordingStillReadsWithNoSensors) {
   SensorStreamFixture fx;
-  {
-    json header = recordingHeader(*fx.model, nullptr, 0.0005, "ode", json::object());
-    header["version"] = 1;  // as written before the sensor samples
-    header.erase("sensors");
-    std::ofstream out(fx.path, std::ios::binary);
-    for (const json& item : {header, recordingFrameItem(fx.frame(0.0)), recordingFrameItem(fx.frame(0.01))}) {
-      const auto bytes = json::to_cbor(item);
-      const std::uint32_t n = static_cast<std::uint32_t>(bytes.size());
-      const char len[4] = {char(n), char(n >> 8), char(n >> 16), char(n >> 24)};
-      out.write(len, 4);
-      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    }
-  }
+  json header = recordingHeader(*fx.model, nullptr, 0.0005, "ode", json::object());
+  header["version"] = 1;  // as written before the sensor samples
+  header.erase("sensors");
+  writeItems(fx.path, {header, recordingFrameItem(fx.frame(0.0)), recordingFrameItem(fx.frame(0.01))});
   const Recording rec = readRecording(fx.path.string());
   EXPECT_TRUE(rec.sensors.empty());
   ASSERT_EQ(rec.frames.size(), 2u);
@@ -146,6 +149,23 @@ TEST(SensorStream, SamplesThatDoNotFitTheHeaderAreRefused) {
   s = fx.samples();
   s[2].sensor = 4;  // the header declares 0..3
   expectRefused(fx, s, "'sensor' is 4, not in 0..3");
+}
+
+TEST(SensorStream, AHeaderVersionThatIsNoSmallIntegerIsRefused) {
+  // A float version such as 1e300 or NaN must not be cast to int (undefined behaviour).
+  SensorStreamFixture fx;
+  for (const json& version : {json(1e300), json(std::nan("")), json(-3), json(3), json("2")}) {
+    SCOPED_TRACE(version.dump());
+    json header = recordingHeader(*fx.model, nullptr, 0.0005, "ode", json::object());
+    header["version"] = version;
+    writeItems(fx.path, {header, recordingFrameItem(fx.frame(0.0))});
+    try {
+      readRecording(fx.path.string());
+      ADD_FAILURE() << "read a recording of version " << version.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("'version'"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
