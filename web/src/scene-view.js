@@ -107,6 +107,7 @@ export class SceneView {
     this.contacts.setObjectColour(scene.bodies?.[this.objectIndex]?.geoms?.[0]?.color);
     this.padCells = new PadCells(scene.pads ?? [], groups);
     this.sensorLayer.setSensors(scene.sensors ?? []);
+    this.carried = null;
     this.framed = false;
     this.fadeRobot(this.robotFaded);
     this.root.visible = false; // bodies sit at the origin until the first frame poses them
@@ -194,7 +195,8 @@ export class SceneView {
   }
 
   // Poses every body from a frame; the first posed frame also aims the camera at the object.
-  // options.sensorSamples: each sensor's newest sample at the frame (default: the frame's own);
+  // options.sensorSamples: each sensor's newest sample at the frame (default: the frame's own, and
+  // for a sensor the frame has none of, the last one shown: the live page's stream has no store);
   // options.sensors: whether sensors are drawn (default true).
   showFrame(frame, options) {
     if (!frame) return;
@@ -204,11 +206,18 @@ export class SceneView {
     this.root.visible = true;
     this.contacts.show(frame.contacts ?? [], this.objectIndex, options);
     this.padCells?.show(frame.tactile, options.pads);
-    const samples = options.sensorSamples ?? newestSamples([frame], 0, this.sensorCount);
+    const samples = options.sensorSamples ?? this.carrySamples(frame);
     this.sensorLayer.show(samples, options.sensors !== false);
     if (!this.framed && this.ownsCamera) this.frameCamera(poses[this.objectIndex]);
     this.spent.poseMs += performance.now() - t0;
     this.requestRender();
+  }
+
+  // Each sensor's newest sample in `frame`, else the one shown before (reset with the scene).
+  carrySamples(frame) {
+    const fresh = newestSamples([frame], 0, this.sensorCount);
+    this.carried = fresh.map((s, i) => s ?? this.carried?.[i] ?? null);
+    return this.carried;
   }
 
   frameCamera(objectPose) {

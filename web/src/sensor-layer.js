@@ -20,7 +20,9 @@ export function newestSamples(frames, index, count) {
   const out = new Array(count).fill(null);
   let missing = count;
   for (let i = index; i >= 0 && i > index - LOOK_BACK && missing > 0; --i) {
-    for (const s of frames[i].sensors ?? []) {
+    const samples = frames[i].sensors ?? [];
+    for (let k = samples.length - 1; k >= 0; --k) { // a frame's samples are oldest first
+      const s = samples[k];
       if (s.sensor >= 0 && s.sensor < count && !out[s.sensor]) {
         out[s.sensor] = s;
         missing -= 1;
