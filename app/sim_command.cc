@@ -93,6 +93,8 @@ struct SensorCounts {
 void writeSceneReference(const std::string& scene, const std::string& name, const std::filesystem::path& to) {
   const std::string file = std::filesystem::absolute(scene).lexically_normal().string();
   if ((file + name).find_first_of("<>&\"") != std::string::npos) return;
+  std::error_code ec;
+  if (std::filesystem::equivalent(scene, to, ec)) return;  // `--out` is the scene's own folder: keep the scene
   std::ofstream out(to.string());
   out << "<?xml version=\"1.0\"?>\n<graspsim name=\"" << name << "\">\n  <include file=\"" << file << "\"/>\n</graspsim>\n";
 }

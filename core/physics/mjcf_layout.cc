@@ -93,26 +93,19 @@ void decomposeConcaveMeshes(const SceneModel& model, MjLayout& layout) {
   }
 }
 
-// A rigid body's boxes get a hull twin, the hull of their eight corners, for their pairs with
-// other rigid bodies' boxes: MuJoCo 2.2.2's analytic box-box collider can report, for two boxes
-// nearly face to face, a phantom point as deep as a box is long (the lying tube: two pad boxes
-// 1.4 mm apart "penetrating" by 47 mm, which the solver would answer by throwing the fingers
-// apart), and half the true depth otherwise; the twin goes through MuJoCo's general convex
-// collider instead. A box's other pairs keep the box and their analytic colliders, which are
-// cheaper than the general convex one; that includes boxes against a fixed or kinematic body's box
+// A pair of two rigid bodies' boxes uses the first box's hull twin, the hull of its eight corners
+// (mjcf_layout.h, box_hull), instead of MuJoCo 2.2.2's analytic box-box collider: that collider
+// can report, for two boxes nearly face to face, a phantom point as deep as a box is long (the
+// lying tube: two pad boxes 1.4 mm apart "penetrating" by 47 mm, which the solver would answer by
+// throwing the fingers apart), and half the true depth otherwise; the twin goes through MuJoCo's
+// general convex collider. A box's other pairs keep the box and their analytic colliders, which
+// are cheaper than the convex one; that includes boxes against a fixed or kinematic body's box
 // (the table, the palm), where the phantom has not been seen in a trial.
-void boxesGetHullTwins(const SceneModel& model, MjLayout& layout) {
-  for (size_t b = 0; b < model.bodies.size(); ++b) {
-    const Body& body = model.bodies[b];
-    layout.bodies[b].box_hull.assign(body.geometries.size(), 0);
-    if (body.kind != BodyKind::Rigid) continue;
-    for (size_t k = 0; k < body.geometries.size(); ++k)
-      layout.bodies[b].box_hull[k] = std::holds_alternative<BoxShape>(body.geometries[k].shape);
-  }
-}
-
-bool isBox(const SceneModel& model, int body, int geom) {
-  return std::holds_alternative<BoxShape>(model.bodies[body].geometries[geom].shape);
+bool twinPair(const SceneModel& model, int a, int ga, int b, int gb) {
+  const auto rigidBox = [&](int body, int geom) {
+    return model.bodies[body].kind == BodyKind::Rigid && std::holds_alternative<BoxShape>(model.bodies[body].geometries[geom].shape);
+  };
+  return rigidBox(a, ga) && rigidBox(b, gb);
 }
 
 // The collision units of a geometry: its pieces, or -1 for the geometry itself.
@@ -137,8 +130,9 @@ void addPairs(const SceneModel& model, const PhysicsConfig& config, MjLayout& la
         for (size_t gb = 0; gb < B.geometries.size(); ++gb) {
           const double mu = model.contact(A.geometries[ga].material, B.geometries[gb].material).friction;
           const int ia = static_cast<int>(ga), ib = static_cast<int>(gb);
-          if (isBox(model, a, ia) && isBox(model, b, ib) && A.kind == BodyKind::Rigid && B.kind == BodyKind::Rigid) {
-            layout.pairs.push_back({a, ia, b, ib, kBoxHull, -1, mu, spring});  // boxesGetHullTwins
+          if (twinPair(model, a, ia, b, ib)) {
+            layout.bodies[a].box_hull[ia] = 1;
+            layout.pairs.push_back({a, ia, b, ib, kBoxHull, -1, mu, spring});
             continue;
           }
           for (int pa : unitsOf(layout, a, ia))
@@ -169,7 +163,7 @@ MjLayout planMujocoLayout(const SceneModel& model, const PhysicsConfig& config) 
     (parent < 0 ? layout.roots : layout.bodies[parent].children).push_back(static_cast<int>(b));
   }
   decomposeConcaveMeshes(model, layout);
-  boxesGetHullTwins(model, layout);
+  for (size_t b = 0; b < model.bodies.size(); ++b) layout.bodies[b].box_hull.assign(model.bodies[b].geometries.size(), 0);
   addPairs(model, config, layout);
   return layout;
 }

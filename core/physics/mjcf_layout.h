@@ -41,7 +41,7 @@ struct MjBodyPlan {
   // points in the geometry frame); empty: the geometry itself (a primitive or a convex mesh).
   std::vector<std::vector<ConvexPiece>> pieces;
   // (ngeom) 1: a rigid body's box that also has a hull twin, the hull of its eight corners
-  // (piece kBoxHull), which its pairs with other boxes use (boxesGetHullTwins, mjcf_layout.cc).
+  // (piece kBoxHull), which its pairs with other rigid bodies' boxes use (twinPair, mjcf_layout.cc).
   std::vector<char> box_hull;
 };
 

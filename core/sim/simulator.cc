@@ -222,6 +222,7 @@ bool Simulator::stepWithoutDynamics() {
   forwardKinematics(m, state_);
   bodies_ = bodyStatesFromState(m, state_);
   contacts_.clear();
+  input_.clearWrenches();  // a wrench is for the next step only, and this one moves nothing
   engine_behind_ = true;
   state_.time += config_.dt;  // the same running sum as step(): the same time stamps
   ++steps_;
