@@ -1,7 +1,9 @@
 // Random draws that are the same bit for bit with every standard library: std::mt19937_64's raw
 // output (fully specified by the standard) mapped to doubles and normals by our own transforms,
 // never std::uniform_real_distribution or std::normal_distribution (whose algorithms the standard
-// leaves to each library). Seeds that combine several numbers go through splitmix64.
+// leaves to each library). Seeds that combine several numbers go through splitmix64. The uniform
+// draws are exact everywhere; the normals use std::log, std::sqrt and std::cos, whose last bit
+// the standard does not fix, so they are the same with the same maths library (glibc here).
 #pragma once
 
 #include <cmath>

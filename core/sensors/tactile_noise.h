@@ -2,7 +2,8 @@
 // a fixed offset per cell and dead cells (drawn once per run), additive Gaussian noise per frame,
 // clamping to the measurable range [0, max_pressure], quantisation to the converter's steps and a
 // noise floor below which a cell reads 0. Draws come from a PortableRng seeded with the run's seed
-// and the sensor's index, so the same run reads the same noise bit for bit on every platform.
+// and the sensor's index, so the same run reads the same noise bit for bit (with the same maths
+// library: portable_random.h).
 #pragma once
 
 #include <cstdint>
