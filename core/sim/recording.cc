@@ -221,10 +221,8 @@ Recording readItems(const std::string& path) {
     pos += n;
     if (first) {
       if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
-      const int version = j.contains("version") ? recordedInt(j, "version", 1, kRecordingVersion, "header field 'version'", path) : 0;
-      if (version < 1 || version > kRecordingVersion)
-        throw InputError(SourceLoc{path, 0}, "recording version " + std::to_string(version) + " is not 1.." +
-                                                 std::to_string(kRecordingVersion));
+      if (!j.contains("version")) throw InputError(SourceLoc{path, 0}, "recording header has no 'version'");
+      recordedInt(j, "version", 1, kRecordingVersion, "header field 'version'", path);  // refuses any other
       if (j.contains("sensors")) rec.sensors = sensorHeaderFromItem(j.at("sensors"), path);
       for (const auto& pad : j.at("tactile")) pad_cells.push_back(padCells(pad, path));
       if (j.contains("control")) rec.control = controlHeaderFromItem(j.at("control"), path);
