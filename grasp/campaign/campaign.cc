@@ -42,6 +42,7 @@ void readTrialOverrides(const json& j, TrialConfig& c, const FieldPath& where) {
   c.free_space_kinematic = r.boolean("free_space_kinematic", c.free_space_kinematic);
   c.physics.contact.max_contacts_per_pair =
       r.integer("max_contacts_per_pair", c.physics.contact.max_contacts_per_pair, IntRange{1, 64});
+  c.physics.solver_iterations = r.integer("solver_iterations", c.physics.solver_iterations, IntRange{1, 1000});
   r.finish();
 }
 
