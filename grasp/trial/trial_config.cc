@@ -14,6 +14,12 @@ TactileControlParams controlCase(int case_id) {
   return p;                      // case 1: b1 = b2 = 0, keep closing; tactile data unused
 }
 
+PhysicsConfig trialPhysics() {
+  PhysicsConfig p;
+  p.dt = kTrialDt;
+  return p;
+}
+
 void TrialConfig::applyCase() {
   if (case_id <= 0) return;  // case 0: the weights are given
   const TactileControlParams weights = controlCase(case_id);

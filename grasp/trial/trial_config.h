@@ -19,6 +19,12 @@ namespace graspsim {
 // The seed's two control cases (docs/method.md, step 2.4); any (b1, b2, b3) is accepted besides.
 TactileControlParams controlCase(int case_id);
 
+// A trial's physics step: 1 ms, the control period, twice the library's 0.5 ms. Chosen by
+// measurement (docs/performance.md, "The trial's physics step"): on the default campaign it takes
+// the trials' CPU down by a quarter with 111 of 112 outcomes unchanged on ODE.
+inline constexpr double kTrialDt = 0.001;  // [s]
+PhysicsConfig trialPhysics();
+
 struct TrialConfig {
   ObjectSource object;
   int support = 0;                   // support mode index (0 = most probable)
@@ -31,7 +37,7 @@ struct TrialConfig {
   std::string engine = "bullet";
   uint64_t seed = 1;
   PlannerConfig planner;
-  PhysicsConfig physics;
+  PhysicsConfig physics = trialPhysics();  // the engine is set from `engine` when the trial runs
   double control_period = 0.001;     // [s]
   double approach_speed = 0.5;       // fraction of the arm's joint speed limits on the approach path
   // The approach's free-space part (until the robot nears anything it could touch) moved
