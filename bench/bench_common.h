@@ -13,6 +13,7 @@ struct Options {
   bool quick = false;
   std::string out;        // FILE: writes FILE.json and FILE.md (empty: stdout only)
   std::string only;       // run only groups whose name contains this (empty: all)
+  std::string trial_objects;  // the trial group's objects: empty the default subset, "all", or "a,b,c"
   int runs() const { return quick ? 3 : 5; }
   double run_seconds() const { return quick ? 0.08 : 0.25; }   // target wall time of one timed run
   double warmup_seconds() const { return quick ? 0.03 : 0.1; }
@@ -83,6 +84,7 @@ void runHandRows(const Options& o, std::vector<Row>& rows);  // engine rows of t
 void runCollisionGroup(const Options& o, std::vector<Row>& rows);
 void runTactileGroup(const Options& o, std::vector<Row>& rows);
 void runTrialGroup(const Options& o, std::vector<Row>& rows);
+void runLiftGroup(const Options& o, std::vector<Row>& rows);  // raw MuJoCo close-lift-hold next to graspsim's trials
 void runContactGroup(const Options& o, std::vector<Row>& rows);  // contact points per pair against tactile fidelity
 void runViewerGroup(const Options& o, std::vector<Row>& rows);  // HTTP server: REST, SSE latency, step rate with clients
 

@@ -24,17 +24,22 @@ constexpr double kOpen = -0.4;     // [rad] proximal joints at the start (distal
 constexpr double kClosed = 0.05;   // [rad] proximal reference at the end: past the block's faces (~-0.07)
 constexpr double kRamp = 0.25;     // [s] reference ramp
 constexpr double kEpisode = 0.40;  // [s] ramp, then squeeze and hold
+constexpr double kLiftHeight = 0.10;  // [m] the close-lift-hold episode, after the close
+constexpr double kLiftSpeed = 0.05;   // [m/s]
+constexpr double kHold = 1.0;         // [s] at the top
 const char* const kFingers[] = {"sdh_f1", "sdh_f2", "sdh_thumb"};
 }  // namespace
 
-GraspScene GraspScene::load() {
+namespace {
+// A scene of bench/ with the hand open, episode of `seconds`.
+GraspScene loadGraspScene(const std::string& file, double seconds) {
   GraspScene s;
-  s.model = loadScene(std::string(GRASPSIM_BENCH_DIR) + "/sdh_grasp.xml");
+  s.model = loadScene(std::string(GRASPSIM_BENCH_DIR) + "/" + file);
   const SceneModel& m = *s.model;
   s.device = m.device("sdh");
   s.object = m.body("block");
   s.table = m.body("table");
-  s.steps = static_cast<long>(std::lround(kEpisode / s.config.dt));
+  s.steps = static_cast<long>(std::lround(seconds / s.config.dt));
   s.initial = makeInitialState(m);
   for (const char* f : kFingers) {
     const int proximal = m.joint(std::string(f) + "_proximal_joint"), distal = m.joint(std::string(f) + "_distal_joint");
@@ -45,6 +50,31 @@ GraspScene GraspScene::load() {
   }
   forwardKinematics(m, s.initial);
   return s;
+}
+}  // namespace
+
+GraspScene GraspScene::load() { return loadGraspScene("sdh_grasp.xml", kEpisode); }
+
+GraspScene GraspScene::loadLift() {
+  GraspScene s = loadGraspScene("sdh_grasp_lift.xml", kEpisode + kLiftHeight / kLiftSpeed + kHold);
+  s.palm = s.model->body("sdh_palm");
+  s.X_W_palm0 = s.initial.X_WF[s.model->bodies[s.palm].frame];
+  s.lift_start = kEpisode;
+  s.lift_height = kLiftHeight;
+  s.lift_speed = kLiftSpeed;
+  s.hold = kHold;
+  return s;
+}
+
+Pose GraspScene::palmPose(double t) const {
+  Pose X = X_W_palm0;
+  X.translation().z() += std::clamp((t - lift_start) * lift_speed, 0.0, lift_height);
+  return X;
+}
+
+Vec3 GraspScene::palmVelocity(double t) const {
+  const bool rising = t >= lift_start && t < lift_start + lift_height / lift_speed;
+  return Vec3(0, 0, rising ? lift_speed : 0);
 }
 
 PdController GraspScene::controller() const {
@@ -71,6 +101,10 @@ class OursSide : public GraspSide {
       : scene_(s), sim_(s.model, configFor(s.config, engine), s.initial), pd_(s.controller()) {}
   void step() override {
     scene_.setReferences(pd_, sim_.time());
+    if (scene_.palm >= 0) {  // the pose at the end of the step, as the trial's arm commands it
+      const double t = sim_.time() + sim_.dt();
+      sim_.commandKinematicPose(scene_.model->bodies[scene_.palm].frame, scene_.palmPose(t), {scene_.palmVelocity(t), Vec3::Zero()});
+    }
     VecX& tau = sim_.jointEfforts();
     tau.setZero();
     pd_.computeEfforts(sim_.state(), tau);
@@ -84,6 +118,7 @@ class OursSide : public GraspSide {
       e.hand_contacts += other != scene_.table;
     }
     e.object_com = sim_.bodyStates()[scene_.object].X_WB * scene_.model->bodies[scene_.object].mass.com;
+    if (scene_.palm >= 0) e.palm_origin = sim_.bodyStates()[scene_.palm].X_WB.translation();
     return e;
   }
 
@@ -129,6 +164,14 @@ class RawSide : public GraspSide {
   double t_ = 0;
   std::unique_ptr<RawArticulatedScene> raw_;
 };
+
+}  // namespace
+
+std::unique_ptr<GraspSide> makeGraspsimSide(const GraspScene& scene, const std::string& engine) {
+  return std::make_unique<OursSide>(scene, engine);
+}
+
+namespace {
 
 struct Side {
   std::string name;

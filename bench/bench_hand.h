@@ -24,7 +24,19 @@ struct GraspScene {
   long steps = 0;        // of one episode
   std::vector<int> fingers;  // proximal and distal joints, reported in the sanity check
 
-  static GraspScene load();
+  static GraspScene load();      // bench/sdh_grasp.xml: the hand mounted fixed, the episode closes
+  static GraspScene loadLift();  // bench/sdh_grasp_lift.xml: close, lift 10 cm at 5 cm/s, hold 1 s
+
+  // The lift (loadLift): the palm's body, on a floating frame, -1 when the hand is mounted fixed.
+  int palm = -1;
+  Pose X_W_palm0 = Pose::Identity();  // the palm's pose at the start
+  double lift_start = 0;   // [s] when the palm starts rising (the close is over)
+  double lift_height = 0;  // [m]
+  double lift_speed = 0;   // [m/s]
+  double hold = 0;         // [s] at the top
+  // The palm's commanded pose and (world) velocity at time t: up along world z during the lift.
+  Pose palmPose(double t) const;
+  Vec3 palmVelocity(double t) const;
   // The hand's controller (stable gains for a control period of dt), references at time t: a
   // linear ramp from the open pose to a pose past the block's faces, then held (squeezing).
   PdController controller() const;
@@ -36,6 +48,7 @@ struct GraspEnd {
   VecX q;                 // (njoint)
   int hand_contacts = 0;  // contact points between the hand and the block in the last step
   Vec3 object_com = Vec3::Zero();  // [m]
+  Vec3 palm_origin = Vec3::Zero();  // [m] (the lift scene's palm; zero when the hand is mounted fixed)
 };
 
 // One side: built (untimed), then stepped through the episode (timed).
@@ -50,6 +63,14 @@ class GraspSide {
 // when MuJoCo was not found at build time. makeMujocoSide loads that file (mj_loadXML).
 bool writeMujocoScene(const GraspScene& scene, const std::string& mjcf_path, std::string& why);
 std::unique_ptr<GraspSide> makeMujocoSide(const GraspScene& scene, const std::string& mjcf_path);
+// The close-lift-hold scene as MJCF for the raw side: the model the mujoco engine loads
+// (MjcfTarget::Engine: the floating palm a free 10^6 kg body, which makeMujocoSide drives by PD
+// through qfrc_applied), not `graspsim export --mjcf`'s, where it is a mocap body: a mocap body
+// has no velocity, so fingers on it cannot carry the block up by friction.
+bool writeMujocoLiftScene(const GraspScene& scene, const std::string& mjcf_path, std::string& why);
+
+// graspsim's Simulator on `engine`, driven as a trial drives it (bench_hand.cc).
+std::unique_ptr<GraspSide> makeGraspsimSide(const GraspScene& scene, const std::string& engine);
 std::string mujocoVersion();  // "" when not built with MuJoCo
 
 }  // namespace graspsim::bench

@@ -1,61 +1,118 @@
 // Group 4, trial throughput: full trials (camera image, plan, approach, close, lift, hold,
-// evaluate) per second through runCampaign on 1 and 2 workers; the ratio is the scaling.
+// evaluate) of the database's mesh objects per second, run as `graspsim run` runs them
+// (runCampaign: each trial in a worker process of its own), on 1 and 2 workers per engine; the
+// ratio is the scaling. --trial-objects all runs every mesh object of the paper set.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
+#include "bench/bench_campaign.h"
 #include "bench/bench_common.h"
-#include "grasp/campaign/campaign.h"
+#include "core/physics/physics_engine.h"
+#include "grasp/trial/object_scene.h"
 
 namespace graspsim::bench {
 
 namespace {
 
-void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engine) {
-  CampaignConfig c;
-  c.name = "bench";
-  c.objects = {"block", "ball"};
-  c.supports = {0};
-  c.cases = {1};
-  c.engines = {engine};
-  c.write_reports = false;
-  const int planned = static_cast<int>(c.objects.size());
-  const auto base = std::filesystem::temp_directory_path() / "graspsim_bench_trials";
-  const int rounds = o.quick ? 1 : 3;
-  std::vector<double> one, two, ratio;
-  int successes1 = 0, successes2 = 0;
-  for (int r = 0; r < rounds; ++r) {
-    double rate[3] = {0, 0, 0};
-    for (int jobs : {1, 2}) {
-      const auto dir = base / ("r" + std::to_string(r) + "_j" + std::to_string(jobs));
-      std::filesystem::remove_all(dir);
-      CampaignOptions opt;
-      opt.jobs = jobs;
-      opt.progress = false;
-      const auto t0 = Clock::now();
-      const CampaignSummary s = runCampaign(c, GRASPSIM_ASSET_DIR, dir.string(), opt);
-      const double dt = secondsSince(t0);
-      rate[jobs] = s.finished / dt;
-      (jobs == 1 ? successes1 : successes2) = s.successes;
-      std::fprintf(stderr, "  trials (%s): %d workers, %d/%d finished in %.2f s (%d successes)\n", engine.c_str(), jobs, s.finished,
-                   planned, dt, s.successes);
-      std::filesystem::remove_all(dir);
-    }
-    one.push_back(rate[1]), two.push_back(rate[2]), ratio.push_back(rate[2] / rate[1]);
+// The default subset: a can, a concave mug with its handle, a hollow tapered cup and a curved
+// banana lying on its side; four trials per round, so two workers get two each.
+const std::vector<std::string> kDefaultObjects = {"soda_can", "mug", "cup", "banana"};
+
+// The paper set's objects but the two the trial rows used before (block and ball: simple hulls).
+std::vector<std::string> meshObjects(const Options& o) {
+  if (o.trial_objects.empty()) return kDefaultObjects;
+  if (o.trial_objects != "all") {
+    std::vector<std::string> names;
+    std::stringstream s(o.trial_objects);
+    for (std::string name; std::getline(s, name, ',');) names.push_back(name);
+    return names;
   }
-  char note[200];
-  std::snprintf(note, sizeof note, "objects block+ball, support 0, case 1, engine %s, no reports; %d rounds; successes %d (1 worker), %d (2)",
-                engine.c_str(), rounds, successes1, successes2);
-  rows.push_back({"trial", "full trials (" + engine + "), 1 worker", "trials/s", Stats::of(one), "", {}, note});
-  rows.push_back({"trial", "full trials (" + engine + "), 2 workers", "trials/s", Stats::of(two), "2 workers / 1 worker", Stats::of(ratio), note});
+  std::vector<std::string> names = databaseObjects(GRASPSIM_ASSET_DIR, "paper");
+  names.erase(std::remove_if(names.begin(), names.end(), [](const std::string& n) { return n == "block" || n == "ball"; }),
+              names.end());
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+// What the rounds of one engine gave, per side (1 and 2 workers).
+struct Rounds {
+  std::vector<double> rate[3], ratio, mean_wall, ideal;
+  double cpu[3] = {0, 0, 0}, simulated = 0, overhead = 0;
+  int trials = 0, successes[3] = {0, 0, 0};
+  std::string outcomes;  // per object, of the last 1-worker round
+};
+
+void record(Rounds& r, int jobs, const TimedCampaign& t) {
+  r.rate[jobs].push_back(t.rate());
+  r.cpu[jobs] += t.worker_cpu;
+  r.successes[jobs] += t.successes;
+  if (jobs != 1) return;
+  r.trials += t.finished;
+  r.mean_wall.push_back(t.trialWallSum() / t.finished);
+  r.simulated += t.simulatedSum();
+  r.overhead += t.wall - t.trialWallSum();
+  std::vector<double> walls;
+  r.outcomes.clear();
+  for (const TrialResult& x : t.results) {
+    walls.push_back(x.wall_seconds);
+    r.outcomes += (r.outcomes.empty() ? "" : ", ") + x.object + " " + outcomeName(x.outcome);
+  }
+  r.ideal.push_back(t.trialWallSum() / twoWorkerMakespan(walls));
+}
+
+void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engine) {
+  const std::vector<std::string> objects = meshObjects(o);
+  const auto base = std::filesystem::temp_directory_path() / "graspsim_bench_trials";
+  const int rounds = 3;
+  const std::string load0 = loadAverage();
+  Rounds r;
+  for (int round = 0; round < rounds; ++round) {
+    double rate[3] = {0, 0, 0};
+    // The sides alternate their order round by round, so a drifting load hits both alike.
+    for (int jobs : round % 2 == 0 ? std::vector<int>{1, 2} : std::vector<int>{2, 1}) {
+      const TimedCampaign t = timeCampaign(objects, engine, jobs, (base / ("j" + std::to_string(jobs))).string());
+      rate[jobs] = t.rate();
+      record(r, jobs, t);
+      std::fprintf(stderr, "  trials (%s): %d worker(s), %d/%zu in %.1f s, %d successes, workers' CPU %.1f s, load %s\n",
+                   engine.c_str(), jobs, t.finished, objects.size(), t.wall, t.successes, t.worker_cpu, loadAverage().c_str());
+    }
+    r.ratio.push_back(rate[2] / rate[1]);
+  }
+  const double n = r.trials;
+  char buf[600];
+  std::snprintf(buf, sizeof buf,
+                "objects %s, support 0, case 1, seed 1, engine %s, no reports, worker processes (runCampaign); %d rounds of %zu "
+                "trials per side, sides alternated; load %s at the start, %s at the end",
+                joined(objects, "+").c_str(), engine.c_str(), rounds, objects.size(), load0.c_str(), loadAverage().c_str());
+  const std::string common = buf;
+  std::snprintf(buf, sizeof buf, "; successes %d of %d (1 worker), %d (2); %s", r.successes[1], r.trials, r.successes[2],
+                r.outcomes.c_str());
+  rows.push_back({"trial", "mesh trials (" + engine + "), 1 worker", "trials/s", Stats::of(r.rate[1]), "", {}, common + buf});
+  std::snprintf(buf, sizeof buf, "; %.2f s simulated per trial; workers' CPU per trial %.2f s (1 worker), %.2f s (2); campaign "
+                "overhead (wall - the trials' own walls, 1 worker) %.2f s per campaign", r.simulated / n, r.cpu[1] / n,
+                r.cpu[2] / n, r.overhead / rounds);
+  rows.push_back({"trial", "mesh trial wall (" + engine + "), mean per trial, 1 worker", "s", Stats::of(r.mean_wall), "", {},
+                  common + buf});
+  std::snprintf(buf, sizeof buf, "; scaling the trials' order allows (each 1-worker trial wall to the first free worker): "
+                "median %.2f", Stats::of(r.ideal).median);
+  rows.push_back({"trial", "mesh trials (" + engine + "), 2 workers", "trials/s", Stats::of(r.rate[2]), "2 workers / 1 worker",
+                  Stats::of(r.ratio), common + buf});
 }
 
 }  // namespace
 
-// The brief's configuration is ODE; Bullet (full mode only) shows whether ODE's process-wide solve
-// lock (core/physics/ode/README.md, "Determinism and threads") is what limits the scaling.
+// Every engine: ODE (the campaigns' engine), Bullet and MuJoCo where it is built.
 void runTrialGroup(const Options& o, std::vector<Row>& rows) {
-  runTrials(o, rows, "ode");
-  if (!o.quick) runTrials(o, rows, "bullet");
+  const std::vector<std::string> engines = availableEngines();
+  for (const char* engine : {"ode", "bullet", "mujoco"})
+    if (std::count(engines.begin(), engines.end(), engine)) runTrials(o, rows, engine);
 }
 
 }  // namespace graspsim::bench
