@@ -14,6 +14,7 @@ struct Options {
   std::string out;        // FILE: writes FILE.json and FILE.md (empty: stdout only)
   std::string only;       // run only groups whose name contains this (empty: all)
   std::string trial_objects;  // the trial group's objects: empty the default subset, "all", or "a,b,c"
+  std::string trial_engines;  // the trial group's engines, e.g. "ode,bullet" (empty: every one built)
   int runs() const { return quick ? 3 : 5; }
   double run_seconds() const { return quick ? 0.08 : 0.25; }   // target wall time of one timed run
   double warmup_seconds() const { return quick ? 0.03 : 0.1; }

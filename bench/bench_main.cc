@@ -1,7 +1,7 @@
 // graspsim_bench: the benchmark suite (engine overhead vs raw Bullet/ODE, collision queries and
 // approach verification, tactile update, trial throughput, viewer server). Each group times warm-up + repeated
 // runs and reports the median, min/max and IQR, plus a ratio measured in the same run.
-//   graspsim_bench [--quick] [--out FILE] [--only GROUP] [--trial-objects all|A,B,...]
+//   graspsim_bench [--quick] [--out FILE] [--only GROUP] [--trial-objects all|A,B,...] [--trial-engines E,E]
 // --out FILE writes FILE.json and FILE.md (Markdown table). docs/performance.md has the results.
 #include <fcl/config.h>
 #include <sched.h>
@@ -109,9 +109,11 @@ int main(int argc, char** argv) {
     else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
     else if (a == "--only" && i + 1 < argc) o.only = argv[++i];
     else if (a == "--trial-objects" && i + 1 < argc) o.trial_objects = argv[++i];
+    else if (a == "--trial-engines" && i + 1 < argc) o.trial_engines = argv[++i];
     else {
       std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|hand|collision|tactile|trial|lift|contacts|viewer]\n"
-                   "  [--trial-objects all|NAME,NAME...]  (the trial group's objects; default soda_can,mug,cup,banana)\n", argv[0]);
+                   "  [--trial-objects all|NAME,NAME...]  (the trial group's objects; default soda_can,cup,banana,tube)\n"
+                   "  [--trial-engines ode,bullet,mujoco]  (the trial group's engines; default every one built)\n", argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }

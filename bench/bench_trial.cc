@@ -16,9 +16,10 @@ namespace graspsim::bench {
 
 namespace {
 
-// The default subset: a can, a concave mug with its handle, a hollow tapered cup and a curved
-// banana lying on its side; four trials per round, so two workers get two each.
-const std::vector<std::string> kDefaultObjects = {"soda_can", "mug", "cup", "banana"};
+// The default subset: a can, a hollow tapered cup, a curved banana lying on its side and a tube
+// standing on its cap, all grasped at support 0 (the mug has no approach there: a trial without
+// dynamics), the two longer first; four trials per round, so two workers get two each.
+const std::vector<std::string> kDefaultObjects = {"soda_can", "cup", "banana", "tube"};
 
 // The paper set's objects but the two the trial rows used before (block and ball: simple hulls).
 std::vector<std::string> meshObjects(const Options& o) {
@@ -80,8 +81,11 @@ void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engi
       const TimedCampaign t = timeCampaign(objects, engine, jobs, (base / ("j" + std::to_string(jobs))).string());
       rate[jobs] = t.rate();
       record(r, jobs, t);
-      std::fprintf(stderr, "  trials (%s): %d worker(s), %d/%zu in %.1f s, %d successes, workers' CPU %.1f s, load %s\n",
-                   engine.c_str(), jobs, t.finished, objects.size(), t.wall, t.successes, t.worker_cpu, loadAverage().c_str());
+      std::string walls;
+      for (const TrialResult& x : t.results) walls += " " + x.object + " " + std::to_string(x.wall_seconds).substr(0, 4) + " s";
+      std::fprintf(stderr, "  trials (%s): %d worker(s), %d/%zu in %.1f s, %d successes, workers' CPU %.1f s, load %s;%s\n",
+                   engine.c_str(), jobs, t.finished, objects.size(), t.wall, t.successes, t.worker_cpu, loadAverage().c_str(),
+                   walls.c_str());
     }
     r.ratio.push_back(rate[2] / rate[1]);
   }
@@ -98,21 +102,24 @@ void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engi
   std::snprintf(buf, sizeof buf, "; %.2f s simulated per trial; workers' CPU per trial %.2f s (1 worker), %.2f s (2); campaign "
                 "overhead (wall - the trials' own walls, 1 worker) %.2f s per campaign", r.simulated / n, r.cpu[1] / n,
                 r.cpu[2] / n, r.overhead / rounds);
+  const std::string same = "the trials and load of the row above";
   rows.push_back({"trial", "mesh trial wall (" + engine + "), mean per trial, 1 worker", "s", Stats::of(r.mean_wall), "", {},
-                  common + buf});
+                  same + buf});
   std::snprintf(buf, sizeof buf, "; scaling the trials' order allows (each 1-worker trial wall to the first free worker): "
                 "median %.2f", Stats::of(r.ideal).median);
   rows.push_back({"trial", "mesh trials (" + engine + "), 2 workers", "trials/s", Stats::of(r.rate[2]), "2 workers / 1 worker",
-                  Stats::of(r.ratio), common + buf});
+                  Stats::of(r.ratio), same + buf});
 }
 
 }  // namespace
 
-// Every engine: ODE (the campaigns' engine), Bullet and MuJoCo where it is built.
+// Every engine: ODE (the campaigns' engine), Bullet and MuJoCo where it is built; or those of
+// --trial-engines.
 void runTrialGroup(const Options& o, std::vector<Row>& rows) {
   const std::vector<std::string> engines = availableEngines();
   for (const char* engine : {"ode", "bullet", "mujoco"})
-    if (std::count(engines.begin(), engines.end(), engine)) runTrials(o, rows, engine);
+    if (std::count(engines.begin(), engines.end(), engine) && (o.trial_engines.empty() || o.trial_engines.find(engine) != std::string::npos))
+      runTrials(o, rows, engine);
 }
 
 }  // namespace graspsim::bench
