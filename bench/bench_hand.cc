@@ -62,7 +62,6 @@ GraspScene GraspScene::loadLift() {
   s.lift_start = kEpisode;
   s.lift_height = kLiftHeight;
   s.lift_speed = kLiftSpeed;
-  s.hold = kHold;
   return s;
 }
 

@@ -32,8 +32,7 @@ struct GraspScene {
   Pose X_W_palm0 = Pose::Identity();  // the palm's pose at the start
   double lift_start = 0;   // [s] when the palm starts rising (the close is over)
   double lift_height = 0;  // [m]
-  double lift_speed = 0;   // [m/s]
-  double hold = 0;         // [s] at the top
+  double lift_speed = 0;   // [m/s]; then held at the top until the episode ends
   // The palm's commanded pose and (world) velocity at time t: up along world z during the lift.
   Pose palmPose(double t) const;
   Vec3 palmVelocity(double t) const;

@@ -2,6 +2,9 @@
 // as MJCF by graspsim's one MJCF writer, as `graspsim export --mjcf` writes it
 // (core/physics/mjcf_writer.h: the mujoco engine's model, the kinematic palm a mocap body), loaded
 // from disk with mj_loadXML and stepped with the same dt, gravity, iterations and PD controller.
+// The close-lift-hold scene (GraspScene::loadLift) is written as the engine's own model instead,
+// its palm a free heavy body that this side drives (writeMujocoLiftScene), or read from the export
+// with the palm a mocap body moved through mocap_pos (to show that such a palm cannot lift).
 // Built only when CMake finds MuJoCo (GRASPSIM_HAVE_MUJOCO); otherwise the reference rows are skipped.
 #include <algorithm>
 #include <stdexcept>
