@@ -83,8 +83,9 @@ std::vector<double> perRound(const LiftSide& s, const std::function<double(doubl
 
 void runLiftGroup(const Options& o, std::vector<Row>& rows) {
   const GraspScene scene = GraspScene::loadLift();
-  const std::string mjcf = o.out.empty() ? (std::filesystem::temp_directory_path() / "graspsim_bench_sdh_lift.mjcf.xml").string()
-                                         : o.out + ".sdh_grasp_lift.mjcf.xml";
+  const std::string base = o.out.empty() ? (std::filesystem::temp_directory_path() / "graspsim_bench_sdh_lift").string()
+                                         : o.out + ".sdh_grasp_lift";
+  const std::string mjcf = base + ".mjcf.xml", mocap = base + ".mocap.mjcf.xml";
   std::string why;
   if (!writeMujocoLiftScene(scene, mjcf, why)) {
     std::fprintf(stderr, "  %s\n", why.c_str());
@@ -94,7 +95,6 @@ void runLiftGroup(const Options& o, std::vector<Row>& rows) {
   std::vector<LiftSide> sides;
   sides.push_back(episodeSide(scene, "raw MuJoCo", [&scene, mjcf] { return makeMujocoSide(scene, mjcf); }));
   // The same episode on `graspsim export --mjcf`'s file, whose palm is a mocap body (no velocity).
-  const std::string mocap = mjcf.substr(0, mjcf.size() - 9) + ".mocap.mjcf.xml";
   writeMujocoScene(scene, mocap, why);
   sides.push_back(episodeSide(scene, "raw MuJoCo, export --mjcf's mocap palm", [&scene, mocap] { return makeMujocoSide(scene, mocap); }));
   const std::vector<std::string> engines = availableEngines();
