@@ -38,6 +38,9 @@ struct RenderOptions {
   // sample, which lies exactly on the pixel centre, so depth stays exact and unblurred.
   int supersampling = 1;
   Rgba background{0, 0, 0, 1};
+  // Read the depth image back (RenderedImages::depth). Off for pictures only people look at: the
+  // colour image is the same, the depth stays empty and its read-back (a float per sample) is saved.
+  bool read_depth = true;
 
   // Throws InputError naming the bad field.
   void validate() const;

@@ -100,6 +100,10 @@ struct Renderer::Impl {
   GpuMeshCache meshes;
   CameraTarget camera_target;
   ShadowTarget shadow_target;
+  // Read-back buffers of the supersampled image, kept between renders: re-allocating several MB
+  // per render costs page faults and zeroing (a report renders three snapshots of one size).
+  std::vector<std::uint8_t> rgba_samples;
+  std::vector<float> z_samples;
 
   Impl() {
     // The renderer draws only into its own framebuffers; the context's buffer just has to exist.
@@ -234,14 +238,20 @@ RenderedImages Renderer::render(const RenderScene& scene, const CameraView& view
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, sw, sh, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data.data());
   } else {
-    std::vector<std::uint8_t> rgba(static_cast<size_t>(sw) * sh * 4);
+    std::vector<std::uint8_t>& rgba = impl_->rgba_samples;
+    rgba.resize(static_cast<size_t>(sw) * sh * 4);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, sw, sh, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     out.rgb = downsample(rgba, K.width, K.height, k);
   }
+  if (!options.read_depth) {
+    gl::checkError("reading the camera image");
+    return out;
+  }
   // Depth from each pixel's centre sample only: it lies exactly on the pixel centre (k odd), and
   // averaging depths across an edge would invent surfaces that are not there.
-  std::vector<float> z(static_cast<size_t>(sw) * sh);
+  std::vector<float>& z = impl_->z_samples;
+  z.resize(static_cast<size_t>(sw) * sh);
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, sw, sh, GL_RED, GL_FLOAT, z.data());
   gl::checkError("reading the camera image");

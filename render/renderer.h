@@ -21,7 +21,8 @@ constexpr long long kMaxImagePixels = 1LL << 26;
 
 struct RenderedImages {
   ImageRGB8 rgb;
-  ImageDepth depth;  // camera z [m]; kNoDepth (+inf) where no surface lies between near and far
+  ImageDepth depth;  // camera z [m]; kNoDepth (+inf) where no surface lies between near and far; empty
+                     // when RenderOptions::read_depth is off
   int supersampling = 1;  // what was actually used
 };
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -48,6 +49,45 @@ int padCells(const json& pad, const std::string& file) {
 
 }  // namespace
 
+// Builds a Recording item by item: the header first, then the frames. readRecording feeds it the
+// items of a file; a RecordingWriter keeping a copy feeds it the items it writes, so the copy is
+// what reading the file back gives, bit for bit.
+class RecordingAssembler {
+ public:
+  explicit RecordingAssembler(std::string path) : path_(std::move(path)) {}
+  void add(json item) {
+    if (!rec_.header) return addHeader(std::move(item));
+    rec_.frames.push_back(frameFromRecordingItem(item, pad_cells_, path_));
+    if (item.contains("control")) {
+      if (!rec_.control) throw InputError(SourceLoc{path_, 0}, "recording frame has a control block but the header declares none");
+      rec_.frames.back().control = controlSamplesFromItem(item.at("control"), static_cast<int>(rec_.header->at("joints").size()),
+                                                          static_cast<int>(pad_cells_.size()), *rec_.control, path_);
+    }
+    if (item.contains("sensors")) rec_.frames.back().sensors = sensorSamplesFromItem(item.at("sensors"), rec_.sensors, path_);
+  }
+  void markTruncated() { rec_.truncated = true; }
+  Recording take() {
+    if (!rec_.header) throw InputError(SourceLoc{path_, 0}, "recording has no header");
+    return std::move(rec_);
+  }
+
+ private:
+  void addHeader(json j) {
+    const std::string& path = path_;
+    if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
+    if (!j.contains("version")) throw InputError(SourceLoc{path, 0}, "recording header has no 'version'");
+    recordedInt(j, "version", 1, kRecordingVersion, "header field 'version'", path);  // refuses any other
+    if (j.contains("sensors")) rec_.sensors = sensorHeaderFromItem(j.at("sensors"), path);
+    for (const auto& pad : j.at("tactile")) pad_cells_.push_back(padCells(pad, path));
+    if (j.contains("control")) rec_.control = controlHeaderFromItem(j.at("control"), path);
+    rec_.header = std::make_shared<json>(std::move(j));
+  }
+
+  std::string path_;
+  Recording rec_;
+  std::vector<int> pad_cells_;  // cells of each tactile pad, header order
+};
+
 json recordingHeader(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
                      const json& extra, const std::optional<ControlStreamHeader>& control) {
   json h;
@@ -81,11 +121,26 @@ RecordingWriter::RecordingWriter(const std::string& path, const SceneModel& mode
     : path_(path) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw StorageError("cannot create recording '" + path + "': " + std::strerror(errno));
-  writeItem(json::to_cbor(recordingHeader(model, tactile, dt, engine, extra, control)));
+  header_ = std::make_unique<json>(recordingHeader(model, tactile, dt, engine, extra, control));
+  writeItem(json::to_cbor(*header_));
 }
 
 RecordingWriter::~RecordingWriter() {
   if (file_) std::fclose(file_);
+}
+
+void RecordingWriter::keepCopy() {
+  if (frames_ > 0) throw std::logic_error("RecordingWriter::keepCopy after the first frame");
+  if (copy_) return;
+  copy_ = std::make_unique<RecordingAssembler>(path_);
+  copy_->add(*header_);
+}
+
+std::optional<Recording> RecordingWriter::takeCopy() {
+  if (!copy_) return std::nullopt;
+  Recording rec = copy_->take();
+  copy_.reset();
+  return rec;
 }
 
 void RecordingWriter::writeItem(const std::vector<std::uint8_t>& bytes) {
@@ -150,7 +205,9 @@ json recordingFrameItem(const RecordedFrame& f) {
 }
 
 void RecordingWriter::write(const RecordedFrame& f) {
-  writeItem(json::to_cbor(recordingFrameItem(f)));
+  json item = recordingFrameItem(f);
+  writeItem(json::to_cbor(item));
+  if (copy_) copy_->add(std::move(item));
   ++frames_;
 }
 
@@ -197,19 +254,17 @@ Recording readItems(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLoc{path, 0}, "cannot open recording");
   std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Recording rec;
+  RecordingAssembler assembler(path);
   size_t pos = 0;
-  std::vector<int> pad_cells;
-  bool first = true;
   while (pos < data.size()) {
     if (data.size() - pos < 4) {
-      rec.truncated = true;
+      assembler.markTruncated();
       break;
     }
     const std::uint32_t n = data[pos] | (data[pos + 1] << 8) | (data[pos + 2] << 16) | (std::uint32_t(data[pos + 3]) << 24);
     pos += 4;
     if (data.size() - pos < n) {
-      rec.truncated = true;
+      assembler.markTruncated();
       break;
     }
     json j;
@@ -219,27 +274,9 @@ Recording readItems(const std::string& path) {
       throw InputError(SourceLoc{path, 0}, std::string("corrupt recording item: ") + e.what());
     }
     pos += n;
-    if (first) {
-      if (j.value("format", "") != "graspsim-recording") throw InputError(SourceLoc{path, 0}, "not a graspsim recording");
-      if (!j.contains("version")) throw InputError(SourceLoc{path, 0}, "recording header has no 'version'");
-      recordedInt(j, "version", 1, kRecordingVersion, "header field 'version'", path);  // refuses any other
-      if (j.contains("sensors")) rec.sensors = sensorHeaderFromItem(j.at("sensors"), path);
-      for (const auto& pad : j.at("tactile")) pad_cells.push_back(padCells(pad, path));
-      if (j.contains("control")) rec.control = controlHeaderFromItem(j.at("control"), path);
-      rec.header = std::make_shared<json>(std::move(j));
-      first = false;
-      continue;
-    }
-    rec.frames.push_back(frameFromRecordingItem(j, pad_cells, path));
-    if (j.contains("control")) {
-      if (!rec.control) throw InputError(SourceLoc{path, 0}, "recording frame has a control block but the header declares none");
-      rec.frames.back().control = controlSamplesFromItem(j.at("control"), static_cast<int>(rec.header->at("joints").size()),
-                                                         static_cast<int>(pad_cells.size()), *rec.control, path);
-    }
-    if (j.contains("sensors")) rec.frames.back().sensors = sensorSamplesFromItem(j.at("sensors"), rec.sensors, path);
+    assembler.add(std::move(j));
   }
-  if (!rec.header) throw InputError(SourceLoc{path, 0}, "recording has no header");
-  return rec;
+  return assembler.take();
 }
 }  // namespace
 

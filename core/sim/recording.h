@@ -21,6 +21,7 @@ namespace graspsim {
 
 class Simulator;
 class TactileSystem;
+class RecordingAssembler;
 
 // The controller's stream (docs/recording-format.md, "Control stream"): every control update of a
 // grasp controller since the previous frame, with what it read and what it commanded, so a
@@ -78,6 +79,14 @@ RecordedFrame captureFrame(const Simulator& sim, const TactileSystem* tactile, S
 nlohmann::json recordingHeader(const SceneModel& model, const TactileSystem* tactile, double dt, const std::string& engine,
                                const nlohmann::json& extra, const std::optional<ControlStreamHeader>& control = std::nullopt);
 
+struct Recording {
+  std::shared_ptr<nlohmann::json> header;  // the header object
+  std::optional<ControlStreamHeader> control;  // the header's control stream, if it declares one
+  std::vector<RecordedSensor> sensors;         // the header's sampled sensors (none before version 2)
+  std::vector<RecordedFrame> frames;
+  bool truncated = false;  // the last item was incomplete (a run that died while writing)
+};
+
 class RecordingWriter {
  public:
   // Creates/truncates `path` and writes the header. `extra` (a JSON object) is stored in the
@@ -94,19 +103,21 @@ class RecordingWriter {
   size_t framesWritten() const { return frames_; }
   const std::string& path() const { return path_; }
 
+  // From now on (before the first frame) the writer also keeps the recording in memory as
+  // readRecording would return it from the file: the items it writes, decoded by the same code
+  // without the file and the CBOR round trip. For a report made right after the run.
+  void keepCopy();
+  // The kept copy (header and every frame written so far), moved out; nothing without keepCopy().
+  // The writer keeps no copy afterwards.
+  std::optional<Recording> takeCopy();
+
  private:
   void writeItem(const std::vector<std::uint8_t>& bytes);
   std::string path_;
   std::FILE* file_ = nullptr;
   size_t frames_ = 0;
-};
-
-struct Recording {
-  std::shared_ptr<nlohmann::json> header;  // the header object
-  std::optional<ControlStreamHeader> control;  // the header's control stream, if it declares one
-  std::vector<RecordedSensor> sensors;         // the header's sampled sensors (none before version 2)
-  std::vector<RecordedFrame> frames;
-  bool truncated = false;  // the last item was incomplete (a run that died while writing)
+  std::unique_ptr<nlohmann::json> header_;    // the header item, for a copy that starts later
+  std::unique_ptr<RecordingAssembler> copy_;  // null unless keepCopy()
 };
 
 // Throws InputError naming the file on anything but a truncated tail.

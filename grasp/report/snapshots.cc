@@ -80,6 +80,8 @@ SnapshotSet renderSnapshots(render::Renderer& renderer, const RecordedScene& sce
   if (focus.isEmpty() && !instants.empty() && instants.front().frame >= 0)
     focus = scene.at(recording.frames[instants.front().frame]).bounds_W;
   const render::CameraView view = snapshotView(focus, width, height);
+  render::RenderOptions options = render::presetOptions(render::RenderPreset::Report);
+  options.read_depth = false;  // pictures only
   const double radius = focusRadius(focus);
   out.newtons_per_metre = max_force > 0 ? max_force / (kLongestArrow * radius) : 0;
 
@@ -90,7 +92,7 @@ SnapshotSet renderSnapshots(render::Renderer& renderer, const RecordedScene& sce
     s.key = i.key;
     s.label = i.label;
     s.time = f.time;
-    s.image = renderer.render(scene.at(f), view, render::RenderPreset::Report).rgb;
+    s.image = renderer.render(scene.at(f), view, options).rgb;
     for (const Contact& c : f.contacts) {
       if (!involvesTarget(scene, c) || out.newtons_per_metre <= 0) continue;
       const Vec3 force = forceOnTarget(scene, c);

@@ -58,7 +58,7 @@ json readJsonObject(const std::string& path) {
 
 }  // namespace
 
-TrialData loadTrialData(const std::string& dir, bool strict) {
+TrialData loadTrialData(const std::string& dir, bool strict, std::optional<Recording> recording) {
   if (!fs::is_directory(dir)) throw InputError(SourceLoc{dir, 0}, "trial directory does not exist");
   const fs::path d(dir);
   const char* files[] = {"result.json", "plan.json", "camera.png", "recording.gsrec"};
@@ -71,8 +71,11 @@ TrialData loadTrialData(const std::string& dir, bool strict) {
            [&](const std::string& p) { data.result = resultFromJson(readJsonObject(p), p); });
   loadPart(d / "plan.json", strict, data.plan_note, [&](const std::string& p) { data.plan = readJsonObject(p); });
   loadPart(d / "camera.png", strict, data.camera_note, [&](const std::string& p) { data.camera = render::readPng(p); });
-  loadPart(d / "recording.gsrec", strict, data.recording_note,
-           [&](const std::string& p) { data.recording = readRecording(p); });
+  if (recording)
+    data.recording = std::move(recording);
+  else
+    loadPart(d / "recording.gsrec", strict, data.recording_note,
+             [&](const std::string& p) { data.recording = readRecording(p); });
   if (data.recording && data.recording->frames.empty()) {
     data.recording.reset();
     data.recording_note = "recording.gsrec holds no frames";

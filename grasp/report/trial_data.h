@@ -30,7 +30,9 @@ struct TrialData {
 // Reads what is there. A missing directory, or one holding none of the four files, is an
 // InputError naming it. A file that exists but cannot be read is an InputError naming the file
 // when `strict` (the command line), otherwise a note (reports written by running campaigns).
-TrialData loadTrialData(const std::string& dir, bool strict);
+// `recording`, when given, stands for recording.gsrec (a trial handing over what it has just
+// written); the file is then not read.
+TrialData loadTrialData(const std::string& dir, bool strict, std::optional<Recording> recording = std::nullopt);
 
 // A moment the report shows in detail (3D snapshot, tactile heatmaps).
 struct ReportInstant {

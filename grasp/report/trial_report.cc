@@ -97,8 +97,13 @@ void drawSnapshotPanels(const GuiFonts& fonts, const TrialReportLayout& layout, 
 }  // namespace
 
 TrialReport buildTrialReport(const std::string& trial_dir, const ReportOptions& options) {
+  return buildTrialReport(trial_dir, std::nullopt, options);
+}
+
+TrialReport buildTrialReport(const std::string& trial_dir, std::optional<Recording> recording,
+                             const ReportOptions& options) {
   TrialReport report;
-  const TrialData data = loadTrialData(trial_dir, options.strict);
+  const TrialData data = loadTrialData(trial_dir, options.strict, std::move(recording));
   for (const std::string* note : {&data.result_note, &data.plan_note, &data.camera_note, &data.recording_note})
     if (!note->empty()) report.notes.push_back(*note);
   const std::vector<ReportInstant> instants = reportInstants(data);
@@ -130,7 +135,12 @@ render::ImageRGB8 composeTrialReport(const std::string& trial_dir, const ReportO
 }
 
 std::string writeTrialReport(const std::string& trial_dir, const ReportOptions& options) {
-  const render::ImageRGB8 image = composeTrialReport(trial_dir, options);
+  return writeTrialReport(trial_dir, std::nullopt, options);
+}
+
+std::string writeTrialReport(const std::string& trial_dir, std::optional<Recording> recording,
+                             const ReportOptions& options) {
+  const render::ImageRGB8 image = buildTrialReport(trial_dir, std::move(recording), options).image;
   const std::string path = (std::filesystem::path(trial_dir) / "report.png").string();
   render::writePng(path, image);
   return path;

@@ -6,9 +6,11 @@
 // Missing files give "not available" panels, not errors (see grasp/report/README.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/sim/recording.h"
 #include "grasp/report/report_layout.h"
 #include "render/image.h"
 
@@ -36,8 +38,15 @@ struct TrialReport {
 // Thread-safe: the drawing is serialised across threads (ImGui has one global context), the file
 // reading and 3D rendering are not.
 TrialReport buildTrialReport(const std::string& trial_dir, const ReportOptions& options = {});
+// The same report with `recording` standing for <trial_dir>/recording.gsrec (the caller holds what
+// it has just written, e.g. RecordingWriter::takeCopy); nullopt reads the file. The other parts
+// always come from the directory. Pixel for pixel the report the files give.
+TrialReport buildTrialReport(const std::string& trial_dir, std::optional<Recording> recording,
+                             const ReportOptions& options = {});
 render::ImageRGB8 composeTrialReport(const std::string& trial_dir, const ReportOptions& options = {});
 // Writes <trial_dir>/report.png and returns its path.
 std::string writeTrialReport(const std::string& trial_dir, const ReportOptions& options = {});
+std::string writeTrialReport(const std::string& trial_dir, std::optional<Recording> recording,
+                             const ReportOptions& options = {});
 
 }  // namespace graspsim::report

@@ -62,14 +62,16 @@ class TrialWriter {
   TrialWriter(const TrialConfig& cfg, std::string out_dir, double wall_start)
       : cfg_(cfg), out_dir_(std::move(out_dir)), wall_start_(wall_start) {}
 
-  TrialResult finish(TrialResult r, const TrialStop& stop) const {
+  // `recording`: the trial's recording as written (the report reads recording.gsrec without it).
+  TrialResult finish(TrialResult r, const TrialStop& stop, std::optional<Recording> recording = std::nullopt) const {
     r.outcome = stop.outcome;
     r.detail = stop.detail;
     writeResult(r);
     if (!cfg_.write_report) return r;
     PhaseClock clock(wallClockNow());
     try {
-      report::writeTrialReport(out_dir_);  // it reads result.json
+      // It reads result.json, plan.json and camera.png; the recording comes from memory when given.
+      report::writeTrialReport(out_dir_, std::move(recording));
     } catch (const StorageError&) {
       throw;  // a full disk stops the campaign; it is not this trial's doing
     } catch (const std::exception&) {
@@ -166,7 +168,7 @@ TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, co
   const TrialStop stop = runDynamicPhases(ts, setup, cfg, place, clock, r);
   ts.finishRecording();
   r.instants.first_touch = ts.firstTouch();
-  return writer.finish(r, stop);
+  return writer.finish(r, stop, ts.takeRecording());
 }
 
 }  // namespace graspsim

@@ -176,6 +176,7 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
       wall_start_(wall_start) {
   pd_.holdCurrent(sim_.state());
   loop_.setSensorSampler(&sensors_);
+  if (cfg.write_report) recording_.keepCopy();  // the report then need not read the file back
   record();
   loop_.setStopCheck([this] { return wallClockNow() - wall_start_ > cfg_.wall_timeout; });
   loop_.setStepObserver([this] {

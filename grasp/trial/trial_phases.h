@@ -97,6 +97,9 @@ class TrialSimulation {
   void updateController(GraspController& controller);
   // Writes a last frame when control samples are waiting for one (call when the run is over).
   void finishRecording();
+  // With cfg.write_report, the recording as written (header and frames), kept in memory for the
+  // report (RecordingWriter::keepCopy); nothing otherwise. Moved out: call once, after finishRecording().
+  std::optional<Recording> takeRecording() { return recording_.takeCopy(); }
 
  private:
   void record();

@@ -262,6 +262,23 @@ TEST(Renderer, SupersamplingKeepsDepthExact) {
   EXPECT_NEAR(test::depthMask(a.depth).count, test::depthMask(b.depth).count, 10);
 }
 
+// Pictures only people look at skip the depth read-back: the colour image must not change, and
+// a later render that wants depth still gets it (the kept read-back buffers are sized anew).
+TEST(Renderer, WithoutDepthTheColourIsTheSameAndDepthStaysEmpty) {
+  BoxScene s;
+  for (RenderPreset preset : {RenderPreset::Plain, RenderPreset::Report}) {
+    RenderOptions no_depth = presetOptions(preset);
+    no_depth.read_depth = false;
+    const RenderedImages with = sharedRenderer().render(s.scene, s.loaded.view, preset);
+    const RenderedImages without = sharedRenderer().render(s.scene, s.loaded.view, no_depth);
+    EXPECT_TRUE(with.rgb.data == without.rgb.data) << renderPresetName(preset);
+    EXPECT_TRUE(without.depth.data.empty());
+    const RenderedImages again = sharedRenderer().render(s.scene, s.loaded.view, preset);
+    EXPECT_TRUE(again.rgb.data == with.rgb.data && again.depth.data == with.depth.data) << renderPresetName(preset);
+    EXPECT_GT(test::depthMask(again.depth).count, 0);
+  }
+}
+
 TEST(Renderer, SizeOverrideRendersTheSameScaledImage) {
   BoxScene s;
   const CameraView half = cameraViewFromSensor(*s.loaded.model, s.loaded.state, "cam", 320, 240);

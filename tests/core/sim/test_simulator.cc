@@ -1,6 +1,7 @@
 // The simulator loop on every engine: control, the SDH, tactile sensing, determinism, blow-ups.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -162,6 +163,80 @@ TEST_P(SimulatorOn, SameGraspRunTwiceGivesBitIdenticalRecordings) {
   EXPECT_FALSE(rec.truncated);
   EXPECT_GT(rec.frames.size(), 100u);
   fs::remove_all(dir);
+}
+
+// Bitwise equality of doubles (NaN included), for "the same bits" checks.
+template <class T>
+bool sameBits(const T* a, const T* b, size_t n) {
+  return n == 0 || std::memcmp(a, b, n * sizeof(T)) == 0;
+}
+bool sameBits(const VecX& a, const VecX& b) { return a.size() == b.size() && sameBits(a.data(), b.data(), size_t(a.size())); }
+
+// Every frame field of a recording read back from the file, against the copy kept while writing.
+void expectSameFrames(const Recording& file, const Recording& kept) {
+  ASSERT_EQ(file.frames.size(), kept.frames.size());
+  for (size_t k = 0; k < file.frames.size(); ++k) {
+    const RecordedFrame &a = file.frames[k], &b = kept.frames[k];
+    ASSERT_TRUE(sameBits(&a.time, &b.time, 1)) << "frame " << k;
+    ASSERT_EQ(a.X_WB.size(), b.X_WB.size());
+    for (size_t i = 0; i < a.X_WB.size(); ++i)
+      ASSERT_TRUE(sameBits(a.X_WB[i].matrix().data(), b.X_WB[i].matrix().data(), 16)) << "frame " << k << " body " << i;
+    ASSERT_TRUE(sameBits(a.q, b.q) && sameBits(a.qd, b.qd) && sameBits(a.tau, b.tau)) << "frame " << k;
+    ASSERT_EQ(a.contacts.size(), b.contacts.size()) << "frame " << k;
+    for (size_t i = 0; i < a.contacts.size(); ++i) {
+      const Contact &ca = a.contacts[i], &cb = b.contacts[i];
+      ASSERT_TRUE(ca.body_a == cb.body_a && ca.body_b == cb.body_b && ca.geom_a == cb.geom_a && ca.geom_b == cb.geom_b);
+      const double va[] = {ca.p_W.x(), ca.p_W.y(), ca.p_W.z(), ca.n_W.x(), ca.n_W.y(), ca.n_W.z(), ca.depth,
+                           ca.normal_force, ca.friction_W.x(), ca.friction_W.y(), ca.friction_W.z()};
+      const double vb[] = {cb.p_W.x(), cb.p_W.y(), cb.p_W.z(), cb.n_W.x(), cb.n_W.y(), cb.n_W.z(), cb.depth,
+                           cb.normal_force, cb.friction_W.x(), cb.friction_W.y(), cb.friction_W.z()};
+      ASSERT_TRUE(sameBits(va, vb, 11)) << "frame " << k << " contact " << i;
+    }
+    ASSERT_EQ(a.tactile.size(), b.tactile.size());
+    for (size_t i = 0; i < a.tactile.size(); ++i)
+      ASSERT_TRUE(a.tactile[i].size() == b.tactile[i].size() && sameBits(a.tactile[i].data(), b.tactile[i].data(), a.tactile[i].size()));
+    ASSERT_TRUE(a.tactile_force.size() == b.tactile_force.size() &&
+                sameBits(a.tactile_force.data(), b.tactile_force.data(), a.tactile_force.size()));
+    ASSERT_EQ(a.control.size(), b.control.size());
+    ASSERT_EQ(a.sensors.size(), b.sensors.size());
+  }
+}
+
+// What a report made right after a trial reads instead of the file (RecordingWriter::keepCopy)
+// must be the file's content, bit for bit: poses go through quaternions on the way, so a copy of
+// the frames as captured would differ in the last bits of the rotations.
+TEST_P(SimulatorOn, KeptCopyOfARecordingIsTheFileReadBackBitForBit) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::temp_directory_path() / ("graspsim_kept_" + GetParam() + std::to_string(::getpid()) + ".gsrec");
+  auto model = loadSceneString(handScene(
+      "<body name='can' kind='rigid' material='aluminum' density='800' pos='0.005 0 0.06'>"
+      "<geom type='cylinder' radius='0.033' length='0.12'/></body>"));
+  ControlledRun run(model, GetParam());
+  std::optional<Recording> kept;
+  {
+    RecordingWriter rec(path.string(), *model, &run.tactile, run.sim.dt(), GetParam(), {{"trial", "kept"}});
+    rec.keepCopy();
+    const SceneModel& m = *model;
+    long k = 0;
+    run.run(1.5, [&] {
+      if (run.sim.time() > 0.3)
+        for (const char* f : {"f1", "f2", "thumb"}) run.pd.setReference(m.joint(std::string("sdh_") + f + "_proximal_joint"), 1.0);
+      if (k++ % 10 == 0) rec.write(run.sim, &run.tactile);
+    });
+    kept = rec.takeCopy();
+    EXPECT_FALSE(rec.takeCopy()) << "the copy is moved out once";
+  }
+  const Recording file = readRecording(path.string());
+  fs::remove(path);
+  ASSERT_TRUE(kept);
+  EXPECT_GT(file.frames.size(), 100u);
+  size_t contacts = 0;
+  for (const auto& f : file.frames) contacts += f.contacts.size();
+  EXPECT_GT(contacts, 0u) << "the fingers never touched the can: the test would not cover contacts";
+  EXPECT_EQ(*file.header, *kept->header);
+  EXPECT_EQ(file.truncated, kept->truncated);
+  EXPECT_EQ(file.sensors.size(), kept->sensors.size());
+  expectSameFrames(file, *kept);
 }
 
 // The SDH under a kinematic slider (its palm lowered by a prismatic joint) above a box resting on

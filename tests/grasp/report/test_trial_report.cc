@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -59,9 +60,11 @@ QualityRecord quality(double epsilon, double f, double t) {
 }
 
 // Pads that touch the object close on it over 0.2 s after first touch: a blob per pad.
-void writeSyntheticRecording(const fs::path& path, SceneModelPtr model, const json& meta) {
+// `kept`: the recording as the writer keeps it in memory for a report (RecordingWriter::keepCopy).
+void writeSyntheticRecording(const fs::path& path, SceneModelPtr model, const json& meta, std::optional<Recording>& kept) {
   TactileSystem tactile(*model);
   RecordingWriter rec(path.string(), *model, &tactile, 0.005, "synthetic", meta);
+  rec.keepCopy();
   const SimState s = makeInitialState(*model);
   for (int k = 0; k <= 300; ++k) {
     RecordedFrame f;
@@ -84,12 +87,14 @@ void writeSyntheticRecording(const fs::path& path, SceneModelPtr model, const js
     }
     rec.write(f);
   }
+  kept = rec.takeCopy();
 }
 
 // The SDH opens to the planner's pre-shape, the can is put under it, and the fingers close on it
 // (proximal -0.7 -> 0.5 rad, distal 0.7 -> 1.3 rad, as the planner's closing does); recorded from
 // the moment the can is in place.
-void simulateGrasp(SceneModelPtr model, const std::string& engine, const fs::path& path, const json& meta) {
+void simulateGrasp(SceneModelPtr model, const std::string& engine, const fs::path& path, const json& meta,
+                   std::optional<Recording>& kept) {
   const SceneModel& m = *model;
   testing::ControlledRun run(model, engine);
   auto set = [&](double proximal, double distal) {
@@ -106,17 +111,20 @@ void simulateGrasp(SceneModelPtr model, const std::string& engine, const fs::pat
   s.V_WB = Twist{};
   run.sim.setBodyState(can, s);
   RecordingWriter rec(path.string(), m, &run.tactile, run.sim.dt(), engine, meta);
+  rec.keepCopy();
   long k = 0;
   run.run(1.5, [&] {
     if (run.sim.time() > 0.55) set(0.5, 1.3);
     if (k++ % 5 == 0) rec.write(run.sim, &run.tactile);
   });
+  kept = rec.takeCopy();
 }
 
 // The trial directory every report test reads: scene.xml, recording.gsrec, result.json.
 struct CylinderTrial {
   fs::path dir;
   std::string engine;
+  std::optional<Recording> kept;  // recording.gsrec as its writer kept it in memory
   CylinderTrial() {
     dir = fs::temp_directory_path() / ("graspsim_report_" + std::to_string(::getpid()));
     fs::create_directories(dir);
@@ -128,9 +136,9 @@ struct CylinderTrial {
                              : (std::count(engines.begin(), engines.end(), "bullet") ? "bullet" : engines.front());
     const json meta = {{"scene_file", scene.string()}, {"object", {{"name", "can"}}}, {"trial", "cylinder-0"}};
     if (engines.empty()) {
-      writeSyntheticRecording(dir / "recording.gsrec", model, meta);
+      writeSyntheticRecording(dir / "recording.gsrec", model, meta, kept);
     } else {
-      simulateGrasp(model, engine, dir / "recording.gsrec", meta);
+      simulateGrasp(model, engine, dir / "recording.gsrec", meta, kept);
     }
     TrialResult r = result("cylinder-0", "can", 0, 1, Outcome::Success);
     r.engine = engine;
@@ -185,6 +193,25 @@ TEST(TrialReport, FromSdhCylinderRecordingHasDocumentedSizeAndLitTactilePads) {
   // The 3D snapshots were rendered (the scene file is in the recording's meta).
   for (const auto& n : report.notes) EXPECT_EQ(n.find("scene:"), std::string::npos) << n;
   for (const PixelRect& r : l.snapshots) EXPECT_FALSE(uniform(report.image, r));
+}
+
+// A trial hands its report the recording it has just written instead of letting it read the file
+// back (grasp/trial/trial.cc): the picture must be the one the files give, pixel for pixel.
+TEST(TrialReport, FromTheRecordingInMemoryEqualsTheReportFromTheFiles) {
+  ASSERT_TRUE(trial().kept);
+  const TrialReport from_file = buildTrialReport(trial().dir.string());
+  const TrialReport from_memory = buildTrialReport(trial().dir.string(), *trial().kept);
+  ASSERT_EQ(from_memory.image.width, from_file.image.width);
+  ASSERT_EQ(from_memory.image.height, from_file.image.height);
+  EXPECT_TRUE(from_memory.image.data == from_file.image.data) << "the reports differ";
+  EXPECT_EQ(from_memory.notes, from_file.notes);
+  for (const PixelRect& r : from_file.layout.snapshots) EXPECT_FALSE(uniform(from_file.image, r)) << "no 3D snapshot drawn";
+  // A kept recording without frames is refused as the file's would be.
+  Recording empty = *trial().kept;
+  empty.frames.clear();
+  const TrialReport no_frames = buildTrialReport(trial().dir.string(), empty);
+  EXPECT_TRUE(std::any_of(no_frames.notes.begin(), no_frames.notes.end(),
+                          [](const std::string& n) { return n.find("holds no frames") != std::string::npos; }));
 }
 
 TEST(TrialReport, WriteTrialReportWritesReportPngInTheTrialDirectory) {
