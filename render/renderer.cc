@@ -120,6 +120,9 @@ struct Renderer::Impl {
   void drawShadowMap(const RenderScene& scene, const LightProjection& light, int size);
   void drawCamera(const RenderScene& scene, const CameraView& view, const RenderOptions& options,
                   const Vec3& key_dir_W, const LightProjection* light);
+  // The drawn camera image, width x height after averaging k x k samples; its depth (centre samples).
+  ImageRGB8 readColour(int width, int height, int k);
+  ImageDepth readDepth(int width, int height, int k);
 };
 
 void Renderer::Impl::drawShadowMap(const RenderScene& scene, const LightProjection& light, int size) {
@@ -192,6 +195,38 @@ void Renderer::Impl::drawCamera(const RenderScene& scene, const CameraView& view
   gl::checkError("drawing the camera image");
 }
 
+// Rows come back top first: clipFromCamera maps image row v to window row v.
+ImageRGB8 Renderer::Impl::readColour(int width, int height, int k) {
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  if (k == 1) {
+    ImageRGB8 rgb(width, height);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data.data());
+    return rgb;
+  }
+  rgba_samples.resize(static_cast<size_t>(width) * k * height * k * 4);
+  glReadPixels(0, 0, width * k, height * k, GL_RGBA, GL_UNSIGNED_BYTE, rgba_samples.data());
+  return downsample(rgba_samples, width, height, k);
+}
+
+// Depth from each pixel's centre sample only: it lies exactly on the pixel centre (k odd), and
+// averaging depths across an edge would invent surfaces that are not there.
+ImageDepth Renderer::Impl::readDepth(int width, int height, int k) {
+  const int sw = width * k, sh = height * k;
+  z_samples.resize(static_cast<size_t>(sw) * sh);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, sw, sh, GL_RED, GL_FLOAT, z_samples.data());
+  ImageDepth depth(width, height);
+  const int c = k / 2;
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const float d = z_samples[static_cast<size_t>(v * k + c) * sw + (u * k + c)];
+      depth.at(u, v) = d > 0 ? d : kNoDepth;  // 0 is the clear value: near > 0 for any surface
+    }
+  return depth;
+}
+
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
 
@@ -228,40 +263,11 @@ RenderedImages Renderer::render(const RenderScene& scene, const CameraView& view
   sampled.intrinsics = K.scaledTo(K.width * k, K.height * k);
   impl_->drawCamera(scene, sampled, options, key_dir_W, shadows ? &light : nullptr);
 
-  // Rows come back top first: clipFromCamera maps image row v to window row v.
-  const int sw = K.width * k, sh = K.height * k;
   RenderedImages out;
   out.supersampling = k;
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  if (k == 1) {
-    out.rgb = ImageRGB8(K.width, K.height);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, sw, sh, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data.data());
-  } else {
-    std::vector<std::uint8_t>& rgba = impl_->rgba_samples;
-    rgba.resize(static_cast<size_t>(sw) * sh * 4);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, sw, sh, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    out.rgb = downsample(rgba, K.width, K.height, k);
-  }
-  if (!options.read_depth) {
-    gl::checkError("reading the camera image");
-    return out;
-  }
-  // Depth from each pixel's centre sample only: it lies exactly on the pixel centre (k odd), and
-  // averaging depths across an edge would invent surfaces that are not there.
-  std::vector<float>& z = impl_->z_samples;
-  z.resize(static_cast<size_t>(sw) * sh);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, sw, sh, GL_RED, GL_FLOAT, z.data());
+  out.rgb = impl_->readColour(K.width, K.height, k);
+  if (options.read_depth) out.depth = impl_->readDepth(K.width, K.height, k);
   gl::checkError("reading the camera image");
-  out.depth = ImageDepth(K.width, K.height);
-  const int c = k / 2;
-  for (int v = 0; v < K.height; ++v)
-    for (int u = 0; u < K.width; ++u) {
-      const float d = z[static_cast<size_t>(v * k + c) * sw + (u * k + c)];
-      out.depth.at(u, v) = d > 0 ? d : kNoDepth;  // 0 is the clear value: near > 0 for any surface
-    }
   return out;
 }
 
