@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "bench/bench_campaign.h"
 #include "bench/bench_common.h"
@@ -21,15 +22,18 @@ namespace {
 // dynamics), the two longer first; four trials per round, so two workers get two each.
 const std::vector<std::string> kDefaultObjects = {"soda_can", "cup", "banana", "tube"};
 
+// "a,b,c" as its names.
+std::vector<std::string> splitList(const std::string& list) {
+  std::vector<std::string> names;
+  std::stringstream s(list);
+  for (std::string name; std::getline(s, name, ',');) names.push_back(name);
+  return names;
+}
+
 // The paper set's objects but the two the trial rows used before (block and ball: simple hulls).
 std::vector<std::string> meshObjects(const Options& o) {
   if (o.trial_objects.empty()) return kDefaultObjects;
-  if (o.trial_objects != "all") {
-    std::vector<std::string> names;
-    std::stringstream s(o.trial_objects);
-    for (std::string name; std::getline(s, name, ',');) names.push_back(name);
-    return names;
-  }
+  if (o.trial_objects != "all") return splitList(o.trial_objects);
   std::vector<std::string> names = databaseObjects(GRASPSIM_ASSET_DIR, "paper");
   names.erase(std::remove_if(names.begin(), names.end(), [](const std::string& n) { return n == "block" || n == "ball"; }),
               names.end());
@@ -83,13 +87,13 @@ void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engi
       record(r, jobs, t);
       std::string walls;
       for (const TrialResult& x : t.results) walls += " " + x.object + " " + std::to_string(x.wall_seconds).substr(0, 4) + " s";
-      std::fprintf(stderr, "  trials (%s): %d worker(s), %d/%zu in %.1f s, %d successes, workers' CPU %.1f s, load %s;%s\n",
+      std::fprintf(stderr, "  trials (%s): %d worker(s), %d/%zu in %.1f s, %d successes, child processes' CPU %.1f s, load %s;%s\n",
                    engine.c_str(), jobs, t.finished, objects.size(), t.wall, t.successes, t.worker_cpu, loadAverage().c_str(),
                    walls.c_str());
     }
     r.ratio.push_back(rate[2] / rate[1]);
   }
-  const double n = r.trials;
+  const double n = std::max(1, r.trials);  // no trial finished: the rows say 0 of 0, not NaN
   char buf[600];
   std::snprintf(buf, sizeof buf,
                 "objects %s, support 0, case 1, seed 1, engine %s, no reports, worker processes (runCampaign); %d rounds of %zu "
@@ -99,7 +103,7 @@ void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engi
   std::snprintf(buf, sizeof buf, "; successes %d of %d (1 worker), %d (2); %s", r.successes[1], r.trials, r.successes[2],
                 r.outcomes.c_str());
   rows.push_back({"trial", "mesh trials (" + engine + "), 1 worker", "trials/s", Stats::of(r.rate[1]), "", {}, common + buf});
-  std::snprintf(buf, sizeof buf, "; %.2f s simulated per trial; workers' CPU per trial %.2f s (1 worker), %.2f s (2); campaign "
+  std::snprintf(buf, sizeof buf, "; %.2f s simulated per trial; child processes' CPU (workers and mesh imports) per trial %.2f s (1 worker), %.2f s (2); campaign "
                 "overhead (wall - the trials' own walls, 1 worker) %.2f s per campaign", r.simulated / n, r.cpu[1] / n,
                 r.cpu[2] / n, r.overhead / rounds);
   const std::string same = "the trials and load of the row above";
@@ -117,8 +121,12 @@ void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engi
 // --trial-engines.
 void runTrialGroup(const Options& o, std::vector<Row>& rows) {
   const std::vector<std::string> engines = availableEngines();
+  const std::vector<std::string> asked = splitList(o.trial_engines);
+  for (const std::string& name : asked)
+    if (!std::count(engines.begin(), engines.end(), name))
+      throw std::invalid_argument("--trial-engines: no engine '" + name + "' in this build (" + joined(engines, ", ") + ")");
   for (const char* engine : {"ode", "bullet", "mujoco"})
-    if (std::count(engines.begin(), engines.end(), engine) && (o.trial_engines.empty() || o.trial_engines.find(engine) != std::string::npos))
+    if (std::count(engines.begin(), engines.end(), engine) && (asked.empty() || std::count(asked.begin(), asked.end(), engine)))
       runTrials(o, rows, engine);
 }
 

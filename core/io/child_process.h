@@ -27,6 +27,13 @@ std::string signalName(int signal);
 // the installed package), else `built_path`, where the build put it. Resolved once per name.
 std::string helperExecutablePath(const std::string& name, const std::string& built_path);
 
+// For a helper's `extra_env`: glibc's malloc asks for transparent huge pages on the memory it
+// maps (glibc >= 2.35; older ones ignore the name). A helper is a fresh process that touches its
+// memory once, so 2 MB pages save most of its page faults: the mesh importer's 16 MiB assimp
+// buffer (~4000 faults, ~60 -> ~15 ms per file), a trial worker's ~200 MB (~45000 -> ~18000
+// faults; docs/performance.md, "Report and perception cost"). Pixels and results are unchanged.
+inline constexpr const char* kHugePageMallocEnvironment = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
+
 class ChildProcess {
  public:
   // Starts `exe` with `args` as argv[1..], stdin from /dev/null, this process's environment plus

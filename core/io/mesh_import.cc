@@ -24,10 +24,6 @@ const std::array<const char*, 8> kAllowed = {".stl", ".obj", ".ply", ".off", ".d
 constexpr uint32_t kMaxMessageBytes = 64u << 10;
 // The helper's exit status when memory ran out even for its message (mesh_importer/main.cc).
 constexpr int kHelperOutOfMemory = 3;
-// assimp's OBJ reader clears a 16 MiB buffer per file; in a fresh process that is ~4000 page
-// faults, most of the helper's cost (~60 -> ~15 ms per file here). Transparent huge pages for
-// malloc (where the kernel offers them) make it ~500.
-const char* const kHelperEnvironment = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
 
 // The wire's arrays land directly in TriMesh's.
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
@@ -110,7 +106,7 @@ ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& lim
   ChildProcess child(meshImporterPath(),
                      {path, std::to_string(limits.max_memory_mib), std::to_string(limits.max_cpu_seconds),
                       std::to_string(limits.max_triangles), std::to_string(limits.max_vertices)},
-                     limits.timeout_seconds, {kHelperEnvironment});
+                     limits.timeout_seconds, {kHugePageMallocEnvironment});
   Received r = receive(child, limits);
   const ChildExit end = child.wait();
   if (auto problem = exitProblem(end, child.errorOutput(), limits); !problem.empty()) fail(problem);

@@ -133,7 +133,7 @@ void RecordingWriter::keepCopy() {
   if (frames_ > 0) throw std::logic_error("RecordingWriter::keepCopy after the first frame");
   if (copy_) return;
   copy_ = std::make_unique<RecordingAssembler>(path_);
-  copy_->add(*header_);
+  keepInCopy(*header_);
 }
 
 std::optional<Recording> RecordingWriter::takeCopy() {
@@ -207,8 +207,20 @@ json recordingFrameItem(const RecordedFrame& f) {
 void RecordingWriter::write(const RecordedFrame& f) {
   json item = recordingFrameItem(f);
   writeItem(json::to_cbor(item));
-  if (copy_) copy_->add(std::move(item));
   ++frames_;
+  keepInCopy(std::move(item));
+}
+
+void RecordingWriter::keepInCopy(json item) {
+  if (!copy_) return;
+  // The copy is decoded by the reader's checks. A frame they refuse is dropped with the whole copy
+  // (the report then reads the file and notes what is wrong, as before): the copy never changes
+  // what the trial writes or its result.
+  try {
+    copy_->add(std::move(item));
+  } catch (const InputError&) {
+    copy_.reset();
+  }
 }
 
 RecordedFrame frameFromRecordingItem(const json& j, const std::vector<int>& pad_cells, const std::string& path) {

@@ -107,12 +107,14 @@ class RecordingWriter {
   // readRecording would return it from the file: the items it writes, decoded by the same code
   // without the file and the CBOR round trip. For a report made right after the run.
   void keepCopy();
-  // The kept copy (header and every frame written so far), moved out; nothing without keepCopy().
-  // The writer keeps no copy afterwards.
+  // The kept copy (header and every frame written so far), moved out; nothing without keepCopy(),
+  // or when an item failed the reader's checks (then only the file has it). The writer keeps no
+  // copy afterwards.
   std::optional<Recording> takeCopy();
 
  private:
   void writeItem(const std::vector<std::uint8_t>& bytes);
+  void keepInCopy(nlohmann::json item);
   std::string path_;
   std::FILE* file_ = nullptr;
   size_t frames_ = 0;

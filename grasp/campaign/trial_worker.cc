@@ -159,17 +159,11 @@ void applyTestHooks(const std::string& id, int attempt) {
     for (;;) ::pause();
 }
 
-// glibc's malloc asks for transparent huge pages on the memory it maps (glibc >= 2.35; older ones
-// ignore the name). A worker is a fresh process that touches ~200 MB once (simulation, recording,
-// llvmpipe's shadow map and framebuffers, the report's buffers): 2 MB pages cut its page faults
-// from ~45000 to ~16000, most of them in the perceive and report phases (docs/performance.md,
-// "Report and perception cost"). A GLIBC_TUNABLES set by the user is kept as it is.
-const char* const kWorkerMallocTunables = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
-
 }  // namespace
 
 WorkerEnd runTrialInWorker(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame) {
-  ChildProcess child(trialWorkerPath(), workerArguments(job), job.timeout, {kWorkerMallocTunables});
+  // Huge pages for the worker's malloc (a GLIBC_TUNABLES the user set is kept).
+  ChildProcess child(trialWorkerPath(), workerArguments(job), job.timeout, {kHugePageMallocEnvironment});
   std::optional<json> result;
   std::string storage;
   try {

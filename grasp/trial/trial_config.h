@@ -20,8 +20,9 @@ namespace graspsim {
 TactileControlParams controlCase(int case_id);
 
 // A trial's physics step: 1 ms, the control period, twice the library's 0.5 ms. Chosen by
-// measurement (docs/performance.md, "The trial's physics step"): on the default campaign it takes
-// the trials' CPU down by a quarter with 111 of 112 outcomes unchanged on ODE.
+// measurement (docs/performance.md, "The trial's physics step and the closing phase"): on the
+// default campaign the trials' summed wall time fell by 30 % on ODE (339 -> 239 s) and the CPU by
+// 47 % on Bullet, with 111, 110 and 111 of 112 outcomes unchanged on ODE, Bullet and MuJoCo.
 inline constexpr double kTrialDt = 0.001;  // [s]
 PhysicsConfig trialPhysics();
 

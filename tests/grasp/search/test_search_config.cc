@@ -140,19 +140,24 @@ TEST(CampaignOverrides, AreCheckedOnLoadNamingTheFile) {
   EXPECT_EQ(campaignError({{"planner", {{"height_source", "sonar"}}}}).rfind("c.yaml: planner.height_source:", 0), 0u);
   EXPECT_EQ(campaignError({{"control", {{"grip_effort", -1}}}}), "c.yaml: control: 'grip_effort' must be a finite number > 0");
   EXPECT_EQ(campaignError({{"trial", 5}}), "c.yaml: trial: expected an object (key: value pairs)");
+  EXPECT_EQ(campaignError({{"trial", {{"solver_iterations", 0}}}}), "c.yaml: trial.solver_iterations: must be an integer in 1..1000");
+  EXPECT_EQ(campaignError({{"trial", {{"max_contacts_per_pair", 65}}}}),
+            "c.yaml: trial.max_contacts_per_pair: must be an integer in 1..64");
 }
 
 TEST(CampaignOverrides, ReachThePlannedTrials) {
   const CampaignConfig c = campaignFromJson(
       json{{"objects", {"block"}}, {"supports", {0}}, {"cases", {1}},
-           {"trial", {{"hold_time", 2.5}, {"dt", 0.0005}}},
+           {"trial", {{"hold_time", 2.5}, {"dt", 0.0005}, {"solver_iterations", 20}, {"max_contacts_per_pair", 4}}},
            {"planner", {{"zmax", 0.12}, {"weights", {{"torque", 3}}}, {"volume", "view_cone"}, {"seed", 9}}}},
       "c.yaml");
   const auto trials = planTrials(c, GRASPSIM_ASSET_DIR);
   ASSERT_EQ(trials.size(), 1u);
   const TrialConfig& t = trials[0].config;
   EXPECT_EQ(t.hold_time, 2.5);
-  EXPECT_EQ(t.physics.dt, 0.0005);
+  EXPECT_EQ(t.physics.dt, 0.0005);  // the trials' own default is kTrialDt, 1 ms
+  EXPECT_EQ(t.physics.solver_iterations, 20);
+  EXPECT_EQ(t.physics.contact.max_contacts_per_pair, 4);
   EXPECT_EQ(t.planner.zmax, 0.12);
   EXPECT_EQ(t.planner.weights.torque, 3.0);
   EXPECT_EQ(t.planner.weights.orth, PlannerConfig().weights.orth);  // the others keep their defaults

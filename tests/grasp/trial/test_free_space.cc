@@ -6,11 +6,12 @@
 #include "core/kinematics/forward.h"
 #include "core/kinematics/ik.h"
 #include "grasp/trial/free_space.h"
+#include "grasp/trial/trial_config.h"
 
 namespace graspsim {
 namespace {
 
-constexpr double kDt = 0.0005;  // [s]
+constexpr double kDt = kTrialDt;  // [s] the step trials take
 
 // The block in its first support mode, the robot at home, the hand open.
 struct BlockCell {

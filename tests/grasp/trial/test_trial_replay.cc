@@ -60,8 +60,7 @@ TEST_F(TrialReplayTest, ReplayReproducesTheRecordedCommandsExactly) {
   bool controlled = false;
   for (const ReplayStep& s : r.steps) controlled = controlled || s.phase == GraspPhase::Controlling;
   EXPECT_TRUE(controlled);
-  const GraspPhase last = r.steps.back().phase;
-  EXPECT_TRUE(last == GraspPhase::Done || last == GraspPhase::TimedOut) << graspPhaseName(last);
+  EXPECT_EQ(r.steps.back().phase, GraspPhase::TimedOut) << graspPhaseName(r.steps.back().phase);
 }
 
 TEST_F(TrialReplayTest, AFasterClosingSpeedIsAMismatchFromTheFirstUpdates) {
