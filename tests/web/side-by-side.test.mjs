@@ -167,6 +167,10 @@ describe('two engines side by side', () => {
       assert.ok(key === 'Comma' ? t < before : t > before, `${key}: ${before} → ${t}`);
       await expectBothAt(t);
     }
+    // Play from the first touch, 6 s before the end: on a loaded machine the two clicks can be
+    // seconds apart, and a play that reaches the end stops there, so the second click would start
+    // it again from 0 (seen with 3 s left from the grasp instant under a parallel ctest).
+    await drag(ctx.results.ode.instants.first_touch);
     const t0 = await sliderTime();
     await page.locator('#play').click();
     await page.waitForTimeout(400);
