@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "bench/bench_hand.h"
+#include "core/common/math.h"
 #include "core/physics/articulation.h"
 #include "core/physics/mjcf_writer.h"
 
@@ -95,7 +96,7 @@ class MujocoSide : public GraspSide {
   // the palm and everything on it), through qfrc_applied. Free joint: position and world linear
   // velocity, quaternion and body-frame angular velocity.
   void drivePalm() {
-    constexpr double w = 2 * 3.141592653589793 * 50;  // [rad/s]
+    constexpr double w = 2 * kPi * 50;  // [rad/s]
     const double t = data_->time + model_->opt.timestep;
     const Pose X_ref = scene_.palmPose(t);
     const double* q = data_->qpos + palm_.qpos;
