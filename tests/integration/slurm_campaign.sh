@@ -29,15 +29,31 @@ fail() {
 }
 trap 'stop; rm -rf "$work"' EXIT
 
-# Ports from the pid, so two checkouts testing at once do not meet.
-ctl_port=$((20000 + $$ % 20000)); d_port=$((ctl_port + 1))
-host=$(hostname -s)
-export SLURM_CONF=$work/slurm.conf
-cat > "$SLURM_CONF" <<CONF
+# Two free ports below the kernel's ephemeral range (32768 and up), so neither another checkout's
+# Slurm nor a socket another test opened at the same time holds them. A port can still be taken
+# between this check and slurmctld's bind: then the daemon exits and the next attempt picks again.
+pick_ports() {
+  /usr/bin/python3 - <<'PY'
+import random, socket, sys
+for _ in range(200):
+    port = random.randrange(10000, 32000, 2)
+    try:
+        for p in (port, port + 1):
+            with socket.socket() as s:
+                s.bind(("0.0.0.0", p))
+    except OSError:
+        continue
+    print(port)
+    sys.exit(0)
+sys.exit("no two free ports between 10000 and 32000")
+PY
+}
+write_config() { # CTL_PORT
+  cat > "$SLURM_CONF" <<CONF
 ClusterName=graspsimtest
 SlurmctldHost=$host(127.0.0.1)
-SlurmctldPort=$ctl_port
-SlurmdPort=$d_port
+SlurmctldPort=$1
+SlurmdPort=$(($1 + 1))
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/none
@@ -58,17 +74,37 @@ AccountingStorageType=accounting_storage/none
 MpiDefault=none
 ReturnToService=2
 SlurmdTimeout=30
+MessageTimeout=5
 NodeName=graspsimnode NodeHostname=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=1000 State=UNKNOWN
 PartitionName=test Nodes=graspsimnode Default=YES MaxTime=INFINITE State=UP
 CONF
-mkdir -p "$work/state" "$work/spool"
-slurmctld -D -c -f "$SLURM_CONF" > "$work/slurmctld.out" 2>&1 & pids+=($!)
-slurmd -D -N graspsimnode -f "$SLURM_CONF" > "$work/slurmd.out" 2>&1 & pids+=($!)
-for _ in $(seq 1 60); do
-  [ "$(sinfo -h -n graspsimnode -o %T 2> /dev/null)" = idle ] && break
-  sleep 1
+}
+node_state() { timeout 10 sinfo -h -n graspsimnode -o %T 2> /dev/null || true; }
+# Starts both daemons on fresh ports; 0 once the node is idle, 1 if a daemon died or 60 s passed
+# (sinfo is bounded by `timeout`, so a controller that never answers cannot stretch the wait).
+start_cluster() {
+  local port; port=$(pick_ports) || fail "could not find free ports"
+  write_config "$port"
+  rm -rf "$work/state" "$work/spool"; mkdir -p "$work/state" "$work/spool"
+  slurmctld -D -c -f "$SLURM_CONF" > "$work/slurmctld.out" 2>&1 & pids+=($!); local ctl=$!
+  slurmd -D -N graspsimnode -f "$SLURM_CONF" > "$work/slurmd.out" 2>&1 & pids+=($!); local d=$!
+  local deadline=$((SECONDS + 60))
+  while [ $SECONDS -lt $deadline ]; do
+    [ "$(node_state)" = idle ] && return 0
+    kill -0 "$ctl" 2> /dev/null && kill -0 "$d" 2> /dev/null || break
+    sleep 1
+  done
+  echo "slurm_campaign: the cluster on ports $port/$((port + 1)) did not come up idle; stopping it" >&2
+  stop; pids=()
+  return 1
+}
+host=$(hostname -s)
+export SLURM_CONF=$work/slurm.conf
+up=0
+for attempt in 1 2 3; do
+  start_cluster && { up=1; break; }
 done
-[ "$(sinfo -h -n graspsimnode -o %T 2> /dev/null)" = idle ] || fail "the node did not come up idle within 60 s ($(sinfo 2>&1 | tail -1))"
+[ $up -eq 1 ] || fail "the node did not come up idle in 3 attempts of 60 s ($(timeout 10 sinfo 2>&1 | tail -1))"
 
 cat > "$work/c.json" <<JSON
 {"name": "slurm-test", "objects": ["block", "ball"], "supports": [0], "cases": [1, 2], "engine": "$engine",
@@ -79,8 +115,9 @@ ids=$("$repo/scripts/slurm_campaign.sh" "$work/c.json" --out "$work/out" --shard
   fail "scripts/slurm_campaign.sh did not submit"
 merge=$(sed -n 's/^merge //p' <<<"$ids")
 state=""
-for _ in $(seq 1 600); do
-  state=$(scontrol show job "$merge" -o 2> /dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+deadline=$((SECONDS + 600))
+while [ $SECONDS -lt $deadline ]; do
+  state=$(timeout 10 scontrol show job "$merge" -o 2> /dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
   case $state in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY) break ;; esac
   sleep 1
 done
