@@ -4,7 +4,9 @@
 #include <array>
 #include <cctype>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "core/io/child_process.h"
+#include "core/io/mesh_cache.h"
 #include "core/io/mesh_wire.h"
 
 namespace graspsim {
@@ -21,6 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 const std::array<const char*, 8> kAllowed = {".stl", ".obj", ".ply", ".off", ".dae", ".gltf", ".glb", ".3mf"};
+// Formats whose geometry is all in the file itself, so that the file's bytes decide the import
+// (glTF and Collada may pull buffers or nodes from other files): only these go to the disk cache.
+const std::array<const char*, 4> kSelfContained = {".stl", ".obj", ".ply", ".off"};
 constexpr uint32_t kMaxMessageBytes = 64u << 10;
 // The helper's exit status when memory ran out even for its message (mesh_importer/main.cc).
 constexpr int kHelperOutOfMemory = 3;
@@ -49,23 +55,26 @@ struct Received {
   bool complete = false;
 };
 
-bool readMesh(ChildProcess& child, uint64_t vertices, uint64_t triangles, TriMesh& mesh) {
+// Where the wire bytes come from: the helper's pipe, or a disk cache entry. Reads exactly n bytes;
+// false when they are not there.
+using ReadWire = std::function<bool(void*, size_t)>;
+
+bool readMesh(const ReadWire& read, uint64_t vertices, uint64_t triangles, TriMesh& mesh) {
   mesh.vertices.resize(vertices);
   mesh.triangles.resize(triangles);
-  return child.read(mesh.vertices.data(), vertices * sizeof(Vec3)) &&
-         child.read(mesh.triangles.data(), triangles * sizeof(mesh.triangles[0]));
+  return read(mesh.vertices.data(), vertices * sizeof(Vec3)) && read(mesh.triangles.data(), triangles * sizeof(mesh.triangles[0]));
 }
 
-Received receive(ChildProcess& child, const MeshImportLimits& limits) {
+Received receive(const ReadWire& read, const MeshImportLimits& limits) {
   Received r;
   mesh_wire::Header h;
-  if (!child.read(&h, sizeof h)) return r;
+  if (!read(&h, sizeof h)) return r;
   r.complete = true;
   if (h.magic != mesh_wire::kMagic) {
     r.problem = "the mesh import helper sent something unreadable (a graspsim_mesh_import from another build?)";
   } else if (h.status == static_cast<uint32_t>(mesh_wire::Status::Error)) {
     r.problem.resize(std::min(h.message_bytes, kMaxMessageBytes));
-    r.complete = child.read(r.problem.data(), r.problem.size());
+    r.complete = read(r.problem.data(), r.problem.size());
   } else if (h.vertices > limits.max_vertices || h.triangles > limits.max_triangles) {
     r.problem = "has " + std::to_string(h.triangles) + " triangles and " + std::to_string(h.vertices) +
                 " vertices, more than the limits " + std::to_string(limits.max_triangles) + " and " +
@@ -73,9 +82,9 @@ Received receive(ChildProcess& child, const MeshImportLimits& limits) {
   } else if (h.mass_vertices > limits.max_vertices || h.mass_triangles > limits.max_triangles) {
     r.problem = "the import helper sent a mass solid larger than the limits";
   } else {
-    r.complete = child.read(&r.mesh.repair, sizeof r.mesh.repair) && readMesh(child, h.vertices, h.triangles, r.mesh.surface);
+    r.complete = read(&r.mesh.repair, sizeof r.mesh.repair) && readMesh(read, h.vertices, h.triangles, r.mesh.surface);
     if (r.complete && h.mass_triangles > 0)
-      r.complete = readMesh(child, h.mass_vertices, h.mass_triangles, r.mesh.mass_solid.emplace());
+      r.complete = readMesh(read, h.mass_vertices, h.mass_triangles, r.mesh.mass_solid.emplace());
   }
   return r;
 }
@@ -100,14 +109,24 @@ std::string exitProblem(const ChildExit& e, const std::string& stderr_text, cons
   return {};
 }
 
-// The mesh as the helper process reads it; throws InputError through `fail`.
+// The mesh as the helper process reads it; throws InputError through `fail`. With `wire`, the
+// bytes the helper sent are kept there too (for the disk cache; emptied when over its bound).
 template <class Fail>
-ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& limits, Fail fail) {
+ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& limits, Fail fail, std::string* wire) {
   ChildProcess child(meshImporterPath(),
                      {path, std::to_string(limits.max_memory_mib), std::to_string(limits.max_cpu_seconds),
                       std::to_string(limits.max_triangles), std::to_string(limits.max_vertices)},
                      limits.timeout_seconds, {kHugePageMallocEnvironment});
-  Received r = receive(child, limits);
+  bool keep = wire != nullptr;
+  Received r = receive(
+      [&](void* data, size_t n) {
+        if (!child.read(data, n)) return false;
+        keep = keep && wire->size() + n <= kMeshCacheMaxWireBytes;
+        if (keep) wire->append(static_cast<const char*>(data), n);
+        return true;
+      },
+      limits);
+  if (wire && !keep) wire->clear();
   const ChildExit end = child.wait();
   if (auto problem = exitProblem(end, child.errorOutput(), limits); !problem.empty()) fail(problem);
   if (!r.complete) fail("mesh import ended without a result");
@@ -123,7 +142,7 @@ ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& lim
 // files only, and a bounded total.
 class ImportMemo {
  public:
-  static constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+  static constexpr std::uintmax_t kMaxFileBytes = kMeshCacheMaxSourceBytes;
   static constexpr size_t kMaxTotalBytes = 64u << 20;
 
   std::optional<ImportedMesh> find(const std::string& path, const std::string& bytes, const MeshImportLimits& limits) {
@@ -167,6 +186,55 @@ ImportMemo& importMemo() {
   return memo;
 }
 
+// What decides an import besides the file's bytes, for the disk cache (core/io/mesh_cache.h): the
+// helper build (its path, size and modification time: a rebuilt helper is another importer), the
+// format and the limits. "" when the file must not be cached on disk (a format that can read other
+// files, or a helper that cannot be looked at).
+std::string diskCacheIdentity(const std::string& path, const MeshImportLimits& limits) {
+  const std::string ext = lowerExtension(path);
+  if (std::find_if(kSelfContained.begin(), kSelfContained.end(), [&](const char* e) { return ext == e; }) == kSelfContained.end())
+    return "";
+  static const std::string helper = [] {
+    std::error_code ec;
+    const std::string exe = meshImporterPath();
+    const auto bytes = fs::file_size(exe, ec);
+    if (ec) return std::string();
+    const auto modified = fs::last_write_time(exe, ec);
+    if (ec) return std::string();
+    return exe + " " + std::to_string(bytes) + " " + std::to_string(modified.time_since_epoch().count());
+  }();
+  if (helper.empty()) return "";
+  std::ostringstream out;
+  out << "graspsim mesh import\nhelper " << helper << "\nwire " << mesh_wire::kMagic << "\nformat " << ext << "\nlimits "
+      << limits.max_file_bytes << " " << limits.max_triangles << " " << limits.max_vertices << " " << limits.max_memory_mib
+      << " " << limits.max_cpu_seconds << " " << limits.timeout_seconds << "\n";
+  return out.str();
+}
+
+// The mesh a disk cache entry holds, read and checked as the helper's output is; an entry that
+// does not read back whole, or holds a defective mesh, is removed and counts as a miss.
+std::optional<ImportedMesh> cachedMesh(const std::string& identity, const std::string& source, const MeshImportLimits& limits) {
+  const std::optional<std::string> wire = processMeshCache().find(identity, source);
+  if (!wire) return std::nullopt;
+  size_t at = 0;
+  Received r = receive(
+      [&](void* data, size_t n) {
+        if (n > wire->size() - at) return false;
+        std::memcpy(data, wire->data() + at, n);
+        at += n;
+        return true;
+      },
+      limits);
+  const bool whole = r.complete && r.problem.empty() && at == wire->size() && findMeshDefect(r.mesh.surface).empty() &&
+                     (!r.mesh.mass_solid || findMeshDefect(*r.mesh.mass_solid).empty());
+  if (!whole) {
+    processMeshCache().drop(identity, source);
+    return std::nullopt;
+  }
+  processMeshCache().used(identity, source);
+  return std::move(r.mesh);
+}
+
 // The file's bytes when it is small enough to be remembered, else nothing.
 std::optional<std::string> memoBytes(const std::string& path, std::uintmax_t size) {
   if (size > ImportMemo::kMaxFileBytes) return std::nullopt;
@@ -207,13 +275,22 @@ ImportedMesh importRepairedMesh(const std::string& path, const SourceLoc& where,
   if (size == 0) fail("file is empty");
   if (size > limits.max_file_bytes) fail("file is larger than " + std::to_string(limits.max_file_bytes >> 20) + " MiB");
 
+  // This process's memo first, then the disk cache other processes share, then the helper.
   std::optional<std::string> bytes = memoBytes(path, size);
   if (bytes)
     if (std::optional<ImportedMesh> known = importMemo().find(path, *bytes, limits)) return std::move(*known);
-  ImportedMesh mesh = importInHelper(path, limits, fail);
+  const std::string identity = bytes && processMeshCache().enabled() ? diskCacheIdentity(path, limits) : "";
+  if (!identity.empty())
+    if (std::optional<ImportedMesh> cached = cachedMesh(identity, *bytes, limits)) {
+      importMemo().remember(path, std::move(*bytes), limits, *cached);
+      return std::move(*cached);
+    }
+  std::string wire;
+  ImportedMesh mesh = importInHelper(path, limits, fail, identity.empty() ? nullptr : &wire);
   if (auto defect = findMeshDefect(mesh.surface); !defect.empty()) fail(defect);
   if (mesh.mass_solid)
     if (auto defect = findMeshDefect(*mesh.mass_solid); !defect.empty()) fail("its mass solid: " + defect);
+  if (!wire.empty()) processMeshCache().store(identity, *bytes, wire);
   if (bytes) importMemo().remember(path, std::move(*bytes), limits, mesh);
   return mesh;
 }

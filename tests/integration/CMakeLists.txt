@@ -57,6 +57,10 @@ add_test(NAME cli.plan_rejects_hostile_mesh
          COMMAND ${EXPECT} 2 "--mesh: mesh '.*off_overclaim.off': OFF header declares" -- $<TARGET_FILE:graspsim> plan
                  --mesh ${MESHES}/off_overclaim.off --out ${CMAKE_BINARY_DIR}/artifacts/plan_overclaim.json)
 
+# Mesh imports remembered on disk across processes: hits, damaged entries, off (core/io/mesh_cache.h).
+add_test(NAME cli.mesh_cache COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_cache.sh $<TARGET_FILE:graspsim>
+                                     ${CMAKE_BINARY_DIR}/artifacts/mesh_cache)
+
 add_test(NAME cli.validate_missing_file COMMAND ${EXPECT} 2 "cannot open scene file" -- $<TARGET_FILE:graspsim> validate /nonexistent/scene.xml)
 add_test(NAME cli.usage_error COMMAND ${EXPECT} 2 "" -- $<TARGET_FILE:graspsim> validate)
 add_test(NAME cli.help COMMAND ${EXPECT} 0 "validate" -- $<TARGET_FILE:graspsim> --help)
