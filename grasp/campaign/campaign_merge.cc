@@ -72,7 +72,7 @@ std::vector<std::string> plannedIds(const json& manifest) {
 }
 
 void checkSameCampaign(const ShardDir& first, const ShardDir& s) {
-  for (const char* key : {"campaign", "trials", "skipped", "engine"})
+  for (const char* key : {"campaign", "trials", "trial_physics", "skipped", "engine"})
     if (first.manifest.value(key, json()) != s.manifest.value(key, json()))
       refuse(s.dir, "is a shard of a different campaign than '" + first.dir + "' (manifest.json's \"" + key +
                         "\" differs); merge the shards of one campaign only");

@@ -20,6 +20,22 @@ namespace graspsim {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
+namespace {
+
+// The physics step and solver iterations the trials run with, as this build sets them (kTrialDt
+// unless the campaign overrides it): recorded so that --resume and merge never mix trials stepped
+// differently, e.g. finished by a build with another default step. One entry per distinct value.
+json trialPhysicsJson(const std::vector<PlannedTrial>& trials) {
+  json out = json::array();
+  for (const PlannedTrial& t : trials) {
+    const json p = {{"dt", t.config.physics.dt}, {"solver_iterations", t.config.physics.solver_iterations}};
+    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
 json campaignManifest(const CampaignConfig& config, const std::vector<PlannedTrial>& trials) {
   json planned = json::array();
   for (const auto& t : trials) {
@@ -32,6 +48,7 @@ json campaignManifest(const CampaignConfig& config, const std::vector<PlannedTri
           {"version", 1},
           {"campaign", campaignToJson(config)},
           {"trials", planned},
+          {"trial_physics", trialPhysicsJson(trials)},
           {"engine", enginesLabel(config)},
           {"engines_available", availableEngines()},
           {"build", {{"compiler", __VERSION__}, {"graspsim", "0.1.0"}}}};
@@ -67,6 +84,16 @@ void checkSameCampaign(const fs::path& manifest_path, const json& manifest) {
   }
   if (old.value("trials", json()) != manifest["trials"] || old.value("campaign", json()) != manifest["campaign"])
     throw InputError(SourceLoc{manifest_path.string(), 0}, "is a different campaign (trials or settings differ); cannot resume");
+  const json old_physics = old.value("trial_physics", json()), physics = manifest.value("trial_physics", json());
+  if (old_physics.is_null())
+    std::cerr << "warning: " << manifest_path.string()
+              << " does not record the trials' physics step (written by an older graspsim): the trials finished "
+                 "before may have been stepped otherwise than the ones this run adds ("
+              << physics.dump() << ")\n";
+  else if (old_physics != physics)
+    throw InputError(SourceLoc{manifest_path.string(), 0},
+                     "its finished trials were stepped with " + old_physics.dump() + ", this build steps them with " +
+                         physics.dump() + "; cannot resume (run the campaign into a new directory)");
   if (old.value("shard", json()) != manifest.value("shard", json()))
     throw InputError(SourceLoc{manifest_path.string(), 0},
                      "holds " + shardName(old) + ", this run is " + shardName(manifest) + "; cannot resume");
