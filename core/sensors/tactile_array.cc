@@ -89,9 +89,19 @@ bool TactileArray::spreadPatch(const std::vector<std::pair<Eigen::Vector2d, doub
   const int R = params_.rows, C = params_.cols, n = 4;
   const double px = params_.pitch_x, py = params_.pitch_y;
   const double pressure = total / area;
+  // Cells whose sub-samples all lie outside the hull's bounding box (by more than any rounding of
+  // the edge tests: 1 nm) get no hit, so they are skipped: the patch covers a few of the pad's
+  // cells, and the result is the same to the bit (a cell without hits adds exactly 0).
+  Eigen::Vector2d lo = h[0], hi = h[0];
+  for (const Eigen::Vector2d& v : h) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const double margin = 1e-9;  // [m]
+  const Eigen::Vector2d reach((0.5 - 0.5 / n) * px + margin, (0.5 - 0.5 / n) * py + margin);
   for (int i = 0; i < R; ++i) {
     for (int j = 0; j < C; ++j) {
       const Eigen::Vector2d centre((i - (R - 1) / 2.0) * px, (j - (C - 1) / 2.0) * py);
+      if (centre.x() + reach.x() < lo.x() || centre.x() - reach.x() > hi.x() || centre.y() + reach.y() < lo.y() ||
+          centre.y() - reach.y() > hi.y())
+        continue;
       int hits = 0;
       for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b) hits += inside(centre + Eigen::Vector2d(((a + 0.5) / n - 0.5) * px, ((b + 0.5) / n - 0.5) * py));
