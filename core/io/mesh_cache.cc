@@ -42,19 +42,24 @@ std::string defaultDirectory() {
   return "";
 }
 
-// FNV-1a over identity and source: only the entry's file name. Two inputs sharing a name can only
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull, kFnvPrime = 1099511628211ull;
+
+// FNV-1a 64 of `s`, continuing from `h`, then a separator so that ("ab", "c") and ("a", "bc") differ.
+std::uint64_t fnvMix(std::uint64_t h, const std::string& s) {
+  for (unsigned char c : s) h = (h ^ c) * kFnvPrime;
+  return (h ^ 0xffu) * kFnvPrime;
+}
+
+std::string hex64(std::uint64_t h) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+// The hash of identity and source names the entry's file only: two inputs sharing a name can only
 // replace each other's entry; the full comparison on reading decides a hit.
 std::string entryName(const std::string& identity, const std::string& source) {
-  std::uint64_t h = 14695981039346656037ull;
-  auto mix = [&h](const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-    h = (h ^ 0xffu) * 1099511628211ull;  // the boundary between the two
-  };
-  mix(identity);
-  mix(source);
-  char name[32];
-  std::snprintf(name, sizeof name, "%016llx.mesh", static_cast<unsigned long long>(h));
-  return name;
+  return hex64(fnvMix(fnvMix(kFnvOffset, identity), source)) + ".mesh";
 }
 
 bool readExactly(std::ifstream& in, std::string& out, std::uint64_t n) {
@@ -73,7 +78,7 @@ std::string MeshCache::entryPath(const std::string& identity, const std::string&
 
 // Least recently used first (used() touches an entry), until the directory is under 3/4 of its
 // bound; an entry another process removed meanwhile is simply gone.
-void MeshCache::prune() const {
+void MeshCache::prune(const std::string& keep) const {
   const fs::path dir = dir_;
   struct Entry {
     fs::path path;
@@ -95,8 +100,8 @@ void MeshCache::prune() const {
     const auto bytes = it->file_size(e1);
     const auto used = it->last_write_time(e2);
     if (e1 || e2) continue;
-    entries.push_back({it->path(), used, bytes});
     total += bytes;
+    if (it->path() != keep) entries.push_back({it->path(), used, bytes});  // the entry just written stays
   }
   if (total <= max_total_bytes_) return;
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
@@ -105,6 +110,16 @@ void MeshCache::prune() const {
     fs::remove(e.path, ec);
     total -= e.bytes;
   }
+}
+
+std::string programFingerprint(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec || size == 0) return "";
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(size, '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) return "";
+  return std::to_string(bytes.size()) + " " + hex64(fnvMix(kFnvOffset, bytes));
 }
 
 const MeshCache& processMeshCache() {
@@ -150,8 +165,11 @@ void MeshCache::store(const std::string& identity, const std::string& source, co
   // A temporary name of this process and thread, renamed into place: a concurrent reader sees the
   // old entry or the new one. No fsync: an entry lost or torn by a crash only reads as a miss.
   static std::atomic<unsigned> counter{0};
-  const fs::path path = entryPath(identity, source);
-  const fs::path temp = path.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const std::string path = entryPath(identity, source);
+  // The host too: on a shared home directory two machines' processes can have the same pid.
+  char host[64] = {};
+  ::gethostname(host, sizeof host - 1);
+  const fs::path temp = path + ".tmp." + host + "." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(&h), sizeof h);
@@ -167,7 +185,7 @@ void MeshCache::store(const std::string& identity, const std::string& source, co
     fs::remove(temp, ec);
     return;
   }
-  prune();
+  prune(path);
 }
 
 void MeshCache::drop(const std::string& identity, const std::string& source) const {

@@ -7,12 +7,12 @@
 // limits, which format). An entry answers only for a file whose bytes are equal to the ones it
 // holds, compared in full, under the same identity, so it can never stand for another file or a
 // changed one; what it holds is checked on reading as the helper's output is, and an entry that
-// does not read back whole is a miss (and is removed), never an error.
+// does not read back whole is a miss (and is replaced by the next import's), never an error.
 //
 // Where: $GRASPSIM_MESH_CACHE when set ("off" turns the cache off), else
 // $XDG_CACHE_HOME/graspsim/meshes, else $HOME/.cache/graspsim/meshes. A directory that cannot be
-// made or written turns the cache off for the process: it is only ever a shortcut. Its total size
-// is bounded (the least recently used entries go first).
+// made or written only means every import runs the helper: the cache is only ever a shortcut. Its
+// total size is bounded (the least recently used entries go first).
 #pragma once
 
 #include <cstdint>
@@ -47,7 +47,7 @@ class MeshCache {
 
  private:
   std::string entryPath(const std::string& identity, const std::string& source) const;
-  void prune() const;
+  void prune(const std::string& keep) const;  // keep: the entry just written
 
   std::string dir_;
   std::uint64_t max_total_bytes_;
@@ -55,5 +55,9 @@ class MeshCache {
 
 // The process's cache, in the directory the environment names (above). Decided once per process.
 const MeshCache& processMeshCache();
+
+// "<size> <64-bit hash of the content>" of a program file, for an identity that changes with its
+// build but not with where it is copied to; "" when it cannot be read.
+std::string programFingerprint(const std::string& path);
 
 }  // namespace graspsim

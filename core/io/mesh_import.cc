@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdio>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -134,6 +135,16 @@ ImportedMesh importInHelper(const std::string& path, const MeshImportLimits& lim
   return std::move(r.mesh);
 }
 
+// The limits as one string, every field at full precision: imports under other limits are other
+// imports (a file within one memory limit may not be within a smaller one), for the memo and the
+// disk cache alike.
+std::string limitsKey(const MeshImportLimits& l) {
+  char timeout[32];
+  std::snprintf(timeout, sizeof timeout, "%.17g", l.timeout_seconds);
+  return std::to_string(l.max_file_bytes) + " " + std::to_string(l.max_triangles) + " " + std::to_string(l.max_vertices) +
+         " " + std::to_string(l.max_memory_mib) + " " + std::to_string(l.max_cpu_seconds) + " " + timeout;
+}
+
 // Imports already made by this process. One process often imports the same file more than once
 // (a campaign worker sizes up its trial's object, then builds the trial's scene with it; a scene
 // may use one mesh for several bodies), and each import is a helper process, assimp and CGAL.
@@ -148,14 +159,14 @@ class ImportMemo {
   std::optional<ImportedMesh> find(const std::string& path, const std::string& bytes, const MeshImportLimits& limits) {
     const std::lock_guard<std::mutex> lock(mutex_);
     for (const Entry& e : entries_)
-      if (e.path == path && sameLimits(e.limits, limits) && e.bytes == bytes) return e.mesh;
+      if (e.path == path && e.limits == limitsKey(limits) && e.bytes == bytes) return e.mesh;
     return std::nullopt;
   }
 
   void remember(const std::string& path, std::string bytes, const MeshImportLimits& limits, const ImportedMesh& mesh) {
     const std::lock_guard<std::mutex> lock(mutex_);
     total_ += bytes.size() + meshBytes(mesh);
-    entries_.push_back({path, std::move(bytes), limits, mesh});
+    entries_.push_back({path, std::move(bytes), limitsKey(limits), mesh});
     while (total_ > kMaxTotalBytes && !entries_.empty()) {  // the oldest go first
       total_ -= entries_.front().bytes.size() + meshBytes(entries_.front().mesh);
       entries_.erase(entries_.begin());
@@ -165,13 +176,9 @@ class ImportMemo {
  private:
   struct Entry {
     std::string path, bytes;
-    MeshImportLimits limits;
+    std::string limits;  // limitsKey
     ImportedMesh mesh;
   };
-  static bool sameLimits(const MeshImportLimits& a, const MeshImportLimits& b) {
-    return std::tie(a.max_file_bytes, a.max_triangles, a.max_vertices, a.max_memory_mib, a.max_cpu_seconds, a.timeout_seconds) ==
-           std::tie(b.max_file_bytes, b.max_triangles, b.max_vertices, b.max_memory_mib, b.max_cpu_seconds, b.timeout_seconds);
-  }
   static size_t meshBytes(const ImportedMesh& m) {
     auto of = [](const TriMesh& t) { return t.vertices.size() * sizeof(Vec3) + t.triangles.size() * sizeof(t.triangles[0]); };
     return of(m.surface) + (m.mass_solid ? of(*m.mass_solid) : 0);
@@ -187,28 +194,25 @@ ImportMemo& importMemo() {
 }
 
 // What decides an import besides the file's bytes, for the disk cache (core/io/mesh_cache.h): the
-// helper build (its path, size and modification time: a rebuilt helper is another importer), the
-// format and the limits. "" when the file must not be cached on disk (a format that can read other
-// files, or a helper that cannot be looked at).
+// helper build (its size and content hash: a rebuilt helper is another importer, a copied one the
+// same), the wire format, the file's format and the limits. "" when the file must not be cached on
+// disk (a format that can read other files, or a helper that cannot be read).
 std::string diskCacheIdentity(const std::string& path, const MeshImportLimits& limits) {
   const std::string ext = lowerExtension(path);
   if (std::find_if(kSelfContained.begin(), kSelfContained.end(), [&](const char* e) { return ext == e; }) == kSelfContained.end())
     return "";
-  static const std::string helper = [] {
-    std::error_code ec;
-    const std::string exe = meshImporterPath();
-    const auto bytes = fs::file_size(exe, ec);
-    if (ec) return std::string();
-    const auto modified = fs::last_write_time(exe, ec);
-    if (ec) return std::string();
-    return exe + " " + std::to_string(bytes) + " " + std::to_string(modified.time_since_epoch().count());
-  }();
+  static const std::string helper = programFingerprint(meshImporterPath());
   if (helper.empty()) return "";
-  std::ostringstream out;
-  out << "graspsim mesh import\nhelper " << helper << "\nwire " << mesh_wire::kMagic << "\nformat " << ext << "\nlimits "
-      << limits.max_file_bytes << " " << limits.max_triangles << " " << limits.max_vertices << " " << limits.max_memory_mib
-      << " " << limits.max_cpu_seconds << " " << limits.timeout_seconds << "\n";
-  return out.str();
+  return "graspsim mesh import\nhelper " + helper + "\nwire " + std::to_string(mesh_wire::kMagic) + "\nformat " + ext +
+         "\nlimits " + limitsKey(limits) + "\n";
+}
+
+// The byte count a mesh reply with this header holds, header included; 0 for any other reply.
+uint64_t meshReplyBytes(const mesh_wire::Header& h) {
+  if (h.magic != mesh_wire::kMagic || h.status != static_cast<uint32_t>(mesh_wire::Status::Mesh)) return 0;
+  const uint64_t vertex = sizeof(Vec3), triangle = 3 * sizeof(int32_t);
+  return sizeof h + sizeof(MeshRepairReport) + h.vertices * vertex + h.triangles * triangle + h.mass_vertices * vertex +
+         h.mass_triangles * triangle;
 }
 
 // The mesh a disk cache entry holds, read and checked as the helper's output is; an entry that
@@ -216,6 +220,14 @@ std::string diskCacheIdentity(const std::string& path, const MeshImportLimits& l
 std::optional<ImportedMesh> cachedMesh(const std::string& identity, const std::string& source, const MeshImportLimits& limits) {
   const std::optional<std::string> wire = processMeshCache().find(identity, source);
   if (!wire) return std::nullopt;
+  // The counts its header declares must add up to its size before anything is allocated for them
+  // (the counts are below the limits, which still allow hundreds of MB).
+  mesh_wire::Header h;
+  if (wire->size() < sizeof h) return processMeshCache().drop(identity, source), std::nullopt;
+  std::memcpy(&h, wire->data(), sizeof h);
+  if (h.vertices > limits.max_vertices || h.triangles > limits.max_triangles || h.mass_vertices > limits.max_vertices ||
+      h.mass_triangles > limits.max_triangles || meshReplyBytes(h) != wire->size())
+    return processMeshCache().drop(identity, source), std::nullopt;
   size_t at = 0;
   Received r = receive(
       [&](void* data, size_t n) {
@@ -290,8 +302,12 @@ ImportedMesh importRepairedMesh(const std::string& path, const SourceLoc& where,
   if (auto defect = findMeshDefect(mesh.surface); !defect.empty()) fail(defect);
   if (mesh.mass_solid)
     if (auto defect = findMeshDefect(*mesh.mass_solid); !defect.empty()) fail("its mass solid: " + defect);
-  if (!wire.empty()) processMeshCache().store(identity, *bytes, wire);
-  if (bytes) importMemo().remember(path, std::move(*bytes), limits, mesh);
+  // The helper opened the file by its path: remembered only when the file still holds the bytes
+  // read above, so a file rewritten meanwhile can never leave its new mesh under its old bytes.
+  if (bytes && memoBytes(path, bytes->size()) == bytes) {
+    if (!wire.empty()) processMeshCache().store(identity, *bytes, wire);
+    importMemo().remember(path, std::move(*bytes), limits, mesh);
+  }
   return mesh;
 }
 

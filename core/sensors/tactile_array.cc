@@ -91,16 +91,18 @@ bool TactileArray::spreadPatch(const std::vector<std::pair<Eigen::Vector2d, doub
   const double pressure = total / area;
   // Cells whose sub-samples all lie outside the hull's bounding box (by more than any rounding of
   // the edge tests: 1 nm) get no hit, so they are skipped: the patch covers a few of the pad's
-  // cells, and the result is the same to the bit (a cell without hits adds exactly 0).
+  // cells, and the result is the same to the bit (a cell without hits adds exactly 0, as long as
+  // the pressure and the hull are finite: otherwise every cell is visited as before).
   Eigen::Vector2d lo = h[0], hi = h[0];
-  for (const Eigen::Vector2d& v : h) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  bool finite = std::isfinite(pressure);
+  for (const Eigen::Vector2d& v : h) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v), finite = finite && v.allFinite();
   const double margin = 1e-9;  // [m]
-  const Eigen::Vector2d reach((0.5 - 0.5 / n) * px + margin, (0.5 - 0.5 / n) * py + margin);
+  const Eigen::Vector2d reach((0.5 - 0.5 / n) * std::abs(px) + margin, (0.5 - 0.5 / n) * std::abs(py) + margin);
   for (int i = 0; i < R; ++i) {
     for (int j = 0; j < C; ++j) {
       const Eigen::Vector2d centre((i - (R - 1) / 2.0) * px, (j - (C - 1) / 2.0) * py);
-      if (centre.x() + reach.x() < lo.x() || centre.x() - reach.x() > hi.x() || centre.y() + reach.y() < lo.y() ||
-          centre.y() - reach.y() > hi.y())
+      if (finite && (centre.x() + reach.x() < lo.x() || centre.x() - reach.x() > hi.x() || centre.y() + reach.y() < lo.y() ||
+                     centre.y() - reach.y() > hi.y()))
         continue;
       int hits = 0;
       for (int a = 0; a < n; ++a)

@@ -73,8 +73,10 @@ std::string shardName(const json& manifest) {
   return "shard " + std::to_string(shard.value("index", 0)) + "/" + std::to_string(shard.value("count", 0)) + " of the campaign";
 }
 
-// With resume, the manifest already there must be this campaign's (and the same shard of it).
-void checkSameCampaign(const fs::path& manifest_path, const json& manifest) {
+// With resume, the manifest already there must be this campaign's (and the same shard of it), and
+// the results it holds stepped as this build steps trials. Returns false when that manifest does
+// not say how its trials were stepped (an older graspsim's): the rewritten one must not say either.
+bool checkSameCampaign(const fs::path& manifest_path, const json& manifest, bool has_results) {
   std::ifstream in(manifest_path);
   json old;
   try {
@@ -84,19 +86,23 @@ void checkSameCampaign(const fs::path& manifest_path, const json& manifest) {
   }
   if (old.value("trials", json()) != manifest["trials"] || old.value("campaign", json()) != manifest["campaign"])
     throw InputError(SourceLoc{manifest_path.string(), 0}, "is a different campaign (trials or settings differ); cannot resume");
+  if (old.value("shard", json()) != manifest.value("shard", json()))
+    throw InputError(SourceLoc{manifest_path.string(), 0},
+                     "holds " + shardName(old) + ", this run is " + shardName(manifest) + "; cannot resume");
   const json old_physics = old.value("trial_physics", json()), physics = manifest.value("trial_physics", json());
-  if (old_physics.is_null())
+  if (!has_results) return true;  // nothing stepped yet: this run decides
+  if (old_physics.is_null()) {
     std::cerr << "warning: " << manifest_path.string()
               << " does not record the trials' physics step (written by an older graspsim): the trials finished "
                  "before may have been stepped otherwise than the ones this run adds ("
               << physics.dump() << ")\n";
-  else if (old_physics != physics)
+    return false;
+  }
+  if (old_physics != physics)
     throw InputError(SourceLoc{manifest_path.string(), 0},
-                     "its finished trials were stepped with " + old_physics.dump() + ", this build steps them with " +
+                     "its trials were stepped with " + old_physics.dump() + ", this build steps them with " +
                          physics.dump() + "; cannot resume (run the campaign into a new directory)");
-  if (old.value("shard", json()) != manifest.value("shard", json()))
-    throw InputError(SourceLoc{manifest_path.string(), 0},
-                     "holds " + shardName(old) + ", this run is " + shardName(manifest) + "; cannot resume");
+  return true;
 }
 
 // results.jsonl holding exactly `kept`, replaced atomically.
@@ -121,8 +127,10 @@ void ResultStore::begin(const json& manifest, bool resume) {
   const bool has_results = fs::exists(results_path, ec) && fs::file_size(results_path, ec) > 0;
   if (has_results && !resume)
     throw InputError(SourceLoc{dir_, 0}, "already holds campaign results; use --resume to continue it, or another --out");
-  if (resume && fs::exists(manifest_path, ec)) checkSameCampaign(manifest_path, manifest);
-  writeFileAtomically(manifest_path.string(), manifest.dump(2) + "\n");
+  json written = manifest;
+  if (resume && fs::exists(manifest_path, ec) && !checkSameCampaign(manifest_path, manifest, has_results))
+    written.erase("trial_physics");  // still unknown for the trials already there
+  writeFileAtomically(manifest_path.string(), written.dump(2) + "\n");
   const ResultsFile file = readCampaignResults(dir_);
   if (!file.torn_last_line.empty()) std::cerr << file.torn_last_line << "; that trial runs again\n";
   existing_.clear();

@@ -19,11 +19,11 @@ same_plan() {
        <(grep -v -e '"seconds"' -e '"verified_per_second"' "$root/$2.json") > /dev/null ||
     fail "$2.json differs from $1.json"
 }
-entries() { find "$root/cache" -name '*.mesh' | sort; }
+entries() { { find "$root/cache" -name '*.mesh' 2> /dev/null || true; } | sort; }
 sizes() { find "$root/cache" -name '*.mesh' -printf '%f %s\n' | sort; }
 # Every entry old, a run, then every entry read by it as a mesh (which touches the entry).
 all_read_by() {
-  entries | xargs touch -d '2000-01-01'
+  find "$root/cache" -name '*.mesh' -exec touch -d 2000-01-01 {} +
   plan "$1"
   local stale; stale=$(find "$root/cache" -name '*.mesh' ! -newermt '2001-01-01' | wc -l)
   [ "$stale" -eq 0 ] || fail "the $1 run did not read $stale of the $n entries"

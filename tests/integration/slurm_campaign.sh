@@ -22,7 +22,7 @@ stop() {
 }
 fail() {
   echo "slurm_campaign: $*"
-  for f in "$work"/slurmctld.log "$work"/slurmd.log "$work"/out.shards/logs/*.log; do
+  for f in "$work"/slurmctld.log "$work"/slurmd.log "$work"/slurmctld.out "$work"/slurmd.out "$work"/out.shards/logs/*.log; do
     [ -f "$f" ] && { echo "--- $f"; tail -n 30 "$f"; }
   done
   exit 1
@@ -50,7 +50,7 @@ PY
 }
 write_config() { # CTL_PORT
   cat > "$SLURM_CONF" <<CONF
-ClusterName=graspsimtest
+ClusterName=graspsimtest$$
 SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$1
 SlurmdPort=$(($1 + 1))
@@ -84,14 +84,15 @@ node_state() { timeout 10 sinfo -h -n graspsimnode -o %T 2> /dev/null || true; }
 # (sinfo is bounded by `timeout`, so a controller that never answers cannot stretch the wait).
 start_cluster() {
   local port; port=$(pick_ports) || fail "could not find free ports"
-  write_config "$port"
-  rm -rf "$work/state" "$work/spool"; mkdir -p "$work/state" "$work/spool"
+  # (Called in a condition, where set -e does not apply: each step checks itself.)
+  write_config "$port" || fail "could not write $SLURM_CONF"
+  rm -rf "$work/state" "$work/spool"; mkdir -p "$work/state" "$work/spool" || fail "could not make the spool directories"
   slurmctld -D -c -f "$SLURM_CONF" > "$work/slurmctld.out" 2>&1 & pids+=($!); local ctl=$!
   slurmd -D -N graspsimnode -f "$SLURM_CONF" > "$work/slurmd.out" 2>&1 & pids+=($!); local d=$!
   local deadline=$((SECONDS + 60))
   while [ $SECONDS -lt $deadline ]; do
-    [ "$(node_state)" = idle ] && return 0
     kill -0 "$ctl" 2> /dev/null && kill -0 "$d" 2> /dev/null || break
+    [ "$(node_state)" = idle ] && return 0
     sleep 1
   done
   echo "slurm_campaign: the cluster on ports $port/$((port + 1)) did not come up idle; stopping it" >&2
@@ -104,7 +105,7 @@ up=0
 for attempt in 1 2 3; do
   start_cluster && { up=1; break; }
 done
-[ $up -eq 1 ] || fail "the node did not come up idle in 3 attempts of 60 s ($(timeout 10 sinfo 2>&1 | tail -1))"
+[ $up -eq 1 ] || fail "the node did not come up idle in 3 attempts of 60 s (the last attempt's logs follow)"
 
 cat > "$work/c.json" <<JSON
 {"name": "slurm-test", "objects": ["block", "ball"], "supports": [0], "cases": [1, 2], "engine": "$engine",
@@ -117,7 +118,7 @@ merge=$(sed -n 's/^merge //p' <<<"$ids")
 state=""
 deadline=$((SECONDS + 600))
 while [ $SECONDS -lt $deadline ]; do
-  state=$(timeout 10 scontrol show job "$merge" -o 2> /dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+  state=$({ timeout 10 scontrol show job "$merge" -o 2> /dev/null || true; } | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
   case $state in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY) break ;; esac
   sleep 1
 done
