@@ -12,6 +12,7 @@
 #include <poll.h>
 #include <spawn.h>
 #include <stdexcept>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -55,9 +56,9 @@ std::string signalName(int signal) {
 }
 
 ChildProcess::ChildProcess(const std::string& exe, const std::vector<std::string>& args, double timeout_seconds,
-                           const std::vector<std::string>& extra_env)
+                           const std::vector<std::string>& extra_env, bool input)
     : deadline_(steadyNow() + timeout_seconds) {
-  int out[2], err[2];
+  int out[2], err[2], in[2] = {-1, -1};
   makePipe(out);
   try {
     makePipe(err);
@@ -65,9 +66,19 @@ ChildProcess::ChildProcess(const std::string& exe, const std::vector<std::string
     ::close(out[0]), ::close(out[1]);
     throw;
   }
+  // A socket rather than a pipe for the child's stdin: send() with MSG_NOSIGNAL reports a child
+  // that is gone as an error instead of killing this process with SIGPIPE.
+  if (input && ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0) {
+    const int e = errno;
+    ::close(out[0]), ::close(out[1]), ::close(err[0]), ::close(err[1]);
+    throw std::runtime_error(std::string("socketpair: ") + std::strerror(e));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  if (input)
+    posix_spawn_file_actions_adddup2(&actions, in[1], 0);
+  else
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, out[1], 1);
   posix_spawn_file_actions_adddup2(&actions, err[1], 2);
   std::vector<char*> argv{const_cast<char*>(exe.c_str())};
@@ -88,16 +99,17 @@ ChildProcess::ChildProcess(const std::string& exe, const std::vector<std::string
   posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&actions);
   ::close(out[1]), ::close(err[1]);
-  out_ = out[0], err_ = err[0];
+  if (input) ::close(in[1]);
+  out_ = out[0], err_ = err[0], in_ = in[0];
   if (rc != 0) {
-    closeFd(out_), closeFd(err_);
+    closeFd(out_), closeFd(err_), closeFd(in_);
     reaped_ = true;
     throw std::runtime_error("cannot start '" + exe + "': " + std::strerror(rc));
   }
 }
 
 ChildProcess::~ChildProcess() {
-  closeFd(out_), closeFd(err_);
+  closeFd(out_), closeFd(err_), closeFd(in_);
   if (!reaped_) {
     ::kill(pid_, SIGKILL);
     int status = 0;
@@ -151,8 +163,29 @@ bool ChildProcess::read(void* data, size_t n) {
   return true;
 }
 
+bool ChildProcess::write(const void* data, size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    if (in_ < 0) return false;
+    const ssize_t k = ::send(in_, p, n, MSG_NOSIGNAL);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<size_t>(k);
+  }
+  return true;
+}
+
+void ChildProcess::closeInput() { closeFd(in_); }
+
+void ChildProcess::restartDeadline(double timeout_seconds) {
+  deadline_ = steadyNow() + timeout_seconds;
+  timed_out_ = false;
+}
+
 ChildExit ChildProcess::wait() {
   closeFd(out_);  // anything more it writes is unwanted
+  closeFd(in_);   // and it has nothing more to read
   while (err_ >= 0 && waitForOutput()) {
   }
   int status = 0;

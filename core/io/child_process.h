@@ -36,11 +36,12 @@ inline constexpr const char* kHugePageMallocEnvironment = "GLIBC_TUNABLES=glibc.
 
 class ChildProcess {
  public:
-  // Starts `exe` with `args` as argv[1..], stdin from /dev/null, this process's environment plus
-  // `extra_env` ("NAME=value"; a NAME already set keeps its value). The deadline starts now.
-  // Throws std::runtime_error when the program cannot be started.
+  // Starts `exe` with `args` as argv[1..], stdin from /dev/null (or, with `input`, from a socket
+  // that write() feeds), this process's environment plus `extra_env` ("NAME=value"; a NAME already
+  // set keeps its value). The deadline starts now. Throws std::runtime_error when the program
+  // cannot be started.
   ChildProcess(const std::string& exe, const std::vector<std::string>& args, double timeout_seconds,
-               const std::vector<std::string>& extra_env = {});
+               const std::vector<std::string>& extra_env = {}, bool input = false);
   ~ChildProcess();  // a child still running is killed and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -48,10 +49,18 @@ class ChildProcess {
   // Reads exactly `n` bytes of the child's stdout; false at the end of its output or past the
   // deadline.
   bool read(void* data, size_t n);
+  // Writes all of `data` to the child's stdin (a child started with `input`); false when the child
+  // no longer reads it (it ended). Never raises SIGPIPE.
+  bool write(const void* data, size_t n);
+  // Ends the child's stdin: it reads end of file.
+  void closeInput();
+  // A new deadline, `timeout_seconds` from now (for a child that does one task after another).
+  void restartDeadline(double timeout_seconds);
   // Waits for the child to end, killing it once the deadline has passed, and says how it ended.
   ChildExit wait();
-  // The start of what the child wrote to stderr.
+  // The start of what the child wrote to stderr (since the last clearErrorOutput()).
   const std::string& errorOutput() const { return stderr_; }
+  void clearErrorOutput() { stderr_.clear(); }
 
  private:
   // Waits up to the deadline for either pipe; drains stderr. False past the deadline.
@@ -61,6 +70,7 @@ class ChildProcess {
 
   pid_t pid_ = -1;
   int out_ = -1, err_ = -1;  // read ends of the child's stdout and stderr
+  int in_ = -1;              // our end of the child's stdin socket (with `input`)
   double deadline_ = 0;      // [s] on the steady clock
   bool timed_out_ = false;
   bool reaped_ = false;

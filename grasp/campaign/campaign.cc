@@ -245,13 +245,13 @@ std::string seconds(double s) {
   return b;
 }
 
-// One trial in worker processes (trial_worker.h), its folder cleared before each attempt: a
+// One trial in the thread's worker (trial_worker.h), its folder cleared before each attempt: a
 // crashed worker is retried once in a fresh one; a second crash, or the watchdog, is the result.
 // A worker that could not write throws StorageError: the campaign stops.
-TrialResult runTrialInWorkers(const PlannedTrial& t, const std::string& asset_dir, const std::string& out_dir,
+TrialResult runTrialInWorkers(const PlannedTrial& t, TrialWorker& worker, const std::string& out_dir,
                               const CampaignOptions& options) {
   const std::string dir = trialDir(out_dir, t.id);
-  WorkerJob job{out_dir, t.id, asset_dir, 1, 0, static_cast<bool>(options.on_frame)};
+  WorkerJob job{t.id, 1, 0, static_cast<bool>(options.on_frame)};
   job.timeout = options.trial_timeout > 0 ? options.trial_timeout : t.config.wall_timeout + kWatchdogGrace;
   // With a frame observer (the live viewer) the trial is announced at its first frame: by then the
   // worker has written the trial's scene.xml, which the viewer asks for as soon as it hears of it.
@@ -266,7 +266,7 @@ TrialResult runTrialInWorkers(const PlannedTrial& t, const std::string& asset_di
   for (;; ++job.attempt) {
     announced = false;
     clearTrialDir(dir);
-    const WorkerEnd end = runTrialInWorker(job, frames);
+    const WorkerEnd end = worker.run(job, frames);
     switch (end.how) {
       case WorkerEnd::How::Result:
         return end.result;
@@ -305,10 +305,11 @@ class CampaignRun {
  private:
   void work() noexcept {
     try {
+      TrialWorker worker(out_dir_, asset_dir_);  // this thread's worker process, kept from trial to trial
       for (size_t i = next_++; i < todo_.size() && !stop_; i = next_++) {
         const PlannedTrial& t = *todo_[i];
         if (options_.on_trial_start && !options_.on_frame) options_.on_trial_start(t.id);  // else at its first frame
-        record(runTrialInWorkers(t, asset_dir_, out_dir_, options_));
+        record(runTrialInWorkers(t, worker, out_dir_, options_));
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);

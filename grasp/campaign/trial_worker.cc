@@ -32,6 +32,9 @@ namespace {
 
 // Larger than any frame or result; a length beyond it means the stream is not ours.
 constexpr uint32_t kMaxMessageBytes = 256u << 20;
+constexpr uint32_t kMaxJobBytes = 64u << 10;  // a job is a trial id and two numbers
+// [s] for a healthy worker to exit once its stdin ends.
+constexpr double kWorkerExitSeconds = 10;
 // Exit statuses of the worker besides 0 (a result was sent).
 constexpr int kExitStorageFailed = 3;
 constexpr int kExitOrphaned = 4;
@@ -39,12 +42,21 @@ constexpr int kExitBadArguments = 5;
 
 // ------------------------------------------------------------------ messages (both ends)
 
-void sendMessage(const json& message) {
+// A message as it goes over either direction: 4 bytes of length (little-endian), then CBOR.
+std::string framed(const json& message) {
   const std::vector<std::uint8_t> bytes = json::to_cbor(message);
   const uint32_t n = static_cast<uint32_t>(bytes.size());
   const std::uint8_t len[4] = {std::uint8_t(n), std::uint8_t(n >> 8), std::uint8_t(n >> 16), std::uint8_t(n >> 24)};
   std::string out(reinterpret_cast<const char*>(len), 4);
   out.append(bytes.begin(), bytes.end());
+  return out;
+}
+
+uint32_t frameLength(const std::uint8_t len[4]) { return len[0] | (len[1] << 8) | (len[2] << 16) | (uint32_t(len[3]) << 24); }
+
+// The worker's side: a message to the campaign on stdout.
+void sendMessage(const json& message) {
+  const std::string out = framed(message);
   for (size_t done = 0; done < out.size();) {
     const ssize_t k = ::write(STDOUT_FILENO, out.data() + done, out.size() - done);
     if (k < 0 && errno == EINTR) continue;
@@ -58,12 +70,39 @@ void sendMessage(const json& message) {
 std::optional<json> receiveMessage(ChildProcess& child) {
   std::uint8_t len[4];
   if (!child.read(len, 4)) return std::nullopt;
-  const uint32_t n = len[0] | (len[1] << 8) | (len[2] << 16) | (uint32_t(len[3]) << 24);
+  const uint32_t n = frameLength(len);
   if (n > kMaxMessageBytes) return std::nullopt;
   std::vector<std::uint8_t> bytes(n);
   if (!child.read(bytes.data(), n)) return std::nullopt;
   json m = json::from_cbor(bytes, true, false);
   if (!m.is_object()) return std::nullopt;
+  return m;
+}
+
+// Reads exactly n bytes of stdin; false at its end.
+bool readInput(void* data, size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::read(STDIN_FILENO, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<size_t>(k);
+  }
+  return true;
+}
+
+// The worker's side: the next job, or nothing once the campaign closed our stdin (or sent
+// something that is no job: then there is nobody to answer either).
+std::optional<json> receiveJob() {
+  std::uint8_t len[4];
+  if (!readInput(len, 4)) return std::nullopt;
+  const uint32_t n = frameLength(len);
+  if (n > kMaxJobBytes) return std::nullopt;
+  std::vector<std::uint8_t> bytes(n);
+  if (!readInput(bytes.data(), n)) return std::nullopt;
+  json m = json::from_cbor(bytes, true, false);
+  if (!m.is_object() || !m.contains("trial") || !m["trial"].is_string()) return std::nullopt;
   return m;
 }
 
@@ -91,10 +130,6 @@ WorkerEnd classifyEnd(const ChildExit& exit, const std::optional<json>& result, 
   return end;
 }
 
-std::vector<std::string> workerArguments(const WorkerJob& job) {
-  return {job.campaign_dir, job.trial_id, job.asset_dir, std::to_string(::getpid()), std::to_string(job.attempt),
-          job.frames ? "1" : "0"};
-}
 
 // ------------------------------------------------------------------ the worker's side
 
@@ -105,20 +140,33 @@ std::string trialObject(const json& manifest, const std::string& id, const std::
   throw std::runtime_error(path + ": the campaign plans no trial '" + id + "'");
 }
 
-// The planned trial `id` of the campaign in dir/manifest.json, planned as the parent planned it:
-// the campaign restricted to the trial's own object (a trial's plan depends only on its object,
-// support, placement index, case, seed and engine; planning the others would read their meshes),
-// with the database heights the parent computed.
-PlannedTrial plannedTrial(const std::string& dir, const std::string& id, const std::string& asset_dir) {
-  const std::string path = (fs::path(dir) / "manifest.json").string();
-  std::ifstream in(path);
-  const json manifest = json::parse(in);
-  CampaignConfig config = campaignFromJson(manifest.at("campaign"), FieldPath(path, "campaign"));
-  config.objects = {trialObject(manifest, id, path)};
-  rememberManifestHeights(manifest, asset_dir, FieldPath(path));
+// The campaign as a worker reads it once from dir/manifest.json (with the database heights the
+// parent computed, put into this process's cache).
+struct WorkerCampaign {
+  std::string path;  // of manifest.json
+  json manifest;
+  CampaignConfig config;
+};
+
+WorkerCampaign readWorkerCampaign(const std::string& dir, const std::string& asset_dir) {
+  WorkerCampaign c;
+  c.path = (fs::path(dir) / "manifest.json").string();
+  std::ifstream in(c.path);
+  c.manifest = json::parse(in);
+  c.config = campaignFromJson(c.manifest.at("campaign"), FieldPath(c.path, "campaign"));
+  rememberManifestHeights(c.manifest, asset_dir, FieldPath(c.path));
+  return c;
+}
+
+// The planned trial `id`, planned as the parent planned it: the campaign restricted to the trial's
+// own object (a trial's plan depends only on its object, support, placement index, case, seed and
+// engine; planning the others would read their meshes).
+PlannedTrial plannedTrial(const WorkerCampaign& campaign, const std::string& id, const std::string& asset_dir) {
+  CampaignConfig config = campaign.config;
+  config.objects = {trialObject(campaign.manifest, id, campaign.path)};
   for (PlannedTrial& t : planTrials(config, asset_dir))
     if (t.id == id) return std::move(t);
-  throw std::runtime_error(path + ": the campaign plans no trial '" + id + "'");
+  throw std::runtime_error(campaign.path + ": the campaign plans no trial '" + id + "'");
 }
 
 // The trial's result; an exception from the trial ends it as `invalid` (a refused config or
@@ -161,48 +209,101 @@ void applyTestHooks(const std::string& id, int attempt) {
 
 }  // namespace
 
-WorkerEnd runTrialInWorker(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame) {
-  // Huge pages for the worker's malloc (a GLIBC_TUNABLES the user set is kept).
-  ChildProcess child(trialWorkerPath(), workerArguments(job), job.timeout, {kHugePageMallocEnvironment});
+TrialWorker::TrialWorker(std::string campaign_dir, std::string asset_dir)
+    : campaign_dir_(std::move(campaign_dir)), asset_dir_(std::move(asset_dir)) {}
+
+TrialWorker::~TrialWorker() {
+  if (!child_) return;
+  try {
+    child_->closeInput();
+    child_->restartDeadline(kWorkerExitSeconds);
+    child_->wait();
+  } catch (const std::exception&) {
+    // The destructor kills and reaps what is left.
+  }
+}
+
+void TrialWorker::start() {
+  // Huge pages for the worker's malloc (a GLIBC_TUNABLES the user set is kept); the deadline is
+  // set per job.
+  child_ = std::make_unique<ChildProcess>(trialWorkerPath(),
+                                          std::vector<std::string>{campaign_dir_, asset_dir_, std::to_string(::getpid())},
+                                          kWorkerExitSeconds, std::vector<std::string>{kHugePageMallocEnvironment}, true);
+  trials_in_process_ = 0;
+  ++started_;
+}
+
+WorkerEnd TrialWorker::finish(const std::optional<json>& result, const std::string& storage) {
+  const ChildExit exit = child_->wait();
+  const std::string stderr_text = child_->errorOutput();
+  child_.reset();
+  return classifyEnd(exit, result, storage, stderr_text);
+}
+
+void TrialWorker::retire() {
+  child_->restartDeadline(kWorkerExitSeconds);
+  finish(std::nullopt, "");  // its end of stdin makes a healthy worker exit
+}
+
+WorkerEnd TrialWorker::run(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame) {
+  if (child_ && trials_in_process_ >= kTrialsPerWorkerProcess) retire();  // a fresh one follows
+  const std::string message = framed({{"trial", job.trial_id}, {"attempt", job.attempt}, {"frames", job.frames}});
+  if (child_ && !child_->write(message.data(), message.size())) retire();  // it ended since its last trial
+  if (!child_) {
+    start();
+    if (!child_->write(message.data(), message.size())) return finish(std::nullopt, "");
+  }
+  child_->restartDeadline(job.timeout);
+  child_->clearErrorOutput();
   std::optional<json> result;
   std::string storage;
   try {
-    while (auto m = receiveMessage(child)) {
+    while (auto m = receiveMessage(*child_)) {
       const std::string type = m->value("type", "");
       if (type == "frame" && on_frame) {
         const auto pads = m->at("pads").get<std::vector<int>>();
         on_frame(frameFromRecordingItem(m->at("frame"), pads, "the trial worker's frame"));
       } else if (type == "result") {
         result = m->at("result");
+        break;
       } else if (type == "storage_error") {
         storage = m->value("message", "a write failed");
+        break;
       }
     }
   } catch (const std::exception&) {
-    // Unreadable output: wait() closes the pipe, the worker dies of SIGPIPE at its next write
+    // Unreadable output: finish() closes the pipe, the worker dies of SIGPIPE at its next write
     // and counts as crashed (unless its result had already come).
   }
-  const ChildExit exit = child.wait();
-  return classifyEnd(exit, result, storage, child.errorOutput());
+  if (!result || !storage.empty()) return finish(result, storage);
+  ++trials_in_process_;
+  WorkerEnd end;
+  end.how = WorkerEnd::How::Result;
+  end.result = resultFromJson(*result, "the trial worker's result");
+  return end;
 }
 
 std::string trialWorkerPath() { return helperExecutablePath("graspsim_trial_worker", GRASPSIM_TRIAL_WORKER); }
 
 int trialWorkerMain(int argc, char** argv) {
-  if (argc != 7) {
-    std::cerr << "graspsim_trial_worker runs one campaign trial for graspsim run; it is not meant to be started by hand\n";
+  if (argc != 4) {
+    std::cerr << "graspsim_trial_worker runs campaign trials for graspsim run; it is not meant to be started by hand\n";
     return kExitBadArguments;
   }
-  const std::string dir = argv[1], id = argv[2], asset_dir = argv[3];
+  const std::string dir = argv[1], asset_dir = argv[2];
   // Dies with the campaign: a worker left running would write into a folder the next run clears.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (std::to_string(::getppid()) != argv[4]) return kExitOrphaned;
-  applyTestHooks(id, std::atoi(argv[5]));
+  if (std::to_string(::getppid()) != argv[3]) return kExitOrphaned;
   try {
-    const std::string trial_dir = (fs::path(dir) / "trials" / id).string();
-    const TrialResult r = runPlannedTrial(plannedTrial(dir, id, asset_dir), asset_dir, trial_dir, argv[6] == std::string("1"));
-    syncFilesIn(trial_dir);
-    sendMessage({{"type", "result"}, {"result", resultToJson(r)}});
+    const WorkerCampaign campaign = readWorkerCampaign(dir, asset_dir);
+    while (const std::optional<json> job = receiveJob()) {
+      const std::string id = job->at("trial").get<std::string>();
+      applyTestHooks(id, job->value("attempt", 1));
+      const std::string trial_dir = (fs::path(dir) / "trials" / id).string();
+      const TrialResult r = runPlannedTrial(plannedTrial(campaign, id, asset_dir), asset_dir, trial_dir, job->value("frames", false));
+      syncFilesIn(trial_dir);
+      sendMessage({{"type", "result"}, {"result", resultToJson(r)}});
+    }
     return 0;
   } catch (const StorageError& e) {
     sendMessage({{"type", "storage_error"}, {"message", e.what()}});

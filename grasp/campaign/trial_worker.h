@@ -1,27 +1,40 @@
-// Campaign trials in worker processes (graspsim_trial_worker, grasp/campaign/trial_worker/main.cc):
-// one process per trial attempt, started with posix_spawn (core/io/child_process.h), so a trial
-// that crashes (SIGSEGV, abort, out of memory) or hangs takes down only its worker, and engines
-// with process-wide state (ODE's solve lock) run in parallel without sharing it.
+// Campaign trials in worker processes (graspsim_trial_worker, grasp/campaign/trial_worker/main.cc),
+// started with posix_spawn (core/io/child_process.h), so a trial that crashes (SIGSEGV, abort, out
+// of memory) or hangs takes down only its worker, and engines with process-wide state (ODE's solve
+// lock) run in parallel without sharing it. A worker runs one trial attempt after another, given
+// on its stdin, so that its start (loading ~50 libraries, the manifest, the renderer's context and
+// shaders, a warm heap: ~0.15 s a trial) is paid once per kTrialsPerWorkerProcess trials; a worker
+// that crashed or was stopped is replaced by a fresh one for the next attempt, so a retry after a
+// crash always starts clean. A trial's result does not depend on which worker ran it, nor on what
+// that worker ran before (every trial builds its own world, and ODE's generator is seeded per step).
 //
-// The worker reads the campaign from DIR/manifest.json, plans its trials (planTrials) and runs the
-// one it was given into DIR/trials/<id>/, fsyncs that folder, and sends typed messages on its
-// stdout: length-prefixed CBOR objects {"type": "frame" | "result" | "storage_error", ...}.
+// The worker reads the campaign from DIR/manifest.json, and for each job plans the trial
+// (planTrials), runs it into DIR/trials/<id>/, fsyncs that folder and answers. Both directions
+// carry length-prefixed CBOR objects: jobs {"trial", "attempt", "frames"} to the worker; messages
+// {"type": "frame" | "result" | "storage_error", ...} back.
 #pragma once
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "core/io/child_process.h"
 #include "core/sim/recording.h"
 #include "grasp/results/trial_result.h"
 
 namespace graspsim {
 
+// Trials a worker process runs before it is replaced: a bound on whatever a process accumulates
+// (its caches are bounded, but a leak in a library would not be).
+inline constexpr int kTrialsPerWorkerProcess = 32;
+
 struct WorkerJob {
-  std::string campaign_dir;  // holds manifest.json
   std::string trial_id;
-  std::string asset_dir;
   int attempt = 1;           // 1, or 2 for the retry after a crash
-  double timeout = 0;        // [s] the watchdog: the worker is killed after this long
+  double timeout = 0;        // [s] the watchdog: the worker is killed after this long without a result
   bool frames = false;       // send live frames (only when someone watches)
 };
 
@@ -33,16 +46,40 @@ struct WorkerEnd {
                         // StorageFailed: the worker's StorageError message
 };
 
-// Runs one attempt of a trial in a new worker process, passing its live frames to `on_frame`
-// (on this thread). Never throws for anything the worker does; throws std::runtime_error when no
-// worker can be started (EMFILE, EAGAIN: a resource problem of this machine, not the trial's).
-WorkerEnd runTrialInWorker(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame);
+// One campaign thread's worker: a process started on first use, kept for the next attempt after a
+// result, replaced after a crash, a watchdog stop or kTrialsPerWorkerProcess trials.
+class TrialWorker {
+ public:
+  TrialWorker(std::string campaign_dir, std::string asset_dir);  // campaign_dir holds manifest.json
+  ~TrialWorker();  // ends the process (end of its stdin, then wait)
+  TrialWorker(const TrialWorker&) = delete;
+  TrialWorker& operator=(const TrialWorker&) = delete;
+
+  // Runs one attempt of a trial, passing its live frames to `on_frame` (on this thread). Never
+  // throws for anything the worker does; throws std::runtime_error when no worker can be started
+  // (EMFILE, EAGAIN: a resource problem of this machine, not the trial's).
+  WorkerEnd run(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame);
+
+  // Worker processes started so far (for tests: a healthy run starts one per
+  // kTrialsPerWorkerProcess trials).
+  int processesStarted() const { return started_; }
+
+ private:
+  void start();
+  void retire();  // ends a process that is between trials
+  WorkerEnd finish(const std::optional<nlohmann::json>& result, const std::string& storage);  // reaps the process
+
+  std::string campaign_dir_, asset_dir_;
+  std::unique_ptr<ChildProcess> child_;
+  int trials_in_process_ = 0;
+  int started_ = 0;
+};
 
 // Where runTrialInWorker finds graspsim_trial_worker: beside the running program, else where the
 // build put it.
 std::string trialWorkerPath();
 
-// The worker's main (argv as runTrialInWorker passes it). Test-only hooks, read from the
+// The worker's main (argv as TrialWorker passes it). Test-only hooks, read from the
 // environment so tests can fail a chosen trial the way real faults do:
 //   GRASPSIM_TEST_CRASH_TRIAL=<id>[@<attempt>]  the worker raises SIGSEGV (on that attempt only)
 //   GRASPSIM_TEST_HANG_TRIAL=<id>               the worker hangs before the trial starts
