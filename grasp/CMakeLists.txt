@@ -17,7 +17,7 @@ target_link_libraries(graspsim_grasp
   PUBLIC graspsim_render graspsim_core graspsim_engines
   PRIVATE graspsim_warnings Qhull::qhull_r PkgConfig::IMGUI opencv_core opencv_imgproc)
 
-# graspsim_trial_worker: one campaign trial per process (campaign/trial_worker.h). Built beside the
+# graspsim_trial_worker: a campaign's worker process, trial after trial (campaign/trial_worker.h). Built beside the
 # graspsim executable (bin/), where campaigns look first; other programs (tests, benchmarks) find
 # it at the path compiled into campaign/trial_worker.cc. Every program that runs campaigns
 # depends on it (app/, bench/, tests/): it links grasp, so grasp itself cannot.

@@ -178,6 +178,15 @@ bool ChildProcess::write(const void* data, size_t n) {
 
 void ChildProcess::closeInput() { closeFd(in_); }
 
+void ChildProcess::clearErrorOutput() {
+  for (;;) {
+    pollfd fd = {err_, POLLIN, 0};
+    if (err_ < 0 || ::poll(&fd, 1, 0) <= 0 || !fd.revents) break;
+    drainStderr();
+  }
+  stderr_.clear();
+}
+
 void ChildProcess::restartDeadline(double timeout_seconds) {
   deadline_ = steadyNow() + timeout_seconds;
   timed_out_ = false;

@@ -60,7 +60,9 @@ class ChildProcess {
   ChildExit wait();
   // The start of what the child wrote to stderr (since the last clearErrorOutput()).
   const std::string& errorOutput() const { return stderr_; }
-  void clearErrorOutput() { stderr_.clear(); }
+  // Forgets it, including what the child wrote that was not read yet (for a child doing one task
+  // after another: the next task's messages start clean).
+  void clearErrorOutput();
 
  private:
   // Waits up to the deadline for either pipe; drains stderr. False past the deadline.

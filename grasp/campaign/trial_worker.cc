@@ -35,7 +35,7 @@ constexpr uint32_t kMaxMessageBytes = 256u << 20;
 constexpr uint32_t kMaxJobBytes = 64u << 10;  // a job is a trial id and two numbers
 // [s] for a healthy worker to exit once its stdin ends.
 constexpr double kWorkerExitSeconds = 10;
-// Exit statuses of the worker besides 0 (a result was sent).
+// Exit statuses of the worker besides 0 (its stdin ended: no more trials).
 constexpr int kExitStorageFailed = 3;
 constexpr int kExitOrphaned = 4;
 constexpr int kExitBadArguments = 5;
@@ -65,18 +65,25 @@ void sendMessage(const json& message) {
   }
 }
 
-// The next message, or nothing at the end of the worker's output (or past the watchdog).
-// An unreadable stream ends the reading too: the worker's exit then says what happened.
-std::optional<json> receiveMessage(ChildProcess& child) {
+// One framed CBOR object through `read` (exactly n bytes, or false), or nothing at the end of the
+// stream or when what comes is no object, or longer than `max_bytes`.
+template <class Read>
+std::optional<json> readFramed(Read read, uint32_t max_bytes) {
   std::uint8_t len[4];
-  if (!child.read(len, 4)) return std::nullopt;
+  if (!read(len, 4)) return std::nullopt;
   const uint32_t n = frameLength(len);
-  if (n > kMaxMessageBytes) return std::nullopt;
+  if (n > max_bytes) return std::nullopt;
   std::vector<std::uint8_t> bytes(n);
-  if (!child.read(bytes.data(), n)) return std::nullopt;
+  if (!read(bytes.data(), n)) return std::nullopt;
   json m = json::from_cbor(bytes, true, false);
   if (!m.is_object()) return std::nullopt;
   return m;
+}
+
+// The next message, or nothing at the end of the worker's output (or past the watchdog).
+// An unreadable stream ends the reading too: the worker's exit then says what happened.
+std::optional<json> receiveMessage(ChildProcess& child) {
+  return readFramed([&](void* data, size_t n) { return child.read(data, n); }, kMaxMessageBytes);
 }
 
 // Reads exactly n bytes of stdin; false at its end.
@@ -95,15 +102,9 @@ bool readInput(void* data, size_t n) {
 // The worker's side: the next job, or nothing once the campaign closed our stdin (or sent
 // something that is no job: then there is nobody to answer either).
 std::optional<json> receiveJob() {
-  std::uint8_t len[4];
-  if (!readInput(len, 4)) return std::nullopt;
-  const uint32_t n = frameLength(len);
-  if (n > kMaxJobBytes) return std::nullopt;
-  std::vector<std::uint8_t> bytes(n);
-  if (!readInput(bytes.data(), n)) return std::nullopt;
-  json m = json::from_cbor(bytes, true, false);
-  if (!m.is_object() || !m.contains("trial") || !m["trial"].is_string()) return std::nullopt;
-  return m;
+  std::optional<json> job = readFramed(readInput, kMaxJobBytes);
+  if (!job || !job->contains("trial") || !(*job)["trial"].is_string()) return std::nullopt;
+  return job;
 }
 
 // ------------------------------------------------------------------ the parent's side
@@ -113,15 +114,10 @@ std::string firstLine(const std::string& text) {
   return line.empty() ? "" : ": " + line;
 }
 
-WorkerEnd classifyEnd(const ChildExit& exit, const std::optional<json>& result, const std::string& storage,
-                      const std::string& stderr_text) {
+// How a worker that sent no result ended: a storage failure it reported, the watchdog, or a crash.
+WorkerEnd classifyEnd(const ChildExit& exit, const std::string& storage, const std::string& stderr_text) {
   WorkerEnd end;
   if (!storage.empty()) return end.how = WorkerEnd::How::StorageFailed, end.message = storage, end;
-  if (result) {
-    end.how = WorkerEnd::How::Result;
-    end.result = resultFromJson(*result, "the trial worker's result");
-    return end;
-  }
   if (exit.how == ChildExit::How::TimedOut) return end.how = WorkerEnd::How::TimedOut, end;
   end.how = WorkerEnd::How::Crashed;
   end.message = exit.how == ChildExit::How::Signaled ? "killed by " + signalName(exit.code)
@@ -209,17 +205,18 @@ void applyTestHooks(const std::string& id, int attempt) {
 
 }  // namespace
 
-TrialWorker::TrialWorker(std::string campaign_dir, std::string asset_dir)
-    : campaign_dir_(std::move(campaign_dir)), asset_dir_(std::move(asset_dir)) {}
+TrialWorker::TrialWorker(std::string campaign_dir, std::string asset_dir, int trials_per_process)
+    : campaign_dir_(std::move(campaign_dir)), asset_dir_(std::move(asset_dir)), trials_per_process_(trials_per_process) {}
 
 TrialWorker::~TrialWorker() {
   if (!child_) return;
   try {
-    child_->closeInput();
-    child_->restartDeadline(kWorkerExitSeconds);
-    child_->wait();
-  } catch (const std::exception&) {
-    // The destructor kills and reaps what is left.
+    // Between trials it exits at the end of its stdin; in the middle of one (the run was left by
+    // an exception) it is killed at once.
+    if (busy_) child_->restartDeadline(0);
+    retire();
+  } catch (...) {
+    // ChildProcess's destructor kills and reaps what is left.
   }
 }
 
@@ -233,30 +230,42 @@ void TrialWorker::start() {
   ++started_;
 }
 
-WorkerEnd TrialWorker::finish(const std::optional<json>& result, const std::string& storage) {
+WorkerEnd TrialWorker::finish(const std::string& storage) {
   const ChildExit exit = child_->wait();
   const std::string stderr_text = child_->errorOutput();
   child_.reset();
-  return classifyEnd(exit, result, storage, stderr_text);
+  return classifyEnd(exit, storage, stderr_text);
 }
 
 void TrialWorker::retire() {
-  child_->restartDeadline(kWorkerExitSeconds);
-  finish(std::nullopt, "");  // its end of stdin makes a healthy worker exit
+  if (!busy_) child_->restartDeadline(kWorkerExitSeconds);
+  finish("");  // its end of stdin makes a healthy worker exit
+}
+
+// The worker process for the next job: the one running, unless it has run its share of trials or
+// ended since its last one (its stdin no longer takes the job); else a fresh one. False when even
+// a fresh one does not take the job.
+bool TrialWorker::sendJob(const std::string& message) {
+  if (child_ && trials_in_process_ >= trials_per_process_) retire();
+  if (child_ && !child_->write(message.data(), message.size())) {
+    const WorkerEnd gone = finish("");
+    std::cerr << "a campaign worker process ended between trials (" << gone.message << "); starting a fresh one\n";
+  }
+  if (child_) return true;
+  start();
+  return child_->write(message.data(), message.size());
 }
 
 WorkerEnd TrialWorker::run(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame) {
-  if (child_ && trials_in_process_ >= kTrialsPerWorkerProcess) retire();  // a fresh one follows
   const std::string message = framed({{"trial", job.trial_id}, {"attempt", job.attempt}, {"frames", job.frames}});
-  if (child_ && !child_->write(message.data(), message.size())) retire();  // it ended since its last trial
-  if (!child_) {
-    start();
-    if (!child_->write(message.data(), message.size())) return finish(std::nullopt, "");
-  }
+  if (!sendJob(message)) return finish("");
+  const bool reused = trials_in_process_ > 0;
+  busy_ = true;
   child_->restartDeadline(job.timeout);
   child_->clearErrorOutput();
   std::optional<json> result;
   std::string storage;
+  bool unreadable = false;
   try {
     while (auto m = receiveMessage(*child_)) {
       const std::string type = m->value("type", "");
@@ -272,14 +281,43 @@ WorkerEnd TrialWorker::run(const WorkerJob& job, const std::function<void(const 
       }
     }
   } catch (const std::exception&) {
-    // Unreadable output: finish() closes the pipe, the worker dies of SIGPIPE at its next write
-    // and counts as crashed (unless its result had already come).
+    unreadable = true;
   }
-  if (!result || !storage.empty()) return finish(result, storage);
-  ++trials_in_process_;
   WorkerEnd end;
-  end.how = WorkerEnd::How::Result;
-  end.result = resultFromJson(*result, "the trial worker's result");
+  if (result && storage.empty() && !unreadable) {
+    try {
+      end.result = resultFromJson(*result, "the trial worker's result");
+      end.how = WorkerEnd::How::Result;
+    } catch (const std::exception&) {
+      unreadable = true;
+    }
+  }
+  if (unreadable) {
+    child_->restartDeadline(0);  // killed at once: nothing it says can be read
+    finish("");
+    busy_ = false;
+    end.how = WorkerEnd::How::Crashed;
+    end.message = "sent output that is not the worker protocol";
+    return end;
+  }
+  if (end.how != WorkerEnd::How::Result) {
+    end = finish(storage);
+    busy_ = false;
+    // A process that had run trials before and died before its answer: that may be its own state's
+    // doing, not this trial's, so the attempt runs again in a fresh process (as every attempt did
+    // when each had a process of its own) and a crash there is this trial's.
+    if (end.how == WorkerEnd::How::Crashed && reused) {
+      std::cerr << job.trial_id << ": its worker process, reused from earlier trials, was " << end.message
+                << "; running the attempt again in a fresh process\n";
+      return run(job, on_frame);
+    }
+    return end;
+  }
+  busy_ = false;
+  ++trials_in_process_;
+  // A trial that ended in an exception (invalid, crashed) may have left an engine's process-wide
+  // state anywhere: its process runs no other trial.
+  if (end.result.outcome == Outcome::Crashed || end.result.outcome == Outcome::Invalid) retire();
   return end;
 }
 

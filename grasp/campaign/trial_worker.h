@@ -2,8 +2,8 @@
 // started with posix_spawn (core/io/child_process.h), so a trial that crashes (SIGSEGV, abort, out
 // of memory) or hangs takes down only its worker, and engines with process-wide state (ODE's solve
 // lock) run in parallel without sharing it. A worker runs one trial attempt after another, given
-// on its stdin, so that its start (loading ~50 libraries, the manifest, the renderer's context and
-// shaders, a warm heap: ~0.15 s a trial) is paid once per kTrialsPerWorkerProcess trials; a worker
+// on its stdin, so that its start (loading ~50 libraries, the manifest, the GL driver's and LLVM's
+// one-time set-up, a warm heap: ~0.15 s a trial) is paid once per kTrialsPerWorkerProcess trials; a worker
 // that crashed or was stopped is replaced by a fresh one for the next attempt, so a retry after a
 // crash always starts clean. A trial's result does not depend on which worker ran it, nor on what
 // that worker ran before (every trial builds its own world, and ODE's generator is seeded per step).
@@ -16,10 +16,7 @@
 
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "core/io/child_process.h"
 #include "core/sim/recording.h"
@@ -48,16 +45,23 @@ struct WorkerEnd {
 
 // One campaign thread's worker: a process started on first use, kept for the next attempt after a
 // result, replaced after a crash, a watchdog stop or kTrialsPerWorkerProcess trials.
+//
+// A worker dies with the thread that started it (PR_SET_PDEATHSIG follows the creating thread), so
+// a TrialWorker is used on one thread for its whole life, as each campaign thread does.
 class TrialWorker {
  public:
-  TrialWorker(std::string campaign_dir, std::string asset_dir);  // campaign_dir holds manifest.json
+  // campaign_dir holds manifest.json; trials_per_process: after this many a fresh process
+  // (tests set it low).
+  TrialWorker(std::string campaign_dir, std::string asset_dir, int trials_per_process = kTrialsPerWorkerProcess);
   ~TrialWorker();  // ends the process (end of its stdin, then wait)
   TrialWorker(const TrialWorker&) = delete;
   TrialWorker& operator=(const TrialWorker&) = delete;
 
-  // Runs one attempt of a trial, passing its live frames to `on_frame` (on this thread). Never
-  // throws for anything the worker does; throws std::runtime_error when no worker can be started
-  // (EMFILE, EAGAIN: a resource problem of this machine, not the trial's).
+  // Runs one attempt of a trial, passing its live frames to `on_frame` (on this thread). A crash
+  // of a process that had run trials before is run again in a fresh process (logged on stderr),
+  // so a crash the result reports is one in a fresh process, as when each attempt had its own.
+  // Never throws for anything the worker does; throws std::runtime_error when no worker can be
+  // started (EMFILE, EAGAIN: a resource problem of this machine, not the trial's).
   WorkerEnd run(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame);
 
   // Worker processes started so far (for tests: a healthy run starts one per
@@ -66,20 +70,23 @@ class TrialWorker {
 
  private:
   void start();
-  void retire();  // ends a process that is between trials
-  WorkerEnd finish(const std::optional<nlohmann::json>& result, const std::string& storage);  // reaps the process
+  bool sendJob(const std::string& message);
+  void retire();                                // ends the process (between trials: its stdin ends)
+  WorkerEnd finish(const std::string& storage);  // reaps the process: how it ended
 
   std::string campaign_dir_, asset_dir_;
+  int trials_per_process_;
   std::unique_ptr<ChildProcess> child_;
   int trials_in_process_ = 0;
   int started_ = 0;
+  bool busy_ = false;  // a job is out
 };
 
 // Where runTrialInWorker finds graspsim_trial_worker: beside the running program, else where the
 // build put it.
 std::string trialWorkerPath();
 
-// The worker's main (argv as TrialWorker passes it). Test-only hooks, read from the
+// The worker's main (argv as TrialWorker passes it: CAMPAIGN_DIR ASSET_DIR PARENT_PID). Test-only hooks, read from the
 // environment so tests can fail a chosen trial the way real faults do:
 //   GRASPSIM_TEST_CRASH_TRIAL=<id>[@<attempt>]  the worker raises SIGSEGV (on that attempt only)
 //   GRASPSIM_TEST_HANG_TRIAL=<id>               the worker hangs before the trial starts

@@ -44,6 +44,7 @@ class TrialWorkerTest : public ::testing::Test {
   }
   void TearDown() override {
     ::unsetenv("GRASPSIM_TEST_CRASH_TRIAL");
+    ::unsetenv("GRASPSIM_TEST_HANG_TRIAL");
     fs::remove_all(dir_);
   }
   static json withoutWallClock(const TrialResult& r) {
@@ -52,10 +53,10 @@ class TrialWorkerTest : public ::testing::Test {
     j.erase("phase_seconds");
     return j;
   }
-  WorkerEnd runIn(TrialWorker& worker, const std::string& id, int attempt = 1) {
+  WorkerEnd runIn(TrialWorker& worker, const std::string& id, int attempt = 1, double timeout = 120) {
     fs::remove_all(fs::path(dir_) / "trials" / id);
     fs::create_directories(fs::path(dir_) / "trials" / id);
-    return worker.run(WorkerJob{id, attempt, 120, false}, nullptr);
+    return worker.run(WorkerJob{id, attempt, timeout, false}, nullptr);
   }
   std::string dir_;
   std::map<std::string, json> fresh_;
@@ -75,7 +76,7 @@ TEST_F(TrialWorkerTest, OneProcessRunsTrialAfterTrialWithTheSameResults) {
 TEST_F(TrialWorkerTest, ACrashedWorkerIsReplacedForTheNextAttempt) {
   TrialWorker worker(dir_, GRASPSIM_ASSET_DIR);
   ASSERT_EQ(runIn(worker, "block_s0_c1_ode_seed1").how, WorkerEnd::How::Result);
-  ::setenv("GRASPSIM_TEST_CRASH_TRIAL", "block_s0_c2_ode_seed1@1", 1);  // read by worker processes started from now
+  ::setenv("GRASPSIM_TEST_CRASH_TRIAL", "block_s0_c2_ode_seed1@1", 1);  // for worker processes started from now
   TrialWorker crashing(dir_, GRASPSIM_ASSET_DIR);
   const WorkerEnd crashed = runIn(crashing, "block_s0_c2_ode_seed1", 1);
   EXPECT_EQ(crashed.how, WorkerEnd::How::Crashed);
@@ -87,6 +88,41 @@ TEST_F(TrialWorkerTest, ACrashedWorkerIsReplacedForTheNextAttempt) {
   // The first worker, started before the hook was set, goes on.
   EXPECT_EQ(runIn(worker, "block_s0_c2_ode_seed1").how, WorkerEnd::How::Result);
   EXPECT_EQ(worker.processesStarted(), 1);
+}
+
+// (The hooks below are read by worker processes when they start: each test sets them, with the
+// campaign's threads long joined, before the TrialWorker that should see them starts its process.)
+
+TEST_F(TrialWorkerTest, ACrashInAReusedWorkerRunsAgainInAFreshOneBeforeItCounts) {
+  ::setenv("GRASPSIM_TEST_CRASH_TRIAL", "block_s0_c2_ode_seed1@1", 1);
+  TrialWorker worker(dir_, GRASPSIM_ASSET_DIR);
+  ASSERT_EQ(runIn(worker, "block_s0_c1_ode_seed1").how, WorkerEnd::How::Result);
+  testing::internal::CaptureStderr();
+  const WorkerEnd crashed = runIn(worker, "block_s0_c2_ode_seed1", 1);  // crashes in the reused process, then in a fresh one
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(crashed.how, WorkerEnd::How::Crashed);
+  EXPECT_EQ(worker.processesStarted(), 2);
+  EXPECT_NE(log.find("reused from earlier trials, was killed by SIGSEGV"), std::string::npos) << log;
+  ASSERT_EQ(runIn(worker, "block_s0_c2_ode_seed1", 2).how, WorkerEnd::How::Result);
+  EXPECT_EQ(worker.processesStarted(), 3);
+}
+
+TEST_F(TrialWorkerTest, TheWatchdogStopsAWorkerAndTheNextTrialGetsAFreshOne) {
+  ::setenv("GRASPSIM_TEST_HANG_TRIAL", "block_s0_c1_ode_seed1", 1);
+  TrialWorker worker(dir_, GRASPSIM_ASSET_DIR);
+  const WorkerEnd hung = runIn(worker, "block_s0_c1_ode_seed1", 1, 1.0);
+  EXPECT_EQ(hung.how, WorkerEnd::How::TimedOut);
+  const WorkerEnd next = runIn(worker, "block_s0_c2_ode_seed1");
+  ASSERT_EQ(next.how, WorkerEnd::How::Result) << next.message;
+  EXPECT_EQ(withoutWallClock(next.result), fresh_.at("block_s0_c2_ode_seed1"));
+  EXPECT_EQ(worker.processesStarted(), 2);
+}
+
+TEST_F(TrialWorkerTest, AWorkerIsReplacedAfterItsShareOfTrials) {
+  TrialWorker worker(dir_, GRASPSIM_ASSET_DIR, 2);
+  for (const char* id : {"block_s0_c1_ode_seed1", "block_s0_c2_ode_seed1", "block_s0_c1_ode_seed1"})
+    ASSERT_EQ(runIn(worker, id).how, WorkerEnd::How::Result) << id;
+  EXPECT_EQ(worker.processesStarted(), 2);
 }
 
 }  // namespace
