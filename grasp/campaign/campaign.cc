@@ -276,6 +276,15 @@ TrialResult runTrialInWorkers(const PlannedTrial& t, TrialWorker& worker, const 
         return endedWithout(t, dir, Outcome::Timeout,
                             "stopped by the campaign's watchdog after " + seconds(job.timeout) + " s without a result");
       case WorkerEnd::How::Crashed:
+        // A process that had run trials before died: that may be its own state's doing, not this
+        // trial's, so the same attempt runs again in a fresh process, and only a crash there counts
+        // (as when every attempt had a process of its own).
+        if (end.reused_process) {
+          std::cerr << t.id << ": its worker process, reused from earlier trials, was " << end.message
+                    << "; running the attempt again in a fresh process\n";
+          --job.attempt;  // the loop's ++ gives the same attempt
+          continue;
+        }
         if (job.attempt < 2) {
           std::cerr << t.id << ": the trial's worker process was " << end.message << "; retrying once\n";
           continue;

@@ -303,14 +303,7 @@ WorkerEnd TrialWorker::run(const WorkerJob& job, const std::function<void(const 
   if (end.how != WorkerEnd::How::Result) {
     end = finish(storage);
     busy_ = false;
-    // A process that had run trials before and died before its answer: that may be its own state's
-    // doing, not this trial's, so the attempt runs again in a fresh process (as every attempt did
-    // when each had a process of its own) and a crash there is this trial's.
-    if (end.how == WorkerEnd::How::Crashed && reused) {
-      std::cerr << job.trial_id << ": its worker process, reused from earlier trials, was " << end.message
-                << "; running the attempt again in a fresh process\n";
-      return run(job, on_frame);
-    }
+    end.reused_process = end.how == WorkerEnd::How::Crashed && reused;
     return end;
   }
   busy_ = false;

@@ -41,6 +41,8 @@ struct WorkerEnd {
   TrialResult result;   // How::Result
   std::string message;  // Crashed: "killed by SIGSEGV" or "exit status N", with its stderr's first line;
                         // StorageFailed: the worker's StorageError message
+  bool reused_process = false;  // Crashed: in a process that had run trials before (its own state may
+                                // be the cause: the campaign runs the attempt again in a fresh one)
 };
 
 // One campaign thread's worker: a process started on first use, kept for the next attempt after a
@@ -57,9 +59,8 @@ class TrialWorker {
   TrialWorker(const TrialWorker&) = delete;
   TrialWorker& operator=(const TrialWorker&) = delete;
 
-  // Runs one attempt of a trial, passing its live frames to `on_frame` (on this thread). A crash
-  // of a process that had run trials before is run again in a fresh process (logged on stderr),
-  // so a crash the result reports is one in a fresh process, as when each attempt had its own.
+  // Runs one attempt of a trial, passing its live frames to `on_frame` (on this thread). The next
+  // attempt after a crash, a watchdog stop or a trial ending in an exception gets a fresh process.
   // Never throws for anything the worker does; throws std::runtime_error when no worker can be
   // started (EMFILE, EAGAIN: a resource problem of this machine, not the trial's).
   WorkerEnd run(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame);

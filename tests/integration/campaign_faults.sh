@@ -4,7 +4,8 @@
 # worker (grasp/campaign/trial_worker.h) make a chosen trial crash or hang.
 #   lock      a second run on a directory in use refuses (exit 2) naming the first run
 #   crash     a worker dying of SIGSEGV: retried once, then `crashed` with its signal; the other
-#             trial still runs; --resume runs the crashed trial again (its retry succeeding)
+#             trial still runs; --resume runs the crashed trial again (its retry succeeding); a
+#             crash in a worker reused from an earlier trial runs again in a fresh one first
 #   hang      a hung trial is stopped by the watchdog as `timeout` within its limit
 #   diskfull  a full disk (a small tmpfs) stops the run cleanly; --resume completes once space is back
 set -euo pipefail
@@ -49,7 +50,15 @@ crash() {
   [ "$(lines "$work/d")" -eq 2 ] || fail "resume left $(lines "$work/d") lines, expected 2"
   local o; o=$(outcome_of "$work/d" $c1)
   [ -n "$o" ] && [ "$o" != crashed ] || fail "resume did not re-run the crashed trial (outcome '$o')"
-  echo "crash: SIGSEGV retried once, recorded crashed, campaign went on; resume re-ran it: $o"
+  # In a worker that ran a trial before (--jobs 1: c2 runs after c1 in the same process), the crash
+  # is run again in a fresh process as the same attempt before the retry counts.
+  set +e; err=$(GRASPSIM_TEST_CRASH_TRIAL=$c2@1 "$bin" run "$work/c.json" --out "$work/e" --jobs 1 --quiet 2>&1 >/dev/null); set -e
+  grep -q "$c2: its worker process, reused from earlier trials, was killed by SIGSEGV; running the attempt again in a fresh process" <<<"$err" ||
+    fail "no fresh re-run after a crash in a reused worker: $err"
+  grep -q "$c2: the trial's worker process was killed by SIGSEGV; retrying once" <<<"$err" || fail "no retry after the fresh re-run: $err"
+  o=$(outcome_of "$work/e" $c2)
+  [ -n "$o" ] && [ "$o" != crashed ] || fail "the retry did not give a result (outcome '$o')"
+  echo "crash: SIGSEGV retried once, recorded crashed, campaign went on; resume re-ran it; in a reused worker re-run fresh first: $o"
 }
 
 hang() {

@@ -93,16 +93,16 @@ TEST_F(TrialWorkerTest, ACrashedWorkerIsReplacedForTheNextAttempt) {
 // (The hooks below are read by worker processes when they start: each test sets them, with the
 // campaign's threads long joined, before the TrialWorker that should see them starts its process.)
 
-TEST_F(TrialWorkerTest, ACrashInAReusedWorkerRunsAgainInAFreshOneBeforeItCounts) {
+TEST_F(TrialWorkerTest, ACrashInAReusedWorkerSaysSoAndTheNextAttemptGetsAFreshOne) {
   ::setenv("GRASPSIM_TEST_CRASH_TRIAL", "block_s0_c2_ode_seed1@1", 1);
   TrialWorker worker(dir_, GRASPSIM_ASSET_DIR);
   ASSERT_EQ(runIn(worker, "block_s0_c1_ode_seed1").how, WorkerEnd::How::Result);
-  testing::internal::CaptureStderr();
-  const WorkerEnd crashed = runIn(worker, "block_s0_c2_ode_seed1", 1);  // crashes in the reused process, then in a fresh one
-  const std::string log = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(crashed.how, WorkerEnd::How::Crashed);
-  EXPECT_EQ(worker.processesStarted(), 2);
-  EXPECT_NE(log.find("reused from earlier trials, was killed by SIGSEGV"), std::string::npos) << log;
+  const WorkerEnd in_reused = runIn(worker, "block_s0_c2_ode_seed1", 1);
+  EXPECT_EQ(in_reused.how, WorkerEnd::How::Crashed);
+  EXPECT_TRUE(in_reused.reused_process) << "the campaign runs this attempt again";
+  const WorkerEnd in_fresh = runIn(worker, "block_s0_c2_ode_seed1", 1);  // as the campaign does
+  EXPECT_EQ(in_fresh.how, WorkerEnd::How::Crashed);
+  EXPECT_FALSE(in_fresh.reused_process) << "a crash in a fresh process is the trial's";
   ASSERT_EQ(runIn(worker, "block_s0_c2_ode_seed1", 2).how, WorkerEnd::How::Result);
   EXPECT_EQ(worker.processesStarted(), 3);
 }
