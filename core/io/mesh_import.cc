@@ -157,9 +157,10 @@ class ImportMemo {
   static constexpr size_t kMaxTotalBytes = 64u << 20;
 
   std::optional<ImportedMesh> find(const std::string& path, const std::string& bytes, const MeshImportLimits& limits) {
+    const std::string key = limitsKey(limits);
     const std::lock_guard<std::mutex> lock(mutex_);
     for (const Entry& e : entries_)
-      if (e.path == path && e.limits == limitsKey(limits) && e.bytes == bytes) return e.mesh;
+      if (e.path == path && e.limits == key && e.bytes == bytes) return e.mesh;
     return std::nullopt;
   }
 
@@ -191,6 +192,14 @@ class ImportMemo {
 ImportMemo& importMemo() {
   static ImportMemo memo;
   return memo;
+}
+
+// What is wrong with an imported mesh (its surface, or the solid its mass comes from), or "".
+std::string importedMeshDefect(const ImportedMesh& mesh) {
+  if (std::string defect = findMeshDefect(mesh.surface); !defect.empty()) return defect;
+  if (mesh.mass_solid)
+    if (std::string defect = findMeshDefect(*mesh.mass_solid); !defect.empty()) return "its mass solid: " + defect;
+  return "";
 }
 
 // What decides an import besides the file's bytes, for the disk cache (core/io/mesh_cache.h): the
@@ -237,8 +246,7 @@ std::optional<ImportedMesh> cachedMesh(const std::string& identity, const std::s
         return true;
       },
       limits);
-  const bool whole = r.complete && r.problem.empty() && at == wire->size() && findMeshDefect(r.mesh.surface).empty() &&
-                     (!r.mesh.mass_solid || findMeshDefect(*r.mesh.mass_solid).empty());
+  const bool whole = r.complete && r.problem.empty() && at == wire->size() && importedMeshDefect(r.mesh).empty();
   if (!whole) {
     processMeshCache().drop(identity, source);
     return std::nullopt;
@@ -299,9 +307,7 @@ ImportedMesh importRepairedMesh(const std::string& path, const SourceLoc& where,
     }
   std::string wire;
   ImportedMesh mesh = importInHelper(path, limits, fail, identity.empty() ? nullptr : &wire);
-  if (auto defect = findMeshDefect(mesh.surface); !defect.empty()) fail(defect);
-  if (mesh.mass_solid)
-    if (auto defect = findMeshDefect(*mesh.mass_solid); !defect.empty()) fail("its mass solid: " + defect);
+  if (std::string defect = importedMeshDefect(mesh); !defect.empty()) fail(defect);
   // The helper opened the file by its path: remembered only when the file still holds the bytes
   // read above, so a file rewritten meanwhile can never leave its new mesh under its old bytes.
   if (bytes && memoBytes(path, bytes->size()) == bytes) {
