@@ -22,6 +22,7 @@
 #include "grasp/results/result_json.h"
 #include "grasp/control/control_json.h"
 #include "grasp/planning/plan_json.h"
+#include "grasp/trial/shared_approach.h"
 
 namespace graspsim {
 
@@ -294,15 +295,39 @@ TrialResult runTrialInWorkers(const PlannedTrial& t, TrialWorker& worker, const 
   }
 }
 
-// The campaign's trials shared by its threads: each takes the next trial, runs it in worker
-// processes and records the result. Nothing escapes a thread: the first failure (a storage error,
+// The trials to run in groups that share an approach (shared_approach.h): neighbours in the planned
+// order with the same object, support, placement, seed and planner settings (the cases, and the
+// engines of an engine comparison, are planned next to each other). A thread runs a group one trial
+// after another in its worker process, which perceives and plans once for the group. With fewer
+// groups than two per thread, keeping the threads busy is worth more (a shared approach saves
+// perception and planning, ~15 % of a trial): every trial is a group of its own.
+std::vector<std::vector<const PlannedTrial*>> groupsSharingAnApproach(const std::vector<const PlannedTrial*>& trials,
+                                                                      int threads) {
+  std::vector<std::vector<const PlannedTrial*>> groups;
+  std::string last;
+  for (const PlannedTrial* t : trials) {
+    std::string key = approachSharingKey(t->config);
+    if (groups.empty() || key != last) groups.emplace_back();
+    groups.back().push_back(t);
+    last = std::move(key);
+  }
+  if (groups.size() < 2 * static_cast<size_t>(threads)) {
+    groups.clear();
+    for (const PlannedTrial* t : trials) groups.push_back({t});
+  }
+  return groups;
+}
+
+// The campaign's trials shared by its threads: each takes the next group of trials, runs them in
+// its worker processes and records the results. Nothing escapes a thread: the first failure (a storage error,
 // no worker could be started) stops every thread from taking another trial, and run() rethrows it
 // once all have ended.
 class CampaignRun {
  public:
-  CampaignRun(std::vector<const PlannedTrial*> todo, ResultStore& store, CampaignSummary& summary,
+  CampaignRun(const std::vector<const PlannedTrial*>& todo, ResultStore& store, CampaignSummary& summary,
               const std::string& asset_dir, const std::string& out_dir, const CampaignOptions& options)
-      : todo_(std::move(todo)), store_(store), summary_(summary), asset_dir_(asset_dir), out_dir_(out_dir), options_(options) {}
+      : todo_(groupsSharingAnApproach(todo, options.jobs)), trials_(todo.size()), store_(store), summary_(summary), asset_dir_(asset_dir),
+        out_dir_(out_dir), options_(options) {}
 
   void run(int threads) {
     std::vector<std::thread> pool;
@@ -315,11 +340,12 @@ class CampaignRun {
   void work() noexcept {
     try {
       TrialWorker worker(out_dir_, asset_dir_);  // this thread's worker process, kept from trial to trial
-      for (size_t i = next_++; i < todo_.size() && !stop_; i = next_++) {
-        const PlannedTrial& t = *todo_[i];
-        if (options_.on_trial_start && !options_.on_frame) options_.on_trial_start(t.id);  // else at its first frame
-        record(runTrialInWorkers(t, worker, out_dir_, options_));
-      }
+      for (size_t i = next_++; i < todo_.size() && !stop_; i = next_++)
+        for (const PlannedTrial* t : todo_[i]) {
+          if (stop_) break;
+          if (options_.on_trial_start && !options_.on_frame) options_.on_trial_start(t->id);  // else at its first frame
+          record(runTrialInWorkers(*t, worker, out_dir_, options_));
+        }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!failure_) failure_ = std::current_exception();
@@ -339,12 +365,13 @@ class CampaignRun {
 
   void printProgress(const TrialResult& result) const {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    const double eta = elapsed / ran_ * static_cast<double>(todo_.size() - ran_);
+    const double eta = elapsed / ran_ * static_cast<double>(trials_ - ran_);
     std::fprintf(stderr, "[%d/%d] %-40s %-18s successes %d, ETA %dm%02ds\n", summary_.finished, summary_.planned,
                  result.trial.c_str(), outcomeName(result.outcome), summary_.successes, int(eta) / 60, int(eta) % 60);
   }
 
-  const std::vector<const PlannedTrial*> todo_;
+  const std::vector<std::vector<const PlannedTrial*>> todo_;  // groups sharing an approach
+  const size_t trials_;                                        // in all groups
   ResultStore& store_;
   CampaignSummary& summary_;
   const std::string& asset_dir_;

@@ -97,8 +97,14 @@ void writeTimeTable(const SummaryTables& t, std::ostream& md) {
   for (const TrialResult& r : t.results)
     for (const auto& [name, field] : phaseFields()) sum.*field += r.phase_seconds.*field;
   const double total = sum.total();
+  int shared = 0;  // took their camera image and plan from a trial before them (shared_approach.h)
+  for (const TrialResult& r : t.results) shared += r.phase_seconds.perceive == 0.0 && r.phase_seconds.plan > 0.0;
   md << "\n## Where the time went\n\nWall-clock seconds per phase, summed over the " << t.results.size()
-     << " trials (on all workers).\n\n| phase | seconds | share | per trial |\n| --- | --- | --- | --- |\n";
+     << " trials (on all workers).";
+  if (shared > 0)
+    md << " " << shared << " of them took the camera image and plan of an earlier trial of the same object, support and "
+          "placement: no perception, and only the writing of camera.png and plan.json as planning.";
+  md << "\n\n| phase | seconds | share | per trial |\n| --- | --- | --- | --- |\n";
   for (const auto& [name, field] : phaseFields())
     md << "| " << name << " | " << metricText(sum.*field) << " | " << metricText(total > 0 ? 100 * sum.*field / total : NAN, 2)
        << " % | " << metricText(t.results.empty() ? NAN : sum.*field / t.results.size()) << " |\n";

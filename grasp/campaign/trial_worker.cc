@@ -21,6 +21,7 @@
 #include "grasp/campaign/campaign.h"
 #include "grasp/campaign/campaign_heights.h"
 #include "grasp/results/result_json.h"
+#include "grasp/trial/shared_approach.h"
 #include "grasp/trial/trial.h"
 
 namespace graspsim {
@@ -168,7 +169,7 @@ PlannedTrial plannedTrial(const WorkerCampaign& campaign, const std::string& id,
 // The trial's result; an exception from the trial ends it as `invalid` (a refused config or
 // object) or `crashed`. Storage failures pass through: they stop the campaign instead.
 TrialResult runPlannedTrial(const PlannedTrial& t, const std::string& asset_dir, const std::string& dir,
-                            bool send_frames) {
+                            bool send_frames, ApproachMemo& memo) {
   TrialConfig config = t.config;
   if (send_frames)
     config.on_frame = [](const std::string&, const RecordedFrame& f) {
@@ -177,7 +178,7 @@ TrialResult runPlannedTrial(const PlannedTrial& t, const std::string& asset_dir,
       sendMessage({{"type", "frame"}, {"pads", pads}, {"frame", recordingFrameItem(f)}});
     };
   try {
-    return runTrial(config, asset_dir, dir);
+    return runTrial(config, asset_dir, dir, &memo);
   } catch (const StorageError&) {
     throw;
   } catch (const fs::filesystem_error& e) {
@@ -327,11 +328,13 @@ int trialWorkerMain(int argc, char** argv) {
   if (std::to_string(::getppid()) != argv[3]) return kExitOrphaned;
   try {
     const WorkerCampaign campaign = readWorkerCampaign(dir, asset_dir);
+    // The campaign sends trials that share an approach one after another (campaign.cc).
+    ApproachMemo memo;
     while (const std::optional<json> job = receiveJob()) {
       const std::string id = job->at("trial").get<std::string>();
       applyTestHooks(id, job->value("attempt", 1));
       const std::string trial_dir = (fs::path(dir) / "trials" / id).string();
-      const TrialResult r = runPlannedTrial(plannedTrial(campaign, id, asset_dir), asset_dir, trial_dir, job->value("frames", false));
+      const TrialResult r = runPlannedTrial(plannedTrial(campaign, id, asset_dir), asset_dir, trial_dir, job->value("frames", false), memo);
       syncFilesIn(trial_dir);
       sendMessage({{"type", "result"}, {"result", resultToJson(r)}});
     }

@@ -7,6 +7,7 @@
 #include "core/io/durable_files.h"
 #include "grasp/report/trial_report.h"
 #include "grasp/results/result_json.h"
+#include "grasp/trial/shared_approach.h"
 #include "grasp/trial/trial_phases.h"
 
 namespace graspsim {
@@ -137,7 +138,8 @@ TrialStop runDynamicPhases(TrialSimulation& ts, const TrialSetup& setup, const T
 
 }  // namespace
 
-TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, const std::string& out_dir) {
+TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, const std::string& out_dir,
+                     ApproachMemo* memo) {
   const TrialConfig cfg = preparedConfig(config);
   const double wall_start = wallClockNow();
   TrialResult r = resultIdentity(cfg);
@@ -152,11 +154,21 @@ TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, co
   r.placement = setup.placement;
   const SimState home = homeState(setup, cfg);
   times.setup = clock.lap();
-  const Perception seen = perceivePhase(setup, home, out_dir);
-  times.perceive = clock.lap();
-  if (!seen.blob.found) return writer.finish(r, {Outcome::NoApproach, "no object in the camera image: " + seen.blob.problem});
-  const PlanResult plan = planPhase(setup, cfg, seen, out_dir);
-  times.plan = clock.lap();
+  const std::string inputs = memo ? approachInputs(cfg, asset_dir, setup, home) : std::string();
+  PlanResult plan;
+  if (const SharedApproach* shared = memo ? memo->find(inputs) : nullptr) {
+    // Perceived and planned for an earlier trial from the same inputs: no perceive time of its own.
+    ApproachMemo::writeFiles(*shared, out_dir);
+    plan = shared->plan;
+    times.plan = clock.lap();
+  } else {
+    const Perception seen = perceivePhase(setup, home, out_dir);
+    times.perceive = clock.lap();
+    if (!seen.blob.found) return writer.finish(r, {Outcome::NoApproach, "no object in the camera image: " + seen.blob.problem});
+    plan = planPhase(setup, cfg, seen, out_dir);
+    times.plan = clock.lap();
+    if (memo) memo->keep(inputs, seen, plan, out_dir);
+  }
   if (!plan.found()) return writer.finish(r, noApproachStop(plan));
   r.f2d = plan.chosen().objective.terms.f2d;
   const Placement place = placePhase(setup, cfg, plan, home);

@@ -12,10 +12,15 @@
 
 namespace graspsim {
 
+class ApproachMemo;
+
 // Runs the trial, writing into out_dir (created): result.json, plan.json, camera.png, scene.xml,
 // recording.gsrec and report.png. Never throws for simulation problems (they are outcomes);
-// throws InputError for a bad config or object.
-TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, const std::string& out_dir);
+// throws InputError for a bad config or object. With `memo`, the camera image and plan come from
+// it when it holds an approach computed from exactly this trial's inputs, and this trial's are
+// kept in it otherwise (shared_approach.h): the result is the same either way.
+TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, const std::string& out_dir,
+                     ApproachMemo* memo = nullptr);
 
 // The result's identity fields (trial id, object, support, case, control as used, engine, seed,
 // friction overrides) for a trial of `config`; outcome `crashed` until the trial says otherwise.

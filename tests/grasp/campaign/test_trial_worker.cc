@@ -64,11 +64,14 @@ class TrialWorkerTest : public ::testing::Test {
 
 TEST_F(TrialWorkerTest, OneProcessRunsTrialAfterTrialWithTheSameResults) {
   TrialWorker worker(dir_, GRASPSIM_ASSET_DIR);
-  // Each trial twice, interleaved: what a process ran before changes nothing.
+  // Each trial twice, interleaved: what a process ran before changes nothing. The two cases share
+  // their approach (shared_approach.h): only the first trial perceives and plans.
+  int k = 0;
   for (const char* id : {"block_s0_c1_ode_seed1", "block_s0_c2_ode_seed1", "block_s0_c1_ode_seed1", "block_s0_c2_ode_seed1"}) {
     const WorkerEnd end = runIn(worker, id);
     ASSERT_EQ(end.how, WorkerEnd::How::Result) << id << ": " << end.message;
     EXPECT_EQ(withoutWallClock(end.result), fresh_.at(id)) << id;
+    EXPECT_EQ(end.result.phase_seconds.perceive == 0.0, k++ > 0) << id;
   }
   EXPECT_EQ(worker.processesStarted(), 1);
 }

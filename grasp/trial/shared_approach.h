@@ -1,0 +1,55 @@
+// Trials that differ only in how they grasp (control case or weights, engine, physics, timings)
+// see the same camera image and plan the same approach: perception and planning read the object,
+// its support mode and placement, the seed and the planner's settings, never the controller or the
+// engine. A campaign runs such trials one after another in one worker process
+// (grasp/campaign/campaign.cc), and the process perceives and plans once for them: ApproachMemo
+// keeps the last approach with everything it was computed from, and a later trial takes it only
+// when all of that is equal, so its camera.png, plan.json and result are what it would have
+// computed itself, byte for byte (docs/campaign-format.md, "Trials that share an approach").
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/scene/state.h"
+#include "grasp/trial/perception.h"
+#include "grasp/trial/trial_config.h"
+
+namespace graspsim {
+
+struct TrialSetup;
+
+// The trial's fields that perception and planning read (object, support, placement, seed, planner
+// settings), as one string: trials with equal strings get the same approach. Used by the
+// campaign to put them next to each other on one worker.
+std::string approachSharingKey(const TrialConfig& cfg);
+
+// Everything an approach was computed from in this process: approachSharingKey, the asset
+// directory, the planner settings as resolved for the trial (database heights filled in), and the
+// home state's every bit (the object's support pose, the arm and hand at home).
+std::string approachInputs(const TrialConfig& cfg, const std::string& asset_dir, const TrialSetup& setup,
+                           const SimState& home);
+
+// What perception and planning gave, and the files they wrote (camera.png, plan.json).
+struct SharedApproach {
+  Perception seen;
+  PlanResult plan;
+  std::string camera_png, plan_json;  // the files' exact bytes
+};
+
+// The last approach a process computed, for the next trial with the same inputs.
+class ApproachMemo {
+ public:
+  // The approach computed from exactly `inputs` (approachInputs), or null.
+  const SharedApproach* find(const std::string& inputs) const;
+  // Keeps the approach just computed in `trial_dir` from `inputs`, reading back its files.
+  void keep(std::string inputs, const Perception& seen, const PlanResult& plan, const std::string& trial_dir);
+  // Writes a kept approach's files into another trial's directory.
+  static void writeFiles(const SharedApproach& approach, const std::string& trial_dir);
+
+ private:
+  std::string inputs_;
+  std::optional<SharedApproach> kept_;
+};
+
+}  // namespace graspsim

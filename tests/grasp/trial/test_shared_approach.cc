@@ -1,0 +1,101 @@
+// Trials that differ only in how they grasp share their camera image and plan
+// (grasp/trial/shared_approach.h): the key tells them apart from trials that see or plan
+// differently, and a trial that takes a kept approach gets the files and result it would have
+// computed itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <unistd.h>
+
+#include "grasp/results/result_json.h"
+#include "grasp/trial/shared_approach.h"
+#include "grasp/trial/trial.h"
+
+namespace graspsim {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+TrialConfig blockTrial() {
+  TrialConfig cfg;
+  cfg.object.name = "block";
+  cfg.engine = "ode";
+  cfg.write_report = false;
+  return cfg;
+}
+
+TEST(ApproachSharingKey, TheControlTheEngineAndThePhysicsDoNotChangeIt) {
+  const TrialConfig a = blockTrial();
+  TrialConfig b = a;
+  b.case_id = 2;
+  b.control = controlCase(2);
+  b.control.timeout = 2.5;
+  b.engine = "bullet";
+  b.physics.solver_iterations = 10;
+  b.lift_height = 0.2;
+  b.id = "another";
+  EXPECT_EQ(approachSharingKey(a), approachSharingKey(b));
+}
+
+TEST(ApproachSharingKey, WhatTheCameraSeesOrThePlannerReadsChangesIt) {
+  const TrialConfig a = blockTrial();
+  const std::string key = approachSharingKey(a);
+  auto differs = [&](auto change) {
+    TrialConfig b = a;
+    change(b);
+    return approachSharingKey(b) != key;
+  };
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.object.name = "ball"; }));
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.support = 1; }));
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.placement.x = 1e-12; }));  // exact bits, not printed digits
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.placement.index = 1; }));
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.sampling = PlacementSampling{}; }));
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.seed = 2; }));
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.object.friction = 0.3; }));
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.planner.global_samples = 100; }));
+  EXPECT_TRUE(differs([](TrialConfig& c) { c.planner.arm_flange = "other_flange"; }));  // not in the planner's JSON
+}
+
+std::string bytesOf(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+json withoutWallClock(const TrialResult& r) {
+  json j = resultToJson(r);
+  j.erase("wall_seconds");
+  j.erase("phase_seconds");
+  return j;
+}
+
+TEST(ApproachMemo, ATrialTakingAKeptApproachGetsTheFilesAndResultItWouldHaveComputed) {
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_shared_approach_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  TrialConfig c1 = blockTrial(), c2 = blockTrial();
+  c2.case_id = 2;
+  ApproachMemo memo;
+  const TrialResult first = runTrial(c1, GRASPSIM_ASSET_DIR, (dir / "c1").string(), &memo);
+  const TrialResult shared = runTrial(c2, GRASPSIM_ASSET_DIR, (dir / "c2_shared").string(), &memo);
+  const TrialResult alone = runTrial(c2, GRASPSIM_ASSET_DIR, (dir / "c2_alone").string());
+  EXPECT_GT(first.phase_seconds.perceive, 0.0);
+  EXPECT_EQ(shared.phase_seconds.perceive, 0.0) << "the camera image was not taken from the memo";
+  EXPECT_EQ(alone.outcome, Outcome::Success);
+  EXPECT_EQ(withoutWallClock(shared), withoutWallClock(alone));
+  for (const char* file : {"camera.png", "plan.json"})
+    EXPECT_EQ(bytesOf(dir / "c2_shared" / file), bytesOf(dir / "c1" / file)) << file;
+  EXPECT_EQ(bytesOf(dir / "c2_shared" / "camera.png"), bytesOf(dir / "c2_alone" / "camera.png"));
+
+  // Another support mode is not taken from the memo.
+  TrialConfig other = blockTrial();
+  other.support = 1;
+  const TrialResult moved = runTrial(other, GRASPSIM_ASSET_DIR, (dir / "s1").string(), &memo);
+  EXPECT_GT(moved.phase_seconds.perceive, 0.0);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace graspsim
