@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -295,21 +296,20 @@ TrialResult runTrialInWorkers(const PlannedTrial& t, TrialWorker& worker, const 
   }
 }
 
-// The trials to run in groups that share an approach (shared_approach.h): neighbours in the planned
-// order with the same object, support, placement, seed and planner settings (the cases, and the
-// engines of an engine comparison, are planned next to each other). A thread runs a group one trial
+// The trials to run in groups that share an approach (shared_approach.h): those with the same
+// object, support, placement, seed and planner settings (its cases, and the engines of an engine
+// comparison), each group in the planned order of its first trial. A thread runs a group one trial
 // after another in its worker process, which perceives and plans once for the group. With fewer
 // groups than two per thread, keeping the threads busy is worth more (a shared approach saves
 // perception and planning, ~15 % of a trial): every trial is a group of its own.
 std::vector<std::vector<const PlannedTrial*>> groupsSharingAnApproach(const std::vector<const PlannedTrial*>& trials,
                                                                       int threads) {
   std::vector<std::vector<const PlannedTrial*>> groups;
-  std::string last;
+  std::map<std::string, size_t> group_of;  // key -> index in groups
   for (const PlannedTrial* t : trials) {
-    std::string key = approachSharingKey(t->config);
-    if (groups.empty() || key != last) groups.emplace_back();
-    groups.back().push_back(t);
-    last = std::move(key);
+    const auto [at, added] = group_of.try_emplace(approachSharingKey(t->config), groups.size());
+    if (added) groups.emplace_back();
+    groups[at->second].push_back(t);
   }
   if (groups.size() < 2 * static_cast<size_t>(threads)) {
     groups.clear();

@@ -3,9 +3,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <optional>
+#include <sstream>
 
-#include "core/common/storage_error.h"
 #include "core/io/durable_files.h"
 #include "grasp/planning/plan_json.h"
 #include "grasp/trial/trial_phases.h"
@@ -46,17 +46,31 @@ class KeyText {
   std::string text_;
 };
 
-std::string readBytes(const std::string& path) {
+// The file's bytes, or nothing when it cannot be read whole.
+std::optional<std::string> readBytes(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  if (!in.good() && !in.eof()) throw StorageError("cannot read back '" + path + "'");
-  return bytes;
+  std::ostringstream bytes;
+  if (!(bytes << in.rdbuf()) || bytes.str().size() != size) return std::nullopt;
+  return bytes.str();
 }
 
 // Every planner setting: its JSON form and the two names that form leaves out.
 std::string plannerSettings(const PlannerConfig& c) {
   return KeyText().add(plannerConfigToJson(c).dump()).add(c.arm_device).add(c.arm_flange).str();
 }
+
+// A field added to one of these must be added to the key if perception, planning or the trial's
+// setup reads it: these fail to compile until the sizes here are updated (checked where they are
+// known: x86-64, libstdc++).
+#if defined(__x86_64__) && defined(__GLIBCXX__)
+static_assert(sizeof(ObjectSource) == 160, "new ObjectSource field: add it to approachSharingKey if setup reads it");
+static_assert(sizeof(PlacementSampling) == 64, "new PlacementSampling field: add it to approachSharingKey");
+static_assert(sizeof(PlannerConfig) == 312, "new PlannerConfig field: add it to plannerSettings unless its JSON has it");
+static_assert(sizeof(TrialConfig) == 1032, "new TrialConfig field: add it to approachSharingKey if setup, perception or planning read it");
+#endif
 
 }  // namespace
 
@@ -91,12 +105,13 @@ const SharedApproach* ApproachMemo::find(const std::string& inputs) const {
   return kept_ && inputs == inputs_ ? &*kept_ : nullptr;
 }
 
-void ApproachMemo::keep(std::string inputs, const Perception& seen, const PlanResult& plan, const std::string& trial_dir) {
-  kept_.reset();  // a failed read-back leaves nothing half kept
-  SharedApproach a{seen, plan, readBytes((fs::path(trial_dir) / "camera.png").string()),
-                   readBytes((fs::path(trial_dir) / "plan.json").string())};
+void ApproachMemo::keep(std::string inputs, const PlanResult& plan, const std::string& trial_dir) {
+  kept_.reset();  // a failed read-back leaves nothing kept
+  auto camera = readBytes((fs::path(trial_dir) / "camera.png").string());
+  auto plan_json = readBytes((fs::path(trial_dir) / "plan.json").string());
+  if (!camera || !plan_json) return;
   inputs_ = std::move(inputs);
-  kept_ = std::move(a);
+  kept_ = SharedApproach{plan, std::move(*camera), std::move(*plan_json)};
 }
 
 void ApproachMemo::writeFiles(const SharedApproach& approach, const std::string& trial_dir) {

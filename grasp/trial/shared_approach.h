@@ -5,14 +5,16 @@
 // (grasp/campaign/campaign.cc), and the process perceives and plans once for them: ApproachMemo
 // keeps the last approach with everything it was computed from, and a later trial takes it only
 // when all of that is equal, so its camera.png, plan.json and result are what it would have
-// computed itself, byte for byte (docs/campaign-format.md, "Trials that share an approach").
+// computed itself, byte for byte (docs/campaign-format.md, "Trials that share an approach"). Only
+// its wall clock differs: perception and planning take none of its time, which leaves that much
+// more of its wall_timeout to the simulation.
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "core/scene/state.h"
-#include "grasp/trial/perception.h"
+#include "grasp/planning/approach_planner.h"
 #include "grasp/trial/trial_config.h"
 
 namespace graspsim {
@@ -30,9 +32,8 @@ std::string approachSharingKey(const TrialConfig& cfg);
 std::string approachInputs(const TrialConfig& cfg, const std::string& asset_dir, const TrialSetup& setup,
                            const SimState& home);
 
-// What perception and planning gave, and the files they wrote (camera.png, plan.json).
+// What planning gave, and the files perception and planning wrote (camera.png, plan.json).
 struct SharedApproach {
-  Perception seen;
   PlanResult plan;
   std::string camera_png, plan_json;  // the files' exact bytes
 };
@@ -42,8 +43,9 @@ class ApproachMemo {
  public:
   // The approach computed from exactly `inputs` (approachInputs), or null.
   const SharedApproach* find(const std::string& inputs) const;
-  // Keeps the approach just computed in `trial_dir` from `inputs`, reading back its files.
-  void keep(std::string inputs, const Perception& seen, const PlanResult& plan, const std::string& trial_dir);
+  // Keeps the approach just computed in `trial_dir` from `inputs`, reading back its files; keeps
+  // nothing (and the next trial computes its own) when they cannot be read back whole.
+  void keep(std::string inputs, const PlanResult& plan, const std::string& trial_dir);
   // Writes a kept approach's files into another trial's directory.
   static void writeFiles(const SharedApproach& approach, const std::string& trial_dir);
 

@@ -167,7 +167,7 @@ TrialResult runTrial(const TrialConfig& config, const std::string& asset_dir, co
     if (!seen.blob.found) return writer.finish(r, {Outcome::NoApproach, "no object in the camera image: " + seen.blob.problem});
     plan = planPhase(setup, cfg, seen, out_dir);
     times.plan = clock.lap();
-    if (memo) memo->keep(inputs, seen, plan, out_dir);
+    if (memo) memo->keep(inputs, plan, out_dir);
   }
   if (!plan.found()) return writer.finish(r, noApproachStop(plan));
   r.f2d = plan.chosen().objective.terms.f2d;

@@ -11,6 +11,7 @@
 #include "grasp/campaign/campaign.h"
 #include "grasp/results/result_json.h"
 #include "grasp/results/results_file.h"
+#include "grasp/trial/trial.h"
 
 namespace graspsim {
 namespace {
@@ -18,11 +19,14 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-std::map<std::string, TrialResult> runBlockCampaign(const std::string& dir, int jobs) {
+CampaignConfig blockCampaign(const json& extra) {
+  json j = {{"objects", {"block"}}, {"supports", {0, 1}}, {"cases", {1, 2}}, {"engine", "ode"}, {"reports", false}};
+  j.update(extra);
+  return campaignFromJson(j, "test");
+}
+
+std::map<std::string, TrialResult> runBlockCampaign(const CampaignConfig& config, const std::string& dir, int jobs) {
   fs::remove_all(dir);
-  const CampaignConfig config = campaignFromJson(json{{"objects", {"block"}}, {"supports", {0, 1}}, {"cases", {1, 2}},
-                                                      {"placements", 2}, {"engine", "ode"}, {"reports", false}},
-                                                 "test");
   CampaignOptions options;
   options.jobs = jobs;
   options.progress = false;
@@ -40,17 +44,37 @@ json withoutWallClock(const TrialResult& r) {
   return j;
 }
 
+std::string tempBase() {
+  return (fs::temp_directory_path() / ("graspsim_shared_" + std::to_string(::getpid()))).string();
+}
+
+// Each case-2 trial, run on its own (no approach to share): the reference.
+std::map<std::string, json> aloneCase2(const CampaignConfig& config, const std::string& dir) {
+  std::map<std::string, json> alone;
+  for (const PlannedTrial& t : planTrials(config, GRASPSIM_ASSET_DIR))
+    if (t.config.case_id == 2) alone[t.id] = withoutWallClock(runTrial(t.config, GRASPSIM_ASSET_DIR, dir + "/" + t.id));
+  fs::remove_all(dir);
+  return alone;
+}
+
 TEST(CampaignSharedApproach, TwoWorkersRunEachCasePairOnOneWorkerWithTheSameResults) {
-  const std::string base = (fs::temp_directory_path() / ("graspsim_shared_" + std::to_string(::getpid()))).string();
-  const auto two = runBlockCampaign(base + "_j2", 2);
-  const auto one = runBlockCampaign(base + "_j1", 1);
+  const CampaignConfig config = blockCampaign({{"placements", 2}});
+  const auto two = runBlockCampaign(config, tempBase() + "_j2", 2);
+  const auto alone = aloneCase2(config, tempBase() + "_alone");
   ASSERT_EQ(two.size(), 8u);  // 2 supports x 2 placements x 2 cases: four groups, two per worker
-  ASSERT_EQ(one.size(), 8u);
+  ASSERT_EQ(alone.size(), 4u);
   for (const auto& [id, r] : two) {
     const bool second_case = r.case_id == 2;
     EXPECT_EQ(r.phase_seconds.perceive == 0.0, second_case) << id << ": shares its case-1 trial's approach";
-    EXPECT_EQ(withoutWallClock(r), withoutWallClock(one.at(id))) << id;
+    if (second_case) EXPECT_EQ(withoutWallClock(r), alone.at(id)) << id;
   }
+}
+
+TEST(CampaignSharedApproach, CasesShareWhenSeedsArePlannedBetweenThem) {
+  // Planned c1 seed 1, c1 seed 2, c2 seed 1, c2 seed 2: grouped by what they share, not by order.
+  const auto one = runBlockCampaign(blockCampaign({{"supports", {0}}, {"seeds", {1, 2}}}), tempBase() + "_seeds", 1);
+  ASSERT_EQ(one.size(), 4u);
+  for (const auto& [id, r] : one) EXPECT_EQ(r.phase_seconds.perceive == 0.0, r.case_id == 2) << id;
 }
 
 }  // namespace

@@ -65,6 +65,17 @@ std::string bytesOf(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
+// plan.json without the planner's own wall-clock fields, wherever they are.
+json withoutPlannerTiming(json j) {
+  if (j.is_object()) {
+    j.erase("seconds");
+    j.erase("verified_per_second");
+  }
+  if (j.is_structured())
+    for (auto& item : j) item = withoutPlannerTiming(item);
+  return j;
+}
+
 json withoutWallClock(const TrialResult& r) {
   json j = resultToJson(r);
   j.erase("wall_seconds");
@@ -88,6 +99,8 @@ TEST(ApproachMemo, ATrialTakingAKeptApproachGetsTheFilesAndResultItWouldHaveComp
   for (const char* file : {"camera.png", "plan.json"})
     EXPECT_EQ(bytesOf(dir / "c2_shared" / file), bytesOf(dir / "c1" / file)) << file;
   EXPECT_EQ(bytesOf(dir / "c2_shared" / "camera.png"), bytesOf(dir / "c2_alone" / "camera.png"));
+  EXPECT_EQ(withoutPlannerTiming(json::parse(bytesOf(dir / "c2_shared" / "plan.json"))),
+            withoutPlannerTiming(json::parse(bytesOf(dir / "c2_alone" / "plan.json"))));
 
   // Another support mode is not taken from the memo.
   TrialConfig other = blockTrial();
