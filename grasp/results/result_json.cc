@@ -60,6 +60,13 @@ json resultToJson(const TrialResult& r) {
   return j;
 }
 
+json resultToJsonWithoutWallClock(const TrialResult& r) {
+  json j = resultToJson(r);
+  j.erase("wall_seconds");
+  j.erase("phase_seconds");
+  return j;
+}
+
 namespace {
 
 // Field access for one JSON object: a missing field keeps the default, a present one must have

@@ -14,6 +14,9 @@ namespace graspsim {
 constexpr int kResultFormatVersion = 1;
 
 nlohmann::json resultToJson(const TrialResult& result);
+// The same without the wall-clock fields (wall_seconds, phase_seconds): what two runs of the same
+// trial agree on, bit for bit.
+nlohmann::json resultToJsonWithoutWallClock(const TrialResult& result);
 
 // Throws InputError naming `where` (e.g. "results.jsonl:12" or a result.json path) and the field
 // for a value of the wrong type, an unknown outcome or a newer format version. Fields written by

@@ -37,13 +37,6 @@ std::map<std::string, TrialResult> runBlockCampaign(const CampaignConfig& config
   return by_id;
 }
 
-json withoutWallClock(const TrialResult& r) {
-  json j = resultToJson(r);
-  j.erase("wall_seconds");
-  j.erase("phase_seconds");
-  return j;
-}
-
 std::string tempBase() {
   return (fs::temp_directory_path() / ("graspsim_shared_" + std::to_string(::getpid()))).string();
 }
@@ -52,7 +45,7 @@ std::string tempBase() {
 std::map<std::string, json> aloneCase2(const CampaignConfig& config, const std::string& dir) {
   std::map<std::string, json> alone;
   for (const PlannedTrial& t : planTrials(config, GRASPSIM_ASSET_DIR))
-    if (t.config.case_id == 2) alone[t.id] = withoutWallClock(runTrial(t.config, GRASPSIM_ASSET_DIR, dir + "/" + t.id));
+    if (t.config.case_id == 2) alone[t.id] = resultToJsonWithoutWallClock(runTrial(t.config, GRASPSIM_ASSET_DIR, dir + "/" + t.id));
   fs::remove_all(dir);
   return alone;
 }
@@ -66,7 +59,7 @@ TEST(CampaignSharedApproach, TwoWorkersRunEachCasePairOnOneWorkerWithTheSameResu
   for (const auto& [id, r] : two) {
     const bool second_case = r.case_id == 2;
     EXPECT_EQ(r.phase_seconds.perceive == 0.0, second_case) << id << ": shares its case-1 trial's approach";
-    if (second_case) EXPECT_EQ(withoutWallClock(r), alone.at(id)) << id;
+    if (second_case) EXPECT_EQ(resultToJsonWithoutWallClock(r), alone.at(id)) << id;
   }
 }
 

@@ -37,21 +37,15 @@ class TrialWorkerTest : public ::testing::Test {
       TrialWorker fresh(dir_, GRASPSIM_ASSET_DIR);
       const WorkerEnd end = runIn(fresh, id);
       ASSERT_EQ(end.how, WorkerEnd::How::Result) << id << ": " << end.message;
-      fresh_[id] = withoutWallClock(end.result);
+      fresh_[id] = resultToJsonWithoutWallClock(end.result);
     }
     // The campaign ran both in one worker process: the same results.
-    for (const TrialResult& r : readCampaignResults(dir_).results) EXPECT_EQ(withoutWallClock(r), fresh_.at(r.trial));
+    for (const TrialResult& r : readCampaignResults(dir_).results) EXPECT_EQ(resultToJsonWithoutWallClock(r), fresh_.at(r.trial));
   }
   void TearDown() override {
     ::unsetenv("GRASPSIM_TEST_CRASH_TRIAL");
     ::unsetenv("GRASPSIM_TEST_HANG_TRIAL");
     fs::remove_all(dir_);
-  }
-  static json withoutWallClock(const TrialResult& r) {
-    json j = resultToJson(r);
-    j.erase("wall_seconds");
-    j.erase("phase_seconds");
-    return j;
   }
   WorkerEnd runIn(TrialWorker& worker, const std::string& id, int attempt = 1, double timeout = 120) {
     fs::remove_all(fs::path(dir_) / "trials" / id);
@@ -70,7 +64,7 @@ TEST_F(TrialWorkerTest, OneProcessRunsTrialAfterTrialWithTheSameResults) {
   for (const char* id : {"block_s0_c1_ode_seed1", "block_s0_c2_ode_seed1", "block_s0_c1_ode_seed1", "block_s0_c2_ode_seed1"}) {
     const WorkerEnd end = runIn(worker, id);
     ASSERT_EQ(end.how, WorkerEnd::How::Result) << id << ": " << end.message;
-    EXPECT_EQ(withoutWallClock(end.result), fresh_.at(id)) << id;
+    EXPECT_EQ(resultToJsonWithoutWallClock(end.result), fresh_.at(id)) << id;
     EXPECT_EQ(end.result.phase_seconds.perceive == 0.0, k++ > 0) << id;
   }
   EXPECT_EQ(worker.processesStarted(), 1);
@@ -86,7 +80,7 @@ TEST_F(TrialWorkerTest, ACrashedWorkerIsReplacedForTheNextAttempt) {
   EXPECT_NE(crashed.message.find("SIGSEGV"), std::string::npos) << crashed.message;
   const WorkerEnd retried = runIn(crashing, "block_s0_c2_ode_seed1", 2);
   ASSERT_EQ(retried.how, WorkerEnd::How::Result) << retried.message;
-  EXPECT_EQ(withoutWallClock(retried.result), fresh_.at("block_s0_c2_ode_seed1"));
+  EXPECT_EQ(resultToJsonWithoutWallClock(retried.result), fresh_.at("block_s0_c2_ode_seed1"));
   EXPECT_EQ(crashing.processesStarted(), 2) << "the retry runs in a fresh process";
   // The first worker, started before the hook was set, goes on.
   EXPECT_EQ(runIn(worker, "block_s0_c2_ode_seed1").how, WorkerEnd::How::Result);
@@ -117,7 +111,7 @@ TEST_F(TrialWorkerTest, TheWatchdogStopsAWorkerAndTheNextTrialGetsAFreshOne) {
   EXPECT_EQ(hung.how, WorkerEnd::How::TimedOut);
   const WorkerEnd next = runIn(worker, "block_s0_c2_ode_seed1");
   ASSERT_EQ(next.how, WorkerEnd::How::Result) << next.message;
-  EXPECT_EQ(withoutWallClock(next.result), fresh_.at("block_s0_c2_ode_seed1"));
+  EXPECT_EQ(resultToJsonWithoutWallClock(next.result), fresh_.at("block_s0_c2_ode_seed1"));
   EXPECT_EQ(worker.processesStarted(), 2);
 }
 

@@ -76,13 +76,6 @@ json withoutPlannerTiming(json j) {
   return j;
 }
 
-json withoutWallClock(const TrialResult& r) {
-  json j = resultToJson(r);
-  j.erase("wall_seconds");
-  j.erase("phase_seconds");
-  return j;
-}
-
 TEST(ApproachMemo, ATrialTakingAKeptApproachGetsTheFilesAndResultItWouldHaveComputed) {
   const fs::path dir = fs::temp_directory_path() / ("graspsim_shared_approach_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -95,7 +88,7 @@ TEST(ApproachMemo, ATrialTakingAKeptApproachGetsTheFilesAndResultItWouldHaveComp
   EXPECT_GT(first.phase_seconds.perceive, 0.0);
   EXPECT_EQ(shared.phase_seconds.perceive, 0.0) << "the camera image was not taken from the memo";
   EXPECT_EQ(alone.outcome, Outcome::Success);
-  EXPECT_EQ(withoutWallClock(shared), withoutWallClock(alone));
+  EXPECT_EQ(resultToJsonWithoutWallClock(shared), resultToJsonWithoutWallClock(alone));
   for (const char* file : {"camera.png", "plan.json"})
     EXPECT_EQ(bytesOf(dir / "c2_shared" / file), bytesOf(dir / "c1" / file)) << file;
   EXPECT_EQ(bytesOf(dir / "c2_shared" / "camera.png"), bytesOf(dir / "c2_alone" / "camera.png"));
