@@ -12,7 +12,9 @@ void RenderOptions::validate() const {
     if (!(f >= 0 && f <= 10)) fail("light factors must be in [0, 10]");
   if (!key_direction.allFinite() || key_direction.norm() == 0) fail("key_direction must be a finite non-zero vector");
   if (shadow_map_size < 16 || shadow_map_size > 8192) fail("shadow_map_size must be in 16..8192");
-  if (supersampling < 1 || supersampling > 5 || supersampling % 2 == 0) fail("supersampling must be 1, 3 or 5");
+  if (supersampling < 1 || supersampling > 5) fail("supersampling must be in 1..5");
+  if (read_depth && supersampling % 2 == 0)
+    fail("supersampling must be 1, 3 or 5 when the depth image is read (depth is each pixel's centre sample)");
   for (float c : {background.r, background.g, background.b})
     if (!(c >= 0 && c <= 1)) fail("background colour channels must be in [0, 1]");
 }

@@ -34,8 +34,9 @@ struct RenderOptions {
   Vec3 key_direction{-0.4, -0.5, 1.0};
   bool shadows = false;
   int shadow_map_size = 2048;  // [texels] per side of the key light's shadow map
-  // Each pixel averages supersampling^2 samples (odd, 1..5). Depth is taken from the centre
-  // sample, which lies exactly on the pixel centre, so depth stays exact and unblurred.
+  // Each pixel averages supersampling^2 samples (1..5). Depth is taken from the centre sample,
+  // which lies exactly on the pixel centre when supersampling is odd, so depth stays exact and
+  // unblurred; an even supersampling (2: 4 samples, 9 at 3) is only for renders without depth.
   int supersampling = 1;
   Rgba background{0, 0, 0, 1};
   // Read the depth image back (RenderedImages::depth). Off for pictures only people look at: the

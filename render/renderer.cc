@@ -246,7 +246,7 @@ RenderedImages Renderer::render(const RenderScene& scene, const CameraView& view
   }
   int k = options.supersampling;
   while (k > 1 && (K.width * k > kMaxImageSide || K.height * k > kMaxImageSide || pixels * k * k > kMaxImagePixels))
-    k -= 2;
+    k = std::max(1, k - 2);  // keeps k odd when it was (depth needs a centre sample)
 
   impl_->context->makeCurrent();
   impl_->meshes.purgeExpired();

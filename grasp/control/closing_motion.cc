@@ -62,16 +62,25 @@ void ClosingMotion::advance(const SimState& state, double dt, int i, bool distal
     q_dist_ref_[i] = std::min(q_dist_ref_[i] + p_.distal_ratio * p_.closing_speed * dt, state.q[distal_[i]] + dist_lead_[i]);
 }
 
-bool ClosingMotion::blocked(const SimState& state, int joint, double lead, double ref) const {
-  // The reference has reached its lead (within 1 %) and the joint does not follow: held.
-  return std::abs(state.qd[joint]) < p_.stopped_speed && ref - state.q[joint] >= 0.99 * lead;
+bool ClosingMotion::atLead(const SimState& state, int joint, double lead, double ref) {
+  // The reference has reached its lead (within 1 %): the joint does not follow it.
+  return ref - state.q[joint] >= 0.99 * lead;
 }
 
-bool ClosingMotion::allBlocked(const SimState& state) const {
+bool ClosingMotion::allAtLead(const SimState& state) const {
   for (int i = 0; i < hand_.numFingers(); ++i)
-    if (!blocked(state, proximal_[i], prox_lead_[i], q_prox_ref_[i]) || !blocked(state, distal_[i], dist_lead_[i], q_dist_ref_[i]))
+    if (!atLead(state, proximal_[i], prox_lead_[i], q_prox_ref_[i]) || !atLead(state, distal_[i], dist_lead_[i], q_dist_ref_[i]))
       return false;
   return true;
+}
+
+std::vector<int> ClosingMotion::fingerJoints() const {
+  std::vector<int> joints;
+  for (size_t i = 0; i < proximal_.size(); ++i) {
+    joints.push_back(proximal_[i]);
+    joints.push_back(distal_[i]);
+  }
+  return joints;
 }
 
 void ClosingMotion::command(HandInterface& io) const {

@@ -26,9 +26,11 @@ class ClosingMotion {
   void start(const HandInterface& hand);
   // One control period of closing for finger i's proximal (and, with `distal`, distal) joint.
   void advance(const SimState& state, double dt, int finger, bool distal);
-  // Every finger joint has stopped with its reference at its squeeze lead: everything the hand can
-  // close on is held (or the joints are at their limits). Tracked over update periods by the caller.
-  bool allBlocked(const SimState& state) const;
+  // Every finger joint's reference leads the joint by its squeeze lead: a joint that has also come
+  // to rest (JointRest, tracked by the caller) is held by what the hand closes on, or by its limit.
+  bool allAtLead(const SimState& state) const;
+  // The finger joints, proximal and distal of each finger in turn.
+  std::vector<int> fingerJoints() const;
 
   double proximalReference(int finger) const { return q_prox_ref_[finger]; }
   double distalReference(int finger) const { return q_dist_ref_[finger]; }
@@ -38,7 +40,7 @@ class ClosingMotion {
   void command(HandInterface& hand) const;
 
  private:
-  bool blocked(const SimState& state, int joint, double lead, double ref) const;
+  static bool atLead(const SimState& state, int joint, double lead, double ref);
 
   const HandModel& hand_;
   TactileControlParams p_;

@@ -1,6 +1,7 @@
 #include "grasp/control/grasp_controller.h"
 
 #include "grasp/control/closing_motion.h"
+#include "grasp/control/joint_rest.h"
 #include "grasp/control/tactile_grasp_controller.h"
 
 namespace graspsim {
@@ -18,17 +19,19 @@ const char* graspPhaseName(GraspPhase p) {
 
 namespace {
 
-// Case 1: keep closing after the touch. Joint states only; it is done when every finger joint has
-// been blocked (stopped, reference at its squeeze lead) for stopped_time.
+// Case 1: keep closing after the touch. Joint states only; it is done when every finger joint is
+// blocked: at rest for stopped_time (JointRest) with its reference at its squeeze lead.
 class ClosingController : public GraspController {
  public:
   ClosingController(const HandModel& hand, const TactileControlParams& params)
-      : hand_(hand), p_(params), motion_(hand, params) {}
+      : hand_(hand), p_(params), motion_(hand, params),
+        rest_(motion_.fingerJoints(), params.stopped_speed, params.stopped_time) {}
 
   void start(const HandInterface& hand) override {
     motion_.start(hand);
+    rest_.reset();
     phase_ = GraspPhase::Closing;
-    elapsed_ = blocked_for_ = 0;
+    elapsed_ = 0;
   }
 
   // Once finished, the references stay where they are (the PD keeps squeezing through the lift
@@ -38,8 +41,8 @@ class ClosingController : public GraspController {
     const SimState& state = hand.reading();
     elapsed_ += dt;
     for (int i = 0; i < hand_.numFingers(); ++i) motion_.advance(state, dt, i, true);
-    blocked_for_ = motion_.allBlocked(state) ? blocked_for_ + dt : 0.0;
-    if (blocked_for_ >= p_.stopped_time) phase_ = GraspPhase::Done;
+    const bool at_rest = rest_.update(state, dt);
+    if (at_rest && motion_.allAtLead(state)) phase_ = GraspPhase::Done;
     else if (elapsed_ > p_.timeout) phase_ = GraspPhase::TimedOut;
     motion_.command(hand);
   }
@@ -50,8 +53,9 @@ class ClosingController : public GraspController {
   const HandModel& hand_;
   TactileControlParams p_;
   ClosingMotion motion_;
+  JointRest rest_;
   GraspPhase phase_ = GraspPhase::Closing;
-  double elapsed_ = 0, blocked_for_ = 0;  // [s]
+  double elapsed_ = 0;  // [s]
 };
 
 }  // namespace

@@ -14,7 +14,8 @@ struct TactileControlParams {
   double grip_effort = 0.8;           // fraction of the effort limit the strongest finger squeezes with
   double step_size = 0.02;            // [rad per (N^2 or N^2 m^2)] of the projected gradient step
   double max_alpha_rate = 0.5;        // [rad/s] tilt changes are rate-limited
-  double stopped_speed = 0.02;        // [rad/s] joints slower than this count as stopped
+  double stopped_speed = 0.02;        // [rad/s] joints slower than this on average over stopped_time
+                                      //         count as stopped (grasp/control/joint_rest.h)
   double stopped_time = 0.15;         // [s] all finger joints stopped this long: grasp done
   double timeout = 4.0;               // [s] closing + control give up after this
   void validate() const;

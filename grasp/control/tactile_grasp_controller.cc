@@ -7,7 +7,8 @@ namespace graspsim {
 
 TactileGraspController::TactileGraspController(const HandModel& hand, const TactileInterface& tactile,
                                                TactileControlParams params)
-    : hand_(hand), tactile_(tactile), p_(params), motion_(hand, params) {
+    : hand_(hand), tactile_(tactile), p_(params), motion_(hand, params),
+      rest_(motion_.fingerJoints(), params.stopped_speed, params.stopped_time) {
   p_.validate();
   for (int i = 0; i < hand.numFingers(); ++i) {
     distal_.push_back(hand.distalJoint(i));
@@ -19,7 +20,8 @@ void TactileGraspController::start(const HandInterface& hand) {
   motion_.start(hand);
   phase_ = GraspPhase::Closing;
   touched_.assign(hand_.numFingers(), false);
-  elapsed_ = stopped_for_ = 0;
+  rest_.reset();
+  elapsed_ = 0;
   estimate_ = Estimate{};
 }
 
@@ -42,10 +44,10 @@ void TactileGraspController::updateClosing(const SimState& state, double dt) {
     motion_.advance(state, dt, i, true);
     touching += touched_[i];
   }
-  stopped_for_ = motion_.allBlocked(state) ? stopped_for_ + dt : 0.0;
+  const bool held = rest_.update(state, dt) && motion_.allAtLead(state);
   phase_ = touching == n ? GraspPhase::Controlling : touching > 0 ? GraspPhase::WaitingForOthers : GraspPhase::Closing;
-  if (touching < n && stopped_for_ >= p_.stopped_time) phase_ = GraspPhase::Done;  // held without all pads touching
-  if (phase_ == GraspPhase::Controlling) stopped_for_ = 0;
+  if (touching < n && held) phase_ = GraspPhase::Done;  // held without all pads touching
+  if (phase_ == GraspPhase::Controlling) rest_.reset();
 }
 
 void TactileGraspController::readTactile(const SimState& state) {
@@ -136,12 +138,8 @@ void TactileGraspController::updateControlling(const SimState& state, double dt)
     motion_.advance(state, dt, i, false);  // the proximal joint squeezes as in case 1
     motion_.setDistalReference(i, tiltStep(state, i, R, dt));
   }
-  // Done when every finger joint has stopped for a while.
-  double fastest = 0;
-  for (int i = 0; i < hand_.numFingers(); ++i)
-    fastest = std::max({fastest, std::abs(state.qd[hand_.proximalJoint(i)]), std::abs(state.qd[distal_[i]])});
-  stopped_for_ = fastest < p_.stopped_speed ? stopped_for_ + dt : 0.0;
-  if (stopped_for_ >= p_.stopped_time) phase_ = GraspPhase::Done;
+  // Done when every finger joint has come to rest.
+  if (rest_.update(state, dt)) phase_ = GraspPhase::Done;
 }
 
 }  // namespace graspsim

@@ -13,6 +13,7 @@
 
 #include "grasp/control/closing_motion.h"
 #include "grasp/control/grasp_controller.h"
+#include "grasp/control/joint_rest.h"
 
 namespace graspsim {
 
@@ -50,11 +51,12 @@ class TactileGraspController : public GraspController {
   const TactileInterface& tactile_;
   TactileControlParams p_;
   ClosingMotion motion_;
+  JointRest rest_;  // the finger joints
   GraspPhase phase_ = GraspPhase::Closing;
   std::vector<int> distal_;
   std::vector<std::vector<int>> pads_;  // sensor indices per finger
   std::vector<bool> touched_;
-  double elapsed_ = 0, stopped_for_ = 0;  // [s]
+  double elapsed_ = 0;  // [s]
   Estimate estimate_;
   Vec3 estimate_torque_ = Vec3::Zero();  // [N m] the net tactile torque vector T of the last objective
 };

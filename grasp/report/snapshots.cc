@@ -81,7 +81,11 @@ SnapshotSet renderSnapshots(render::Renderer& renderer, const RecordedScene& sce
     focus = scene.at(recording.frames[instants.front().frame]).bounds_W;
   const render::CameraView view = snapshotView(focus, width, height);
   render::RenderOptions options = render::presetOptions(render::RenderPreset::Report);
-  options.read_depth = false;  // pictures only
+  // Pictures only: no depth, so 2 x 2 samples a pixel are enough to smooth the edges. The preset's
+  // 3 x 3 cost more than twice as much on llvmpipe, the report's largest part (docs/performance.md,
+  // "When the finger joints stop").
+  options.read_depth = false;
+  options.supersampling = 2;
   const double radius = focusRadius(focus);
   out.newtons_per_metre = max_force > 0 ? max_force / (kLongestArrow * radius) : 0;
 

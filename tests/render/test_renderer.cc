@@ -279,6 +279,35 @@ TEST(Renderer, WithoutDepthTheColourIsTheSameAndDepthStaysEmpty) {
   }
 }
 
+// Reports render pictures at 2 x 2 samples a pixel: allowed only without depth (no centre sample),
+// and the picture is the 3 x 3 one up to its edges' blending.
+TEST(Renderer, EvenSupersamplingIsForPicturesWithoutDepth) {
+  BoxScene s;
+  RenderOptions two = presetOptions(RenderPreset::Report);
+  two.supersampling = 2;
+  EXPECT_THROW(sharedRenderer().render(s.scene, s.loaded.view, two), InputError);
+  two.read_depth = false;
+  RenderOptions three = two;
+  three.supersampling = 3;
+  const RenderedImages a = sharedRenderer().render(s.scene, s.loaded.view, two);
+  const RenderedImages b = sharedRenderer().render(s.scene, s.loaded.view, three);
+  EXPECT_EQ(a.supersampling, 2);
+  ASSERT_EQ(a.rgb.data.size(), b.rgb.data.size());
+  auto channel = [](const Rgb8& p, int c) { return int(c == 0 ? p.r : c == 1 ? p.g : p.b); };
+  double mean_difference = 0;
+  int far_apart = 0;  // channels more than 64 levels apart: only possible on an edge
+  for (size_t i = 0; i < a.rgb.data.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(channel(a.rgb.data[i], c) - channel(b.rgb.data[i], c));
+      mean_difference += d;
+      far_apart += d > 64;
+    }
+  mean_difference /= 3.0 * a.rgb.data.size();
+  EXPECT_LT(mean_difference, 1.0);
+  EXPECT_LT(far_apart, static_cast<int>(a.rgb.data.size() / 200));
+  EXPECT_FALSE(a.rgb.data == b.rgb.data) << "the two sample counts should blend edges differently";
+}
+
 TEST(Renderer, SizeOverrideRendersTheSameScaledImage) {
   BoxScene s;
   const CameraView half = cameraViewFromSensor(*s.loaded.model, s.loaded.state, "cam", 320, 240);

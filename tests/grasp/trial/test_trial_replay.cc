@@ -54,13 +54,12 @@ TEST_F(TrialReplayTest, ReplayReproducesTheRecordedCommandsExactly) {
   EXPECT_EQ(r.max_deviation, 0.0);
   EXPECT_EQ(r.mismatches, 0u);
   EXPECT_TRUE(r.agrees());
-  // The case-2 controller got to eq. 5 on the recorded pads, and finished, as in the trial: at the
-  // trials' 1 ms step the block's closing ends by the controller's timeout, its distal joints still
-  // sliding (docs/performance.md, "The closing phase runs to its timeout"); at 0.5 ms it was Done.
+  // The case-2 controller got to eq. 5 on the recorded pads, and finished as in the trial: its
+  // finger joints came to rest (JointRest) well before the 4 s timeout.
   bool controlled = false;
   for (const ReplayStep& s : r.steps) controlled = controlled || s.phase == GraspPhase::Controlling;
   EXPECT_TRUE(controlled);
-  EXPECT_EQ(r.steps.back().phase, GraspPhase::TimedOut) << graspPhaseName(r.steps.back().phase);
+  EXPECT_EQ(r.steps.back().phase, GraspPhase::Done) << graspPhaseName(r.steps.back().phase);
 }
 
 TEST_F(TrialReplayTest, AFasterClosingSpeedIsAMismatchFromTheFirstUpdates) {
