@@ -179,8 +179,7 @@ describe('viewer on a recorded trial', () => {
     // What the viewer itself does per frame: printed above as a figure; asserted only against a
     // gross regression (three 60 Hz frames). On a loaded 2-core machine the software rasteriser
     // shares the cores with the rest of the suite: 18.4 ms was measured on a slow one while CTest
-    // ran other tests beside this one, under 16.7 ms there in an earlier run (web/README.md,
-    // Performance).
+    // ran other tests beside this one, under 16.7 ms there in an earlier run.
     assert.ok(r.workMs < 3 * (1000 / 60), `${r.workMs} ms of main-thread work per frame`);
     // Where the rest of a frame goes (measured apart: tracing slows the frames it records).
     const trace = await tracePlayback(page, 2000);
