@@ -22,6 +22,8 @@ endif()
 
 # Sanitizer and fuzzing builds (GRASPSIM_SANITIZE, GRASPSIM_FUZZ): before any target is defined.
 include(cmake/sanitizers.cmake)
+# -O1 for the code that drives the libraries (app/, tests/, python/): graspsim_driver_optimization().
+include(cmake/driver_optimization.cmake)
 
 # Warnings apply to our targets only (graspsim_warnings), never to system headers.
 add_library(graspsim_warnings INTERFACE)

@@ -1,3 +1,5 @@
+graspsim_driver_optimization()  # cmake/driver_optimization.cmake
+
 # The graspsim executable (the CLI): one subcommand per file, on top of every library; the top of
 # the layering (core <- render <- grasp <- viewer <- app).
 file(GLOB GRASPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)

@@ -32,7 +32,14 @@ if(_graspsim_sanitizers)
     # -O1 after the build type's -O3: what the sanitizers' authors advise, and with ASan's
     # instrumentation -O3 takes several times as long to compile (minutes for one file on CI's
     # two cores) for tests that run only a little faster. NDEBUG stays, as in Release.
-    add_compile_options(-O1)
+    # GRASPSIM_SANITIZE_OPT=0 (scripts/sanitize.sh ci): -O0 compiles a file in about 40 % of the
+    # time, for the CI subset whose tests are readers of small inputs; the mesh import helper keeps
+    # -O1 there (core/CMakeLists.txt): its CGAL repair is what those tests spend their time in.
+    set(GRASPSIM_SANITIZE_OPT 1 CACHE STRING "Optimization level (0 or 1) of a sanitizer build")
+    if(NOT GRASPSIM_SANITIZE_OPT MATCHES "^[01]$")
+      message(FATAL_ERROR "GRASPSIM_SANITIZE_OPT: '${GRASPSIM_SANITIZE_OPT}' is neither 0 nor 1")
+    endif()
+    add_compile_options(-O${GRASPSIM_SANITIZE_OPT})
   endif()
   add_link_options(-fsanitize=${_graspsim_sanitizers})
   if(NOT _graspsim_sanitizers STREQUAL "thread")

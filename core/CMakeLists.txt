@@ -40,6 +40,9 @@ set_target_properties(graspsim_mesh_import PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 target_include_directories(graspsim_mesh_import PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspsim_mesh_import PRIVATE graspsim_warnings assimp::assimp pugixml::pugixml CGAL::CGAL Eigen3::Eigen)
 add_dependencies(graspsim_core graspsim_mesh_import)
+if(GRASPSIM_SANITIZE AND NOT GRASPSIM_FUZZ)
+  target_compile_options(graspsim_mesh_import PRIVATE -O1)  # even at GRASPSIM_SANITIZE_OPT=0 (cmake/sanitizers.cmake)
+endif()
 set_property(SOURCE io/mesh_import.cc APPEND PROPERTY COMPILE_DEFINITIONS
              GRASPSIM_MESH_IMPORTER="$<TARGET_FILE:graspsim_mesh_import>")
 # The bundled assets are a directory scene files may always read from (io/scene_xml.h).

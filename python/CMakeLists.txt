@@ -18,6 +18,7 @@ endif()
 
 set(GRASPSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "Where the build puts the graspsim Python package")
 set(GRASPSIM_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "The Python the module is built for (tests/python runs it)")
+graspsim_driver_optimization()  # cmake/driver_optimization.cmake: the bindings at -O1
 file(GLOB GRASPSIM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 pybind11_add_module(graspsim_python MODULE ${GRASPSIM_PYTHON_SOURCES})
 set_target_properties(graspsim_python PROPERTIES OUTPUT_NAME _graspsim

@@ -20,7 +20,7 @@ supp=$here/scripts/sanitizers
 
 case $mode in
   asan) B=build-asan; flags=(-DGRASPSIM_SANITIZE=address,undefined) ;;
-  ci) B=build-asan-ci; flags=(-DGRASPSIM_SANITIZE=address,undefined -DGRASPSIM_WITH_BULLET=OFF -DGRASPSIM_WITH_ODE=OFF -DGRASPSIM_WITH_MUJOCO=OFF) ;;
+  ci) B=build-asan-ci; flags=(-DGRASPSIM_SANITIZE=address,undefined -DGRASPSIM_SANITIZE_OPT=0 -DGRASPSIM_WITH_BULLET=OFF -DGRASPSIM_WITH_ODE=OFF -DGRASPSIM_WITH_MUJOCO=OFF) ;;
   tsan) B=build-tsan; flags=(-DGRASPSIM_SANITIZE=thread) ;;
   *) echo "usage: $0 asan|tsan|ci [CTEST_REGEX]" >&2; exit 2 ;;
 esac

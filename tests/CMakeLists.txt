@@ -1,4 +1,5 @@
 include(GoogleTest)
+graspsim_driver_optimization()  # cmake/driver_optimization.cmake: -O1 for every test program
 # The engines this build has (core/CMakeLists.txt), for tests that name one.
 get_target_property(GRASPSIM_BUILT_ENGINES graspsim_engines GRASPSIM_ENGINE_NAMES)
 if(NOT GRASPSIM_BUILT_ENGINES)
