@@ -4,7 +4,8 @@
 // Shading (both presets): colour = declared colour x min(1, ambient + sum over lights of
 // diffuse_i * max(0, n . l_i) * shadow_i), where n is the surface normal turned towards the
 // camera (open meshes show both sides), l_i the unit direction towards light i, and shadow_i 1
-// when lit, 0 in shadow. Lights are directional, so flat surfaces shade uniformly.
+// when lit, 0 in shadow (in between at a shadow's edge: the shadow map is filtered over 3 x 3
+// texels). Lights are directional, so flat surfaces shade uniformly.
 //
 // plain: ambient 0.3 and a headlight of 0.7 pointing along the optical axis, no shadows, no
 // anti-aliasing. A surface facing the camera (n = -optical axis) therefore renders exactly its

@@ -51,11 +51,14 @@ float keyVisibility() {
   if (!u_shadows) return 1.0;
   vec3 t = v_p_L * 0.5 + 0.5;  // orthographic light: NDC to texture coordinates and depth
   if (any(lessThan(t, vec3(0.0))) || any(greaterThan(t, vec3(1.0)))) return 1.0;
+  // Four bilinear comparisons half a texel off the centre: each compares 2 x 2 texels, so together
+  // they cover a 3 x 3-texel footprint, weighted towards its middle. Nine whole-texel taps (4 x 4
+  // texels) looked the same in reports for more than twice the lookups.
   float sum = 0.0;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      sum += texture(u_shadow_map, vec3(t.xy + vec2(dx, dy) * u_shadow_texel, t.z));
-  return sum / 9.0;
+  for (int dy = 0; dy <= 1; ++dy)
+    for (int dx = 0; dx <= 1; ++dx)
+      sum += texture(u_shadow_map, vec3(t.xy + (vec2(dx, dy) - 0.5) * u_shadow_texel, t.z));
+  return sum / 4.0;
 }
 
 void main() {

@@ -86,6 +86,12 @@ SnapshotSet renderSnapshots(render::Renderer& renderer, const RecordedScene& sce
   // "When the finger joints stop").
   options.read_depth = false;
   options.supersampling = 2;
+  // The key light's map covers the whole scene (robot cell and table): at 1024 texels a texel is
+  // one to one and a half millimetres, about a snapshot's pixel at the hand. With the shadow
+  // filter's four taps (render/shaders.cc) this took `graspsim report` of a soda-can trial from
+  // about 1.0 to 0.8 s of CPU against the preset's 2048 and nine taps, with no visible difference
+  // (docs/performance.md, "Report shadows and build time").
+  options.shadow_map_size = 1024;
   const double radius = focusRadius(focus);
   out.newtons_per_metre = max_force > 0 ? max_force / (kLongestArrow * radius) : 0;
 
