@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace graspsim::collision_detail {
@@ -65,7 +66,7 @@ void pairContacts(const Element& a, const Element& b, int max_contacts, std::vec
   }
 }
 
-PairDistance pairDistance(const Element& a, const Element& b) {
+PairDistance pairDistance(const Element& a, const Element& b, double bound) {
   const Ordered p = order(a, b);
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
@@ -74,12 +75,21 @@ PairDistance pairDistance(const Element& a, const Element& b) {
   request.enable_signed_distance = false;
   request.gjk_solver_type = kDistanceSolver;
   request.distance_tolerance = kDistanceTolerance;
-  fcl::DistanceResultd result;
+  // FCL updates its result only with strictly nearer leaves and keeps what the result starts
+  // with: starting at the bound (a hair above, so a pair at exactly the bound still counts) makes
+  // its traversal skip whatever is farther. FCL stops at once on a start <= 0, hence bound > 0.
+  const bool bounded = bound > 0 && std::isfinite(bound);
+  fcl::DistanceResultd result(bounded ? std::nextafter(bound, std::numeric_limits<double>::infinity())
+                                      : std::numeric_limits<double>::max());
   const fcl::CollisionGeometryd* g1 = p.first->geometry.get();
   const fcl::CollisionGeometryd* g2 = p.second->geometry.get();
   if (g1->getObjectType() == fcl::OT_BVH && p.second->sphere_as_capsule) g2 = p.second->sphere_as_capsule.get();
   fcl::distance(g1, p.first->object->getTransform(), g2, p.second->object->getTransform(), request, result);
   PairDistance d;
+  if (bounded && result.o1 == nullptr) {  // no leaf nearer than the bound
+    d.distance = std::numeric_limits<double>::infinity();
+    return d;
+  }
   d.distance = result.min_distance;
   d.p_WA = result.nearest_points[0];
   d.p_WB = result.nearest_points[1];

@@ -3,6 +3,7 @@
 // core/collision/*.cc.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "core/collision/collision_world.h"
@@ -19,6 +20,11 @@ struct PairDistance {
   double distance = 0;  // signed, see DistanceResult
   Vec3 p_WA = Vec3::Zero(), p_WB = Vec3::Zero();
 };
-PairDistance pairDistance(const Element& a, const Element& b);
+// The signed distance of a and b, or +inf when they are at least `bound` [m] apart: FCL's tree
+// traversal then prunes every part of a mesh farther than the bound, so showing a pair far is
+// cheap. A pair nearer than the bound gets exactly the unbounded answer (the nearest leaf is
+// never pruned).
+PairDistance pairDistance(const Element& a, const Element& b,
+                          double bound = std::numeric_limits<double>::infinity());
 
 }  // namespace graspsim::collision_detail

@@ -87,7 +87,7 @@ struct NearestScan {
       const bool qa = s.sweep->query_is_a;
       const Element& ea = qa ? *s.query : other;
       const Element& eb = qa ? other : *s.query;
-      const collision_detail::PairDistance d = collision_detail::pairDistance(ea, eb);
+      const collision_detail::PairDistance d = collision_detail::pairDistance(ea, eb, s.bound());
       if (d.distance < s.best.distance && d.distance <= s.max_distance) {
         s.best.distance = d.distance;
         s.best.a = ea.id;

@@ -118,7 +118,8 @@ class CollisionWorld {
   std::vector<CollisionContact> contacts(const BodySet& a, const BodySet& b, int max_per_pair = 4) const;
 
   // Nearest (or most deeply penetrating) pair between a and b. Pairs farther apart than max_distance
-  // are skipped, which prunes the search; then an empty result (distance = +inf) means "all farther".
+  // are skipped, which prunes the search (inside a mesh's tree too: a small max_distance makes
+  // "is anything within it?" cheap); then an empty result (distance = +inf) means "all farther".
   DistanceResult distance(const BodySet& a, const BodySet& b,
                           double max_distance = std::numeric_limits<double>::infinity()) const;
 

@@ -204,6 +204,32 @@ TEST(CollisionDistance, MaxDistancePrunes) {
   EXPECT_FALSE(world.distance(BodySet{}, BodySet::ofBody(1)).found());
 }
 
+// A bound prunes a mesh's tree traversal (the free-space check asks only "nearer than the bound?").
+// Nearer pairs must get the unbounded answer bit for bit, and that answer the analytic one.
+TEST(CollisionDistance, MaxDistanceOnAMeshKeepsTheExactAnswer) {
+  const int sides = 64;
+  const double prism_r = 0.04, capsule_r = 0.01;
+  const double apothem = prism_r * std::cos(kPi / sides);
+  for (const double axis_distance : {0.06, 0.1, 0.3}) {
+    const double a = kPi / sides;  // facing the middle of the first side face
+    const Pose X_WC = makePose(Vec3(axis_distance * std::cos(a), axis_distance * std::sin(a), 0.05));
+    CollisionWorld world(sceneOf({{mesh(prismMesh(sides, prism_r, 0, 0.1)), at(0, 0, 0)}, {capsule(capsule_r, 0.04), X_WC}}));
+    const BodySet prism = BodySet::ofBody(0), cap = BodySet::ofBody(1);
+    const DistanceResult exact = world.distance(prism, cap);
+    ASSERT_TRUE(exact.found());
+    EXPECT_NEAR(exact.distance, axis_distance - apothem - capsule_r, kTol) << axis_distance;
+    for (const double factor : {1.0, 1.5, 100.0}) {
+      const DistanceResult bounded = world.distance(prism, cap, exact.distance * factor);
+      ASSERT_TRUE(bounded.found()) << axis_distance << " x" << factor;
+      EXPECT_EQ(bounded.distance, exact.distance);
+      EXPECT_EQ(bounded.p_WA, exact.p_WA);
+      EXPECT_EQ(bounded.p_WB, exact.p_WB);
+    }
+    EXPECT_FALSE(world.distance(prism, cap, exact.distance * 0.999).found()) << axis_distance;
+    EXPECT_FALSE(world.distance(cap, prism, exact.distance * 0.5).found()) << axis_distance;
+  }
+}
+
 // --- penetration ----------------------------------------------------------------------------------
 
 TEST(CollisionContacts, SphereSpherePenetration) {
