@@ -59,8 +59,12 @@ void appendBytes(png_structp png, png_bytep data, png_size_t length) {
 
 void flushNothing(png_structp) {}
 
-// Compression level 1 (zlib's fastest) with libpng's adaptive filters: report images are written
-// once per trial and read by a browser; a smaller file is not worth several times the CPU.
+// Compression level 1 (zlib's fastest) and every row filtered "up" (the difference to the row
+// above): report images are written once per trial and read by a browser; a smaller file is not
+// worth several times the CPU. libpng's adaptive choice tries all five filters on every row: on
+// trial reports (1600 x 1200) it took 42-54 ms against 15-24 ms for "up", for files 1.5-4 % smaller
+// (camera images: 8.1 against 2.7 ms, 0.6 % smaller). "none" is as fast and smaller still on the
+// reports' flat panels, but 37 % larger on rendered camera images.
 bool writeRows(png_structp png, png_infop info, const RawImage& image, png_bytep* rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   const bool gray16 = image.pixels == Pixels::Gray16;
@@ -68,6 +72,7 @@ bool writeRows(png_structp png, png_infop info, const RawImage& image, png_bytep
                gray16 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_write_info(png, info);
   if (gray16 && isLittleEndian()) png_set_swap(png);  // PNG stores 16-bit samples big-endian
   png_write_image(png, rows);
