@@ -64,6 +64,12 @@ ImGuiGlRenderer::~ImGuiGlRenderer() {
   glDeleteProgram(program_);
 }
 
+void ImGuiGlRenderer::dropTexturesFrom(size_t count) {
+  if (count >= textures_.size()) return;
+  glDeleteTextures(static_cast<GLsizei>(textures_.size() - count), textures_.data() + count);
+  textures_.resize(count);
+}
+
 ImTextureID ImGuiGlRenderer::upload(const void* pixels, int width, int height, GLenum format) {
   GLuint name = 0;
   glGenTextures(1, &name);

@@ -24,9 +24,14 @@ class ImGuiGlRenderer {
   ImGuiGlRenderer(const ImGuiGlRenderer&) = delete;
   ImGuiGlRenderer& operator=(const ImGuiGlRenderer&) = delete;
 
-  // Textures live until the renderer is destroyed. Linear filtering: images may be shown scaled.
+  // Textures live until the renderer is destroyed or dropTexturesFrom drops them. Linear
+  // filtering: images may be shown scaled.
   ImTextureID uploadRgba(const unsigned char* rgba, int width, int height);
   ImTextureID uploadRgb(const ImageRGB8& image);
+  // How many textures are alive, and deleting all but the first `count` (the context must be
+  // current): a renderer kept from picture to picture keeps its font texture, not the pictures'.
+  size_t textureCount() const { return textures_.size(); }
+  void dropTexturesFrom(size_t count);
 
   // Draws into the bound framebuffer (fb_width x fb_height, ImGui's display size); ImGui's y axis
   // points down, GL's up, so the picture lands upside down in memory (row 0 = bottom row).

@@ -59,6 +59,46 @@ GuiFonts loadFonts(ImFontAtlas& atlas) {
 
 }  // namespace
 
+// A GL context of one size with its ImGui renderer and baked fonts (the font texture is the
+// renderer's first). Only touched with guiMutex() held.
+struct GuiBackend {
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<ImGuiGlRenderer> renderer;
+  ImFontAtlas atlas;
+  GuiFonts fonts;
+  size_t kept_textures = 0;  // the fonts': textures from here on belong to one picture
+
+  GuiBackend(int width, int height) : context(OffscreenContext::create(width, height)) {
+    renderer = std::make_unique<ImGuiGlRenderer>();
+    fonts = loadFonts(atlas);
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    atlas.GetTexDataAsRGBA32(&pixels, &w, &h);
+    atlas.SetTexID(renderer->uploadRgba(pixels, w, h));
+    kept_textures = renderer->textureCount();
+  }
+  ~GuiBackend() {
+    context->makeCurrent();  // the renderer's GL objects are this context's
+    renderer.reset();
+  }
+};
+
+namespace {
+
+// The process's backend for width x height, made when none is kept or the size changed. Never
+// destroyed at exit: Mesa's own exit handlers may already have run by then.
+GuiBackend& backendFor(int width, int height) {
+  static GuiBackend* kept = nullptr;
+  if (kept && (kept->context->width() != width || kept->context->height() != height)) {
+    delete kept;
+    kept = nullptr;
+  }
+  if (!kept) kept = new GuiBackend(width, height);
+  return *kept;
+}
+
+}  // namespace
+
 void applyReportStyle(ImGuiStyle& style) {
   ImGui::StyleColorsLight(&style);
   style.WindowRounding = 0;
@@ -82,8 +122,9 @@ void applyReportStyle(ImGuiStyle& style) {
 }
 
 OffscreenGui::OffscreenGui(int width, int height) : lock_(guiMutex()), width_(width), height_(height) {
-  context_ = OffscreenContext::create(width, height);
-  imgui_ = ImGui::CreateContext();
+  backend_ = &backendFor(width, height);
+  backend_->context->makeCurrent();
+  imgui_ = ImGui::CreateContext(&backend_->atlas);
   ImGui::SetCurrentContext(imgui_);
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // nothing is saved between reports
@@ -92,35 +133,25 @@ OffscreenGui::OffscreenGui(int width, int height) : lock_(guiMutex()), width_(wi
   io.DeltaTime = 1.0f / 60.0f;
   io.BackendRendererName = "graspsim_osmesa_gl33";
   io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;  // we draw with a base vertex
+  io.FontDefault = backend_->fonts.regular;
   applyReportStyle(ImGui::GetStyle());
-  try {
-    renderer_ = std::make_unique<ImGuiGlRenderer>();
-    fonts_ = loadFonts(*io.Fonts);
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-    io.Fonts->SetTexID(renderer_->uploadRgba(pixels, w, h));
-    io.FontDefault = fonts_.regular;
-  } catch (...) {
-    renderer_.reset();
-    ImGui::DestroyContext(imgui_);
-    throw;
-  }
 }
 
 OffscreenGui::~OffscreenGui() {
-  context_->makeCurrent();
-  renderer_.reset();
-  ImGui::DestroyContext(imgui_);
+  backend_->context->makeCurrent();
+  backend_->renderer->dropTexturesFrom(backend_->kept_textures);
+  ImGui::DestroyContext(imgui_);  // not the shared font atlas
 }
 
+const GuiFonts& OffscreenGui::fonts() const { return backend_->fonts; }
+
 ImTextureID OffscreenGui::texture(const ImageRGB8& image) {
-  context_->makeCurrent();  // a Renderer may have made its own context current meanwhile
-  return renderer_->uploadRgb(image);
+  backend_->context->makeCurrent();  // a Renderer may have made its own context current meanwhile
+  return backend_->renderer->uploadRgb(image);
 }
 
 ImageRGB8 OffscreenGui::draw(const std::function<void()>& build, Rgb8 background) {
-  context_->makeCurrent();
+  backend_->context->makeCurrent();
   ImGui::SetCurrentContext(imgui_);
   for (int frame = 0; frame < 2; ++frame) {
     ImGui::NewFrame();
@@ -132,7 +163,7 @@ ImageRGB8 OffscreenGui::draw(const std::function<void()>& build, Rgb8 background
   glDisable(GL_SCISSOR_TEST);
   glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  renderer_->render(*ImGui::GetDrawData(), width_, height_);
+  backend_->renderer->render(*ImGui::GetDrawData(), width_, height_);
   std::vector<std::uint8_t> rgba(static_cast<size_t>(width_) * height_ * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());

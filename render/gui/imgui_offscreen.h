@@ -5,6 +5,11 @@
 // ImGui keeps its current context in one process-wide pointer, so only one OffscreenGui exists at
 // a time: the constructor waits on a process-wide mutex, held until destruction. Do slow work
 // (3D renders, file reading) before creating one, so parallel callers queue only for the drawing.
+//
+// What does not depend on the picture (the OSMesa context of its size, the GL renderer, the baked
+// fonts) is made once per process and size and kept: a campaign worker draws one report after
+// another, and making them again cost more than drawing. Each OffscreenGui still gets a fresh
+// ImGui context (no window state carries over), so the pictures are those of a fresh process.
 #pragma once
 
 #include <functional>
@@ -23,6 +28,7 @@ class OffscreenContext;
 namespace graspsim::render::gui {
 
 class ImGuiGlRenderer;
+struct GuiBackend;
 
 struct GuiFonts {
   ImFont* regular = nullptr;  // body text
@@ -46,7 +52,7 @@ class OffscreenGui {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  const GuiFonts& fonts() const { return fonts_; }
+  const GuiFonts& fonts() const;
   // A texture for ImGui::Image / ImDrawList::AddImage, valid for this object's lifetime.
   ImTextureID texture(const ImageRGB8& image);
 
@@ -57,10 +63,8 @@ class OffscreenGui {
 
  private:
   std::unique_lock<std::mutex> lock_;
-  std::unique_ptr<OffscreenContext> context_;
+  GuiBackend* backend_ = nullptr;  // the process's, for this size; used under lock_
   ImGuiContext* imgui_ = nullptr;
-  std::unique_ptr<ImGuiGlRenderer> renderer_;
-  GuiFonts fonts_;
   int width_ = 0, height_ = 0;
 };
 

@@ -214,6 +214,19 @@ TEST(TrialReport, FromTheRecordingInMemoryEqualsTheReportFromTheFiles) {
                           [](const std::string& n) { return n.find("holds no frames") != std::string::npos; }));
 }
 
+// The GUI's GL context and fonts are kept from picture to picture of one size (a campaign worker
+// draws report after report): a report drawn on the kept ones must equal one drawn on fresh ones.
+TEST(TrialReport, AReportOnTheKeptGuiEqualsOneOnAFreshGui) {
+  const TrialReport before = buildTrialReport(trial().dir.string());
+  // A picture of another size replaces the kept GUI, so the next report gets a fresh one.
+  const ImageRGB8 summary = composeCampaignSummary({result("can-0", "can", 0, 1, Outcome::Success)});
+  ASSERT_FALSE(summary.width == before.image.width && summary.height == before.image.height);
+  const TrialReport fresh = buildTrialReport(trial().dir.string());
+  const TrialReport kept = buildTrialReport(trial().dir.string());
+  EXPECT_TRUE(fresh.image.data == before.image.data) << "a fresh GUI drew another report";
+  EXPECT_TRUE(kept.image.data == fresh.image.data) << "the kept GUI drew another report";
+}
+
 TEST(TrialReport, WriteTrialReportWritesReportPngInTheTrialDirectory) {
   ReportOptions options;
   options.snapshots = false;
