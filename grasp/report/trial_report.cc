@@ -70,7 +70,7 @@ SnapshotSet renderTrialSnapshots(const TrialData& data, const std::vector<Report
   }
   try {
     const RecordedScene scene(*data.recording->header, data.dir, options.asset_dir);
-    render::Renderer renderer;
+    thread_local render::Renderer renderer;  // kept per thread, as perception's (trial_phases.cc)
     return renderSnapshots(renderer, scene, *data.recording, instants, kSnapshotWidth, kSnapshotHeight);
   } catch (const InputError& e) {
     // A scene that cannot be loaded only costs the 3D panels.

@@ -104,7 +104,9 @@ SimState homeState(const TrialSetup& setup, const TrialConfig& cfg) {
 
 Perception perceivePhase(const TrialSetup& setup, const SimState& home, const std::string& out_dir) {
   const SceneModel& m = *setup.scene.model;
-  render::Renderer renderer;
+  // Kept per thread: a campaign worker perceives trial after trial, and a fresh renderer paid its
+  // shader compiles and its targets' first-touch page faults every time.
+  thread_local render::Renderer renderer;
   const render::RenderModel render_model(m);
   Perception seen = perceive(renderer, render_model, m, home, setup.object);
   render::writePng((fs::path(out_dir) / "camera.png").string(), seen.image);

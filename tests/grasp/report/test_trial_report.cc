@@ -214,8 +214,9 @@ TEST(TrialReport, FromTheRecordingInMemoryEqualsTheReportFromTheFiles) {
                           [](const std::string& n) { return n.find("holds no frames") != std::string::npos; }));
 }
 
-// The GUI's GL context and fonts are kept from picture to picture of one size (a campaign worker
-// draws report after report): a report drawn on the kept ones must equal one drawn on fresh ones.
+// The GUI's GL context and fonts are kept from picture to picture of one size, and the snapshots'
+// 3D renderer per thread (a campaign worker draws report after report): a report drawn on the
+// kept ones must equal one drawn on fresh ones (`before`: the first report of this process).
 TEST(TrialReport, AReportOnTheKeptGuiEqualsOneOnAFreshGui) {
   const TrialReport before = buildTrialReport(trial().dir.string());
   // A picture of another size replaces the kept GUI, so the next report gets a fresh one.
