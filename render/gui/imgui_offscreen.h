@@ -13,17 +13,12 @@
 #pragma once
 
 #include <functional>
-#include <memory>
 #include <mutex>
 #include <string>
 
 #include <imgui.h>
 
 #include "render/image.h"
-
-namespace graspsim::render {
-class OffscreenContext;
-}
 
 namespace graspsim::render::gui {
 
