@@ -24,6 +24,12 @@ if(TARGET test_core_physics)
     GRASPSIM_BUILT_ENGINES="$<JOIN:$<TARGET_PROPERTY:graspsim_engines,GRASPSIM_ENGINE_NAMES>,$<COMMA>>")
 endif()
 
+# The Bullet backend's own tests (physics/test_bullet_mesh_pairs.cc) use its private factory and
+# geometry when it is built.
+if(TARGET test_core_physics AND TARGET graspsim_engine_bullet)
+  target_compile_definitions(test_core_physics PRIVATE GRASPSIM_TEST_BULLET_FILES)
+endif()
+
 # The MJCF export round trip (physics/test_mjcf_export.cc) reads the exported file with plain MuJoCo
 # when the mujoco backend is built (its library brings MuJoCo's).
 if(TARGET test_core_physics AND TARGET graspsim_engine_mujoco)

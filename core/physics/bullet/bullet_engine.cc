@@ -21,8 +21,10 @@
 
 #include "core/physics/articulation.h"
 #include "core/physics/bullet/bullet_convert.h"
+#include "core/physics/bullet/bullet_engine.h"
 #include "core/physics/bullet/bullet_shapes.h"
 #include "core/physics/bullet/bullet_world.h"
+#include "core/physics/bullet/mesh_pairs.h"
 #include "core/physics/engine_registry.h"
 #include "core/physics/principal_frame.h"
 
@@ -122,7 +124,7 @@ struct BulletWorld {
 
 class BulletEngine final : public PhysicsEngine {
  public:
-  BulletEngine(SceneModelPtr model, const PhysicsConfig& config);
+  BulletEngine(SceneModelPtr model, const PhysicsConfig& config, const BulletEngineOptions& options);
   ~BulletEngine() override { world_.reset(); }
 
  private:
@@ -154,6 +156,10 @@ class BulletEngine final : public PhysicsEngine {
   // depth) as the contact's, which throws boxes sideways into the mesh.
   btGjkEpaPenetrationDepthSolver epa_;
   btConvexConvexAlgorithm::CreateFunc triangle_pairs_{&epa_};
+  // Primitive-vs-triangle-mesh pairs skip the triangles out of contact reach (mesh_pairs.h).
+  BulletEngineOptions options_;
+  PrimitiveMeshAlgorithm::CreateFunc primitive_mesh_pairs_{false};
+  PrimitiveMeshAlgorithm::CreateFunc mesh_primitive_pairs_{true};
   std::vector<Twist> kinematic_velocity_;    // (nbody) velocity over the last step, kinematic bodies
   std::unique_ptr<BulletWorld> world_;
 };
@@ -163,15 +169,18 @@ btDefaultCollisionConstructionInfo collisionConstructionInfo() {
   // Pools grow from the heap when exhausted; a grasp scene needs a few dozen manifolds.
   info.m_defaultMaxPersistentManifoldPoolSize = 1024;
   info.m_defaultMaxCollisionAlgorithmPoolSize = 1024;
+  // Pool elements must hold our algorithm too (Bullet sizes them for its own only).
+  info.m_customCollisionAlgorithmMaxElementSize = static_cast<int>(sizeof(PrimitiveMeshAlgorithm));
   return info;
 }
 
-BulletEngine::BulletEngine(SceneModelPtr model_ptr, const PhysicsConfig& config)
+BulletEngine::BulletEngine(SceneModelPtr model_ptr, const PhysicsConfig& config, const BulletEngineOptions& options)
     : PhysicsEngine("bullet", std::move(model_ptr), config),
       articulation_(describeArticulation(model())),
       contact_parameters_(model(), config.contact, config.dt),
       pair_filter_(model()),
-      collision_configuration_(collisionConstructionInfo()) {
+      collision_configuration_(collisionConstructionInfo()),
+      options_(options) {
   checkRepresentable(model());
   // Several contact points per convex pair and step (a box on a face gets its corners at once).
   collision_configuration_.setConvexConvexMultipointIterations(3, 3);
@@ -207,6 +216,11 @@ void BulletEngine::build(const std::vector<BodyState>& states) {
     w->dispatcher->registerCollisionCreateFunc(convex, TRIANGLE_SHAPE_PROXYTYPE, &triangle_pairs_);
     w->dispatcher->registerCollisionCreateFunc(TRIANGLE_SHAPE_PROXYTYPE, convex, &triangle_pairs_);
   }
+  if (options_.skip_unreachable_triangles)
+    for (const int primitive : {SPHERE_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, CAPSULE_SHAPE_PROXYTYPE}) {
+      w->dispatcher->registerCollisionCreateFunc(primitive, TRIANGLE_MESH_SHAPE_PROXYTYPE, &primitive_mesh_pairs_);
+      w->dispatcher->registerCollisionCreateFunc(TRIANGLE_MESH_SHAPE_PROXYTYPE, primitive, &mesh_primitive_pairs_);
+    }
   w->broadphase = std::make_unique<btDbvtBroadphase>();
   w->broadphase->getOverlappingPairCache()->setOverlapFilterCallback(&pair_filter_);
   w->solver = std::make_unique<ConeFrictionSolver>();
@@ -391,15 +405,20 @@ void BulletEngine::DoGetContacts(ContactList& contacts) const {
 
 // [SECTION] factory ----------------------------------------------------------------------------
 
+std::unique_ptr<PhysicsEngine> bullet_detail::makeBulletEngine(SceneModelPtr model, const PhysicsConfig& config,
+                                                               const BulletEngineOptions& options) {
+  config.validate();
+  return std::make_unique<BulletEngine>(std::move(model), config, options);
+}
+
 namespace {
 
-std::unique_ptr<PhysicsEngine> makeBulletEngine(SceneModelPtr model, const PhysicsConfig& config) {
-  config.validate();
-  return std::make_unique<BulletEngine>(std::move(model), config);
+std::unique_ptr<PhysicsEngine> makeDefaultBulletEngine(SceneModelPtr model, const PhysicsConfig& config) {
+  return bullet_detail::makeBulletEngine(std::move(model), config, {});
 }
 
 // Makes "bullet" available to createPhysicsEngine() wherever this library is linked.
-const EngineRegistrar kBulletRegistrar("bullet", &makeBulletEngine);
+const EngineRegistrar kBulletRegistrar("bullet", &makeDefaultBulletEngine);
 
 }  // namespace
 

@@ -79,9 +79,10 @@ class EngineRig {
  public:
   EngineRig(const std::string& engine, const std::string& xml, PhysicsConfig config = {}, const std::string& base = kObjects)
       : EngineRig(engine, loadSceneString(xml, "<test>", base), config) {}
-  EngineRig(const std::string& engine, SceneModelPtr model, PhysicsConfig config) : model_(std::move(model)) {
-    config.engine = engine;
-    engine_ = createPhysicsEngine(model_, config);
+  EngineRig(const std::string& engine, SceneModelPtr model, PhysicsConfig config)
+      : EngineRig(model, createPhysicsEngine(model, named(engine, config))) {}
+  // A rig around an engine made for `model` elsewhere (a backend's own factory, with its options).
+  EngineRig(SceneModelPtr model, std::unique_ptr<PhysicsEngine> engine) : model_(std::move(model)), engine_(std::move(engine)) {
     state_ = makeInitialState(*model_);
     input_.resize(model_->bodies.size());
     velocity_.assign(model_->bodies.size(), Twist{});
@@ -174,6 +175,10 @@ class EngineRig {
   std::vector<BodyState>& bodies() { return bodies_; }
 
  private:
+  static PhysicsConfig named(const std::string& engine, PhysicsConfig config) {
+    config.engine = engine;
+    return config;
+  }
   Pose parentPose(const JointAttachment& a) const { return a.parent_body < 0 ? Pose::Identity() : bodies_[a.parent_body].X_WB; }
 
   SceneModelPtr model_;
