@@ -243,7 +243,14 @@ btCollisionShape* ShapeStore::surface(const TriMesh& mesh, ConcaveMesh kind) {
     shape->updateBound();
     return keep(std::move(shape));
   }
-  return keep(std::make_unique<btBvhTriangleMeshShape>(meshArrays(mesh), true, true));
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(meshArrays(mesh), true, true);
+  // Each triangle's bounding sphere, for the primitive-vs-mesh pairs (mesh_pairs.h).
+  std::vector<TriangleSphere>& spheres = triangle_spheres_.emplace_back();
+  spheres.reserve(mesh.numTriangles());
+  for (const auto& t : mesh.triangles)
+    spheres.push_back(TriangleSphere::of(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
+  shape->setUserPointer(spheres.data());
+  return keep(std::move(shape));
 }
 
 btCollisionShape* ShapeStore::primitive(const Geometry& geometry, double margin) {

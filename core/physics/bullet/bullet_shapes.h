@@ -28,6 +28,7 @@
 
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 
+#include "core/physics/bullet/triangle_reach.h"
 #include "core/scene/model.h"
 
 class btStridingMeshInterface;
@@ -94,6 +95,7 @@ class ShapeStore {
   struct MeshArrays;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<MeshArrays>> meshes_;
+  std::vector<std::vector<TriangleSphere>> triangle_spheres_;  // per triangle-BVH shape (its user pointer)
   std::map<const TriMesh*, bool> convex_;
   std::vector<const ConvexPolytopeShape*> polytopes_;
 };

@@ -39,7 +39,9 @@ TriangleReach triangleReach(const btCollisionObjectWrapper& convex, const btColl
 }
 
 void ReachingTriangleCallback::processTriangle(btVector3* triangle, int part_id, int triangle_index) {
-  if (reach_.outOfReach(toEigen(triangle[0]), toEigen(triangle[1]), toEigen(triangle[2]))) return;
+  const Vec3 a = toEigen(triangle[0]), b = toEigen(triangle[1]), c = toEigen(triangle[2]);
+  const TriangleSphere sphere = spheres_ != nullptr && part_id == 0 ? spheres_[triangle_index] : TriangleSphere::of(a, b, c);
+  if (reach_.outOfReach(sphere, a, b, c)) return;
   btConvexTriangleCallback::processTriangle(triangle, part_id, triangle_index);
 }
 
@@ -64,7 +66,7 @@ void PrimitiveMeshAlgorithm::processCollision(const btCollisionObjectWrapper* bo
   // surface (its own margin on top; the closest-point threshold is 0 when stepping).
   const double reach = triangle_margin + manifold->getContactBreakingThreshold() +
                        result->m_closestPointDistanceThreshold + kReachTolerance;
-  triangles_.setReach(triangleReach(*convex, *mesh, reach));
+  triangles_.setReach(triangleReach(*convex, *mesh, reach), triangleSpheres(*concave));
   concave->processAllTriangles(&triangles_, triangles_.getAabbMin(), triangles_.getAabbMax());
   result->refreshContactPoints();
   triangles_.clearWrapperData();

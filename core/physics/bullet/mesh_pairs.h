@@ -8,6 +8,7 @@
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <BulletCollision/CollisionDispatch/btConvexConcaveCollisionAlgorithm.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
 
 #include "core/physics/bullet/triangle_reach.h"
 
@@ -26,12 +27,22 @@ TriangleReach triangleReach(const btCollisionObjectWrapper& convex, const btColl
 class ReachingTriangleCallback : public btConvexTriangleCallback {
  public:
   using btConvexTriangleCallback::btConvexTriangleCallback;
-  void setReach(const TriangleReach& reach) { reach_ = reach; }
+  // `spheres`: the mesh's triangle spheres by triangle index (its one part), or null.
+  void setReach(const TriangleReach& reach, const TriangleSphere* spheres) {
+    reach_ = reach;
+    spheres_ = spheres;
+  }
   void processTriangle(btVector3* triangle, int part_id, int triangle_index) override;
 
  private:
   TriangleReach reach_;
+  const TriangleSphere* spheres_ = nullptr;
 };
+
+// A triangle mesh shape's spheres, kept as its user pointer (ShapeStore sets it), or null.
+inline const TriangleSphere* triangleSpheres(const btCollisionShape& mesh) {
+  return static_cast<const TriangleSphere*>(mesh.getUserPointer());
+}
 
 class PrimitiveMeshAlgorithm : public btActivatingCollisionAlgorithm {
  public:

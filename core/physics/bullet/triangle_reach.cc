@@ -18,6 +18,13 @@ double pointSegmentDistance(const Vec3& p, const Vec3& s, const Vec3& d) {
 
 }  // namespace
 
+TriangleSphere TriangleSphere::of(const Vec3& a, const Vec3& b, const Vec3& c) {
+  TriangleSphere s;
+  s.centre = (a + b + c) / 3;
+  s.radius = std::sqrt(std::max({(a - s.centre).squaredNorm(), (b - s.centre).squaredNorm(), (c - s.centre).squaredNorm()}));
+  return s;
+}
+
 TriangleReach TriangleReach::sphere(const Pose& X_MP, double radius, double reach) {
   TriangleReach r;
   r.kind_ = Kind::Sphere;
@@ -77,12 +84,9 @@ double TriangleReach::distanceToPrimitive(const Vec3& p) const {
   return 0;
 }
 
-bool TriangleReach::outOfReach(const Vec3& a, const Vec3& b, const Vec3& c) const {
+bool TriangleReach::outOfReach(const TriangleSphere& sphere, const Vec3& a, const Vec3& b, const Vec3& c) const {
   if (kind_ == Kind::None) return false;
-  const Vec3 centroid = (a + b + c) / 3;
-  const double rho = std::sqrt(std::max({(a - centroid).squaredNorm(), (b - centroid).squaredNorm(),
-                                         (c - centroid).squaredNorm()}));
-  return distanceToPrimitive(centroid) - rho > reach_ || sharplyOutOfReach(a, b, c);
+  return distanceToPrimitive(sphere.centre) - sphere.radius > reach_ || sharplyOutOfReach(a, b, c);
 }
 
 bool TriangleReach::sharplyOutOfReach(const Vec3& a, const Vec3& b, const Vec3& c) const {

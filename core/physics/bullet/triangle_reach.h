@@ -19,6 +19,13 @@
 
 namespace graspsim::bullet_detail {
 
+// The sphere around a triangle's centroid through its farthest vertex.
+struct TriangleSphere {
+  Vec3 centre = Vec3::Zero();  // [m]
+  double radius = 0;           // [m]
+  static TriangleSphere of(const Vec3& a, const Vec3& b, const Vec3& c);
+};
+
 class TriangleReach {
  public:
   enum class Kind { None, Sphere, Capsule, Box, Cylinder };
@@ -38,7 +45,11 @@ class TriangleReach {
   Kind kind() const { return kind_; }
   // True only when every point of triangle abc (mesh frame) is farther than the reach from the
   // primitive; false whenever that cannot be shown this cheaply.
-  bool outOfReach(const Vec3& a, const Vec3& b, const Vec3& c) const;
+  bool outOfReach(const Vec3& a, const Vec3& b, const Vec3& c) const {
+    return outOfReach(TriangleSphere::of(a, b, c), a, b, c);
+  }
+  // The same with the triangle's sphere computed beforehand (meshes keep theirs).
+  bool outOfReach(const TriangleSphere& sphere, const Vec3& a, const Vec3& b, const Vec3& c) const;
 
  private:
   double distanceToPrimitive(const Vec3& p) const;  // p in the mesh frame [m]
