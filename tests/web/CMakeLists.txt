@@ -3,7 +3,7 @@
 # Missing node, node_modules or chromium make the test FAIL with what to install, never skip:
 # CI installs them through scripts/setup.sh, so a skip would hide a broken setup.
 find_program(GRASPSIM_NODE node)
-# web.viewer: about 60-100 s alone, 190-230 s with the machine's two cores busy (a trial, a 4-trial
+# web.viewer: about 60-100 s alone, 190-230 s with the machine's two cores busy (a trial, a 12-trial
 # live campaign, then that campaign served for 50 trial switches and the URL/keys pages). web.sidebyside: about 50-80 s alone (a 1-trial
 # campaign on ode and mujoco, 12 s of it, shown side by side). The limits leave room for a
 # parallel ctest on two busy cores.

@@ -1,4 +1,4 @@
-// The viewer on a finished campaign (the 4 block trials of viewer.test.mjs's live test, in a
+// The viewer on a finished campaign (the 12 block trials of viewer.test.mjs's live test, in a
 // directory named "campaign"), served by `graspsim serve`: memory stays flat while trials are
 // switched back and forth (with the approach inspector shown), the URL's time is honoured, the header names the campaign once, and
 // the frame-stepping keys move one recorded frame. Registered by viewer.test.mjs, after the live

@@ -268,11 +268,15 @@ describe('viewer on a trial without a recording or plan', () => {
   });
 });
 
+const kLiveTrials = 12; // the trials of writeLiveCampaign()
+
 describe('viewer on a live campaign (graspsim run --serve)', () => {
   test('follows the running trial as its frames stream in, then lists every result', async () => {
-    // Four short block trials (about 3 s each): the page is up while the first ones run. The
-    // finished campaign is the fixture of the campaign tests below (a directory named
-    // "campaign", as `graspsim run` users often call it).
+    // Twelve block trials of about a second each (ODE, one worker): enough that the page, which
+    // may load slowly while the rest of the suite keeps both cores busy, still finds one running
+    // (four were once 12 s, and became 3 s as trials got faster). The finished campaign is the
+    // fixture of the campaign tests below (a directory named "campaign", as `graspsim run` users
+    // often call it).
     campaignFile = writeLiveCampaign();
     const live = await startServing(graspsim, ['run', campaignFile, '--out', join(work, 'campaign'), '--jobs', '1', '--serve', '--web', webRoot]);
     servers.push(live);
@@ -285,10 +289,10 @@ describe('viewer on a live campaign (graspsim run --serve)', () => {
     }, 'a running trial shown with streamed frames');
     assert.equal(await page.locator('#live-badge').isVisible(), true);
     await expectNamedTrialKept(live.url, page);
-    await page.waitForFunction(() => {
+    await page.waitForFunction((count) => {
       const rows = [...document.querySelectorAll('#trial-list tbody tr .outcome')];
-      return rows.length === 4 && rows.every((r) => r.textContent !== 'running');
-    }, null, { timeout: 60000 });
+      return rows.length === count && rows.every((r) => r.textContent !== 'running');
+    }, kLiveTrials, { timeout: 60000 });
     const shown = await page.locator('#trial-list tbody .outcome').allInnerTexts();
     const listed = (await (await fetch(`${live.url}api/trials`)).json()).map((t) => t.outcome);
     assert.deepEqual(shown, listed, live.output());
@@ -332,13 +336,14 @@ async function expectNamedTrialKept(url, livePage) {
   await page.close();
 }
 
+// The live test's campaign (kLiveTrials: 2 cases x 6 seeds of the block).
 function writeLiveCampaign() {
   return writeCampaignFile(work, {
-    name: 'web-live', objects: ['block'], supports: [0], cases: [1, 2], seeds: [1, 2], engine: 'ode', reports: false,
+    name: 'web-live', objects: ['block'], supports: [0], cases: [1, 2], seeds: [1, 2, 3, 4, 5, 6], engine: 'ode', reports: false,
   });
 }
 
-// The finished 4-trial campaign of the live test; run here (not served) when that test did not
+// The finished campaign of the live test; run here (not served) when that test did not
 // run or did not finish it.
 function finishedCampaign() {
   if (campaignDir) return campaignDir;

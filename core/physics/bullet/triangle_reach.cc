@@ -25,43 +25,36 @@ TriangleSphere TriangleSphere::of(const Vec3& a, const Vec3& b, const Vec3& c) {
   return s;
 }
 
+TriangleReach::TriangleReach(Kind kind, const Pose& X_MP, double reach)
+    : kind_(kind), X_PM_(X_MP.inverse(Eigen::Isometry)), reach_(reach) {}
+
 TriangleReach TriangleReach::sphere(const Pose& X_MP, double radius, double reach) {
-  TriangleReach r;
-  r.kind_ = Kind::Sphere;
+  TriangleReach r(Kind::Sphere, X_MP, reach);
   r.centre_ = X_MP.translation();
   r.radius_ = radius;
-  r.reach_ = reach;
   return r;
 }
 
 TriangleReach TriangleReach::capsule(const Pose& X_MP, int axis, double radius, double half_segment, double reach) {
-  TriangleReach r;
-  r.kind_ = Kind::Capsule;
+  TriangleReach r(Kind::Capsule, X_MP, reach);
   const Vec3 half = X_MP.linear().col(axis) * half_segment;
   r.centre_ = X_MP.translation() - half;
   r.segment_ = 2 * half;
   r.radius_ = radius;
-  r.reach_ = reach;
   return r;
 }
 
 TriangleReach TriangleReach::box(const Pose& X_MP, const Vec3& half_extents, double reach) {
-  TriangleReach r;
-  r.kind_ = Kind::Box;
-  r.X_PM_ = X_MP.inverse(Eigen::Isometry);
+  TriangleReach r(Kind::Box, X_MP, reach);
   r.half_ = half_extents;
-  r.reach_ = reach;
   return r;
 }
 
 TriangleReach TriangleReach::cylinder(const Pose& X_MP, int axis, double radius, double half_length, double reach) {
-  TriangleReach r;
-  r.kind_ = Kind::Cylinder;
-  r.X_PM_ = X_MP.inverse(Eigen::Isometry);
+  TriangleReach r(Kind::Cylinder, X_MP, reach);
   r.axis_ = axis;
   r.radius_ = radius;
   r.half_length_ = half_length;
-  r.reach_ = reach;
   return r;
 }
 

@@ -52,12 +52,13 @@ class TriangleReach {
   bool outOfReach(const TriangleSphere& sphere, const Vec3& a, const Vec3& b, const Vec3& c) const;
 
  private:
+  TriangleReach(Kind kind, const Pose& X_MP, double reach);
   double distanceToPrimitive(const Vec3& p) const;  // p in the mesh frame [m]
   // The second test, on a triangle the sphere test kept.
   bool sharplyOutOfReach(const Vec3& a, const Vec3& b, const Vec3& c) const;
 
   Kind kind_ = Kind::None;
-  Pose X_PM_ = Pose::Identity();  // mesh frame -> primitive frame (box, cylinder)
+  Pose X_PM_ = Pose::Identity();  // mesh frame -> primitive frame
   Vec3 centre_ = Vec3::Zero();    // sphere centre, capsule segment start (mesh frame)
   Vec3 segment_ = Vec3::Zero();   // capsule segment, start to end (mesh frame)
   Vec3 half_ = Vec3::Zero();      // box half extents
