@@ -213,12 +213,15 @@ class MjcfWriter {
       out_ << "<geom name=\"" << mjGeomName(b, k, static_cast<int>(i)) << "\" " << placement(X_CG)
            << " contype=\"0\" conaffinity=\"0\" type=\"mesh\" mesh=\"m" << b << "_" << k << "_" << i << "\"/>\n";
     if (pieces > 0) return;
-    out_ << "<geom name=\"" << mjGeomName(b, k) << "\" " << placement(X_CG) << " contype=\"0\" conaffinity=\"0\" ";
+    out_ << "<geom name=\"" << mjGeomName(b, k) << "\" " << placement(X_CG);
     if (std::holds_alternative<MeshShape>(g.shape)) {
-      out_ << "type=\"mesh\" mesh=\"m" << b << "_" << k << "\"/>\n";
+      // MuJoCo 2.2 builds the hull graph of a mesh with faces only for geoms with a contype or
+      // conaffinity; without it every support query scans all vertices (70 % of a soda-can trial).
+      // contype 1 with conaffinity 0 everywhere still makes no automatic pair.
+      out_ << " contype=\"1\" conaffinity=\"0\" type=\"mesh\" mesh=\"m" << b << "_" << k << "\"/>\n";
       return;
     }
-    out_ << "type=\"" << shapeName(g.shape) << "\" size=\"" << primitiveSize(body, k, g.shape) << "\"/>\n";
+    out_ << " contype=\"0\" conaffinity=\"0\" type=\"" << shapeName(g.shape) << "\" size=\"" << primitiveSize(body, k, g.shape) << "\"/>\n";
     if (layout_.bodies[b].box_hull[k])
       out_ << "<geom name=\"" << mjGeomName(b, k, kBoxHull) << "\" " << placement(X_CG)
            << " contype=\"0\" conaffinity=\"0\" type=\"mesh\" mesh=\"" << hullMeshName(b, k) << "\"/>\n";

@@ -166,6 +166,26 @@ TEST_F(MjcfExport, PlainMujocoHoldsTheMassesInertiasAndLimits) {
   EXPECT_EQ(m->eq_data[0 * mjNEQDATA + 1], mirror.gain);
 }
 
+// MuJoCo 2.2 gives a mesh with faces its hull graph (support points by hill climbing) only when
+// a geom using it has a contype or conaffinity; without one every support query scans all of the
+// mesh's vertices. Contacts still come only from the explicit pairs: no geom has a conaffinity,
+// so no two geoms pass MuJoCo's own filter.
+TEST_F(MjcfExport, EveryCollisionMeshHasItsHullGraphAndNoGeomCollidesOnItsOwn) {
+  const MjModelPtr m = loadMujocoModel(writeMjcf(*model_, PhysicsConfig{}, planMujocoLayout(*model_, PhysicsConfig{}),
+                                                 MjcfTarget::Engine),
+                                       *model_);
+  ASSERT_TRUE(m);
+  ASSERT_GE(m->nmesh, 2) << "the cereal box's file and the banana's pieces";
+  int meshes = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    EXPECT_EQ(m->geom_conaffinity[g], 0) << "geom " << g;
+    if (m->geom_type[g] != mjGEOM_MESH) continue;
+    ++meshes;
+    EXPECT_GE(m->mesh_graphadr[m->geom_dataid[g]], 0) << "geom " << g << " has no hull graph";
+  }
+  EXPECT_GE(meshes, 2);
+}
+
 // How far plain MuJoCo's state is from the engine's: COM positions of the rigid bodies, joint
 // positions.
 struct Disagreement {
