@@ -19,6 +19,7 @@
 #include "grasp/campaign/campaign_modes.h"
 #include "core/io/durable_files.h"
 #include "grasp/campaign/result_store.h"
+#include "grasp/campaign/trial_queue.h"
 #include "grasp/campaign/trial_worker.h"
 #include "grasp/results/result_json.h"
 #include "grasp/control/control_json.h"
@@ -318,20 +319,21 @@ std::vector<std::vector<const PlannedTrial*>> groupsSharingAnApproach(const std:
   return groups;
 }
 
-// The campaign's trials shared by its threads: each takes the next group of trials, runs them in
-// its worker processes and records the results. Nothing escapes a thread: the first failure (a storage error,
+// The campaign's trials shared by its threads: each takes its next trial from the queue (the rest
+// of the group it started, else a new group, else a trial of a group another thread runs;
+// trial_queue.h), runs it in its worker processes and records the result. Nothing escapes a thread: the first failure (a storage error,
 // no worker could be started) stops every thread from taking another trial, and run() rethrows it
 // once all have ended.
 class CampaignRun {
  public:
   CampaignRun(const std::vector<const PlannedTrial*>& todo, ResultStore& store, CampaignSummary& summary,
               const std::string& asset_dir, const std::string& out_dir, const CampaignOptions& options)
-      : todo_(groupsSharingAnApproach(todo, options.jobs)), trials_(todo.size()), store_(store), summary_(summary), asset_dir_(asset_dir),
+      : queue_(groupsSharingAnApproach(todo, options.jobs)), store_(store), summary_(summary), asset_dir_(asset_dir),
         out_dir_(out_dir), options_(options) {}
 
   void run(int threads) {
     std::vector<std::thread> pool;
-    for (int w = 0; w < std::min<int>(threads, static_cast<int>(todo_.size())); ++w) pool.emplace_back([this] { work(); });
+    for (int w = 0; w < std::min<int>(threads, static_cast<int>(queue_.trials())); ++w) pool.emplace_back([this] { work(); });
     for (auto& th : pool) th.join();
     if (failure_) std::rethrow_exception(failure_);
   }
@@ -340,12 +342,13 @@ class CampaignRun {
   void work() noexcept {
     try {
       TrialWorker worker(out_dir_, asset_dir_);  // this thread's worker process, kept from trial to trial
-      for (size_t i = next_++; i < todo_.size() && !stop_; i = next_++)
-        for (const PlannedTrial* t : todo_[i]) {
-          if (stop_) break;
-          if (options_.on_trial_start && !options_.on_frame) options_.on_trial_start(t->id);  // else at its first frame
-          record(runTrialInWorkers(*t, worker, out_dir_, options_));
-        }
+      TrialQueue::Cursor cursor;
+      while (!stop_) {
+        const PlannedTrial* t = queue_.take(cursor);
+        if (!t) break;
+        if (options_.on_trial_start && !options_.on_frame) options_.on_trial_start(t->id);  // else at its first frame
+        record(runTrialInWorkers(*t, worker, out_dir_, options_));
+      }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!failure_) failure_ = std::current_exception();
@@ -365,19 +368,17 @@ class CampaignRun {
 
   void printProgress(const TrialResult& result) const {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    const double eta = elapsed / ran_ * static_cast<double>(trials_ - ran_);
+    const double eta = elapsed / ran_ * static_cast<double>(queue_.trials() - ran_);
     std::fprintf(stderr, "[%d/%d] %-40s %-18s successes %d, ETA %dm%02ds\n", summary_.finished, summary_.planned,
                  result.trial.c_str(), outcomeName(result.outcome), summary_.successes, int(eta) / 60, int(eta) % 60);
   }
 
-  const std::vector<std::vector<const PlannedTrial*>> todo_;  // groups sharing an approach
-  const size_t trials_;                                        // in all groups
+  TrialQueue queue_;  // groups sharing an approach
   ResultStore& store_;
   CampaignSummary& summary_;
   const std::string& asset_dir_;
   const std::string& out_dir_;
   const CampaignOptions& options_;
-  std::atomic<size_t> next_{0};
   std::atomic<bool> stop_{false};
   std::mutex mutex_;  // the store, the summary, progress, failure_
   std::exception_ptr failure_;
