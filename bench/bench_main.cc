@@ -97,6 +97,22 @@ std::string markdown(const nlohmann::json& machine, const std::vector<Row>& rows
   return s.str();
 }
 
+// --out results.json and --out results both mean results.json and results.md.
+std::string outputStem(std::string out) {
+  for (const std::string ext : {".json", ".md"})
+    if (out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0) return out.substr(0, out.size() - ext.size());
+  return out;
+}
+
+bool writeText(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  f.close();
+  if (f) return true;
+  std::fprintf(stderr, "graspsim_bench: cannot write '%s'\n", path.c_str());
+  return false;
+}
+
 }  // namespace
 }  // namespace graspsim::bench
 
@@ -106,12 +122,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") o.quick = true;
-    else if (a == "--out" && i + 1 < argc) o.out = argv[++i];
+    else if (a == "--out" && i + 1 < argc) o.out = outputStem(argv[++i]);
     else if (a == "--only" && i + 1 < argc) o.only = argv[++i];
     else if (a == "--trial-objects" && i + 1 < argc) o.trial_objects = argv[++i];
     else if (a == "--trial-engines" && i + 1 < argc) o.trial_engines = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--out FILE] [--only engine|hand|collision|tactile|trial|lift|contacts|viewer]\n"
+      std::fprintf(stderr, "usage: %s [--quick] [--out FILE (writes FILE.json, FILE.md)] [--only engine|hand|collision|tactile|trial|lift|contacts|viewer]\n"
                    "  [--trial-objects all|NAME,NAME...]  (the trial group's objects; default soda_can,cup,banana,tube)\n"
                    "  [--trial-engines ode,bullet,mujoco]  (the trial group's engines; default every one built)\n", argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
@@ -165,8 +181,7 @@ int main(int argc, char** argv) {
       if (r.ratio.n > 0) x["ratio"] = {{"label", r.ratio_label}, {"stats", statsJson(r.ratio)}};
       j["results"].push_back(x);
     }
-    std::ofstream(o.out + ".json") << j.dump(2) << "\n";
-    std::ofstream(o.out + ".md") << md;
+    if (!writeText(o.out + ".json", j.dump(2) + "\n") || !writeText(o.out + ".md", md)) return 1;
     std::fprintf(stderr, "wrote %s.json and %s.md\n", o.out.c_str(), o.out.c_str());
   }
   return errors.empty() ? 0 : 1;
