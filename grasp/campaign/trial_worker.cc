@@ -23,6 +23,7 @@
 #include "grasp/results/result_json.h"
 #include "grasp/trial/shared_approach.h"
 #include "grasp/trial/trial.h"
+#include "render/osmesa_context.h"
 
 namespace graspsim {
 
@@ -222,11 +223,12 @@ TrialWorker::~TrialWorker() {
 }
 
 void TrialWorker::start() {
-  // Huge pages for the worker's malloc (a GLIBC_TUNABLES the user set is kept); the deadline is
-  // set per job.
+  // Huge pages for the worker's malloc and rasterising on its own thread (a GLIBC_TUNABLES or
+  // LP_NUM_THREADS the user set is kept); the deadline is set per job.
+  const std::vector<std::string> environment{kHugePageMallocEnvironment, render::kRenderOnCallingThreadEnvironment};
   child_ = std::make_unique<ChildProcess>(trialWorkerPath(),
                                           std::vector<std::string>{campaign_dir_, asset_dir_, std::to_string(::getpid())},
-                                          kWorkerExitSeconds, std::vector<std::string>{kHugePageMallocEnvironment}, true);
+                                          kWorkerExitSeconds, environment, true);
   trials_in_process_ = 0;
   ++started_;
 }
