@@ -321,9 +321,9 @@ std::vector<std::vector<const PlannedTrial*>> groupsSharingAnApproach(const std:
 
 // The campaign's trials shared by its threads: each takes its next trial from the queue (the rest
 // of the group it started, else a new group, else a trial of a group another thread runs;
-// trial_queue.h), runs it in its worker processes and records the result. Nothing escapes a thread: the first failure (a storage error,
-// no worker could be started) stops every thread from taking another trial, and run() rethrows it
-// once all have ended.
+// trial_queue.h), runs it in its worker processes and records the result. Nothing escapes a
+// thread: the first failure (a storage error, no worker could be started) stops every thread from
+// taking another trial, and run() rethrows it once all have ended.
 class CampaignRun {
  public:
   CampaignRun(const std::vector<const PlannedTrial*>& todo, ResultStore& store, CampaignSummary& summary,
