@@ -12,13 +12,6 @@
 
 namespace graspsim::render {
 
-// For the environment of processes that render beside others on every core (campaign workers):
-// llvmpipe rasterises on the calling thread instead of handing tiles to one thread per core,
-// which only adds handovers when every core already runs a worker. The pixels are the same; the
-// default ODE campaign on 2 workers took 3-4 % less wall and CPU (docs/performance.md,
-// "MuJoCo's mesh hulls, the campaign's last trials, rasteriser threads").
-inline constexpr const char* kRenderOnCallingThreadEnvironment = "LP_NUM_THREADS=0";
-
 class OffscreenContext {
  public:
   // A context with an RGBA8 + depth default framebuffer of width x height, OpenGL 3.3 or newer

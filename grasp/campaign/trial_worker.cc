@@ -23,7 +23,6 @@
 #include "grasp/results/result_json.h"
 #include "grasp/trial/shared_approach.h"
 #include "grasp/trial/trial.h"
-#include "render/osmesa_context.h"
 
 namespace graspsim {
 
@@ -223,12 +222,11 @@ TrialWorker::~TrialWorker() {
 }
 
 void TrialWorker::start() {
-  // Huge pages for the worker's malloc and rasterising on its own thread (a GLIBC_TUNABLES or
-  // LP_NUM_THREADS the user set is kept); the deadline is set per job.
-  const std::vector<std::string> environment{kHugePageMallocEnvironment, render::kRenderOnCallingThreadEnvironment};
+  // Huge pages for the worker's malloc (a GLIBC_TUNABLES the user set is kept); the deadline is
+  // set per job.
   child_ = std::make_unique<ChildProcess>(trialWorkerPath(),
                                           std::vector<std::string>{campaign_dir_, asset_dir_, std::to_string(::getpid())},
-                                          kWorkerExitSeconds, environment, true);
+                                          kWorkerExitSeconds, std::vector<std::string>{kHugePageMallocEnvironment}, true);
   trials_in_process_ = 0;
   ++started_;
 }
