@@ -19,6 +19,7 @@
 #include "bench/baselines/raw_boxes.h"
 #include "bench/bench_common.h"
 #include "bench/bench_hand.h"
+#include "core/io/durable_files.h"
 
 namespace graspsim::bench {
 namespace {
@@ -104,15 +105,6 @@ std::string outputStem(std::string out) {
   return out;
 }
 
-bool writeText(const std::string& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  f.close();
-  if (f) return true;
-  std::fprintf(stderr, "graspsim_bench: cannot write '%s'\n", path.c_str());
-  return false;
-}
-
 }  // namespace
 }  // namespace graspsim::bench
 
@@ -181,7 +173,13 @@ int main(int argc, char** argv) {
       if (r.ratio.n > 0) x["ratio"] = {{"label", r.ratio_label}, {"stats", statsJson(r.ratio)}};
       j["results"].push_back(x);
     }
-    if (!writeText(o.out + ".json", j.dump(2) + "\n") || !writeText(o.out + ".md", md)) return 1;
+    try {
+      graspsim::writeFileAtomically(o.out + ".json", j.dump(2) + "\n");
+      graspsim::writeFileAtomically(o.out + ".md", md);
+    } catch (const graspsim::StorageError& e) {
+      std::fprintf(stderr, "graspsim_bench: %s\n", e.what());
+      return 1;
+    }
     std::fprintf(stderr, "wrote %s.json and %s.md\n", o.out.c_str(), o.out.c_str());
   }
   return errors.empty() ? 0 : 1;
