@@ -18,6 +18,7 @@ struct TrialOptions {
   std::string out;
   std::optional<double> b1, b2, b3;
   bool no_report = false;
+  bool no_recording = false;
   bool full_dynamics = false;  // --full-dynamics: no kinematic free-space approach
   ServeFlags serve;
   std::string height_source;  // "", "blind" or "depth"
@@ -58,6 +59,8 @@ Runner addTrialCommand(CLI::App& app) {
       ->check(CLI::IsMember({"blind", "depth"}));
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
   cmd->add_flag("--no-report", o->no_report, "Skip the report PNG");
+  cmd->add_flag("--no-recording", o->no_recording,
+                "Write no recording.gsrec (~7 MB): the report still shows the 3D snapshots and curves, but replay and the viewer's 3D playback need the file");
   cmd->add_flag("--full-dynamics", o->full_dynamics,
                 "Step the physics for the whole approach (default: its free-space part is moved kinematically; docs/method.md)");
   addServeOptions(cmd, o->serve, true);
@@ -76,6 +79,7 @@ Runner addTrialCommand(CLI::App& app) {
     if (!o->height_source.empty())
       c.planner.height_source = o->height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
     c.write_report = !o->no_report;
+    c.write_recording = !o->no_recording;
     c.free_space_kinematic = !o->full_dynamics;
     const std::string id = c.id.empty() ? c.defaultId() : c.id;
     auto session = LiveSession::startIf(o->serve, o->out, viewer::ResultDirectory::Layout::Trial, id);

@@ -119,9 +119,10 @@ RecordingWriter::RecordingWriter(const std::string& path, const SceneModel& mode
                                  double dt, const std::string& engine, const json& extra,
                                  const std::optional<ControlStreamHeader>& control)
     : path_(path) {
+  header_ = std::make_unique<json>(recordingHeader(model, tactile, dt, engine, extra, control));
+  if (path.empty()) return;
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw StorageError("cannot create recording '" + path + "': " + std::strerror(errno));
-  header_ = std::make_unique<json>(recordingHeader(model, tactile, dt, engine, extra, control));
   writeItem(json::to_cbor(*header_));
 }
 
@@ -132,7 +133,7 @@ RecordingWriter::~RecordingWriter() {
 void RecordingWriter::keepCopy() {
   if (frames_ > 0) throw std::logic_error("RecordingWriter::keepCopy after the first frame");
   if (copy_) return;
-  copy_ = std::make_unique<RecordingAssembler>(path_);
+  copy_ = std::make_unique<RecordingAssembler>(path_.empty() ? "(recording in memory)" : path_);
   keepInCopy(*header_);
 }
 
@@ -205,10 +206,12 @@ json recordingFrameItem(const RecordedFrame& f) {
 }
 
 void RecordingWriter::write(const RecordedFrame& f) {
-  json item = recordingFrameItem(f);
-  writeItem(json::to_cbor(item));
+  if (file_ || copy_) {  // else nobody keeps the frame: it need not be encoded
+    json item = recordingFrameItem(f);
+    if (file_) writeItem(json::to_cbor(item));
+    keepInCopy(std::move(item));
+  }
   ++frames_;
-  keepInCopy(std::move(item));
 }
 
 void RecordingWriter::keepInCopy(json item) {

@@ -92,6 +92,8 @@ class RecordingWriter {
   // Creates/truncates `path` and writes the header. `extra` (a JSON object) is stored in the
   // header under "meta" (engine name, seed, trial id, ...).
   // `control`, when given, declares the control stream that frames may carry.
+  // An empty `path` writes no file: frames then only reach the copy (keepCopy), and without one
+  // write() encodes nothing (a campaign run without recordings).
   RecordingWriter(const std::string& path, const SceneModel& model, const TactileSystem* tactile, double dt,
                   const std::string& engine, const nlohmann::json& extra, const std::optional<ControlStreamHeader>& control = std::nullopt);
   ~RecordingWriter();
@@ -100,8 +102,8 @@ class RecordingWriter {
 
   void write(const Simulator& sim, const TactileSystem* tactile);
   void write(const RecordedFrame& frame);
-  size_t framesWritten() const { return frames_; }
-  const std::string& path() const { return path_; }
+  size_t framesWritten() const { return frames_; }  // frames handed to write(), filed or not
+  const std::string& path() const { return path_; }  // empty: no file
 
   // From now on (before the first frame) the writer also keeps the recording in memory as
   // readRecording would return it from the file: the items it writes, decoded by the same code

@@ -109,6 +109,7 @@ CampaignConfig readCampaign(FieldReader& r, CampaignConfig c) {
   for (auto [key, overrides] : {std::pair{"trial", &c.trial}, {"planner", &c.planner}, {"control", &c.control}})
     if (r.has(key)) *overrides = r.object(key).value();
   c.write_reports = r.boolean("reports", c.write_reports);
+  c.write_recordings = r.boolean("recordings", c.write_recordings);
   r.finish();
   validateCampaign(c, r.where());
   return c;
@@ -148,6 +149,8 @@ json campaignToJson(const CampaignConfig& c) {
           {"control", c.control}, {"reports", c.write_reports}};
   // One engine as `engine`, as manifests were before engines side by side (so --resume of older
   // campaigns matches).
+  // Written only when off, so the manifests of campaigns from before the switch resume as before.
+  if (!c.write_recordings) j["recordings"] = false;
   if (c.engines.size() == 1) j["engine"] = c.engines.front();
   else j["engines"] = c.engines;
   // Written only when it is not the single centred placement, so the manifests of campaigns from
@@ -180,6 +183,7 @@ PlannedTrial plannedTrial(const CampaignConfig& c, const std::string& object, in
   t.config.applyCase();
   plannerConfigFromJson(c.planner, t.config.planner, FieldPath("campaign", "planner"));
   t.config.write_report = c.write_reports;
+  t.config.write_recording = c.write_recordings;
   t.id = t.config.defaultId();
   t.config.id = t.id;
   t.config.validate();

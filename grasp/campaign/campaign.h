@@ -32,6 +32,8 @@ struct CampaignConfig {
   nlohmann::json planner = nlohmann::json::object();  // PlannerConfig overrides
   nlohmann::json control = nlohmann::json::object();  // TactileControlParams overrides (all cases)
   bool write_reports = true;
+  // `recordings`: each trial's recording.gsrec (also as recordings/<id>.gsrec), ~7 MB a trial.
+  bool write_recordings = true;
 };
 
 // Reads a campaign file (JSON, or YAML for .yaml/.yml; docs/campaign-format.md); unknown keys

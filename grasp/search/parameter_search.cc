@@ -81,6 +81,9 @@ SearchConfig defaultSearchConfig() {
   SearchConfig s;
   s.campaign.engines = {"ode"};
   s.campaign.write_reports = false;
+  // Evaluations are scored, not watched: ~7 MB of recording a trial would fill a disk over a
+  // long search (the default's 480 trials: 3.4 GB). Rerun the best set as a campaign to see it.
+  s.campaign.write_recordings = false;
   s.parameters = {{"b1", 0, 2, true}, {"b2", 0, 2, true}, {"b3", 0, 2, true}};
   s.start = {json{{"b1", 0.0}, {"b2", 0.0}, {"b3", 0.0}}, json{{"b1", 0.0}, {"b2", 1.0}, {"b3", 0.0}}};
   return s;

@@ -51,6 +51,10 @@ struct TrialConfig {
   double record_rate = 100;          // [Hz] recording frames per simulated second
   double wall_timeout = 600;         // [s] wall-clock limit of the simulation: "timeout"
   bool write_report = true;
+  // DIR/recording.gsrec (~7 MB per database trial at the default rate). Off, the report still gets
+  // its 3D snapshots and curves from the recording kept in memory; replay and the viewer's 3D
+  // playback need the file.
+  bool write_recording = true;
   // Called with every recorded frame (and the trial id) as the trial runs, e.g. to stream it to a
   // viewer; it runs on the trial's thread and must be cheap. Not part of the result.
   std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;

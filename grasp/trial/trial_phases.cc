@@ -173,7 +173,8 @@ TrialSimulation::TrialSimulation(const TrialSetup& setup, const TrialConfig& cfg
       arm_(sim_, setup.arm, setup.scene.model->frame(cfg.planner.arm_flange)),
       tactile_io_(*setup.scene.model, tactile_),
       commanded_(setup.scene.model->devices[setup.hand.device()].dofs),
-      recording_((fs::path(out_dir) / "recording.gsrec").string(), *setup.scene.model, &tactile_, sim_.dt(), cfg.engine,
+      recording_(cfg.write_recording ? (fs::path(out_dir) / "recording.gsrec").string() : std::string(),
+                 *setup.scene.model, &tactile_, sim_.dt(), cfg.engine,
                  recordingMeta(setup.scene, cfg, trial_id, out_dir), controlStreamHeader()),
       wall_start_(wall_start) {
   pd_.holdCurrent(sim_.state());

@@ -204,7 +204,8 @@ void expectSameFrames(const Recording& file, const Recording& kept) {
 
 // What a report made right after a trial reads instead of the file (RecordingWriter::keepCopy)
 // must be the file's content, bit for bit: poses go through quaternions on the way, so a copy of
-// the frames as captured would differ in the last bits of the rotations.
+// the frames as captured would differ in the last bits of the rotations. A writer without a file
+// (a campaign with `recordings: false`) keeps the same copy; without a copy it keeps nothing.
 TEST_P(SimulatorOn, KeptCopyOfARecordingIsTheFileReadBackBitForBit) {
   namespace fs = std::filesystem;
   const fs::path path = fs::temp_directory_path() / ("graspsim_kept_" + GetParam() + std::to_string(::getpid()) + ".gsrec");
@@ -212,19 +213,26 @@ TEST_P(SimulatorOn, KeptCopyOfARecordingIsTheFileReadBackBitForBit) {
       "<body name='can' kind='rigid' material='aluminum' density='800' pos='0.005 0 0.06'>"
       "<geom type='cylinder' radius='0.033' length='0.12'/></body>"));
   ControlledRun run(model, GetParam());
-  std::optional<Recording> kept;
+  std::optional<Recording> kept, kept_without_file;
   {
     RecordingWriter rec(path.string(), *model, &run.tactile, run.sim.dt(), GetParam(), {{"trial", "kept"}});
+    RecordingWriter in_memory("", *model, &run.tactile, run.sim.dt(), GetParam(), {{"trial", "kept"}});
+    RecordingWriter discarding("", *model, &run.tactile, run.sim.dt(), GetParam(), {{"trial", "kept"}});
     rec.keepCopy();
+    in_memory.keepCopy();
     const SceneModel& m = *model;
     long k = 0;
     run.run(1.5, [&] {
       if (run.sim.time() > 0.3)
         for (const char* f : {"f1", "f2", "thumb"}) run.pd.setReference(m.joint(std::string("sdh_") + f + "_proximal_joint"), 1.0);
-      if (k++ % 10 == 0) rec.write(run.sim, &run.tactile);
+      if (k++ % 10 == 0)
+        for (RecordingWriter* w : {&rec, &in_memory, &discarding}) w->write(run.sim, &run.tactile);
     });
     kept = rec.takeCopy();
     EXPECT_FALSE(rec.takeCopy()) << "the copy is moved out once";
+    kept_without_file = in_memory.takeCopy();
+    EXPECT_EQ(discarding.framesWritten(), rec.framesWritten());
+    EXPECT_FALSE(discarding.takeCopy()) << "no file and no copy keeps nothing";
   }
   const Recording file = readRecording(path.string());
   fs::remove(path);
@@ -237,6 +245,9 @@ TEST_P(SimulatorOn, KeptCopyOfARecordingIsTheFileReadBackBitForBit) {
   EXPECT_EQ(file.truncated, kept->truncated);
   EXPECT_EQ(file.sensors.size(), kept->sensors.size());
   expectSameFrames(file, *kept);
+  ASSERT_TRUE(kept_without_file);
+  EXPECT_EQ(*file.header, *kept_without_file->header);
+  expectSameFrames(file, *kept_without_file);
 }
 
 // The SDH under a kinematic slider (its palm lowered by a prismatic joint) above a box resting on

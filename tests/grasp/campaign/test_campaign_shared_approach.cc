@@ -59,7 +59,9 @@ TEST(CampaignSharedApproach, TwoWorkersRunEachCasePairOnOneWorkerWithTheSameResu
   for (const auto& [id, r] : two) {
     const bool second_case = r.case_id == 2;
     EXPECT_EQ(r.phase_seconds.perceive == 0.0, second_case) << id << ": shares its case-1 trial's approach";
-    if (second_case) EXPECT_EQ(resultToJsonWithoutWallClock(r), alone.at(id)) << id;
+    if (second_case) {
+      EXPECT_EQ(resultToJsonWithoutWallClock(r), alone.at(id)) << id;
+    }
   }
 }
 
