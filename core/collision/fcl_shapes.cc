@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace graspsim::collision_detail {
@@ -30,6 +34,32 @@ FclGeometryPtr makeConvex(const TriMesh& mesh) {
   faces->reserve(4 * mesh.numTriangles());
   for (const auto& t : mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
   return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(mesh.numTriangles()), faces);
+}
+
+FclGeometryPtr buildMeshGeometry(const TriMesh& mesh, ExtraMode mode) {
+  return mode == ExtraMode::Convex ? makeConvex(mesh) : makeBvh(mesh);
+}
+
+// The geometry of every scene mesh still alive in the process, so the several collision worlds a
+// trial builds from one scene (placement check, planner, free-space check, ...) build each
+// mesh's tree once: FCL's trees of the robot's meshes were 2-3 % of a trial's CPU, built four
+// times. An entry holds its mesh weakly and is dropped once the mesh is gone; a new mesh at a
+// freed address is told apart by its weak pointer. The build is deterministic, so a shared tree
+// is the tree a world would have built itself.
+FclGeometryPtr sharedMeshGeometry(const std::shared_ptr<const TriMesh>& mesh, ExtraMode mode) {
+  struct Entry {
+    std::weak_ptr<const TriMesh> mesh;
+    FclGeometryPtr geometry;
+  };
+  static std::mutex mutex;
+  static std::map<std::pair<const TriMesh*, ExtraMode>, Entry> entries;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_pair(mesh.get(), mode);
+  if (auto it = entries.find(key); it != entries.end() && it->second.mesh.lock() == mesh) return it->second.geometry;
+  for (auto it = entries.begin(); it != entries.end();) it = it->second.mesh.expired() ? entries.erase(it) : std::next(it);
+  FclGeometryPtr geometry = buildMeshGeometry(*mesh, mode);
+  entries[key] = {mesh, geometry};
+  return geometry;
 }
 
 }  // namespace
@@ -85,9 +115,9 @@ FclGeometryPtr FclGeometryCache::make(const Shape& shape, ExtraMode mode, bool r
   if (auto* c = std::get_if<CapsuleShape>(&shape)) return std::make_shared<fcl::Capsuled>(c->radius, c->length);
   const auto& m = std::get<MeshShape>(shape);
   GRASPSIM_CHECK(m.mesh != nullptr, "mesh shape without data");
-  if (!remember) return mode == ExtraMode::Convex ? makeConvex(*m.mesh) : makeBvh(*m.mesh);
+  if (!remember) return buildMeshGeometry(*m.mesh, mode);
   auto [it, fresh] = meshes_.try_emplace({m.mesh.get(), mode});
-  if (fresh) it->second = {m.mesh, mode == ExtraMode::Convex ? makeConvex(*m.mesh) : makeBvh(*m.mesh)};
+  if (fresh) it->second = {m.mesh, sharedMeshGeometry(m.mesh, mode)};
   return it->second.geometry;
 }
 

@@ -26,7 +26,8 @@ std::string findConvexProblem(const TriMesh& mesh);
 FclGeometryPtr sphereAsCapsule(const Shape& shape);
 
 // Builds FCL geometry, reusing one hierarchy (or polytope) per TriMesh: a mesh placed many times,
-// e.g. the same finger link mesh on several fingers, costs one build. Extra geometry passes
+// e.g. the same finger link mesh on several fingers, or in several worlds built from one scene,
+// costs one build (remembered process-wide while the mesh lives). Extra geometry passes
 // remember = false and gets its own: the cache then cannot grow while a planner adds and removes
 // volumes, and adding one never touches geometry that copies on other threads share.
 class FclGeometryCache {
