@@ -128,7 +128,7 @@ struct ApproachPlanner::CheckWorld {
     int k = 0;
     for (const TriMesh& piece : volume.convexPieces())
       obstacles.addExtra(world.addExtraGeometry("bounding_volume_" + std::to_string(k++),
-                                                MeshShape{std::make_shared<const TriMesh>(piece), "bounding volume"},
+                                                MeshShape{std::make_shared<const TriMesh>(piece), "bounding volume", nullptr, {}},
                                                 Pose::Identity(), ExtraMode::Convex));
     hand_but_tips = hand;
     for (int i = 0; i < hand_model.numFingers(); ++i) {

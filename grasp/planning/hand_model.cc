@@ -1,5 +1,6 @@
 #include "grasp/planning/hand_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,7 +24,13 @@ HandModel::HandModel(SceneModelPtr model, HandNames names, ClosingConfig closing
       throw InputError(pad.loc, "pad '" + pad.name + "' must be mounted on the distal link of its finger");
     finger.pad_normal_D = pad.X_FS.linear().col(2);
     finger.pad_origin_D = pad.X_FS.translation();
+    finger.chain = framesAbove(m, {finger.distal_frame});
     fingers_.push_back(finger);
+  }
+  for (size_t f = 0; f < m.frames.size(); ++f) {
+    int g = static_cast<int>(f);
+    while (g > 0 && g != palm_frame_) g = m.frames[g].parent;
+    if (g == palm_frame_) below_palm_.push_back(static_cast<int>(f));
   }
   reference_ = makeInitialState(m);
 }
@@ -51,22 +58,25 @@ Vec3 HandModel::touchPoint(const SimState& s, int i) const {
 }
 
 // Places only the hand (the palm frame's world pose is imposed by rebasing its frames).
-static void handForwardKinematics(const SceneModel& m, SimState& s, int palm_frame, const Pose& X_W_palm) {
-  forwardKinematics(m, s);
-  const Pose correction = X_W_palm * s.X_WF[palm_frame].inverse();
-  // Frames at or below the palm move rigidly with it: every frame whose chain reaches the palm.
-  for (size_t f = 0; f < m.frames.size(); ++f) {
-    int g = static_cast<int>(f);
-    while (g > 0 && g != palm_frame) g = m.frames[g].parent;
-    if (g == palm_frame) s.X_WF[f] = correction * s.X_WF[f];
-  }
+void HandModel::placeWholeHand(SimState& s, const Pose& X_W_palm) const {
+  forwardKinematics(*model_, s);
+  const Pose correction = X_W_palm * s.X_WF[palm_frame_].inverse();
+  for (int f : below_palm_) s.X_WF[f] = correction * s.X_WF[f];
+}
+
+void HandModel::placeFingerTip(SimState& s, const Pose& X_W_palm, const Finger& finger) const {
+  if (s.X_WF.size() != model_->frames.size()) forwardKinematics(*model_, s);  // a state without frames yet
+  forwardKinematics(*model_, s, finger.chain);
+  const Pose correction = X_W_palm * s.X_WF[palm_frame_].inverse();
+  if (std::binary_search(below_palm_.begin(), below_palm_.end(), finger.distal_frame))
+    s.X_WF[finger.distal_frame] = correction * s.X_WF[finger.distal_frame];
 }
 
 std::vector<FingerPath> HandModel::fingerPaths(double x, double y, double theta, double phi) const {
   SimState s = reference_;
   setHandJoints(s, phi, std::vector<double>(fingers_.size(), 0.0));
   const Pose X = handDownPose(x, y, 1.0, theta);
-  handForwardKinematics(*model_, s, palm_frame_, X);
+  placeWholeHand(s, X);
   std::vector<FingerPath> paths;
   for (size_t i = 0; i < fingers_.size(); ++i) {
     FingerPath p;
@@ -84,37 +94,45 @@ double HandModel::palmHeightForTouch(double h_touch) const {
   SimState s = reference_;
   setHandJoints(s, 0.0, std::vector<double>(fingers_.size(), 0.0));
   const Pose X = handDownPose(0, 0, 1.0, 0);
-  handForwardKinematics(*model_, s, palm_frame_, X);
+  placeWholeHand(s, X);
   return 1.0 - (touchPoint(s, 0).z() - h_touch);
 }
 
 double HandModel::closingForTravel(SimState& s, const Pose& X_W_palm, double phi, int finger, double travel) const {
   std::vector<double> closing(fingers_.size(), 0.0);
+  double last = 0.0;  // the closing tried last
+  // A try moves only the finger's own chain (placeFingerTip): the touch point depends on nothing
+  // else. The bisection's 42 tries of the whole scene's kinematics were 40 % of the planner.
   auto moved = [&](double c) {
-    closing[finger] = c;
+    closing[finger] = last = c;
     setHandJoints(s, phi, closing);
-    handForwardKinematics(*model_, s, palm_frame_, X_W_palm);
+    placeFingerTip(s, X_W_palm, fingers_[finger]);
     return touchPoint(s, finger);
+  };
+  // `s` is left as the whole hand at the last closing tried, as callers may read any frame.
+  auto leaveWholeHand = [&](double result) {
+    closing[finger] = last;
+    setHandJoints(s, phi, closing);
+    placeWholeHand(s, X_W_palm);
+    return result;
   };
   const Vec3 p0 = moved(0.0);
   const Vec3 dir3 = s.X_WF[fingers_[finger].distal_frame].linear() * fingers_[finger].pad_normal_D;
   const Vec2 dir = dir3.head<2>().normalized();
   auto progress = [&](double c) { return (moved(c).head<2>() - p0.head<2>()).dot(dir); };
   double lo = 0, hi = closing_.s_max;
-  if (progress(hi) < travel) return std::numeric_limits<double>::quiet_NaN();
+  if (progress(hi) < travel) return leaveWholeHand(std::numeric_limits<double>::quiet_NaN());
   for (int it = 0; it < 40; ++it) {
     const double mid = 0.5 * (lo + hi);
     (progress(mid) < travel ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  return leaveWholeHand(0.5 * (lo + hi));
 }
 
 }  // namespace graspsim
 
 namespace graspsim {
-void HandModel::placeHand(SimState& state, const Pose& X_W_palm) const {
-  handForwardKinematics(*model_, state, palm_frame_, X_W_palm);
-}
+void HandModel::placeHand(SimState& state, const Pose& X_W_palm) const { placeWholeHand(state, X_W_palm); }
 }  // namespace graspsim
 
 namespace graspsim {

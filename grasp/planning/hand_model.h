@@ -92,8 +92,17 @@ class HandModel {
     int proximal = -1, distal = -1, distal_frame = -1;
     Vec3 pad_normal_D = Vec3::UnitX();  // pad outward normal in the distal link frame
     Vec3 pad_origin_D = Vec3::Zero();
+    std::vector<int> chain;  // the frames from the root to distal_frame, parents first
   };
+  // Forward kinematics of the whole scene, then the frames at or below the palm moved rigidly so
+  // the palm is at X_W_palm.
+  void placeWholeHand(SimState& s, const Pose& X_W_palm) const;
+  // The same for one finger's distal frame alone (the other frames are left as they were): the
+  // same products, so the same bits, at a fraction of the cost.
+  void placeFingerTip(SimState& s, const Pose& X_W_palm, const Finger& finger) const;
+
   std::vector<Finger> fingers_;
+  std::vector<int> below_palm_;  // the palm frame and every frame whose chain reaches it
   SimState reference_;  // the model's initial state, reused as scratch template
 };
 
