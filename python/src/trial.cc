@@ -34,6 +34,7 @@ struct TrialArgs {
   std::string engine = kCommandDefaultEngine, height_source;
   std::optional<double> friction, grip_friction;
   bool write_report = false;
+  bool write_recording = true;
 };
 
 py::object runTrialFor(const ObjectArgs& object, const TrialArgs& t, const std::string& out) {
@@ -48,6 +49,7 @@ py::object runTrialFor(const ObjectArgs& object, const TrialArgs& t, const std::
     c.planner.height_source = t.height_source == "depth" ? HeightSource::Depth : HeightSource::Blind;
   }
   c.write_report = t.write_report;
+  c.write_recording = t.write_recording;
   nlohmann::json result;
   {
     py::gil_scoped_release release;  // a trial takes seconds; other Python threads may run
@@ -63,15 +65,17 @@ void bindTrial(py::module_& m) {
         [](const std::string& out, const std::string& object, const std::string& mesh, double scale, double fit, int support,
            double x, double y, double yaw, uint64_t seed, int case_id, const std::string& engine,
            std::optional<double> friction, std::optional<double> grip_friction, const std::string& height_source,
-           bool write_report) {
+           bool write_report, bool write_recording) {
           return runTrialFor(ObjectArgs{object, mesh, scale, fit, support, x, y, yaw, seed},
-                             TrialArgs{case_id, engine, height_source, friction, grip_friction, write_report}, out);
+                             TrialArgs{case_id, engine, height_source, friction, grip_friction, write_report, write_recording},
+                             out);
         },
         py::arg("out"), py::kw_only(), GRASPSIM_PY_OBJECT_ARGS, py::arg("case") = 1, py::arg("engine") = kCommandDefaultEngine,
         py::arg("friction") = py::none(), py::arg("grip_friction") = py::none(), py::arg("height_source") = "",
-        py::arg("write_report") = false,
+        py::arg("write_report") = false, py::arg("write_recording") = true,
         "One full trial, as `graspsim trial`: writes result.json, plan.json, camera.png, scene.xml, recording.gsrec "
-        "(and report.png with write_report) into `out` and returns the result (docs/results-format.md) as a dict. "
+        "(not with write_recording=False: ~7 MB a trial) and report.png (with write_report) into `out` and returns "
+        "the result (docs/results-format.md) as a dict. "
         "Outcomes other than success are results, not exceptions; bad arguments raise InputError.");
 }
 

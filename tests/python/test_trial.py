@@ -6,7 +6,7 @@ import pytest
 
 import graspsim
 
-from conftest import TIMING
+from conftest import TIMING, TRIAL
 
 
 def test_trial_result_matches_the_cli_result_json(trials):
@@ -39,6 +39,15 @@ def test_plan_is_the_trials_plan(trials, tmp_path):
         trial_plan = json.load(f)
     assert plan["chosen"] == trial_plan["chosen"]
     assert plan["chosen"]["f2d"] == py["metrics"]["f2d"]  # the f2D the trial reports is its plan's
+
+
+def test_trial_without_recording_writes_none_and_gives_the_same_result(trials, tmp_path):
+    _, py, out = trials
+    assert (out / "recording.gsrec").exists()
+    without = graspsim.run_trial(str(tmp_path), write_recording=False, **TRIAL)
+    assert not (tmp_path / "recording.gsrec").exists()
+    assert (tmp_path / "result.json").exists()
+    assert {k: v for k, v in without.items() if k not in TIMING} == {k: v for k, v in py.items() if k not in TIMING}
 
 
 def test_unknown_object_raises_input_error(tmp_path):
