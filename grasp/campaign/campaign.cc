@@ -147,10 +147,10 @@ json campaignToJson(const CampaignConfig& c) {
   json j{{"name", c.name},   {"objects", c.objects}, {"supports", c.supports}, {"cases", c.cases},
           {"seeds", c.seeds}, {"trial", c.trial},       {"planner", c.planner},
           {"control", c.control}, {"reports", c.write_reports}};
-  // One engine as `engine`, as manifests were before engines side by side (so --resume of older
-  // campaigns matches).
   // Written only when off, so the manifests of campaigns from before the switch resume as before.
   if (!c.write_recordings) j["recordings"] = false;
+  // One engine as `engine`, as manifests were before engines side by side (so --resume of older
+  // campaigns matches).
   if (c.engines.size() == 1) j["engine"] = c.engines.front();
   else j["engines"] = c.engines;
   // Written only when it is not the single centred placement, so the manifests of campaigns from

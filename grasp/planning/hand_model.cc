@@ -100,19 +100,17 @@ double HandModel::palmHeightForTouch(double h_touch) const {
 
 double HandModel::closingForTravel(SimState& s, const Pose& X_W_palm, double phi, int finger, double travel) const {
   std::vector<double> closing(fingers_.size(), 0.0);
-  double last = 0.0;  // the closing tried last
   // A try moves only the finger's own chain (placeFingerTip): the touch point depends on nothing
   // else. The bisection's 42 tries of the whole scene's kinematics were 40 % of the planner.
   auto moved = [&](double c) {
-    closing[finger] = last = c;
+    closing[finger] = c;
     setHandJoints(s, phi, closing);
     placeFingerTip(s, X_W_palm, fingers_[finger]);
     return touchPoint(s, finger);
   };
-  // `s` is left as the whole hand at the last closing tried, as callers may read any frame.
+  // `s` is left as the whole hand at the last closing tried (its joints are set already), as
+  // callers may read any frame.
   auto leaveWholeHand = [&](double result) {
-    closing[finger] = last;
-    setHandJoints(s, phi, closing);
     placeWholeHand(s, X_W_palm);
     return result;
   };
