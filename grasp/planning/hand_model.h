@@ -97,8 +97,9 @@ class HandModel {
   // Forward kinematics of the whole scene, then the frames at or below the palm moved rigidly so
   // the palm is at X_W_palm.
   void placeWholeHand(SimState& s, const Pose& X_W_palm) const;
-  // The same for one finger's distal frame alone (the other frames are left as they were): the
-  // same products, so the same bits, at a fraction of the cost.
+  // The same for one finger's distal frame alone, at a fraction of the cost: the same products,
+  // so the same bits. The frames on the way to it hold their un-rebased poses afterwards and every
+  // other frame keeps what it had, so a whole placement must follow before they are read.
   void placeFingerTip(SimState& s, const Pose& X_W_palm, const Finger& finger) const;
 
   std::vector<Finger> fingers_;
