@@ -56,13 +56,19 @@ TEST(CampaignSharedApproach, TwoWorkersRunEachCasePairOnOneWorkerWithTheSameResu
   const auto alone = aloneCase2(config, tempBase() + "_alone");
   ASSERT_EQ(two.size(), 8u);  // 2 supports x 2 placements x 2 cases: four groups, two per worker
   ASSERT_EQ(alone.size(), 4u);
+  int shared = 0;
   for (const auto& [id, r] : two) {
-    const bool second_case = r.case_id == 2;
-    EXPECT_EQ(r.phase_seconds.perceive == 0.0, second_case) << id << ": shares its case-1 trial's approach";
-    if (second_case) {
-      EXPECT_EQ(resultToJsonWithoutWallClock(r), alone.at(id)) << id;
+    if (r.case_id == 1) {
+      EXPECT_GT(r.phase_seconds.perceive, 0.0) << id << ": a case-1 trial perceives";
+      continue;
     }
+    shared += r.phase_seconds.perceive == 0.0;
+    EXPECT_EQ(resultToJsonWithoutWallClock(r), alone.at(id)) << id;
   }
+  // A thread with no group left to start takes the case-2 trial of the group the other thread is
+  // in the middle of (trial_queue.h), and plans it again: with two threads that happens at most
+  // once, depending on which trials end first. Every other case-2 trial shares its approach.
+  EXPECT_GE(shared, 3) << "case-2 trials sharing their case-1 trial's approach";
 }
 
 TEST(CampaignSharedApproach, CasesShareWhenSeedsArePlannedBetweenThem) {
