@@ -50,10 +50,13 @@ void collectFacets(qhT* qh, int dim, ConvexHull& hull) {
   hull.joggle = qh->JOGGLEmax < REALmax / 2 ? qh->JOGGLEmax : 0;  // REALmax: no joggle asked for
 }
 
-// Qhull's option string for a precision mode; FA: compute the volume.
+// Qhull's option string for a precision mode; FA: compute the volume. Q5 skips Qhull's final
+// check of outer planes (how far points lie above their facets, which graspsim never reads): 7 %
+// of a wrench hull's time, the facets, ε and volume bit for bit the same on 134 campaign wrench
+// sets (docs/performance.md, "Qhull's outer planes").
 const char* qhullOptions(HullPrecision precision) {
   switch (precision) {
-    case HullPrecision::PreMerge: return "qhull C-0 FA";
+    case HullPrecision::PreMerge: return "qhull C-0 Q5 FA";
     case HullPrecision::Joggle: return "qhull QJ FA";  // joggled output is simplicial already
     case HullPrecision::Default: break;
   }
