@@ -23,7 +23,7 @@ TriMesh loft(const std::vector<Vec2>& bottom, const std::vector<Vec2>& top, doub
   const int n = static_cast<int>(bottom.size());
   for (const auto& p : bottom) m.vertices.emplace_back(p.x(), p.y(), z0);
   for (const auto& p : top) m.vertices.emplace_back(p.x(), p.y(), z1);
-  // Caps as fans (the polygons passed here are convex triangles or convex hulls).
+  // Caps as fans (the polygons passed here are convex).
   for (int i = 1; i + 1 < n; ++i) {
     m.triangles.push_back({0, i + 1, i});          // bottom faces down
     m.triangles.push_back({n, n + i, n + i + 1});  // top faces up
@@ -43,11 +43,12 @@ std::vector<TriMesh> BoundingVolume::convexPieces() const {
   // The top keeps the base's vertex order so the pieces' vertices match up.
   const Contour2D top_simple = topOf(base);
   std::vector<TriMesh> pieces;
-  for (const auto& t : triangulate(base)) {
-    std::vector<Vec2> b = {base.points[t[0]], base.points[t[1]], base.points[t[2]]};
-    std::vector<Vec2> u = {top_simple.points[t[0]], top_simple.points[t[1]], top_simple.points[t[2]]};
-    if (cross2(b[1] - b[0], b[2] - b[0]) < 0) std::swap(b[1], b[2]), std::swap(u[1], u[2]);
-    if (std::abs(cross2(b[1] - b[0], b[2] - b[0])) < 1e-12) continue;  // sliver
+  // Few large pieces rather than the triangulation's slivers: a finger near the volume overlaps the
+  // bounding boxes of a handful instead of dozens, each a narrow-phase test (the planner's largest
+  // cost on a cup's contour). The union, and so every collision answer, is the same.
+  for (const std::vector<int>& polygon : convexPartition(base)) {
+    std::vector<Vec2> b, u;
+    for (int i : polygon) b.push_back(base.points[i]), u.push_back(top_simple.points[i]);
     pieces.push_back(loft(b, u, 0.0, zmax));
   }
   return pieces;

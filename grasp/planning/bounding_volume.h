@@ -24,8 +24,8 @@ struct BoundingVolume {
 
   // The horizontal cross-section at height z in [0, zmax].
   Contour2D crossSection(double z) const;
-  // Convex solid pieces (closed meshes) whose union is the volume: one per triangle of the
-  // (simplified) contour, for exact collision checks.
+  // Convex solid pieces (closed meshes) whose union is the volume: one per piece of the
+  // (simplified) contour's convex partition, for exact collision checks.
   std::vector<TriMesh> convexPieces() const;
   // A closed mesh of the whole volume (for drawing and reports).
   TriMesh mesh() const;

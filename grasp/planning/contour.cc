@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <numeric>
+#include <optional>
 
 namespace graspsim {
 
@@ -157,6 +160,74 @@ std::vector<std::array<int, 3>> triangulate(const Contour2D& contour) {
   }
   if (ring.size() == 3) tris.push_back({idx[ring[0]], idx[ring[1]], idx[ring[2]]});
   return tris;
+}
+
+namespace {
+
+// The loop `poly` turned so that it starts at vertex `first`.
+std::vector<int> startingAt(const std::vector<int>& poly, int first) {
+  const auto at = std::find(poly.begin(), poly.end(), first);
+  std::vector<int> out(at, poly.end());
+  out.insert(out.end(), poly.begin(), at);
+  return out;
+}
+
+bool convexAt(const std::vector<Vec2>& p, const std::vector<int>& loop, size_t k) {
+  const size_t n = loop.size();
+  const Vec2& a = p[loop[(k + n - 1) % n]];
+  const Vec2& b = p[loop[k]];
+  const Vec2& c = p[loop[(k + 1) % n]];
+  return cross2(b - a, c - b) >= 0;
+}
+
+// P and Q (counter-clockwise) share the diagonal u-v, P running u -> v and Q v -> u: their union,
+// when it is convex at u and v (everywhere else it is, as P and Q are).
+std::optional<std::vector<int>> mergedIfConvex(const std::vector<Vec2>& points, const std::vector<int>& P,
+                                               const std::vector<int>& Q, int u, int v) {
+  std::vector<int> merged = startingAt(P, v);  // v ... u
+  const std::vector<int> q = startingAt(Q, u);  // u ... v
+  merged.insert(merged.end(), q.begin() + 1, q.end() - 1);
+  const size_t at_u = std::find(merged.begin(), merged.end(), u) - merged.begin();
+  if (!convexAt(points, merged, 0) || !convexAt(points, merged, at_u)) return std::nullopt;
+  return merged;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> convexPartition(const Contour2D& contour) {
+  std::vector<std::vector<int>> polys;
+  for (const auto& t : triangulate(contour)) {
+    const Vec2 &a = contour.points[t[0]], &b = contour.points[t[1]], &c = contour.points[t[2]];
+    const double twice_area = cross2(b - a, c - a);
+    if (std::abs(twice_area) < 1e-12) continue;  // sliver
+    polys.push_back(twice_area > 0 ? std::vector<int>{t[0], t[1], t[2]} : std::vector<int>{t[0], t[2], t[1]});
+  }
+  // The directed edges of the triangles: a diagonal is an edge both of whose directions are there.
+  std::map<std::pair<int, int>, size_t> directed;  // (u, v) -> piece with the edge u -> v
+  for (size_t k = 0; k < polys.size(); ++k)
+    for (size_t i = 0; i < 3; ++i) directed[{polys[k][i], polys[k][(i + 1) % 3]}] = k;
+  std::vector<size_t> owner(polys.size());  // a piece merged away points at the one that took it
+  std::iota(owner.begin(), owner.end(), size_t{0});
+  auto find = [&](size_t k) {
+    while (owner[k] != k) k = owner[k] = owner[owner[k]];
+    return k;
+  };
+  for (const auto& [edge, k] : directed) {  // in vertex index order
+    const auto [u, v] = edge;
+    if (u > v) continue;  // a diagonal appears in both directions: take it once
+    const auto other = directed.find({v, u});
+    if (other == directed.end()) continue;  // a boundary edge
+    const size_t p = find(k), q = find(other->second);
+    if (p == q) continue;
+    if (auto merged = mergedIfConvex(contour.points, polys[p], polys[q], u, v)) {
+      polys[p] = std::move(*merged);
+      polys[q].clear();
+      owner[q] = p;
+    }
+  }
+  polys.erase(std::remove_if(polys.begin(), polys.end(), [](const std::vector<int>& poly) { return poly.empty(); }),
+              polys.end());
+  return polys;
 }
 
 Contour2D convexHull(const std::vector<Vec2>& input) {

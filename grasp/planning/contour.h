@@ -36,6 +36,10 @@ std::optional<RayHit> firstHit(const Contour2D& c, const Vec2& origin, const Vec
 Contour2D simplify(const Contour2D& c, double tolerance);
 // Triangles (vertex index triples) covering the polygon (ear clipping; the polygon must be simple).
 std::vector<std::array<int, 3>> triangulate(const Contour2D& c);
+// Convex polygons (counter-clockwise vertex index loops) covering the polygon without overlap:
+// its triangulation with every diagonal removed whose two sides together stay convex
+// (Hertel-Mehlhorn: at most four times the fewest pieces possible). Zero-area triangles are left out.
+std::vector<std::vector<int>> convexPartition(const Contour2D& c);
 // Convex hull (counter-clockwise).
 Contour2D convexHull(const std::vector<Vec2>& points);
 // Scale about a centre: every point moves towards `centre` by the factor (1 - k) of its distance.

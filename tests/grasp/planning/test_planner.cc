@@ -47,6 +47,60 @@ TEST(Contour, AreaCentroidAndRayHits) {
   EXPECT_EQ(triangulate(r).size(), 2u);
 }
 
+// Convex pieces covering a polygon: each convex and counter-clockwise, their areas summing to the
+// polygon's, every inner point in exactly one of them; at most 2r + 1 pieces for r reflex vertices
+// (each diagonal left is needed at a reflex vertex, at most two per vertex).
+void expectConvexPartition(const Contour2D& c, size_t expected_max) {
+  const auto pieces = convexPartition(c);
+  ASSERT_FALSE(pieces.empty());
+  EXPECT_LE(pieces.size(), expected_max);
+  double area = 0;
+  std::vector<Contour2D> polygons;
+  for (const auto& piece : pieces) {
+    Contour2D p;
+    for (int i : piece) p.points.push_back(c.points[i]);
+    EXPECT_GT(p.signedArea(), 0) << "counter-clockwise";
+    for (size_t k = 0; k < p.size(); ++k)
+      EXPECT_GE(cross2(p.points[(k + 1) % p.size()] - p.points[k], p.points[(k + 2) % p.size()] - p.points[(k + 1) % p.size()]),
+                -1e-15)
+          << "convex";
+    area += p.area();
+    polygons.push_back(p);
+  }
+  EXPECT_NEAR(area, c.area(), 1e-12 * c.area());
+  // A grid of points strictly off every piece's edges: inside the polygon in one piece, else none.
+  Eigen::AlignedBox2d box;
+  for (const Vec2& q : c.points) box.extend(q);
+  for (int i = 0; i < 41; ++i)
+    for (int j = 0; j < 41; ++j) {
+      const Vec2 q = box.min() + Vec2((i + 0.37) / 41.0, (j + 0.61) / 41.0).cwiseProduct(box.sizes());
+      int in = 0;
+      for (const Contour2D& p : polygons) in += p.contains(q);
+      EXPECT_EQ(in, c.contains(q) ? 1 : 0) << q.transpose();
+    }
+}
+
+TEST(Contour, ConvexPartitionKeepsFewPiecesThatCoverThePolygonOnce) {
+  expectConvexPartition(circle(0, 0, 0.03, 64), 1);  // convex: one piece, not 62 triangles
+  Contour2D ell;  // an L: one reflex vertex
+  ell.points = {{0, 0}, {0.1, 0}, {0.1, 0.03}, {0.03, 0.03}, {0.03, 0.1}, {0, 0.1}};
+  expectConvexPartition(ell, 2);
+  Contour2D star;  // 7 spikes: 7 reflex vertices
+  for (int i = 0; i < 14; ++i) {
+    const double r = i % 2 ? 0.015 : 0.05, a = 2 * kPi * i / 14;
+    star.points.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  expectConvexPartition(star, 2 * 7 + 1);
+  // A cup seen from above: a disc with a handle, clockwise on input.
+  Contour2D cup = circle(0, 0, 0.04, 90);
+  cup.points.erase(cup.points.begin(), cup.points.begin() + 6);
+  cup.points.insert(cup.points.begin(), {{0.039, -0.008}, {0.06, -0.01}, {0.065, 0.0}, {0.06, 0.01}, {0.039, 0.008}});
+  std::reverse(cup.points.begin(), cup.points.end());
+  Contour2D ccw = cup;
+  ccw.makeCounterClockwise();
+  expectConvexPartition(ccw, 5);
+}
+
 TEST(ApproachObjective, ZeroForThreeFingersPushingAlongTheInwardNormalsThroughTheCentroid) {
   // Three paths at 120 degrees pointing at the centre of a circle: orthogonal, balanced, simultaneous.
   const Contour2D c = circle(0, 0, 0.03, 720);
