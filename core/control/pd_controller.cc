@@ -17,9 +17,7 @@ double jointInertia(const SceneModel& model, int joint) {
   const Vec3 axis = X_WJ.linear() * j.axis;
   double inertia = 0;
   for (const Body& b : model.bodies) {
-    int f = b.frame;
-    while (f > 0 && f != j.frame) f = model.frames[f].parent;
-    if (f != j.frame) continue;  // not moved by this joint
+    if (!model.isAtOrBelow(b.frame, j.frame)) continue;  // not moved by this joint
     const Pose& X_WB = s.X_WF[b.frame];
     const Vec3 com = X_WB * b.mass.com;
     if (j.type == JointType::Prismatic) {

@@ -77,4 +77,10 @@ int SceneModel::parentBody(int b) const {
   return -1;
 }
 
+bool SceneModel::isAtOrBelow(int frame, int ancestor) const {
+  int f = frame;
+  while (f > 0 && f != ancestor) f = frames[f].parent;
+  return f == ancestor;
+}
+
 }  // namespace graspsim

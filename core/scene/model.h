@@ -159,6 +159,8 @@ class SceneModel {
   int bodyOfFrame(int frame) const;
   // Body the given body is attached to through its frame chain (joint or weld), -1 for the world.
   int parentBody(int body) const;
+  // Whether `frame` is `ancestor` or hangs below it (so moves whenever `ancestor` moves).
+  bool isAtOrBelow(int frame, int ancestor) const;
 
   // Friction table, symmetric: key (min index, max index).
   std::map<std::pair<int, int>, ContactProperties> contact_pairs;

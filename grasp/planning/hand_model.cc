@@ -27,11 +27,8 @@ HandModel::HandModel(SceneModelPtr model, HandNames names, ClosingConfig closing
     finger.chain = framesAbove(m, {finger.distal_frame});
     fingers_.push_back(finger);
   }
-  for (size_t f = 0; f < m.frames.size(); ++f) {
-    int g = static_cast<int>(f);
-    while (g > 0 && g != palm_frame_) g = m.frames[g].parent;
-    if (g == palm_frame_) below_palm_.push_back(static_cast<int>(f));
-  }
+  for (int f = 0; f < static_cast<int>(m.frames.size()); ++f)
+    if (m.isAtOrBelow(f, palm_frame_)) below_palm_.push_back(f);
   reference_ = makeInitialState(m);
 }
 

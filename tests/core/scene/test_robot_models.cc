@@ -35,6 +35,23 @@ TEST_F(RobotCell, DevicesHaveTheirDegreesOfFreedom) {
   EXPECT_EQ(pads, 6);
 }
 
+// The hand hangs below the arm's flange, the arm does not hang below the palm, and every frame
+// is at or below the world and itself.
+TEST_F(RobotCell, FramesLieBelowTheirAncestorsOnly) {
+  const int palm = m().frame("sdh_palm"), flange = m().frame("lwa3_flange");
+  for (int b : m().devices[m().device("sdh")].bodies) {
+    EXPECT_TRUE(m().isAtOrBelow(m().bodies[b].frame, flange)) << m().bodies[b].name;
+    EXPECT_FALSE(m().isAtOrBelow(flange, m().bodies[b].frame)) << m().bodies[b].name;
+  }
+  for (int b : m().devices[m().device("lwa3")].bodies)
+    EXPECT_FALSE(m().isAtOrBelow(m().bodies[b].frame, palm)) << m().bodies[b].name;
+  for (int f = 0; f < static_cast<int>(m().frames.size()); ++f) {
+    EXPECT_TRUE(m().isAtOrBelow(f, 0)) << m().frames[f].name;
+    EXPECT_TRUE(m().isAtOrBelow(f, f)) << m().frames[f].name;
+  }
+  EXPECT_FALSE(m().isAtOrBelow(0, palm));
+}
+
 // SDHLibrary's closed form: fingertip height l1 cos b + l2 cos(b + c) + h along the palm axis.
 TEST_F(RobotCell, FingertipHeightMatchesSdhLibraryClosedForm) {
   const double l1 = 0.0865, l2 = 0.0685, h = 0.091;  // h: proximal axis above sdh_palm
