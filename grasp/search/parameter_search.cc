@@ -1,16 +1,20 @@
 #include "grasp/search/parameter_search.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <random>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "core/common/error.h"
 #include "core/common/math.h"
@@ -228,21 +232,29 @@ class SearchRun {
       start_params.push_back(paramsJson(u));
     }
     total_ = static_cast<int>(population.size()) * (1 + c_.iterations);
+    // Every batch's sets are evaluated at once: their campaigns do not depend on each other's
+    // results, only on earlier iterations' (and the draws below never depend on results).
     std::vector<int> best(population.size());
-    for (size_t s = 0; s < population.size(); ++s) best[s] = evaluate(start_params[s], 0, static_cast<int>(s), true);
+    std::vector<Evaluation> starts;
+    for (size_t s = 0; s < population.size(); ++s) starts.push_back(pending(start_params[s], 0, static_cast<int>(s), starts.size()));
+    runBatch(starts, [&](const Evaluation& e) {
+      best[e.set] = settle(e);
+    });
     double sigma = c_.step;
     for (int it = 1; it <= c_.iterations; ++it, sigma *= c_.step_decay) {
+      std::vector<std::vector<double>> proposed = population;
+      std::vector<Evaluation> batch;
       for (size_t s = 0; s < population.size(); ++s) {
-        std::vector<double> u = population[s];
-        for (double& x : u) x = reflect(x + sigma * rng_.normal());
-        const int e = evaluate(paramsJson(u), it, static_cast<int>(s), false);
-        if (betterThan(out_.evaluations[e], out_.evaluations[best[s]])) {
-          out_.evaluations[e].accepted = true;
-          best[s] = e;
-          population[s] = u;
-        }
-        logEvaluation(out_.evaluations[e]);
+        for (double& x : proposed[s]) x = reflect(x + sigma * rng_.normal());
+        batch.push_back(pending(paramsJson(proposed[s]), it, static_cast<int>(s), batch.size()));
       }
+      runBatch(batch, [&](Evaluation e) {
+        e.accepted = betterThan(e, out_.evaluations[best[e.set]]);
+        const int index = settle(e);
+        if (!e.accepted) return;
+        best[e.set] = index;
+        population[e.set] = proposed[e.set];
+      });
     }
     out_.best_of_set = best;
     out_.best = best.empty() ? -1 : best[0];
@@ -286,45 +298,103 @@ class SearchRun {
     t0_ = std::chrono::steady_clock::now();
   }
 
-  // Evaluates a parameter set (a campaign in evals/eNNN) and returns its index in out_.evaluations.
-  // Start sets are logged here; perturbations after the acceptance decision.
-  int evaluate(const json& params, int iteration, int set, bool log_now) {
+  // The evaluation of `params` that will be the `position`-th of its batch, not yet scored.
+  Evaluation pending(const json& params, int iteration, int set, size_t position) const {
     Evaluation e;
-    e.index = static_cast<int>(out_.evaluations.size());
+    e.index = static_cast<int>(out_.evaluations.size() + position);
     e.iteration = iteration;
     e.set = set;
     e.params = params;
     e.accepted = iteration == 0;
-    auto logged = logged_.find(e.index);
-    if (logged != logged_.end()) {
-      if (logged->second.value("params", json()) != e.params)
-        bad(dir_ + "/search.jsonl", evalName(e.index) + " was evaluated with other parameters; cannot resume");
-      e.trials = logged->second.value("trials", 0);
-      e.successes = logged->second.value("successes", 0);
-      e.qf = numberOr(logged->second, "QF", NAN);
-      e.qt = numberOr(logged->second, "QT", NAN);
-      e.mean_epsilon = numberOr(logged->second, "mean_epsilon", NAN);
-      resumed_ = true;
-    } else {
-      CampaignConfig cc = c_.campaign;
-      cc.name = c_.name + "/" + evalName(e.index);
-      cc.cases = {0};
-      for (const auto& [key, value] : e.params.items()) cc.control[key] = value;
-      CampaignOptions co;
-      co.jobs = o_.jobs;
-      co.resume = true;  // an evaluation that was in flight continues; the search's own check is above
-      co.progress = false;
-      const std::string eval_dir = (fs::path(dir_) / "evals" / evalName(e.index)).string();
-      runCampaign(cc, asset_dir_, eval_dir, co);
-      const ResultStatistics s = summarizeResults(readCampaignResults(eval_dir).results);
-      e.trials = s.trials;
-      e.successes = s.successes;
-      e.qf = s.qf;
-      e.qt = s.qt;
-      e.mean_epsilon = s.mean_epsilon;
+    return e;
+  }
+
+  // Scores every evaluation of the batch: from search.jsonl when a resumed search logged it, else
+  // by its campaign, up to --jobs campaigns at once. `settle` sees them in index order, each as
+  // soon as it and those before it are scored (on whichever thread finished last), so the log and
+  // the progress lines are those of a one-at-a-time search.
+  void runBatch(std::vector<Evaluation>& batch, const std::function<void(const Evaluation&)>& settle) {
+    std::vector<char> scored(batch.size(), 0);
+    std::vector<size_t> todo;
+    for (size_t k = 0; k < batch.size(); ++k) {
+      scored[k] = scoreFromLog(batch[k]);
+      if (!scored[k]) todo.push_back(k);
     }
+    std::mutex mutex;  // scored, next_to_settle, settle's state
+    size_t next_to_settle = 0;
+    auto settleReady = [&] {
+      for (; next_to_settle < batch.size() && scored[next_to_settle]; ++next_to_settle) settle(batch[next_to_settle]);
+    };
+    settleReady();
+    // Campaigns side by side, each with its share of the workers: a few-trial campaign alone leaves
+    // workers idle at its end and pays its workers' start every time.
+    const int at_once = std::max(1, std::min(o_.jobs, static_cast<int>(todo.size())));
+    const int jobs_each = std::max(1, o_.jobs / at_once);
+    std::atomic<size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::exception_ptr failure;
+    auto work = [&] {
+      while (!stop) {
+        const size_t t = next++;
+        if (t >= todo.size()) return;
+        try {
+          scoreByCampaign(batch[todo[t]], jobs_each);
+          const std::lock_guard<std::mutex> lock(mutex);
+          scored[todo[t]] = 1;
+          settleReady();
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+        }
+      }
+    };
+    std::vector<std::thread> helpers;
+    for (int w = 1; w < at_once; ++w) helpers.emplace_back(work);
+    work();
+    for (std::thread& h : helpers) h.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+
+  // Takes the scores a resumed search logged for this evaluation; false when it has none.
+  bool scoreFromLog(Evaluation& e) {
+    auto logged = logged_.find(e.index);
+    if (logged == logged_.end()) return false;
+    if (logged->second.value("params", json()) != e.params)
+      bad(dir_ + "/search.jsonl", evalName(e.index) + " was evaluated with other parameters; cannot resume");
+    e.trials = logged->second.value("trials", 0);
+    e.successes = logged->second.value("successes", 0);
+    e.qf = numberOr(logged->second, "QF", NAN);
+    e.qt = numberOr(logged->second, "QT", NAN);
+    e.mean_epsilon = numberOr(logged->second, "mean_epsilon", NAN);
+    resumed_ = true;
+    return true;
+  }
+
+  // Runs the evaluation's campaign in evals/eNNN (continuing one that was in flight) and scores it.
+  void scoreByCampaign(Evaluation& e, int jobs) const {
+    CampaignConfig cc = c_.campaign;
+    cc.name = c_.name + "/" + evalName(e.index);
+    cc.cases = {0};
+    for (const auto& [key, value] : e.params.items()) cc.control[key] = value;
+    CampaignOptions co;
+    co.jobs = jobs;
+    co.resume = true;  // an evaluation that was in flight continues; the search's own check is in scoreFromLog
+    co.progress = false;
+    const std::string eval_dir = (fs::path(dir_) / "evals" / evalName(e.index)).string();
+    runCampaign(cc, asset_dir_, eval_dir, co);
+    const ResultStatistics s = summarizeResults(readCampaignResults(eval_dir).results);
+    e.trials = s.trials;
+    e.successes = s.successes;
+    e.qf = s.qf;
+    e.qt = s.qt;
+    e.mean_epsilon = s.mean_epsilon;
+  }
+
+  // Files a scored evaluation (its index in out_.evaluations), logged with its acceptance decided.
+  int settle(const Evaluation& e) {
     out_.evaluations.push_back(e);
-    if (log_now) logEvaluation(out_.evaluations.back());
+    logEvaluation(e);
     return e.index;
   }
 

@@ -4,6 +4,10 @@
 // iteration). A parameter set is scored by running a campaign with it (case 0: its b1 b2 b3 and
 // other control fields) over the search's objects x support modes x seeds.
 //
+// The sets of one iteration (and the start sets) are evaluated side by side, up to --jobs campaigns
+// at once sharing the workers: their perturbations are drawn before any of them runs, and nothing
+// in one depends on another's result, so the search is the same one set after another would give.
+//
 // Everything is deterministic for a given search seed; each evaluation is a resumable campaign
 // directory of its own, and search.jsonl gets one line per finished evaluation, so a search that
 // dies resumes where it stopped. Format and scoring: docs/parameter-search.md.
@@ -65,7 +69,7 @@ struct Evaluation {
 bool betterThan(const Evaluation& a, const Evaluation& b);
 
 struct SearchOptions {
-  int jobs = 2;          // trial workers inside each evaluation
+  int jobs = 2;          // trial workers in all: up to this many evaluations at once, sharing them
   bool resume = false;
   bool progress = true;  // a line per finished evaluation on stderr
 };

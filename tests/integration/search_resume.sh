@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# A tiny parameter search run through, and the same search with its last evaluation removed and
-# resumed: search.jsonl must come out identical (timing-free), and search.md / best.json written.
+# A tiny parameter search run through (two evaluations at a time with --jobs 2), the same search one
+# evaluation at a time (--jobs 1), and the first with its last batch cut short by a simulated crash
+# and resumed: search.jsonl must come out identical every time (timing-free), and search.md /
+# best.json written.
 set -euo pipefail
 bin=$1; work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 cat > "$work/s.yaml" <<YAML
@@ -15,11 +17,15 @@ grep -q "best" "$work/a.out" && [ -s "$work/a/search.md" ] && [ -s "$work/a/best
 if "$bin" search "$work/s.yaml" --out "$work/a" --quiet > /dev/null 2>&1; then
   echo "searching into a search directory without --resume must be refused"; exit 1
 fi
-# Simulate a crash during the last evaluation: drop its line and its trial result, tear the log.
+"$bin" search "$work/s.yaml" --out "$work/one" --jobs 1 --quiet > /dev/null
+diff "$work/a/search.jsonl" "$work/one/search.jsonl" || { echo "two evaluations at a time differ from one at a time"; exit 1; }
+# Simulate a crash while the last batch (e002 and e003, run side by side) was in flight: e003 had
+# finished its campaign but was not logged yet (e002 comes first), e002 had no trial result yet,
+# and the log was torn.
 cp -r "$work/a" "$work/b"
-head -n 3 "$work/a/search.jsonl" > "$work/b/search.jsonl"
+head -n 2 "$work/a/search.jsonl" > "$work/b/search.jsonl"
 printf '{"evaluation": "e00' >> "$work/b/search.jsonl"
-: > "$work/b/evals/e003/results.jsonl"
+: > "$work/b/evals/e002/results.jsonl"
 "$bin" search "$work/s.yaml" --out "$work/b" --jobs 1 --resume --quiet > /dev/null
 diff "$work/a/search.jsonl" "$work/b/search.jsonl" || { echo "resumed search differs"; exit 1; }
 cat > "$work/other.yaml" <<YAML
@@ -32,4 +38,4 @@ if "$bin" search "$work/other.yaml" --out "$work/b" --resume --quiet > /dev/null
   echo "resuming a different search must be refused"; exit 1
 fi
 /usr/bin/python3 "$(dirname "$0")/../results/validate_results.py" "$work/a" || { echo "results do not match the schema"; exit 1; }
-echo "search_resume: 4 evaluations, resumed after a torn line identically"
+echo "search_resume: 4 evaluations, the same one at a time, resumed after a torn line identically"
