@@ -35,7 +35,7 @@ Runner addSearchCommand(CLI::App& app) {
   cmd->add_option("--objects", o->objects, "Override the objects searched over (database names)");
   cmd->add_option("--iterations", o->iterations, "Override the number of local-search iterations");
   cmd->add_option("--seed", o->seed, "Override the search seed (random start sets and perturbations)");
-  cmd->add_option("--jobs", o->jobs, "Trial workers (default: all cores)");
+  cmd->add_option("--jobs", o->jobs, "Trial workers in all (default: all cores); up to this many evaluations run side by side, sharing them");
   cmd->add_flag("--resume", o->resume, "Continue the search in DIR where it stopped");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   return [o]() {
