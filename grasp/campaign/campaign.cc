@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -336,16 +337,22 @@ class CampaignRun {
         out_dir_(out_dir), options_(options) {}
 
   void run(int threads) {
-    std::vector<std::thread> pool;
-    for (int w = 0; w < std::min<int>(threads, static_cast<int>(queue_.trials())); ++w) pool.emplace_back([this] { work(); });
-    for (auto& th : pool) th.join();
+    if (options_.worker) {
+      work();  // on the caller's thread, in the caller's worker
+    } else {
+      std::vector<std::thread> pool;
+      for (int w = 0; w < std::min<int>(threads, static_cast<int>(queue_.trials())); ++w) pool.emplace_back([this] { work(); });
+      for (auto& th : pool) th.join();
+    }
     if (failure_) std::rethrow_exception(failure_);
   }
 
  private:
   void work() noexcept {
     try {
-      TrialWorker worker(out_dir_, asset_dir_);  // this thread's worker process, kept from trial to trial
+      std::optional<TrialWorker> own;  // this thread's worker process, kept from trial to trial
+      TrialWorker& worker = options_.worker ? *options_.worker : own.emplace(out_dir_, asset_dir_);
+      worker.useCampaign(out_dir_);
       TrialQueue::Cursor cursor;
       while (!stop_) {
         const PlannedTrial* t = queue_.take(cursor);
@@ -405,6 +412,7 @@ class CampaignRun {
 CampaignSummary runCampaign(const CampaignConfig& config, const std::string& asset_dir, const std::string& out_dir,
                             const CampaignOptions& options) {
   if (options.jobs < 1 || options.jobs > 64) bad("--jobs", "must be in 1..64");
+  if (options.worker && options.jobs != 1) throw std::logic_error("runCampaign: a kept worker runs one trial at a time (jobs 1)");
   const std::vector<PlannedTrial> planned = planTrials(config, asset_dir);
   const std::vector<const PlannedTrial*> trials =
       shardTrials(planned, options.shard.value_or(CampaignShard{}));  // every trial without a shard

@@ -18,6 +18,8 @@
 
 namespace graspsim {
 
+class TrialWorker;
+
 struct CampaignConfig {
   std::string name = "default";
   std::vector<std::string> objects;  // empty: the whole database
@@ -71,6 +73,11 @@ struct CampaignOptions {
   std::function<void(const std::string& trial_id)> on_trial_start;
   std::function<void(const std::string& trial_id, const RecordedFrame& frame)> on_frame;
   std::function<void(const TrialResult& result)> on_trial_end;
+  // A worker the caller keeps from one campaign to the next (a search's evaluations): the trials
+  // run in it, on the calling thread, so its process and what that process remembers (its warm
+  // renderer, the approaches it planned: grasp/trial/shared_approach.h) carry over. Needs jobs 1,
+  // and the worker used only on the calling thread. Null: the campaign starts its own.
+  TrialWorker* worker = nullptr;
 };
 
 struct CampaignSummary {

@@ -258,7 +258,8 @@ bool TrialWorker::sendJob(const std::string& message) {
 }
 
 WorkerEnd TrialWorker::run(const WorkerJob& job, const std::function<void(const RecordedFrame&)>& on_frame) {
-  const std::string message = framed({{"trial", job.trial_id}, {"attempt", job.attempt}, {"frames", job.frames}});
+  const std::string message =
+      framed({{"trial", job.trial_id}, {"attempt", job.attempt}, {"frames", job.frames}, {"campaign", campaign_dir_}});
   if (!sendJob(message)) return finish("");
   const bool reused = trials_in_process_ > 0;
   busy_ = true;
@@ -322,17 +323,23 @@ int trialWorkerMain(int argc, char** argv) {
     std::cerr << "graspsim_trial_worker runs campaign trials for graspsim run; it is not meant to be started by hand\n";
     return kExitBadArguments;
   }
-  const std::string dir = argv[1], asset_dir = argv[2];
+  const std::string first_dir = argv[1], asset_dir = argv[2];
   // Dies with the campaign: a worker left running would write into a folder the next run clears.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (std::to_string(::getppid()) != argv[3]) return kExitOrphaned;
   try {
-    const WorkerCampaign campaign = readWorkerCampaign(dir, asset_dir);
-    // The campaign sends trials that share an approach one after another (campaign.cc).
+    std::string dir = first_dir;
+    WorkerCampaign campaign = readWorkerCampaign(dir, asset_dir);
+    // The campaign sends trials that share an approach one after another (campaign.cc); a search
+    // sends its evaluations' trials, which plan alike, to the same worker.
     ApproachMemo memo;
     while (const std::optional<json> job = receiveJob()) {
       const std::string id = job->at("trial").get<std::string>();
       applyTestHooks(id, job->value("attempt", 1));
+      if (const std::string next = job->value("campaign", dir); next != dir) {
+        campaign = readWorkerCampaign(next, asset_dir);
+        dir = next;
+      }
       const std::string trial_dir = (fs::path(dir) / "trials" / id).string();
       const TrialResult r = runPlannedTrial(plannedTrial(campaign, id, asset_dir), asset_dir, trial_dir, job->value("frames", false), memo);
       syncFilesIn(trial_dir);

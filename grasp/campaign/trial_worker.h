@@ -9,8 +9,10 @@
 // that worker ran before (every trial builds its own world, and ODE's generator is seeded per step).
 //
 // The worker reads the campaign from DIR/manifest.json, and for each job plans the trial
-// (planTrials), runs it into DIR/trials/<id>/, fsyncs that folder and answers. Both directions
-// carry length-prefixed CBOR objects: jobs {"trial", "attempt", "frames"} to the worker; messages
+// (planTrials), runs it into DIR/trials/<id>/, fsyncs that folder and answers. A job may name
+// another campaign directory (a search's next evaluation in the same worker): the worker then reads
+// that manifest. Both directions carry length-prefixed CBOR objects: jobs {"trial", "attempt",
+// "frames", "campaign"} to the worker; messages
 // {"type": "frame" | "result" | "storage_error", ...} back.
 #pragma once
 
@@ -68,6 +70,10 @@ class TrialWorker {
   // Worker processes started so far (for tests: a healthy run starts one per
   // kTrialsPerWorkerProcess trials).
   int processesStarted() const { return started_; }
+
+  // The campaign directory (holding manifest.json) of the jobs from now on. The running process
+  // stays: it reads the other campaign's manifest at its next job.
+  void useCampaign(std::string campaign_dir) { campaign_dir_ = std::move(campaign_dir); }
 
  private:
   void start();

@@ -1,7 +1,6 @@
 #include "grasp/search/parameter_search.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,11 +9,11 @@
 #include <iostream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "core/common/error.h"
 #include "core/common/math.h"
@@ -27,6 +26,7 @@
 #include "grasp/results/result_statistics.h"
 #include "grasp/results/results_file.h"
 #include "grasp/control/control_json.h"
+#include "grasp/search/evaluation_threads.h"
 
 namespace graspsim {
 
@@ -326,34 +326,19 @@ class SearchRun {
       for (; next_to_settle < batch.size() && scored[next_to_settle]; ++next_to_settle) settle(batch[next_to_settle]);
     };
     settleReady();
+    if (todo.empty()) return;
     // Campaigns side by side, each with its share of the workers: a few-trial campaign alone leaves
-    // workers idle at its end and pays its workers' start every time.
-    const int at_once = std::max(1, std::min(o_.jobs, static_cast<int>(todo.size())));
+    // workers idle at its end and pays its workers' start every time. With one worker each, an
+    // evaluation runs in its thread's kept worker (evaluation_threads.h).
+    if (!threads_) threads_ = std::make_unique<EvaluationThreads>(std::min<int>(o_.jobs, static_cast<int>(batch.size())), asset_dir_);
+    const int at_once = std::min<int>(threads_->size(), static_cast<int>(todo.size()));
     const int jobs_each = std::max(1, o_.jobs / at_once);
-    std::atomic<size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::exception_ptr failure;
-    auto work = [&] {
-      while (!stop) {
-        const size_t t = next++;
-        if (t >= todo.size()) return;
-        try {
-          scoreByCampaign(batch[todo[t]], jobs_each);
-          const std::lock_guard<std::mutex> lock(mutex);
-          scored[todo[t]] = 1;
-          settleReady();
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-          stop = true;
-        }
-      }
-    };
-    std::vector<std::thread> helpers;
-    for (int w = 1; w < at_once; ++w) helpers.emplace_back(work);
-    work();
-    for (std::thread& h : helpers) h.join();
-    if (failure) std::rethrow_exception(failure);
+    threads_->run(todo.size(), at_once, [&](size_t t, TrialWorker& worker) {
+      scoreByCampaign(batch[todo[t]], jobs_each, jobs_each == 1 ? &worker : nullptr);
+      const std::lock_guard<std::mutex> lock(mutex);
+      scored[todo[t]] = 1;
+      settleReady();
+    });
   }
 
   // Takes the scores a resumed search logged for this evaluation; false when it has none.
@@ -372,13 +357,14 @@ class SearchRun {
   }
 
   // Runs the evaluation's campaign in evals/eNNN (continuing one that was in flight) and scores it.
-  void scoreByCampaign(Evaluation& e, int jobs) const {
+  void scoreByCampaign(Evaluation& e, int jobs, TrialWorker* kept_worker) const {
     CampaignConfig cc = c_.campaign;
     cc.name = c_.name + "/" + evalName(e.index);
     cc.cases = {0};
     for (const auto& [key, value] : e.params.items()) cc.control[key] = value;
     CampaignOptions co;
     co.jobs = jobs;
+    co.worker = kept_worker;
     co.resume = true;  // an evaluation that was in flight continues; the search's own check is in scoreFromLog
     co.progress = false;
     const std::string eval_dir = (fs::path(dir_) / "evals" / evalName(e.index)).string();
@@ -453,6 +439,7 @@ class SearchRun {
   int total_ = 0;
   bool resumed_ = false;
   std::chrono::steady_clock::time_point t0_;
+  std::unique_ptr<EvaluationThreads> threads_;  // made at the first batch that runs a campaign
 };
 
 }  // namespace

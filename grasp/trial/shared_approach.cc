@@ -102,16 +102,21 @@ std::string approachInputs(const TrialConfig& cfg, const std::string& asset_dir,
 }
 
 const SharedApproach* ApproachMemo::find(const std::string& inputs) const {
-  return kept_ && inputs == inputs_ ? &*kept_ : nullptr;
+  for (const Kept& k : kept_)
+    if (k.inputs == inputs) return &k.approach;
+  return nullptr;
 }
 
 void ApproachMemo::keep(std::string inputs, const PlanResult& plan, const std::string& trial_dir) {
-  kept_.reset();  // a failed read-back leaves nothing kept
   auto camera = readBytes((fs::path(trial_dir) / "camera.png").string());
   auto plan_json = readBytes((fs::path(trial_dir) / "plan.json").string());
   if (!camera || !plan_json) return;
-  inputs_ = std::move(inputs);
-  kept_ = SharedApproach{plan, std::move(*camera), std::move(*plan_json)};
+  file_bytes_ += camera->size() + plan_json->size();
+  kept_.push_front({std::move(inputs), SharedApproach{plan, std::move(*camera), std::move(*plan_json)}});
+  while (kept_.size() > 1 && (kept_.size() > kMaxKept || file_bytes_ > kMaxKeptFileBytes)) {
+    file_bytes_ -= kept_.back().approach.camera_png.size() + kept_.back().approach.plan_json.size();
+    kept_.pop_back();
+  }
 }
 
 void ApproachMemo::writeFiles(const SharedApproach& approach, const std::string& trial_dir) {

@@ -103,5 +103,48 @@ TEST(ApproachMemo, ATrialTakingAKeptApproachGetsTheFilesAndResultItWouldHaveComp
   fs::remove_all(dir);
 }
 
+// Approaches are kept newest first up to kMaxKept of them and kMaxKeptFileBytes of their files;
+// any kept one is found by its exact inputs.
+TEST(ApproachMemo, KeepsTheLastFewApproachesWithinItsBounds) {
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_approach_memo_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  auto trialFiles = [&](const std::string& name, size_t plan_bytes) {
+    const fs::path d = dir / name;
+    fs::create_directories(d);
+    std::ofstream(d / "camera.png", std::ios::binary) << "png " << name;
+    std::ofstream(d / "plan.json", std::ios::binary) << std::string(plan_bytes, 'x');
+    return d.string();
+  };
+  ApproachMemo memo;
+  PlanResult plan;
+  const size_t n = ApproachMemo::kMaxKept;
+  for (size_t k = 0; k < n; ++k) memo.keep("inputs " + std::to_string(k), plan, trialFiles("t" + std::to_string(k), 10));
+  EXPECT_EQ(memo.size(), n);
+  for (size_t k = 0; k < n; ++k) {
+    const SharedApproach* a = memo.find("inputs " + std::to_string(k));
+    ASSERT_NE(a, nullptr) << k;
+    EXPECT_EQ(a->camera_png, "png t" + std::to_string(k));
+  }
+  EXPECT_EQ(memo.find("inputs 1 "), nullptr) << "found by exact inputs only";
+  memo.keep("one more", plan, trialFiles("more", 10));
+  EXPECT_EQ(memo.size(), n);
+  EXPECT_EQ(memo.find("inputs 0"), nullptr) << "the oldest goes first";
+  EXPECT_NE(memo.find("inputs 1"), nullptr);
+  // Files beyond the byte bound push out the older ones; the newest is always kept.
+  memo.keep("big", plan, trialFiles("big", ApproachMemo::kMaxKeptFileBytes - 100));
+  EXPECT_NE(memo.find("big"), nullptr);
+  EXPECT_EQ(memo.find("inputs 1"), nullptr);
+  EXPECT_NE(memo.find("one more"), nullptr);
+  EXPECT_LT(memo.size(), n);
+  memo.keep("bigger", plan, trialFiles("bigger", ApproachMemo::kMaxKeptFileBytes + 1));
+  EXPECT_EQ(memo.size(), 1u);
+  EXPECT_NE(memo.find("bigger"), nullptr);
+  // A trial whose files cannot be read back is not kept, and the others stay.
+  memo.keep("missing", plan, (dir / "no such trial").string());
+  EXPECT_EQ(memo.find("missing"), nullptr);
+  EXPECT_NE(memo.find("bigger"), nullptr);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace graspsim
