@@ -14,7 +14,7 @@ endif()
 file(GLOB GRASPSIM_BENCH_BASELINES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/baselines/bullet/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/baselines/ode/*.cc)
 add_executable(graspsim_bench bench_main.cc bench_engine.cc bench_hand.cc mujoco_reference.cc bench_collision.cc
-                              bench_tactile.cc bench_trial.cc bench_campaign.cc bench_lift.cc bench_contacts.cc bench_viewer.cc ${GRASPSIM_BENCH_BASELINES})
+                              bench_tactile.cc bench_trial.cc bench_search.cc bench_campaign.cc bench_lift.cc bench_contacts.cc bench_viewer.cc ${GRASPSIM_BENCH_BASELINES})
 pkg_check_modules(HTTPLIB_BENCH REQUIRED IMPORTED_TARGET cpp-httplib)  # the viewer group's client
 target_link_libraries(graspsim_bench PRIVATE graspsim_viewer graspsim_warnings PkgConfig::HTTPLIB_BENCH
                       PkgConfig::GRASPSIM_BULLET PkgConfig::GRASPSIM_ODE)

@@ -85,6 +85,7 @@ void runHandRows(const Options& o, std::vector<Row>& rows);  // engine rows of t
 void runCollisionGroup(const Options& o, std::vector<Row>& rows);
 void runTactileGroup(const Options& o, std::vector<Row>& rows);
 void runTrialGroup(const Options& o, std::vector<Row>& rows);
+void runSearchGroup(const Options& o, std::vector<Row>& rows);  // runSearch, --jobs 1 against 2 (bench_search.cc)
 void runLiftGroup(const Options& o, std::vector<Row>& rows);  // raw MuJoCo close-lift-hold next to graspsim's trials
 void runContactGroup(const Options& o, std::vector<Row>& rows);  // contact points per pair against tactile fidelity
 void runViewerGroup(const Options& o, std::vector<Row>& rows);  // HTTP server: REST, SSE latency, step rate with clients

@@ -1,5 +1,5 @@
 // graspsim_bench: the benchmark suite (engine overhead vs raw Bullet/ODE, collision queries and
-// approach verification, tactile update, trial throughput, viewer server). Each group times warm-up + repeated
+// approach verification, tactile update, trial throughput, parameter search, viewer server). Each group times warm-up + repeated
 // runs and reports the median, min/max and IQR, plus a ratio measured in the same run.
 //   graspsim_bench [--quick] [--out FILE] [--only GROUP] [--trial-objects all|A,B,...] [--trial-engines E,E]
 // --out FILE writes FILE.json and FILE.md (Markdown table). docs/performance.md has the results.
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     else if (a == "--trial-objects" && i + 1 < argc) o.trial_objects = argv[++i];
     else if (a == "--trial-engines" && i + 1 < argc) o.trial_engines = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--out FILE (writes FILE.json, FILE.md)] [--only engine|hand|collision|tactile|trial|lift|contacts|viewer]\n"
+      std::fprintf(stderr, "usage: %s [--quick] [--out FILE (writes FILE.json, FILE.md)] [--only engine|hand|collision|tactile|trial|search|lift|contacts|viewer]\n"
                    "  [--trial-objects all|NAME,NAME...]  (the trial group's objects; default soda_can,cup,banana,tube)\n"
                    "  [--trial-engines ode,bullet,mujoco]  (the trial group's engines; default every one built)\n", argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
@@ -136,14 +136,15 @@ int main(int argc, char** argv) {
                 {"collision", runCollisionGroup},
                 {"tactile", runTactileGroup},
                 {"trial", runTrialGroup},
+                {"search", runSearchGroup},
                 {"trial_lift", runLiftGroup},  // the quick mode runs its episodes only
                 {"contacts", runContactGroup},
                 {"viewer", runViewerGroup}};
   const auto t0 = Clock::now();
   for (const Group& g : groups) {
     if (!o.only.empty() && std::string(g.name).find(o.only) == std::string::npos) continue;
-    if (o.quick && std::string(g.name) == "trial") {
-      std::fprintf(stderr, "[trial] skipped in --quick mode\n");
+    if (o.quick && (std::string(g.name) == "trial" || std::string(g.name) == "search")) {
+      std::fprintf(stderr, "[%s] skipped in --quick mode\n", g.name);
       continue;
     }
     std::fprintf(stderr, "[%s]\n", g.name);
