@@ -79,6 +79,10 @@ inline double timePer(const std::function<void(long)>& f, long n) {
   return secondsSince(t0) / static_cast<double>(n);
 }
 
+// The worker counts of a round of a 1-against-2 comparison, in the order they run: the order
+// alternates round by round, so a drifting machine load hits both sides alike.
+inline std::vector<int> sidesInRunOrder(int round) { return round % 2 == 0 ? std::vector<int>{1, 2} : std::vector<int>{2, 1}; }
+
 // The benchmark groups (one file each).
 void runEngineGroup(const Options& o, std::vector<Row>& rows);
 void runHandRows(const Options& o, std::vector<Row>& rows);  // engine rows of the grasp scene (bench_hand.cc)

@@ -66,8 +66,7 @@ void runSearchGroup(const Options& o, std::vector<Row>& rows) {
   int shared[3] = {0, 0, 0}, trials = 0, evaluations = 0;
   for (int round = 0; round < rounds; ++round) {
     TimedSearch side[3];
-    // The sides alternate their order round by round, so a drifting load hits both alike.
-    for (int jobs : round % 2 == 0 ? std::vector<int>{1, 2} : std::vector<int>{2, 1}) {
+    for (int jobs : sidesInRunOrder(round)) {
       side[jobs] = timeSearch(config, jobs, base / ("j" + std::to_string(jobs)));
       const TimedSearch& t = side[jobs];
       rate[jobs].push_back(t.evaluations / t.wall);

@@ -80,8 +80,7 @@ void runTrials(const Options& o, std::vector<Row>& rows, const std::string& engi
   Rounds r;
   for (int round = 0; round < rounds; ++round) {
     double rate[3] = {0, 0, 0};
-    // The sides alternate their order round by round, so a drifting load hits both alike.
-    for (int jobs : round % 2 == 0 ? std::vector<int>{1, 2} : std::vector<int>{2, 1}) {
+    for (int jobs : sidesInRunOrder(round)) {
       const TimedCampaign t = timeCampaign(objects, engine, jobs, (base / ("j" + std::to_string(jobs))).string());
       rate[jobs] = t.rate();
       record(r, jobs, t);
