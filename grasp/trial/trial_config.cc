@@ -17,6 +17,7 @@ TactileControlParams controlCase(int case_id) {
 PhysicsConfig trialPhysics() {
   PhysicsConfig p;
   p.dt = kTrialDt;
+  p.solver_iterations = kTrialSolverIterations;
   return p;
 }
 
