@@ -26,7 +26,7 @@ TactileControlParams controlCase(int case_id);
 inline constexpr double kTrialDt = 0.001;  // [s]
 // A trial's constraint-solver iterations per step: 40, not the library's 50. Chosen by
 // measurement against a 200-iteration reference (docs/performance.md, "Solver iterations against
-// a converged reference"): on the default campaign 40 iterations agree with it in as many
+// a converged reference"): on the default campaign 40 iterations agree with it in about as many
 // outcomes as 50 do (ODE 110 against 109 of 112, Bullet 107 against 108), the trials that differ
 // are the same few marginal grasps at every count, and ODE's contact phases cost 16 % less.
 inline constexpr int kTrialSolverIterations = 40;
